@@ -1,0 +1,148 @@
+//! The paper's two controllers. Each decision carries its diagnostics for the screen.
+
+use crate::cartpole::State;
+use crate::faber::{Faber, Minimum};
+use crate::life::Life;
+use crate::poly::{FitError, Poly};
+use crate::rng::Pcg64;
+use crate::score::ScoreLife;
+use serde::Serialize;
+use std::collections::VecDeque;
+use std::time::{Duration, Instant};
+
+/// How the exact controller finds l* on the expansion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Optimizer {
+    /// The smallest node value: the true minimum of the expansion.
+    Global,
+    /// Algorithm 3: gradient descent from a random start.
+    Paper,
+}
+
+/// What a decision was based on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case", tag = "kind")]
+pub enum Diagnostics {
+    /// Q(a) = g(x, a) + gamma min S_poly(., f(x, a)) for each action.
+    Approx { q: Vec<f64> },
+    /// The plan the action was taken from: l*, its value, the digits still to execute
+    /// (this action first) and whether it was made at this step.
+    Exact { min: Minimum, planned: Vec<u8>, replanned: bool },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Decision {
+    pub action: u8,
+    pub diagnostics: Diagnostics,
+    /// Compute time of this decision.
+    #[serde(skip)]
+    pub elapsed: Duration,
+}
+
+pub trait Controller: Send {
+    /// The action to take in `state`.
+    fn decide(&mut self, state: &State) -> Result<Decision, FitError>;
+}
+
+/// The approximate controller (paper eq. 30): a one-step lookahead on polynomial fits.
+pub struct Approx {
+    pub model: ScoreLife,
+    pub degree: usize,
+    pub samples: usize,
+    pub rng: Pcg64,
+}
+
+impl Approx {
+    /// min over [0, 1] of the fitted S_poly at each state (0 for absorbed states), with the
+    /// random life values drawn in state order so the numbers never depend on threads.
+    pub fn cost_to_go(&mut self, states: &[State]) -> Result<Vec<f64>, FitError> {
+        let lives: Vec<Vec<Life>> = states
+            .iter()
+            .map(|_| (0..self.samples).map(|_| Life::random(self.model.horizon, &mut self.rng)).collect())
+            .collect();
+        let jobs: Vec<(&Life, State)> = lives
+            .iter()
+            .zip(states)
+            .filter(|(_, x)| !self.model.absorbed(x))
+            .flat_map(|(set, x)| set.iter().map(move |life| (life, *x)))
+            .collect();
+        let values = self.model.scores_at(&jobs);
+        let mut chunks = values.chunks(self.samples);
+        states
+            .iter()
+            .zip(&lives)
+            .map(|(x, set)| {
+                if self.model.absorbed(x) {
+                    return Ok(0.0);
+                }
+                let ys = chunks.next().unwrap_or_default();
+                let ls: Vec<f64> = set.iter().map(Life::value).collect();
+                Ok(Poly::fit(&ls, ys, self.degree)?.min.value)
+            })
+            .collect()
+    }
+}
+
+impl Controller for Approx {
+    fn decide(&mut self, state: &State) -> Result<Decision, FitError> {
+        let start = Instant::now();
+        let steps: Vec<(f64, State)> = (0..2).map(|a| self.model.step(state, a)).collect();
+        let next: Vec<State> = steps.iter().map(|(_, x)| *x).collect();
+        let to_go = self.cost_to_go(&next)?;
+        let q: Vec<f64> = steps.iter().zip(&to_go).map(|((g, _), j)| g + self.model.gamma * j).collect();
+        let action = (1..q.len()).fold(0, |best, a| if q[a] < q[best] { a } else { best }) as u8;
+        Ok(Decision { action, diagnostics: Diagnostics::Approx { q }, elapsed: start.elapsed() })
+    }
+}
+
+/// The exact controller: minimise the order-n expansion, execute the first `replan` digits.
+pub struct Exact {
+    pub model: ScoreLife,
+    pub order: u32,
+    pub replan: usize,
+    pub optimizer: Optimizer,
+    pub rng: Pcg64,
+    plan: VecDeque<u8>,
+    last: Minimum,
+}
+
+impl Exact {
+    pub fn new(model: ScoreLife, order: u32, replan: usize, optimizer: Optimizer, rng: Pcg64) -> Self {
+        Self { model, order, replan, optimizer, rng, plan: VecDeque::new(), last: Minimum { l: 0.0, value: 0.0 } }
+    }
+
+    /// l* at `state` and the digits it encodes.
+    pub fn plan(&mut self, state: &State) -> (Minimum, Vec<u8>) {
+        let values = self.model.node_values(state, self.order);
+        match self.optimizer {
+            Optimizer::Global => {
+                let (k, min) = Faber::global_min(&values);
+                (min, Life::node(k as u64, self.order).prefix(self.replan))
+            }
+            Optimizer::Paper => {
+                let min = Faber::from_nodes(&values).paper_min(&mut self.rng);
+                (min, Life::from_f64(min.l, self.replan).prefix(self.replan))
+            }
+        }
+    }
+}
+
+impl Controller for Exact {
+    fn decide(&mut self, state: &State) -> Result<Decision, FitError> {
+        let start = Instant::now();
+        let replanned = self.plan.is_empty();
+        if replanned {
+            let (min, digits) = self.plan(state);
+            self.last = min;
+            self.plan = digits.into();
+        }
+        let planned: Vec<u8> = self.plan.iter().copied().collect();
+        let action = self.plan.pop_front().unwrap_or(0);
+        Ok(Decision {
+            action,
+            diagnostics: Diagnostics::Exact { min: self.last, planned, replanned },
+            elapsed: start.elapsed(),
+        })
+    }
+}

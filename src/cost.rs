@@ -1,0 +1,45 @@
+//! Stage costs g(x_k, u_k); both depend on the action through x_{k+1} = f(x_k, u_k).
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Cost {
+    /// x_{k+1}^T diag(q) x_{k+1}; never stops early.
+    Quadratic { q: [f64; 4] },
+    /// -1 for every step taken (the terminating one included); a terminated state is
+    /// absorbing with cost 0, so rollouts stop there.
+    Alive,
+}
+
+/// The paper's weights on (x, x_dot, theta, theta_dot).
+pub const PAPER_Q: [f64; 4] = [2.0, 1.0, 8.0, 1.0];
+
+impl Cost {
+    /// g for the step that lands in `next`.
+    #[inline]
+    pub fn stage(&self, next: &[f64; 4]) -> f64 {
+        match self {
+            Cost::Quadratic { q } => {
+                q[0] * next[0] * next[0]
+                    + q[1] * next[1] * next[1]
+                    + q[2] * next[2] * next[2]
+                    + q[3] * next[3] * next[3]
+            }
+            Cost::Alive => -1.0,
+        }
+    }
+
+    /// Whether a terminated state ends the rollout (cost 0 from there on).
+    #[inline]
+    pub fn stops_at_termination(&self) -> bool {
+        matches!(self, Cost::Alive)
+    }
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Cost::Quadratic { .. } => "quadratic",
+            Cost::Alive => "alive",
+        }
+    }
+}

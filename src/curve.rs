@@ -1,0 +1,44 @@
+//! The Score-life curve of one state: what the explorer draws and `--json` writes.
+
+use crate::cartpole::State;
+use crate::faber::{Faber, Minimum};
+use crate::life::Life;
+use crate::params::Params;
+use crate::poly::{FitError, Poly};
+use crate::rng::{Stream, stream};
+use serde::Serialize;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    /// The state the curve belongs to.
+    pub state: State,
+    /// [l, S(l, x)] at the 2^order + 1 nodes.
+    pub nodes: Vec<[f64; 2]>,
+    pub faber: Faber,
+    /// The minimum of the expansion (the smallest node).
+    pub exact_min: Minimum,
+    pub poly: Poly,
+    /// [l, S(l, x)] at random life values (the Monte-Carlo view).
+    pub samples: Vec<[f64; 2]>,
+}
+
+impl Curve {
+    /// Nodes, expansion, samples and fit at `state`. The samples come from the seed's curve
+    /// stream drawn afresh, so a curve depends only on the parameters and the state.
+    pub fn compute(params: &Params, state: &State) -> Result<Self, FitError> {
+        let model = params.model();
+        let values = model.node_values(state, params.order);
+        let intervals = (values.len() - 1) as f64;
+        let nodes = values.iter().enumerate().map(|(k, &v)| [k as f64 / intervals, v]).collect();
+        let (_, exact_min) = Faber::global_min(&values);
+
+        let mut rng = stream(params.seed, Stream::Curve);
+        let lives: Vec<Life> = (0..params.samples).map(|_| Life::random(params.horizon, &mut rng)).collect();
+        let ls: Vec<f64> = lives.iter().map(Life::value).collect();
+        let ys = model.scores(&lives, state);
+        let poly = Poly::fit(&ls, &ys, params.degree)?;
+        let samples = ls.iter().zip(&ys).map(|(&l, &y)| [l, y]).collect();
+
+        Ok(Self { state: *state, nodes, faber: Faber::from_nodes(&values), exact_min, poly, samples })
+    }
+}

@@ -1,0 +1,184 @@
+//! Every parameter of a session, the paper's presets, and their validation.
+
+use crate::cartpole::{CartPole, State};
+use crate::control::{Approx, Controller, Exact, Optimizer};
+use crate::cost::{Cost, PAPER_Q};
+use crate::poly::MAX_DEGREE;
+use crate::rng::{Stream, stream};
+use crate::score::ScoreLife;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    ApproxPaper,
+    ExactPaper,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CostKind {
+    Quadratic,
+    Alive,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    Approx,
+    Exact,
+}
+
+pub const PRESETS: [Preset; 2] = [Preset::ApproxPaper, Preset::ExactPaper];
+pub const GAMMA_RANGE: &str = "a number in (0, 1)";
+pub const MAX_ORDER: u32 = 24;
+pub const MAX_HORIZON: usize = 100_000;
+
+/// One session's parameters; serialised by flag name into `--json`'s `params`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Params {
+    pub preset: Preset,
+    pub cost: CostKind,
+    pub q: [f64; 4],
+    pub gamma: f64,
+    pub horizon: usize,
+    pub order: u32,
+    pub degree: usize,
+    pub samples: usize,
+    pub controller: ControllerKind,
+    pub optimizer: Optimizer,
+    pub replan: usize,
+    /// The initial state given on the command line; it wins over `seed`.
+    pub state: Option<State>,
+    pub seed: u64,
+}
+
+/// A parameter outside what it allows: which flag, its value, what is allowed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("--{flag} {value}: expected {allowed}")]
+pub struct ParamError {
+    pub flag: &'static str,
+    pub value: String,
+    pub allowed: String,
+}
+
+impl ParamError {
+    pub fn new(flag: &'static str, value: impl fmt::Display, allowed: impl Into<String>) -> Self {
+        Self { flag, value: value.to_string(), allowed: allowed.into() }
+    }
+}
+
+impl Preset {
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::ApproxPaper => "approx-paper",
+            Preset::ExactPaper => "exact-paper",
+        }
+    }
+
+    /// The paper's settings for its two experiments.
+    pub fn params(self) -> Params {
+        let approx = Params {
+            preset: self,
+            cost: CostKind::Alive,
+            q: PAPER_Q,
+            gamma: 0.8,
+            horizon: 200,
+            order: 10,
+            degree: 2,
+            samples: 200,
+            controller: ControllerKind::Approx,
+            optimizer: Optimizer::Global,
+            replan: 10,
+            state: None,
+            seed: 0,
+        };
+        match self {
+            Preset::ApproxPaper => approx,
+            Preset::ExactPaper => Params {
+                cost: CostKind::Quadratic,
+                gamma: 0.5,
+                horizon: 100,
+                controller: ControllerKind::Exact,
+                optimizer: Optimizer::Paper,
+                ..approx
+            },
+        }
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Preset::ApproxPaper.params()
+    }
+}
+
+impl Params {
+    pub fn cost_fn(&self) -> Cost {
+        match self.cost {
+            CostKind::Quadratic => Cost::Quadratic { q: self.q },
+            CostKind::Alive => Cost::Alive,
+        }
+    }
+
+    pub fn model(&self) -> ScoreLife {
+        ScoreLife::new(self.cost_fn(), self.gamma, self.horizon)
+    }
+
+    pub fn initial_state(&self) -> State {
+        self.state.unwrap_or_else(|| CartPole::reset(self.seed))
+    }
+
+    /// A fresh controller of the chosen kind, drawing from the seed's controller stream.
+    pub fn controller(&self) -> Box<dyn Controller> {
+        let rng = stream(self.seed, Stream::Controller);
+        match self.controller {
+            ControllerKind::Approx => {
+                Box::new(Approx { model: self.model(), degree: self.degree, samples: self.samples, rng })
+            }
+            ControllerKind::Exact => {
+                Box::new(Exact::new(self.model(), self.order, self.replan, self.optimizer, rng))
+            }
+        }
+    }
+
+    /// Every constraint on the parameters, the first violated one reported.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if !(self.gamma > 0.0 && self.gamma < 1.0) {
+            return Err(ParamError::new("gamma", self.gamma, GAMMA_RANGE));
+        }
+        if !(1..=MAX_ORDER).contains(&self.order) {
+            return Err(ParamError::new("order", self.order, format!("an integer in 1..={MAX_ORDER}")));
+        }
+        if !(1..=MAX_HORIZON).contains(&self.horizon) {
+            return Err(ParamError::new("horizon", self.horizon, format!("an integer in 1..={MAX_HORIZON}")));
+        }
+        if self.degree > MAX_DEGREE {
+            return Err(ParamError::new("degree", self.degree, format!("an integer in 0..={MAX_DEGREE}")));
+        }
+        if self.samples <= self.degree {
+            return Err(ParamError::new(
+                "samples",
+                self.samples,
+                format!("more samples than the degree ({}), so the fit is determined", self.degree),
+            ));
+        }
+        if !(1..=self.order as usize).contains(&self.replan) {
+            return Err(ParamError::new(
+                "replan",
+                self.replan,
+                format!("an integer in 1..={} (at most the order)", self.order),
+            ));
+        }
+        if let Some(bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
+            return Err(ParamError::new("q", bad, "four finite non-negative weights a,b,c,d"));
+        }
+        if let Some(state) = self.state
+            && let Some(bad) = state.iter().find(|v| !v.is_finite())
+        {
+            return Err(ParamError::new("state", bad, "four finite numbers x,xd,th,thd"));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,121 @@
+//! The Score-life function S(l, x) = sum_{k<H} gamma^k g(x_k, u_k), one rollout per life value,
+//! and its batch evaluation over many life values on rayon.
+
+use crate::cartpole::{CartPole, State};
+use crate::cost::Cost;
+use crate::life::Life;
+use crate::system::System;
+use rayon::prelude::*;
+
+/// Everything S depends on besides (l, x).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScoreLife {
+    pub system: CartPole,
+    pub cost: Cost,
+    pub gamma: f64,
+    pub horizon: usize,
+}
+
+/// What one step of a rollout did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    pub state: State,
+    pub action: u8,
+    pub cost: f64,
+    pub next: State,
+}
+
+impl ScoreLife {
+    pub fn new(cost: Cost, gamma: f64, horizon: usize) -> Self {
+        Self { system: CartPole, cost, gamma, horizon }
+    }
+
+    /// The same function with a shorter horizon (Theorem 2 lines horizons up as H - N).
+    pub fn with_horizon(&self, horizon: usize) -> Self {
+        Self { horizon, ..*self }
+    }
+
+    /// g(x, u) and f(x, u): one step of the system with its stage cost.
+    #[inline]
+    pub fn step(&self, state: &State, action: u8) -> (f64, State) {
+        let next = self.system.step(state, action);
+        (self.cost.stage(&next), next)
+    }
+
+    /// Whether the rollout from `state` contributes nothing more.
+    #[inline]
+    pub fn absorbed(&self, state: &State) -> bool {
+        self.cost.stops_at_termination() && self.system.terminated(state)
+    }
+
+    /// S(l, x).
+    pub fn score(&self, life: &Life, state: &State) -> f64 {
+        let mut x = *state;
+        let mut total = 0.0;
+        let mut discount = 1.0;
+        for k in 0..self.horizon {
+            if self.absorbed(&x) {
+                break;
+            }
+            let (g, next) = self.step(&x, life.digit(k));
+            total += discount * g;
+            discount *= self.gamma;
+            x = next;
+        }
+        total
+    }
+
+    /// The first `n` steps of the rollout of l from x (fewer if it is absorbed first).
+    pub fn rollout(&self, life: &Life, state: &State, n: usize) -> Vec<Step> {
+        let mut x = *state;
+        let mut steps = Vec::with_capacity(n);
+        for k in 0..n.min(self.horizon) {
+            if self.absorbed(&x) {
+                break;
+            }
+            let action = life.digit(k);
+            let (cost, next) = self.step(&x, action);
+            steps.push(Step { state: x, action, cost, next });
+            x = next;
+        }
+        steps
+    }
+
+    /// S at many life values, in parallel; the result is in input order and each value is
+    /// one sequential rollout, so it is the same on any number of threads.
+    pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
+        lives.par_iter().with_min_len(8).map(|life| self.score(life, state)).collect()
+    }
+
+    /// S at many (life, state) pairs, in parallel, in input order.
+    pub fn scores_at(&self, jobs: &[(&Life, State)]) -> Vec<f64> {
+        jobs.par_iter().with_min_len(8).map(|(life, x)| self.score(life, x)).collect()
+    }
+
+    /// S at the 2^order + 1 binary nodes k / 2^order.
+    pub fn node_values(&self, state: &State, order: u32) -> Vec<f64> {
+        (0..(1usize << order) + 1)
+            .into_par_iter()
+            .with_min_len(8)
+            .map(|k| self.score(&Life::node(k as u64, order), state))
+            .collect()
+    }
+
+    /// Theorem 2's (φ_N, ψ_N, x_N) for the first N digits of l from x_0: the life value of
+    /// those digits, their discounted cost, and the state they lead to.
+    pub fn prefix(&self, life: &Life, state: &State, n: usize) -> (f64, f64, State) {
+        let mut x = *state;
+        let mut psi = 0.0;
+        let mut discount = 1.0;
+        for k in 0..n {
+            if self.absorbed(&x) {
+                break;
+            }
+            let (g, next) = self.step(&x, life.digit(k));
+            psi += discount * g;
+            discount *= self.gamma;
+            x = next;
+        }
+        (life.prefix_value(n), psi, x)
+    }
+}

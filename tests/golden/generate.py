@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""Generate golden reference data for the Rust `scorelife` crate.
+
+The reference is the real thing: gymnasium's CartPole-v1 and numpy's
+PCG64 / SeedSequence, at the exact versions pinned in requirements.txt.
+
+How to run (from the repository root):
+
+    python3 -m venv .venv && .venv/bin/pip install -r tests/golden/requirements.txt \
+        && .venv/bin/python tests/golden/generate.py
+
+It writes, into the directory containing this script (tests/golden/):
+
+  reset_states.json
+      {"gymnasium": str, "numpy": str,
+       "states": [[x, x_dot, theta, theta_dot], ...]}   # seeds 0..99, index == seed
+      Each state is `env.unwrapped.state` (float64 internal state, not the
+      float32 observation) after `env.reset(seed=s)` on
+      `gymnasium.make("CartPole-v1")`.
+
+  trajectories.json
+      {"gymnasium": str, "numpy": str,
+       "truncation_step": int,
+       "truncation_terminated": bool,
+       "trajectories": [
+          {"name": str,
+           "seed_or_state": int | [4 floats],  # reset seed, or the hand-set state
+           "policy": "random" | "balance",
+           "action_seed": int | null,          # np.random.default_rng(action_seed)
+           "initial": [4 floats],
+           "actions": [500 ints 0/1],
+           "states": [[4 floats] * 500],       # env.unwrapped.state after each step
+           "terminated": [500 bools],          # as returned by step
+           "rewards": [500 floats]}, ...]}
+      Stepping uses env.unwrapped.step, so it continues past termination and
+      past 500 steps (no TimeLimit / OrderEnforcing / PassiveEnvChecker).
+      "random" actions: np.random.default_rng(1000 + case_index).integers(0, 2, 500).
+      "balance" actions: 1 if theta + 0.5 * theta_dot > 0 else 0, where theta
+      and theta_dot are read from the float64 env.unwrapped.state before the step.
+      truncation_step: 1-based number of the step at which the *wrapped* env
+      (gymnasium.make, with its TimeLimit(500)) first returned truncated=True,
+      running the balance policy from reset(seed=0) until terminated or
+      truncated (truncation_terminated is `terminated` on that same step;
+      if the episode terminated without truncation, truncation_step is null).
+
+  pcg64_streams.json
+      {"numpy": str,
+       "streams": [
+          {"seed": str,                # decimal
+           "spawn_key": [ints],        # [] means no spawn key
+           "state_u32": [4 ints],      # SeedSequence(seed, spawn_key).generate_state(4, np.uint32)
+           "state_u64": [4 strs],      # ... generate_state(4, np.uint64), decimal strings
+           "raw": [8 strs]}, ...]}     # PCG64(SeedSequence(seed, spawn_key)).random_raw(8), decimal
+
+All floats are written by Python's json module (repr), which round-trips
+float64 exactly.  u64 values are decimal strings since they do not fit in
+JSON doubles.
+
+The script also checks, bit for bit, that each reset state equals
+`-0.05 + 0.1 * ((raw >> 11) * 2**-53)` for raw = PCG64(SeedSequence(s)).random_raw(4),
+which is what numpy's Generator.uniform(-0.05, 0.05) does
+(low + (high - low) * next_double, with high - low == 0.1 exactly in float64).
+"""
+
+import json
+import os
+import warnings
+
+import gymnasium
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+N_STEPS = 500
+
+
+def f4(state):
+    s = [float(v) for v in state]
+    assert len(s) == 4
+    return s
+
+
+def dump(name, obj):
+    path = os.path.join(HERE, name)
+    with open(path, "w") as f:
+        json.dump(obj, f, indent=1, allow_nan=False)
+        f.write("\n")
+    print(f"wrote {path} ({os.path.getsize(path)} bytes)")
+
+
+def make_env():
+    return gymnasium.make("CartPole-v1")
+
+
+# ---------------------------------------------------------------- reset states
+def reset_state(seed):
+    env = make_env()
+    env.reset(seed=seed)
+    st = np.array(env.unwrapped.state, dtype=np.float64)
+    assert st.dtype == np.float64 and st.shape == (4,)
+    env.close()
+    return st
+
+
+def uniform_formula(seed):
+    raw = np.random.PCG64(np.random.SeedSequence(seed)).random_raw(4)
+    out = []
+    for r in raw:
+        u = float(int(r) >> 11) * 2.0**-53
+        out.append(-0.05 + 0.1 * u)
+    return out
+
+
+def gen_reset_states():
+    assert 0.05 - (-0.05) == 0.1  # numpy computes scale = high - low
+    states = []
+    for s in range(100):
+        st = f4(reset_state(s))
+        expect = uniform_formula(s)
+        for a, b in zip(st, expect):
+            if a.hex() != b.hex():
+                raise SystemExit(
+                    f"uniform formula check FAILED for seed {s}: {a!r} != {b!r}"
+                )
+        states.append(st)
+    print("uniform formula check held bit for bit for seeds 0..99")
+    dump(
+        "reset_states.json",
+        {"gymnasium": gymnasium.__version__, "numpy": np.__version__, "states": states},
+    )
+
+
+# ---------------------------------------------------------------- trajectories
+def balance_action(state):
+    theta, theta_dot = float(state[2]), float(state[3])
+    return 1 if theta + 0.5 * theta_dot > 0 else 0
+
+
+def run_case(index, name, seed=None, state=None, policy="random"):
+    env = make_env()
+    u = env.unwrapped
+    # reset always (initialises steps_beyond_terminated and the RNG)
+    env.reset(seed=seed if seed is not None else 0)
+    if state is not None:
+        u.state = np.array(state, dtype=np.float64)
+    initial = f4(u.state)
+
+    if policy == "random":
+        action_seed = 1000 + index
+        rng = np.random.default_rng(action_seed)
+        planned = [int(a) for a in rng.integers(0, 2, size=N_STEPS)]
+    else:
+        action_seed = None
+        planned = None
+
+    actions, states, terminated, rewards = [], [], [], []
+    for t in range(N_STEPS):
+        a = planned[t] if planned is not None else balance_action(u.state)
+        _obs, r, term, trunc, _info = u.step(a)
+        assert trunc is False
+        actions.append(a)
+        states.append(f4(u.state))
+        terminated.append(bool(term))
+        rewards.append(float(r))
+    env.close()
+    return {
+        "name": name,
+        "seed_or_state": seed if seed is not None else [float(v) for v in state],
+        "policy": policy,
+        "action_seed": action_seed,
+        "initial": initial,
+        "actions": actions,
+        "states": states,
+        "terminated": terminated,
+        "rewards": rewards,
+    }
+
+
+def truncation_run():
+    env = make_env()
+    env.reset(seed=0)
+    step = 0
+    while True:
+        a = balance_action(env.unwrapped.state)
+        _obs, _r, term, trunc, _info = env.step(a)
+        step += 1
+        if term or trunc:
+            env.close()
+            return (step if trunc else None), bool(term)
+
+
+def gen_trajectories():
+    cases = [
+        dict(name="seed0_random", seed=0),
+        dict(name="seed1_random", seed=1),
+        dict(name="seed2_random", seed=2),
+        dict(name="seed42_random", seed=42),
+        dict(name="zero_state_random", state=[0.0, 0.0, 0.0, 0.0]),
+        dict(name="handset_state_random", state=[-0.0039, -0.3902, 0.0058, 0.5853]),
+        dict(name="seed0_balance", seed=0, policy="balance"),
+        dict(name="handset_state_balance", state=[-0.0039, -0.3902, 0.0058, 0.5853],
+             policy="balance"),
+    ]
+    trajs = [run_case(i, **c) for i, c in enumerate(cases)]
+    for t in trajs:
+        first = t["terminated"].index(True) + 1 if True in t["terminated"] else None
+        print(f"  {t['name']}: first terminated at step {first}")
+    trunc_step, trunc_term = truncation_run()
+    print(f"truncation_step = {trunc_step} (terminated on that step: {trunc_term})")
+    dump(
+        "trajectories.json",
+        {
+            "gymnasium": gymnasium.__version__,
+            "numpy": np.__version__,
+            "truncation_step": trunc_step,
+            "truncation_terminated": trunc_term,
+            "trajectories": trajs,
+        },
+    )
+
+
+# ---------------------------------------------------------------- PCG64 streams
+def gen_pcg64():
+    seeds = [0, 1, 2, 7, 42, 123456789, 2**32 + 5, 2**63 + 11]
+    keys = [(), (0,), (1,)]
+    streams = []
+    for seed in seeds:
+        for key in keys:
+            ss = np.random.SeedSequence(seed, spawn_key=key)
+            raw = np.random.PCG64(np.random.SeedSequence(seed, spawn_key=key)).random_raw(8)
+            streams.append(
+                {
+                    "seed": str(seed),
+                    "spawn_key": list(key),
+                    "state_u32": [int(v) for v in ss.generate_state(4, np.uint32)],
+                    "state_u64": [str(int(v)) for v in ss.generate_state(4, np.uint64)],
+                    "raw": [str(int(v)) for v in raw],
+                }
+            )
+    dump("pcg64_streams.json", {"numpy": np.__version__, "streams": streams})
+
+
+def main():
+    warnings.filterwarnings("ignore")
+    gymnasium.logger.min_level = 40  # silence "step after terminated" warnings
+    gen_reset_states()
+    gen_trajectories()
+    gen_pcg64()
+
+
+if __name__ == "__main__":
+    main()
