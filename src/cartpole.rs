@@ -46,8 +46,7 @@ impl System for CartPole {
         let sin_theta = theta.sin();
         let temp = (force + POLEMASS_LENGTH * (theta_dot * theta_dot) * sin_theta) / TOTAL_MASS;
         let theta_acc = (GRAVITY * sin_theta - cos_theta * temp)
-            / (HALF_LENGTH
-                * (4.0 / 3.0 - MASS_POLE * (cos_theta * cos_theta) / TOTAL_MASS));
+            / (HALF_LENGTH * (4.0 / 3.0 - MASS_POLE * (cos_theta * cos_theta) / TOTAL_MASS));
         let x_acc = temp - POLEMASS_LENGTH * theta_acc * cos_theta / TOTAL_MASS;
         [
             x + TAU * x_dot,

@@ -28,7 +28,11 @@ pub enum Diagnostics {
     Approx { q: Vec<f64> },
     /// The plan the action was taken from: l*, its value, the digits still to execute
     /// (this action first) and whether it was made at this step.
-    Exact { min: Minimum, planned: Vec<u8>, replanned: bool },
+    Exact {
+        min: Minimum,
+        planned: Vec<u8>,
+        replanned: bool,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -59,7 +63,11 @@ impl Approx {
     pub fn cost_to_go(&mut self, states: &[State]) -> Result<Vec<f64>, FitError> {
         let lives: Vec<Vec<Life>> = states
             .iter()
-            .map(|_| (0..self.samples).map(|_| Life::random(self.model.horizon, &mut self.rng)).collect())
+            .map(|_| {
+                (0..self.samples)
+                    .map(|_| Life::random(self.model.horizon, &mut self.rng))
+                    .collect()
+            })
             .collect();
         let jobs: Vec<(&Life, State)> = lives
             .iter()
@@ -90,9 +98,17 @@ impl Controller for Approx {
         let steps: Vec<(f64, State)> = (0..2).map(|a| self.model.step(state, a)).collect();
         let next: Vec<State> = steps.iter().map(|(_, x)| *x).collect();
         let to_go = self.cost_to_go(&next)?;
-        let q: Vec<f64> = steps.iter().zip(&to_go).map(|((g, _), j)| g + self.model.gamma * j).collect();
+        let q: Vec<f64> = steps
+            .iter()
+            .zip(&to_go)
+            .map(|((g, _), j)| g + self.model.gamma * j)
+            .collect();
         let action = (1..q.len()).fold(0, |best, a| if q[a] < q[best] { a } else { best }) as u8;
-        Ok(Decision { action, diagnostics: Diagnostics::Approx { q }, elapsed: start.elapsed() })
+        Ok(Decision {
+            action,
+            diagnostics: Diagnostics::Approx { q },
+            elapsed: start.elapsed(),
+        })
     }
 }
 
@@ -108,8 +124,22 @@ pub struct Exact {
 }
 
 impl Exact {
-    pub fn new(model: ScoreLife, order: u32, replan: usize, optimizer: Optimizer, rng: Pcg64) -> Self {
-        Self { model, order, replan, optimizer, rng, plan: VecDeque::new(), last: Minimum { l: 0.0, value: 0.0 } }
+    pub fn new(
+        model: ScoreLife,
+        order: u32,
+        replan: usize,
+        optimizer: Optimizer,
+        rng: Pcg64,
+    ) -> Self {
+        Self {
+            model,
+            order,
+            replan,
+            optimizer,
+            rng,
+            plan: VecDeque::new(),
+            last: Minimum { l: 0.0, value: 0.0 },
+        }
     }
 
     /// l* at `state` and the digits it encodes.
@@ -141,7 +171,11 @@ impl Controller for Exact {
         let action = self.plan.pop_front().unwrap_or(0);
         Ok(Decision {
             action,
-            diagnostics: Diagnostics::Exact { min: self.last, planned, replanned },
+            diagnostics: Diagnostics::Exact {
+                min: self.last,
+                planned,
+                replanned,
+            },
             elapsed: start.elapsed(),
         })
     }

@@ -29,16 +29,29 @@ impl Curve {
         let model = params.model();
         let values = model.node_values(state, params.order);
         let intervals = (values.len() - 1) as f64;
-        let nodes = values.iter().enumerate().map(|(k, &v)| [k as f64 / intervals, v]).collect();
+        let nodes = values
+            .iter()
+            .enumerate()
+            .map(|(k, &v)| [k as f64 / intervals, v])
+            .collect();
         let (_, exact_min) = Faber::global_min(&values);
 
         let mut rng = stream(params.seed, Stream::Curve);
-        let lives: Vec<Life> = (0..params.samples).map(|_| Life::random(params.horizon, &mut rng)).collect();
+        let lives: Vec<Life> = (0..params.samples)
+            .map(|_| Life::random(params.horizon, &mut rng))
+            .collect();
         let ls: Vec<f64> = lives.iter().map(Life::value).collect();
         let ys = model.scores(&lives, state);
         let poly = Poly::fit(&ls, &ys, params.degree)?;
         let samples = ls.iter().zip(&ys).map(|(&l, &y)| [l, y]).collect();
 
-        Ok(Self { state: *state, nodes, faber: Faber::from_nodes(&values), exact_min, poly, samples })
+        Ok(Self {
+            state: *state,
+            nodes,
+            faber: Faber::from_nodes(&values),
+            exact_min,
+            poly,
+            samples,
+        })
     }
 }

@@ -30,7 +30,14 @@ pub struct Episode {
 
 impl Episode {
     pub fn new(model: ScoreLife, initial: State) -> Self {
-        Self { model, initial, state: initial, trajectory: Vec::new(), decisions: Vec::new(), terminated: false }
+        Self {
+            model,
+            initial,
+            state: initial,
+            trajectory: Vec::new(),
+            decisions: Vec::new(),
+            terminated: false,
+        }
     }
 
     pub fn steps(&self) -> usize {
@@ -53,7 +60,10 @@ impl Episode {
 
     /// Every state visited so far, the initial one first and the current one last.
     pub fn states(&self) -> impl Iterator<Item = &State> {
-        self.trajectory.iter().map(|t| &t.state).chain(std::iter::once(&self.state))
+        self.trajectory
+            .iter()
+            .map(|t| &t.state)
+            .chain(std::iter::once(&self.state))
     }
 
     /// Takes the action the controller decides; nothing once the episode is done.

@@ -61,7 +61,11 @@ impl Faber {
                     .collect()
             })
             .collect();
-        Self { a0: values[0], a1: values[intervals] - values[0], levels }
+        Self {
+            a0: values[0],
+            a1: values[intervals] - values[0],
+            levels,
+        }
     }
 
     pub fn order(&self) -> usize {
@@ -72,7 +76,11 @@ impl Faber {
     /// as the paper defines it.
     pub fn hat(i: usize, j: usize, l: f64) -> f64 {
         let scale = (j as f64).exp2();
-        let (left, right, mid) = (i as f64 / scale, (i + 1) as f64 / scale, (2 * i + 1) as f64 / scale);
+        let (left, right, mid) = (
+            i as f64 / scale,
+            (i + 1) as f64 / scale,
+            (2 * i + 1) as f64 / scale,
+        );
         scale * ((l - left).abs() + (l - right).abs() - (2.0 * l - mid).abs())
     }
 
@@ -102,12 +110,22 @@ impl Faber {
     /// minimum of the piecewise-linear expansion over [0, 1]. Returns the node index too.
     pub fn global_min(values: &[f64]) -> (usize, Minimum) {
         let intervals = (values.len() - 1) as f64;
-        let (k, value) = values
-            .iter()
-            .copied()
-            .enumerate()
-            .fold((0, f64::INFINITY), |best, (k, v)| if v < best.1 { (k, v) } else { best });
-        (k, Minimum { l: k as f64 / intervals, value })
+        let (k, value) =
+            values
+                .iter()
+                .copied()
+                .enumerate()
+                .fold(
+                    (0, f64::INFINITY),
+                    |best, (k, v)| if v < best.1 { (k, v) } else { best },
+                );
+        (
+            k,
+            Minimum {
+                l: k as f64 / intervals,
+                value,
+            },
+        )
     }
 
     /// The `paper` optimizer, Algorithm 3: gradient descent from a uniform random start,
@@ -126,6 +144,9 @@ impl Faber {
             }
             previous = Some(gradient);
         }
-        Minimum { l, value: self.eval(l) }
+        Minimum {
+            l,
+            value: self.eval(l),
+        }
     }
 }

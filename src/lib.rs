@@ -16,3 +16,9 @@ pub mod poly;
 pub mod rng;
 pub mod score;
 pub mod system;
+
+// The application around the core: command line, outputs.
+pub mod cli;
+pub mod headless;
+pub mod output;
+pub mod report;

@@ -25,13 +25,17 @@ impl Life {
         if k == 1u64 << order {
             return Self::new(Vec::new(), 1);
         }
-        let digits = (0..order).map(|i| ((k >> (order - 1 - i)) & 1) as u8).collect();
+        let digits = (0..order)
+            .map(|i| ((k >> (order - 1 - i)) & 1) as u8)
+            .collect();
         Self::new(digits, 0)
     }
 
     /// The 2^order + 1 binary nodes of level `order`, left to right.
     pub fn nodes(order: u32) -> Vec<Self> {
-        (0..=(1u64 << order)).map(|k| Self::node(k, order)).collect()
+        (0..=(1u64 << order))
+            .map(|k| Self::node(k, order))
+            .collect()
     }
 
     /// A random binary life value of `horizon` independent uniform digits, then zeros:

@@ -65,7 +65,11 @@ pub struct ParamError {
 
 impl ParamError {
     pub fn new(flag: &'static str, value: impl fmt::Display, allowed: impl Into<String>) -> Self {
-        Self { flag, value: value.to_string(), allowed: allowed.into() }
+        Self {
+            flag,
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
     }
 }
 
@@ -134,12 +138,19 @@ impl Params {
     pub fn controller(&self) -> Box<dyn Controller> {
         let rng = stream(self.seed, Stream::Controller);
         match self.controller {
-            ControllerKind::Approx => {
-                Box::new(Approx { model: self.model(), degree: self.degree, samples: self.samples, rng })
-            }
-            ControllerKind::Exact => {
-                Box::new(Exact::new(self.model(), self.order, self.replan, self.optimizer, rng))
-            }
+            ControllerKind::Approx => Box::new(Approx {
+                model: self.model(),
+                degree: self.degree,
+                samples: self.samples,
+                rng,
+            }),
+            ControllerKind::Exact => Box::new(Exact::new(
+                self.model(),
+                self.order,
+                self.replan,
+                self.optimizer,
+                rng,
+            )),
         }
     }
 
@@ -149,19 +160,34 @@ impl Params {
             return Err(ParamError::new("gamma", self.gamma, GAMMA_RANGE));
         }
         if !(1..=MAX_ORDER).contains(&self.order) {
-            return Err(ParamError::new("order", self.order, format!("an integer in 1..={MAX_ORDER}")));
+            return Err(ParamError::new(
+                "order",
+                self.order,
+                format!("an integer in 1..={MAX_ORDER}"),
+            ));
         }
         if !(1..=MAX_HORIZON).contains(&self.horizon) {
-            return Err(ParamError::new("horizon", self.horizon, format!("an integer in 1..={MAX_HORIZON}")));
+            return Err(ParamError::new(
+                "horizon",
+                self.horizon,
+                format!("an integer in 1..={MAX_HORIZON}"),
+            ));
         }
         if self.degree > MAX_DEGREE {
-            return Err(ParamError::new("degree", self.degree, format!("an integer in 0..={MAX_DEGREE}")));
+            return Err(ParamError::new(
+                "degree",
+                self.degree,
+                format!("an integer in 0..={MAX_DEGREE}"),
+            ));
         }
         if self.samples <= self.degree {
             return Err(ParamError::new(
                 "samples",
                 self.samples,
-                format!("more samples than the degree ({}), so the fit is determined", self.degree),
+                format!(
+                    "more samples than the degree ({}), so the fit is determined",
+                    self.degree
+                ),
             ));
         }
         if !(1..=self.order as usize).contains(&self.replan) {
@@ -172,12 +198,20 @@ impl Params {
             ));
         }
         if let Some(bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
-            return Err(ParamError::new("q", bad, "four finite non-negative weights a,b,c,d"));
+            return Err(ParamError::new(
+                "q",
+                bad,
+                "four finite non-negative weights a,b,c,d",
+            ));
         }
         if let Some(state) = self.state
             && let Some(bad) = state.iter().find(|v| !v.is_finite())
         {
-            return Err(ParamError::new("state", bad, "four finite numbers x,xd,th,thd"));
+            return Err(ParamError::new(
+                "state",
+                bad,
+                "four finite numbers x,xd,th,thd",
+            ));
         }
         Ok(())
     }

@@ -110,22 +110,28 @@ impl Poly {
             return Err(FitError::DegreeTooHigh(degree));
         }
         if ls.len() <= degree {
-            return Err(FitError::TooFewSamples { degree, samples: ls.len() });
+            return Err(FitError::TooFewSamples {
+                degree,
+                samples: ls.len(),
+            });
         }
-        let mut row = vec![0.0; degree + 1];
-        let design = DMatrix::from_fn(ls.len(), degree + 1, |i, k| {
-            if k == 0 {
-                legendre_values(2.0 * ls[i] - 1.0, degree, &mut row);
+        let mut design = DMatrix::zeros(ls.len(), degree + 1);
+        let mut row = [0.0; MAX_DEGREE + 1];
+        for (i, &l) in ls.iter().enumerate() {
+            legendre_values(2.0 * l - 1.0, degree, &mut row);
+            for (k, &p) in row[..=degree].iter().enumerate() {
+                design[(i, k)] = p;
             }
-            row[k]
-        });
+        }
         let rhs = DVector::from_column_slice(ys);
         let svd = design.svd(true, true);
         let largest = svd.singular_values.max();
         if svd.singular_values.min() <= 1e-12 * largest || !largest.is_finite() {
             return Err(FitError::Singular(degree));
         }
-        let solution = svd.solve(&rhs, 0.0).map_err(|_| FitError::Singular(degree))?;
+        let solution = svd
+            .solve(&rhs, 0.0)
+            .map_err(|_| FitError::Singular(degree))?;
         Ok(Self::from_legendre(solution.as_slice().to_vec()))
     }
 
@@ -133,7 +139,12 @@ impl Poly {
     pub fn from_legendre(legendre: Vec<f64>) -> Self {
         let degree = legendre.len() - 1;
         let coefficients = combine(&legendre_in_power_basis(degree, -1.0, 2.0), &legendre);
-        let mut poly = Self { degree, legendre, coefficients, min: Minimum { l: 0.0, value: 0.0 } };
+        let mut poly = Self {
+            degree,
+            legendre,
+            coefficients,
+            min: Minimum { l: 0.0, value: 0.0 },
+        };
         poly.min = poly.minimum();
         poly
     }
@@ -158,17 +169,41 @@ impl Poly {
             }
             _ => {
                 // critical points in t = 2l - 1, where the power basis is well scaled
-                let in_t = combine(&legendre_in_power_basis(self.degree, 0.0, 1.0), &self.legendre);
-                let derivative: Vec<f64> =
-                    in_t.iter().enumerate().skip(1).map(|(n, c)| n as f64 * c).collect();
-                candidates.extend(real_roots(&derivative, -1.0, 1.0).into_iter().map(|t| (t + 1.0) / 2.0));
+                let in_t = combine(
+                    &legendre_in_power_basis(self.degree, 0.0, 1.0),
+                    &self.legendre,
+                );
+                let derivative: Vec<f64> = in_t
+                    .iter()
+                    .enumerate()
+                    .skip(1)
+                    .map(|(n, c)| n as f64 * c)
+                    .collect();
+                candidates.extend(
+                    real_roots(&derivative, -1.0, 1.0)
+                        .into_iter()
+                        .map(|t| (t + 1.0) / 2.0),
+                );
             }
         }
         candidates
             .into_iter()
-            .map(|l| Minimum { l, value: self.eval(l) })
-            .fold(Minimum { l: f64::NAN, value: f64::INFINITY }, |best, m| {
-                if m.value < best.value || (m.value == best.value && m.l < best.l) { m } else { best }
+            .map(|l| Minimum {
+                l,
+                value: self.eval(l),
             })
+            .fold(
+                Minimum {
+                    l: f64::NAN,
+                    value: f64::INFINITY,
+                },
+                |best, m| {
+                    if m.value < best.value || (m.value == best.value && m.l < best.l) {
+                        m
+                    } else {
+                        best
+                    }
+                },
+            )
     }
 }

@@ -6,8 +6,8 @@
 //! `rand_pcg::Pcg64` (XSL-RR 128/64, the same permutation and seeding as numpy's);
 //! only numpy's seed hashing (`SeedSequence`) is written out here.
 
-pub use rand_pcg::Pcg64;
 use rand_core::Rng;
+pub use rand_pcg::Pcg64;
 
 const INIT_A: u32 = 0x43b0_d7e5;
 const MULT_A: u32 = 0x931e_8875;
@@ -43,7 +43,9 @@ fn hashmix(value: u32, hash_const: &mut u32) -> u32 {
 }
 
 fn mix(x: u32, y: u32) -> u32 {
-    let result = MIX_MULT_L.wrapping_mul(x).wrapping_sub(MIX_MULT_R.wrapping_mul(y));
+    let result = MIX_MULT_L
+        .wrapping_mul(x)
+        .wrapping_sub(MIX_MULT_R.wrapping_mul(y));
     result ^ (result >> XSHIFT)
 }
 

@@ -27,7 +27,12 @@ pub struct Step {
 
 impl ScoreLife {
     pub fn new(cost: Cost, gamma: f64, horizon: usize) -> Self {
-        Self { system: CartPole, cost, gamma, horizon }
+        Self {
+            system: CartPole,
+            cost,
+            gamma,
+            horizon,
+        }
     }
 
     /// The same function with a shorter horizon (Theorem 2 lines horizons up as H - N).
@@ -75,7 +80,12 @@ impl ScoreLife {
             }
             let action = life.digit(k);
             let (cost, next) = self.step(&x, action);
-            steps.push(Step { state: x, action, cost, next });
+            steps.push(Step {
+                state: x,
+                action,
+                cost,
+                next,
+            });
             x = next;
         }
         steps
@@ -84,12 +94,19 @@ impl ScoreLife {
     /// S at many life values, in parallel; the result is in input order and each value is
     /// one sequential rollout, so it is the same on any number of threads.
     pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
-        lives.par_iter().with_min_len(8).map(|life| self.score(life, state)).collect()
+        lives
+            .par_iter()
+            .with_min_len(8)
+            .map(|life| self.score(life, state))
+            .collect()
     }
 
     /// S at many (life, state) pairs, in parallel, in input order.
     pub fn scores_at(&self, jobs: &[(&Life, State)]) -> Vec<f64> {
-        jobs.par_iter().with_min_len(8).map(|(life, x)| self.score(life, x)).collect()
+        jobs.par_iter()
+            .with_min_len(8)
+            .map(|(life, x)| self.score(life, x))
+            .collect()
     }
 
     /// S at the 2^order + 1 binary nodes k / 2^order.

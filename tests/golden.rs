@@ -25,7 +25,11 @@ fn reset_states_match_gymnasium_exactly_for_seeds_0_to_99() {
     for (seed, expected) in states.iter().enumerate() {
         let expected = state(expected);
         let got = CartPole::reset(seed as u64);
-        assert_eq!(got.map(f64::to_bits), expected.map(f64::to_bits), "seed {seed}: {got:?} != {expected:?}");
+        assert_eq!(
+            got.map(f64::to_bits),
+            expected.map(f64::to_bits),
+            "seed {seed}: {got:?} != {expected:?}"
+        );
     }
 }
 
@@ -47,9 +51,16 @@ fn trajectories_match_gymnasium_for_500_steps() {
             let want = state(want);
             for (got, want) in x.iter().zip(&want) {
                 let tolerance = 1e-12 * want.abs().max(1.0);
-                assert!((got - want).abs() <= tolerance, "{name} step {k}: {x:?} != {want:?}");
+                assert!(
+                    (got - want).abs() <= tolerance,
+                    "{name} step {k}: {x:?} != {want:?}"
+                );
             }
-            assert_eq!(CartPole.terminated(&x), term.as_bool().expect("bool"), "{name} step {k}");
+            assert_eq!(
+                CartPole.terminated(&x),
+                term.as_bool().expect("bool"),
+                "{name} step {k}"
+            );
         }
     }
 }
@@ -59,7 +70,12 @@ fn physics_is_bit_exact_not_just_close() {
     let data = golden("trajectories.json");
     for case in data["trajectories"].as_array().expect("trajectories") {
         let mut x = state(&case["initial"]);
-        for (a, want) in case["actions"].as_array().unwrap().iter().zip(case["states"].as_array().unwrap()) {
+        for (a, want) in case["actions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(case["states"].as_array().unwrap())
+        {
             x = CartPole.step(&x, a.as_u64().unwrap() as u8);
             assert_eq!(x.map(f64::to_bits), state(want).map(f64::to_bits));
         }
@@ -69,7 +85,10 @@ fn physics_is_bit_exact_not_just_close() {
 #[test]
 fn gymnasium_truncates_cartpole_v1_at_500_steps() {
     let data = golden("trajectories.json");
-    assert_eq!(data["truncation_step"].as_u64(), Some(scorelife::cartpole::MAX_EPISODE_STEPS as u64));
+    assert_eq!(
+        data["truncation_step"].as_u64(),
+        Some(scorelife::cartpole::MAX_EPISODE_STEPS as u64)
+    );
 }
 
 #[test]
@@ -83,11 +102,19 @@ fn seed_sequence_and_pcg64_match_numpy() {
         let seq = SeedSequence::new(seed, &key);
         let u32s: Vec<u32> = serde_json::from_value(entry["state_u32"].clone()).unwrap();
         assert_eq!(seq.generate_u32(4), u32s, "seed {seed} key {key:?}");
-        let u64s: Vec<u64> =
-            entry["state_u64"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().parse().unwrap()).collect();
+        let u64s: Vec<u64> = entry["state_u64"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap().parse().unwrap())
+            .collect();
         assert_eq!(seq.generate_u64(4), u64s, "seed {seed} key {key:?}");
-        let raw: Vec<u64> =
-            entry["raw"].as_array().unwrap().iter().map(|v| v.as_str().unwrap().parse().unwrap()).collect();
+        let raw: Vec<u64> = entry["raw"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap().parse().unwrap())
+            .collect();
         let mut rng = seq.pcg64();
         let got: Vec<u64> = (0..raw.len()).map(|_| rng.next_u64()).collect();
         assert_eq!(got, raw, "seed {seed} key {key:?}");

@@ -1,0 +1,93 @@
+//! The README's results table: episode length per seed (0..19) for the paper's settings.
+//!
+//! `cargo run --release --example paper_results` prints it as Markdown.
+
+use scorelife::control::Optimizer;
+use scorelife::episode::Episode;
+use scorelife::params::{ControllerKind, Params, Preset};
+use std::time::Instant;
+
+struct Row {
+    name: &'static str,
+    params: Params,
+}
+
+fn rows() -> Vec<Row> {
+    let approx = Preset::ApproxPaper.params();
+    let exact = Preset::ExactPaper.params();
+    vec![
+        Row {
+            name: "approx-paper (alive, γ 0.8, H 200, degree 2)",
+            params: approx.clone(),
+        },
+        Row {
+            name: "approx, degree 4",
+            params: Params {
+                degree: 4,
+                ..approx
+            },
+        },
+        Row {
+            name: "exact-paper (quadratic, γ 0.5, H 100, order 10, optimizer paper)",
+            params: exact.clone(),
+        },
+        Row {
+            name: "exact, optimizer global, replan 10",
+            params: Params {
+                optimizer: Optimizer::Global,
+                controller: ControllerKind::Exact,
+                ..exact.clone()
+            },
+        },
+        Row {
+            name: "exact, optimizer global, replan 1",
+            params: Params {
+                optimizer: Optimizer::Global,
+                replan: 1,
+                ..exact
+            },
+        },
+    ]
+}
+
+fn main() {
+    let seeds: Vec<u64> = (0..20).collect();
+    println!(
+        "| setting | {} | reaching 500 | mean ms / decision |",
+        seeds
+            .iter()
+            .map(|s| format!("s{s}"))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
+    println!("|---|{}---|---|", "---|".repeat(seeds.len()));
+    for row in rows() {
+        let mut lengths = Vec::new();
+        let mut decisions = 0usize;
+        let start = Instant::now();
+        for &seed in &seeds {
+            let params = Params {
+                seed,
+                ..row.params.clone()
+            };
+            let mut episode = Episode::new(params.model(), params.initial_state());
+            let mut controller = params.controller();
+            episode
+                .run(controller.as_mut(), usize::MAX)
+                .expect("episode");
+            decisions += episode.steps();
+            lengths.push(episode.steps());
+        }
+        let ms = start.elapsed().as_secs_f64() * 1e3 / decisions as f64;
+        let full = lengths.iter().filter(|&&n| n == 500).count();
+        println!(
+            "| {} | {} | {full}/20 | {ms:.3} |",
+            row.name,
+            lengths
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(" | ")
+        );
+    }
+}

@@ -1,0 +1,290 @@
+//! The command line (DESIGN.md section 3): flags, their parsing, and one-line errors.
+
+use crate::cartpole::State;
+use crate::control::Optimizer;
+use crate::params::{
+    ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
+};
+use crate::poly::MAX_DEGREE;
+use clap::Parser;
+use clap::error::{ContextKind, ContextValue, ErrorKind};
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, Parser)]
+#[command(
+    name = "scorelife-tui",
+    version,
+    about = "Explore Score-life functions of the cart-pole in the terminal",
+    long_about = "Explore Score-life functions S(l, x) of gymnasium's CartPole-v1 in the terminal. \
+                  Without --json, --export or --script it opens the interactive explorer."
+)]
+pub struct Cli {
+    /// Base settings: approx-paper or exact-paper; other flags override it.
+    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    pub preset: Option<Preset>,
+    /// Discount factor, in (0, 1).
+    #[arg(long, value_name = "F", value_parser = parse_gamma)]
+    pub gamma: Option<f64>,
+    /// Rollout length H (steps), 1..=100000.
+    #[arg(long, value_name = "N", value_parser = parse_horizon)]
+    pub horizon: Option<usize>,
+    /// Stage cost: quadratic or alive.
+    #[arg(long, value_name = "COST", value_parser = parse_cost)]
+    pub cost: Option<CostKind>,
+    /// Quadratic weights on x, x_dot, theta, theta_dot.
+    #[arg(long, value_name = "a,b,c,d", value_parser = parse_q, allow_hyphen_values = true)]
+    pub q: Option<[f64; 4]>,
+    /// Faber–Schauder order n (2^n + 1 nodes), 1..=24.
+    #[arg(long, value_name = "N", value_parser = parse_order)]
+    pub order: Option<u32>,
+    /// Polynomial degree, 0..=12, below --samples.
+    #[arg(long, value_name = "D", value_parser = parse_degree)]
+    pub degree: Option<usize>,
+    /// Random life values per polynomial fit.
+    #[arg(long, value_name = "N", value_parser = parse_samples)]
+    pub samples: Option<usize>,
+    /// Controller: approx or exact.
+    #[arg(long, value_name = "KIND", value_parser = parse_controller)]
+    pub controller: Option<ControllerKind>,
+    /// Exact controller's optimizer: global or paper.
+    #[arg(long, value_name = "KIND", value_parser = parse_optimizer)]
+    pub optimizer: Option<Optimizer>,
+    /// Digits of l* executed before replanning, 1..=order.
+    #[arg(long, value_name = "K", value_parser = parse_replan)]
+    pub replan: Option<usize>,
+    /// Initial state x,xd,th,thd (wins over --seed).
+    #[arg(long, value_name = "x,xd,th,thd", value_parser = parse_state, allow_hyphen_values = true)]
+    pub state: Option<State>,
+    /// Seed: the initial state of gymnasium's env.reset(seed=S), and all random draws.
+    #[arg(long, value_name = "S", value_parser = parse_seed)]
+    pub seed: Option<u64>,
+    /// Theme: default, light, ansi, or a path to a theme file.
+    #[arg(long, value_name = "NAME|PATH")]
+    pub theme: Option<String>,
+    /// Headless: run the controller K steps first.
+    #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps)]
+    pub steps: usize,
+    /// Headless: write the figure as SVG and exit.
+    #[arg(long, value_name = "FILE.svg")]
+    pub export: Option<PathBuf>,
+    /// Headless: write the data as JSON ("-" for stdout) and exit.
+    #[arg(long, value_name = "FILE|-")]
+    pub json: Option<String>,
+}
+
+impl Cli {
+    /// The preset's parameters with every given flag on top, validated.
+    pub fn params(&self) -> Result<Params, ParamError> {
+        let base = self.preset.unwrap_or(Preset::ApproxPaper).params();
+        let params = Params {
+            preset: base.preset,
+            cost: self.cost.unwrap_or(base.cost),
+            q: self.q.unwrap_or(base.q),
+            gamma: self.gamma.unwrap_or(base.gamma),
+            horizon: self.horizon.unwrap_or(base.horizon),
+            order: self.order.unwrap_or(base.order),
+            degree: self.degree.unwrap_or(base.degree),
+            samples: self.samples.unwrap_or(base.samples),
+            controller: self.controller.unwrap_or(base.controller),
+            optimizer: self.optimizer.unwrap_or(base.optimizer),
+            // an unset replan follows a smaller order down (it may not exceed it)
+            replan: self
+                .replan
+                .unwrap_or(base.replan.min(self.order.unwrap_or(base.order) as usize)),
+            state: self.state.or(base.state),
+            seed: self.seed.unwrap_or(base.seed),
+        };
+        params.validate()?;
+        Ok(params)
+    }
+}
+
+/// clap's error as one line: the flag, the value and what is allowed.
+pub fn one_line(error: &clap::Error) -> String {
+    let context = |kind| error.get(kind).map(ToString::to_string);
+    let flag = context(ContextKind::InvalidArg).map(|arg| {
+        arg.split_whitespace()
+            .next()
+            .unwrap_or_default()
+            .to_string()
+    });
+    match (error.kind(), flag, context(ContextKind::InvalidValue)) {
+        (ErrorKind::ValueValidation, Some(flag), Some(value)) => {
+            let reason = std::error::Error::source(error)
+                .map(ToString::to_string)
+                .unwrap_or_default();
+            format!("{flag} {value}: {reason}")
+        }
+        (ErrorKind::InvalidValue, Some(flag), Some(value)) => {
+            let allowed = match error.get(ContextKind::ValidValue) {
+                Some(ContextValue::Strings(values)) => {
+                    format!("expected one of {}", values.join(", "))
+                }
+                _ => "expected a value".to_string(),
+            };
+            format!("{flag} {value:?}: {allowed}")
+        }
+        _ => {
+            let rendered = error.render().to_string();
+            let first = rendered.lines().next().unwrap_or_default();
+            first.trim_start_matches("error: ").to_string()
+        }
+    }
+}
+
+fn number<T: std::str::FromStr>(text: &str, allowed: &str) -> Result<T, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("expected {allowed}"))
+}
+
+fn in_range<T: std::str::FromStr + PartialOrd>(
+    text: &str,
+    lo: T,
+    hi: T,
+    allowed: &str,
+) -> Result<T, String> {
+    let value: T = number(text, allowed)?;
+    if value < lo || value > hi {
+        return Err(format!("expected {allowed}"));
+    }
+    Ok(value)
+}
+
+fn one_of<T: Copy>(text: &str, choices: &[(&str, T)]) -> Result<T, String> {
+    choices
+        .iter()
+        .find(|(name, _)| *name == text)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            let names: Vec<&str> = choices.iter().map(|(n, _)| *n).collect();
+            format!("expected one of {}", names.join(", "))
+        })
+}
+
+fn parse_preset(text: &str) -> Result<Preset, String> {
+    one_of(
+        text,
+        &[
+            ("approx-paper", Preset::ApproxPaper),
+            ("exact-paper", Preset::ExactPaper),
+        ],
+    )
+}
+
+fn parse_cost(text: &str) -> Result<CostKind, String> {
+    one_of(
+        text,
+        &[
+            ("quadratic", CostKind::Quadratic),
+            ("alive", CostKind::Alive),
+        ],
+    )
+}
+
+fn parse_controller(text: &str) -> Result<ControllerKind, String> {
+    one_of(
+        text,
+        &[
+            ("approx", ControllerKind::Approx),
+            ("exact", ControllerKind::Exact),
+        ],
+    )
+}
+
+fn parse_optimizer(text: &str) -> Result<Optimizer, String> {
+    one_of(
+        text,
+        &[("global", Optimizer::Global), ("paper", Optimizer::Paper)],
+    )
+}
+
+fn parse_gamma(text: &str) -> Result<f64, String> {
+    let gamma: f64 = number(text, GAMMA_RANGE)?;
+    if gamma > 0.0 && gamma < 1.0 {
+        Ok(gamma)
+    } else {
+        Err(format!("expected {GAMMA_RANGE}"))
+    }
+}
+
+fn parse_horizon(text: &str) -> Result<usize, String> {
+    in_range(
+        text,
+        1,
+        MAX_HORIZON,
+        &format!("an integer in 1..={MAX_HORIZON}"),
+    )
+}
+
+fn parse_order(text: &str) -> Result<u32, String> {
+    in_range(
+        text,
+        1,
+        MAX_ORDER,
+        &format!("an integer in 1..={MAX_ORDER}"),
+    )
+}
+
+fn parse_degree(text: &str) -> Result<usize, String> {
+    in_range(
+        text,
+        0,
+        MAX_DEGREE,
+        &format!("an integer in 0..={MAX_DEGREE}"),
+    )
+}
+
+fn parse_samples(text: &str) -> Result<usize, String> {
+    in_range(
+        text,
+        1,
+        10_000_000,
+        "an integer in 1..=10000000, above --degree",
+    )
+}
+
+fn parse_replan(text: &str) -> Result<usize, String> {
+    in_range(text, 1, MAX_ORDER as usize, "an integer in 1..=order")
+}
+
+fn parse_seed(text: &str) -> Result<u64, String> {
+    number(text, "a non-negative integer below 2^64")
+}
+
+fn parse_steps(text: &str) -> Result<usize, String> {
+    number(text, "a non-negative integer")
+}
+
+fn four(text: &str, allowed: &str) -> Result<[f64; 4], String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|part| {
+            part.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("expected {allowed}"))
+        })
+        .collect::<Result<_, _>>()?;
+    let values: [f64; 4] = values
+        .try_into()
+        .map_err(|_| format!("expected {allowed}"))?;
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(values)
+    } else {
+        Err(format!("expected {allowed}"))
+    }
+}
+
+fn parse_q(text: &str) -> Result<[f64; 4], String> {
+    let allowed = "four finite non-negative weights a,b,c,d";
+    let q = four(text, allowed)?;
+    if q.iter().all(|w| *w >= 0.0) {
+        Ok(q)
+    } else {
+        Err(format!("expected {allowed}"))
+    }
+}
+
+fn parse_state(text: &str) -> Result<State, String> {
+    four(text, "four finite numbers x,xd,th,thd")
+}
