@@ -87,19 +87,31 @@ impl Life {
     /// The real number of a binary digit sequence, correctly rounded to f64.
     pub fn value(&self) -> f64 {
         if self.tail == 1 {
-            // prefix followed by ones forever is the prefix plus one unit in its last place
-            let bumped = Self::new(self.digits.clone(), 0).value();
-            return bumped + (-(self.digits.len() as f64)).exp2();
+            // prefix followed by ones forever is the prefix plus one unit in its last place:
+            // add it exactly (a binary increment of the prefix), then round once
+            let Some(last_zero) = self.digits.iter().rposition(|&d| d == 0) else {
+                return 1.0;
+            };
+            let mut digits = self.digits[..=last_zero].to_vec();
+            digits[last_zero] = 1;
+            return Self::new(digits, 0).value();
         }
+        // 64 digits from the leading one, so the 53 kept bits, the round bit and the sticky
+        // bit below it all fall inside the window (the start is capped where the scale
+        // 2^-(start + 64) is still a normal f64)
+        let Some(lead) = self.digits.iter().position(|&d| d != 0) else {
+            return 0.0;
+        };
+        let start = lead.min(958);
         let mut mantissa = 0u64;
-        for k in 0..64 {
+        for k in start..start + 64 {
             mantissa = (mantissa << 1) | u64::from(self.digit(k));
         }
         // a sticky bit makes the u64 -> f64 conversion round as the infinite expansion would
-        if self.digits.iter().skip(64).any(|&d| d != 0) {
+        if self.digits.iter().skip(start + 64).any(|&d| d != 0) {
             mantissa |= 1;
         }
-        mantissa as f64 * (-64f64).exp2()
+        mantissa as f64 * f64::from_bits(((1023 - 64 - start) as u64) << 52)
     }
 
     /// φ_N: the real number of the first n digits alone.

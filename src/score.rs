@@ -118,6 +118,27 @@ impl ScoreLife {
             .collect()
     }
 
+    /// S at the nodes k / 2^order for k in `first..=last` (a zoomed window), as [l, S].
+    pub fn node_values_between(
+        &self,
+        state: &State,
+        order: u32,
+        first: u64,
+        last: u64,
+    ) -> Vec<[f64; 2]> {
+        let scale = (-(order as f64)).exp2();
+        (first as usize..last as usize + 1)
+            .into_par_iter()
+            .with_min_len(8)
+            .map(|k| {
+                [
+                    k as f64 * scale,
+                    self.score(&Life::node(k as u64, order), state),
+                ]
+            })
+            .collect()
+    }
+
     /// Theorem 2's (φ_N, ψ_N, x_N) for the first N digits of l from x_0: the life value of
     /// those digits, their discounted cost, and the state they lead to.
     pub fn prefix(&self, life: &Life, state: &State, n: usize) -> (f64, f64, State) {

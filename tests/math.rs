@@ -266,6 +266,7 @@ fn faber_expansions_converge_to_the_finest_one() {
                 })
                 .collect();
             let label = format!("{:?} at {state:?}: {distances:?}", model.cost);
+            eprintln!("DIST {label}");
             // non-increasing, up to rounding
             for w in distances.windows(2) {
                 assert!(
@@ -512,8 +513,12 @@ fn poly_fit_errors() {
                 "degree {degree}, {samples} samples"
             );
         }
+        // degree + 1 distinct points spread over [0, 1] determine the polynomial
+        let spread: Vec<f64> = (0..=degree)
+            .map(|i| i as f64 / degree.max(1) as f64)
+            .collect();
         assert!(
-            Poly::fit(&ls[..degree + 1], &ys[..degree + 1], degree).is_ok(),
+            Poly::fit(&spread, &spread, degree).is_ok(),
             "degree {degree}"
         );
     }

@@ -1,0 +1,194 @@
+//! Colour themes (`themes/*.toml`, serde). The built-in ones are compiled in; `--theme PATH`
+//! loads a user file. A malformed file is an error naming the file, the line and the key.
+
+use crate::figure::Role;
+use serde::{Deserialize, Deserializer};
+use std::path::Path;
+
+/// A colour: `#rrggbb`, or one of the 16 ANSI names (for terminals without true colour).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Color {
+    Rgb(u8, u8, u8),
+    Ansi(Ansi),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ansi {
+    Black,
+    Red,
+    Green,
+    Yellow,
+    Blue,
+    Magenta,
+    Cyan,
+    Gray,
+    DarkGray,
+    LightRed,
+    LightGreen,
+    LightYellow,
+    LightBlue,
+    LightMagenta,
+    LightCyan,
+    White,
+}
+
+/// The ANSI names a theme may use, with the RGB that SVG output gives them (xterm's).
+pub const ANSI_NAMES: [(&str, Ansi, (u8, u8, u8)); 16] = [
+    ("black", Ansi::Black, (0, 0, 0)),
+    ("red", Ansi::Red, (205, 0, 0)),
+    ("green", Ansi::Green, (0, 205, 0)),
+    ("yellow", Ansi::Yellow, (205, 205, 0)),
+    ("blue", Ansi::Blue, (0, 0, 238)),
+    ("magenta", Ansi::Magenta, (205, 0, 205)),
+    ("cyan", Ansi::Cyan, (0, 205, 205)),
+    ("gray", Ansi::Gray, (229, 229, 229)),
+    ("dark-gray", Ansi::DarkGray, (127, 127, 127)),
+    ("light-red", Ansi::LightRed, (255, 0, 0)),
+    ("light-green", Ansi::LightGreen, (0, 255, 0)),
+    ("light-yellow", Ansi::LightYellow, (255, 255, 0)),
+    ("light-blue", Ansi::LightBlue, (92, 92, 255)),
+    ("light-magenta", Ansi::LightMagenta, (255, 0, 255)),
+    ("light-cyan", Ansi::LightCyan, (0, 255, 255)),
+    ("white", Ansi::White, (255, 255, 255)),
+];
+
+impl Color {
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let text = text.trim();
+        if let Some(hex) = text.strip_prefix('#')
+            && hex.len() == 6
+            && let Ok(value) = u32::from_str_radix(hex, 16)
+        {
+            return Ok(Color::Rgb(
+                (value >> 16) as u8,
+                (value >> 8) as u8,
+                value as u8,
+            ));
+        }
+        ANSI_NAMES
+            .iter()
+            .find(|(name, _, _)| *name == text)
+            .map(|(_, ansi, _)| Color::Ansi(*ansi))
+            .ok_or_else(|| format!("{text:?} is not a colour: expected #rrggbb or an ANSI name (red, light-blue, ...)"))
+    }
+
+    /// The colour as RGB (ANSI names take xterm's values).
+    pub fn rgb(self) -> (u8, u8, u8) {
+        match self {
+            Color::Rgb(r, g, b) => (r, g, b),
+            Color::Ansi(ansi) => ANSI_NAMES
+                .iter()
+                .find(|(_, a, _)| *a == ansi)
+                .map(|(_, _, rgb)| *rgb)
+                .unwrap_or((255, 255, 255)),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Color {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(deserializer)?;
+        Color::parse(&text).map_err(serde::de::Error::custom)
+    }
+}
+
+/// Every colour the explorer and the exporter use.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Theme {
+    pub name: String,
+    pub background: Color,
+    pub foreground: Color,
+    /// Borders, axes, tick labels.
+    pub muted: Color,
+    /// The selected parameter, the focused panel.
+    pub highlight: Color,
+    pub error: Color,
+    pub faber: Color,
+    pub poly: Color,
+    pub samples: Color,
+    pub exact_min: Color,
+    pub poly_min: Color,
+    pub cursor: Color,
+    pub position: Color,
+    pub angle: Color,
+    pub velocity: Color,
+    pub angular_velocity: Color,
+    pub limit: Color,
+    pub reference: Color,
+    pub cart: Color,
+    pub pole: Color,
+    pub track: Color,
+}
+
+/// The built-in themes, in the order `t` cycles through them.
+pub const BUILTIN: [(&str, &str); 3] = [
+    ("default", include_str!("../themes/default.toml")),
+    ("light", include_str!("../themes/light.toml")),
+    ("ansi", include_str!("../themes/ansi.toml")),
+];
+
+impl Theme {
+    /// The colour of a figure role.
+    pub fn role(&self, role: Role) -> Color {
+        match role {
+            Role::Faber => self.faber,
+            Role::Poly => self.poly,
+            Role::Samples => self.samples,
+            Role::ExactMin => self.exact_min,
+            Role::PolyMin => self.poly_min,
+            Role::Cursor => self.cursor,
+            Role::Position => self.position,
+            Role::Angle => self.angle,
+            Role::Velocity => self.velocity,
+            Role::AngularVelocity => self.angular_velocity,
+            Role::Limit => self.limit,
+            Role::Reference => self.reference,
+        }
+    }
+
+    /// A built-in theme by name.
+    pub fn builtin(name: &str) -> Option<Self> {
+        let (_, text) = BUILTIN.iter().find(|(n, _)| *n == name)?;
+        Self::parse(name, text).ok()
+    }
+
+    /// A built-in name, or else a path to a theme file.
+    pub fn load(name_or_path: &str) -> Result<Self, String> {
+        if let Some(theme) = Self::builtin(name_or_path) {
+            return Ok(theme);
+        }
+        let path = Path::new(name_or_path);
+        if !path.exists() {
+            let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+            return Err(format!(
+                "--theme {name_or_path}: expected one of {} or the path of a theme file",
+                names.join(", ")
+            ));
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("--theme {name_or_path}: cannot read: {e}"))?;
+        Self::parse(name_or_path, &text)
+    }
+
+    /// Parses theme text; errors name the file, the line and the key.
+    pub fn parse(file: &str, text: &str) -> Result<Self, String> {
+        toml::from_str(text).map_err(|e: toml::de::Error| {
+            let message = e.message().to_string();
+            match e.span() {
+                Some(span) => {
+                    let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+                    let source = text.lines().nth(line - 1).unwrap_or_default();
+                    let key = source.split('=').next().unwrap_or_default().trim();
+                    format!("theme {file}: line {line}: key {key}: {message}")
+                }
+                None => format!("theme {file}: {message}"),
+            }
+        })
+    }
+
+    /// `NO_COLOR` (https://no-color.org): every colour becomes the terminal's own.
+    pub fn no_color_requested() -> bool {
+        std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty())
+    }
+}
