@@ -7,6 +7,9 @@ use crate::life::Life;
 use crate::system::System;
 use rayon::prelude::*;
 
+/// Rollouts interleaved per batch job.
+const LANES: usize = 4;
+
 /// Everything S depends on besides (l, x).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ScoreLife {
@@ -91,31 +94,70 @@ impl ScoreLife {
         steps
     }
 
-    /// S at many life values, in parallel; the result is in input order and each value is
-    /// one sequential rollout, so it is the same on any number of threads.
-    pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
-        lives
-            .par_iter()
-            .with_min_len(8)
-            .map(|life| self.score(life, state))
+    /// S for `LANES` rollouts advanced in lockstep: one rollout is a chain of dependent
+    /// divisions and trigonometry, so interleaving independent ones keeps the CPU busy.
+    /// Each lane does exactly the arithmetic of [`ScoreLife::score`], so results are equal.
+    fn score_lanes(&self, lives: &[Life], states: &[State], out: &mut Vec<f64>) {
+        let mut x = [[0.0; 4]; LANES];
+        let mut total = [0.0; LANES];
+        let mut live = [false; LANES];
+        let n = lives.len();
+        x[..n].copy_from_slice(states);
+        live[..n].iter_mut().for_each(|l| *l = true);
+        let mut discount = 1.0;
+        for k in 0..self.horizon {
+            let mut any = false;
+            for i in 0..n {
+                live[i] = live[i] && !self.absorbed(&x[i]);
+                if live[i] {
+                    let (g, next) = self.step(&x[i], lives[i].digit(k));
+                    total[i] += discount * g;
+                    x[i] = next;
+                    any = true;
+                }
+            }
+            if !any {
+                break;
+            }
+            discount *= self.gamma;
+        }
+        out.extend_from_slice(&total[..n]);
+    }
+
+    /// S for jobs 0..count, where `job(i)` gives the i-th (life, state): in parallel, in
+    /// input order, each value one sequential rollout, so the same on any number of threads.
+    pub fn batch<F>(&self, count: usize, job: F) -> Vec<f64>
+    where
+        F: Fn(usize) -> (Life, State) + Sync,
+    {
+        (0..count.div_ceil(LANES))
+            .into_par_iter()
+            .with_min_len(2)
+            .flat_map_iter(|chunk| {
+                let range = chunk * LANES..((chunk + 1) * LANES).min(count);
+                let (lives, states): (Vec<Life>, Vec<State>) = range.map(&job).unzip();
+                let mut out = Vec::with_capacity(LANES);
+                self.score_lanes(&lives, &states, &mut out);
+                out
+            })
             .collect()
     }
 
-    /// S at many (life, state) pairs, in parallel, in input order.
+    /// S at many life values from one state.
+    pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
+        self.batch(lives.len(), |i| (lives[i].clone(), *state))
+    }
+
+    /// S at many (life, state) pairs.
     pub fn scores_at(&self, jobs: &[(&Life, State)]) -> Vec<f64> {
-        jobs.par_iter()
-            .with_min_len(8)
-            .map(|(life, x)| self.score(life, x))
-            .collect()
+        self.batch(jobs.len(), |i| (jobs[i].0.clone(), jobs[i].1))
     }
 
     /// S at the 2^order + 1 binary nodes k / 2^order.
     pub fn node_values(&self, state: &State, order: u32) -> Vec<f64> {
-        (0..(1usize << order) + 1)
-            .into_par_iter()
-            .with_min_len(8)
-            .map(|k| self.score(&Life::node(k as u64, order), state))
-            .collect()
+        self.batch((1usize << order) + 1, |k| {
+            (Life::node(k as u64, order), *state)
+        })
     }
 
     /// S at the nodes k / 2^order for k in `first..=last` (a zoomed window), as [l, S].
@@ -127,15 +169,13 @@ impl ScoreLife {
         last: u64,
     ) -> Vec<[f64; 2]> {
         let scale = (-(order as f64)).exp2();
-        (first as usize..last as usize + 1)
-            .into_par_iter()
-            .with_min_len(8)
-            .map(|k| {
-                [
-                    k as f64 * scale,
-                    self.score(&Life::node(k as u64, order), state),
-                ]
-            })
+        let values = self.batch((last - first) as usize + 1, |i| {
+            (Life::node(first + i as u64, order), *state)
+        });
+        values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| [(first + i as u64) as f64 * scale, v])
             .collect()
     }
 

@@ -1,0 +1,96 @@
+//! The heavy paths of the engine, against issue 2's targets (2-core machine):
+//! exact-paper plan <= 2 ms, order-12 nodes (H 200) <= 20 ms, approx decision <= 0.5 ms,
+//! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use scorelife::cartpole::CartPole;
+use scorelife::control::{Approx, Controller, Exact};
+use scorelife::cost::{Cost, PAPER_Q};
+use scorelife::episode::Episode;
+use scorelife::faber::Faber;
+use scorelife::params::Preset;
+use scorelife::rng::{Stream, stream};
+use scorelife::score::ScoreLife;
+use std::hint::black_box;
+use std::time::Duration;
+
+fn exact_paper_plan(c: &mut Criterion) {
+    let params = Preset::ExactPaper.params();
+    let state = CartPole::reset(0);
+    let mut exact = Exact::new(
+        params.model(),
+        params.order,
+        params.replan,
+        params.optimizer,
+        stream(0, Stream::Controller),
+    );
+    c.bench_function("exact-paper plan (order 10, H 100)", |b| {
+        b.iter(|| black_box(exact.plan(&state)))
+    });
+}
+
+fn node_values(c: &mut Criterion) {
+    let origin = [0.0; 4];
+    let mut group = c.benchmark_group("node values, quadratic, origin");
+    for (order, horizon) in [
+        (8, 200),
+        (10, 200),
+        (12, 200),
+        (12, 50),
+        (12, 100),
+        (12, 400),
+    ] {
+        let model = ScoreLife::new(Cost::Quadratic { q: PAPER_Q }, 0.5, horizon);
+        group.bench_with_input(
+            BenchmarkId::new(format!("order {order}"), format!("H {horizon}")),
+            &order,
+            |b, &order| b.iter(|| black_box(model.node_values(&origin, order))),
+        );
+    }
+    group.finish();
+}
+
+fn approx(c: &mut Criterion) {
+    let params = Preset::ApproxPaper.params();
+    let state = CartPole::reset(0);
+    let mut controller = Approx {
+        model: params.model(),
+        degree: params.degree,
+        samples: params.samples,
+        rng: stream(0, Stream::Controller),
+    };
+    c.bench_function("approx-paper decision", |b| {
+        b.iter(|| black_box(controller.decide(&state).expect("fit")))
+    });
+    let mut group = c.benchmark_group("episodes");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    group.bench_function("approx-paper episode (500 steps, seed 0)", |b| {
+        b.iter(|| {
+            let mut episode = Episode::new(params.model(), params.initial_state());
+            episode
+                .run(params.controller().as_mut(), usize::MAX)
+                .expect("episode");
+            assert_eq!(episode.steps(), 500);
+        })
+    });
+    group.finish();
+}
+
+fn faber_eval(c: &mut Criterion) {
+    // order 20: 2^20 + 1 node values (synthetic: the cost of evaluation does not depend on them)
+    let values: Vec<f64> = (0..=(1u32 << 20))
+        .map(|k| (f64::from(k) * 0.618).sin())
+        .collect();
+    let faber = Faber::from_nodes(&values);
+    let points: Vec<f64> = (0..1000)
+        .map(|i| (f64::from(i) * 0.7548776662).fract())
+        .collect();
+    c.bench_function("order-20 expansion at 1,000 points", |b| {
+        b.iter(|| black_box(points.iter().map(|&l| faber.eval(l)).sum::<f64>()))
+    });
+}
+
+criterion_group!(benches, exact_paper_plan, node_values, approx, faber_eval);
+criterion_main!(benches);

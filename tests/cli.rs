@@ -1,0 +1,261 @@
+//! The command line as other programs meet it: `--json`'s document and the one-line errors.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::cargo_bin("scorelife-tui").expect("binary")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = bin()
+        .args(args)
+        .args(["--json", "-"])
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("json")
+}
+
+#[test]
+fn json_has_every_section_of_design_section_3() {
+    let doc = json(&["--order", "4", "--samples", "20", "--steps", "3"]);
+    for key in [
+        "params",
+        "state",
+        "nodes",
+        "faber",
+        "exact_min",
+        "poly",
+        "samples",
+        "trajectory",
+    ] {
+        assert!(doc.get(key).is_some(), "missing {key}");
+    }
+    for flag in [
+        "preset",
+        "gamma",
+        "horizon",
+        "cost",
+        "q",
+        "order",
+        "degree",
+        "samples",
+        "controller",
+        "optimizer",
+        "replan",
+        "state",
+        "seed",
+    ] {
+        assert!(doc["params"].get(flag).is_some(), "params lacks {flag}");
+    }
+    assert_eq!(doc["nodes"].as_array().unwrap().len(), 17);
+    let levels = doc["faber"]["levels"].as_array().unwrap();
+    assert_eq!(
+        levels
+            .iter()
+            .map(|l| l.as_array().unwrap().len())
+            .collect::<Vec<_>>(),
+        [1, 2, 4, 8]
+    );
+    assert_eq!(doc["samples"].as_array().unwrap().len(), 20);
+    assert_eq!(doc["poly"]["coefficients"].as_array().unwrap().len(), 3);
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    assert_eq!(trajectory.len(), 3);
+    assert_eq!(trajectory[0]["step"], 0);
+    // the state before the first action is the seed-0 reset state; the curve's is after 3 steps
+    assert_eq!(
+        trajectory[0]["state"][0].as_f64(),
+        Some(0.013696168732145436)
+    );
+    assert_ne!(doc["state"], trajectory[0]["state"]);
+}
+
+#[test]
+fn json_exact_min_is_the_smallest_node_and_a0_a1_match_the_ends() {
+    let doc = json(&["--preset", "exact-paper", "--order", "6"]);
+    let nodes: Vec<[f64; 2]> = serde_json::from_value(doc["nodes"].clone()).unwrap();
+    let smallest = nodes.iter().map(|n| n[1]).fold(f64::INFINITY, f64::min);
+    assert_eq!(doc["exact_min"]["value"].as_f64(), Some(smallest));
+    assert_eq!(doc["faber"]["a0"].as_f64(), Some(nodes[0][1]));
+    assert_eq!(
+        doc["faber"]["a1"].as_f64(),
+        Some(nodes[64][1] - nodes[0][1])
+    );
+    assert_eq!(doc["params"]["optimizer"], "paper");
+    assert_eq!(doc["params"]["cost"], "quadratic");
+    assert!(doc["trajectory"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn a_given_state_wins_over_the_seed_and_flags_override_the_preset() {
+    let doc = json(&[
+        "--seed",
+        "5",
+        "--state",
+        "0,0,0.01,0",
+        "--preset",
+        "exact-paper",
+        "--gamma",
+        "0.7",
+        "--order",
+        "3",
+    ]);
+    assert_eq!(doc["state"], serde_json::json!([0.0, 0.0, 0.01, 0.0]));
+    assert_eq!(doc["params"]["gamma"], 0.7);
+    assert_eq!(doc["params"]["horizon"], 100);
+}
+
+#[test]
+fn json_is_the_same_on_one_and_four_threads() {
+    let run = |threads: &str| {
+        bin()
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["--order", "6", "--steps", "5", "--json", "-"])
+            .output()
+            .unwrap()
+            .stdout
+    };
+    assert_eq!(run("1"), run("4"));
+}
+
+#[test]
+fn steps_stop_at_termination() {
+    // from a state about to fall, the episode ends well before the requested 400 steps
+    let doc = json(&[
+        "--state",
+        "0,0,0.2,2",
+        "--order",
+        "3",
+        "--steps",
+        "400",
+        "--samples",
+        "10",
+    ]);
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    assert!(trajectory.len() < 400);
+    assert_eq!(trajectory.last().unwrap()["terminated"], true);
+}
+
+/// Each bad input: one line on stderr naming the flag, the value and what is allowed; exit 2.
+#[test]
+fn bad_input_is_one_clear_line_and_exit_status_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["--gamma", "1.5"],
+            "--gamma 1.5: expected a number in (0, 1)",
+        ),
+        (&["--gamma", "0"], "--gamma 0: expected a number in (0, 1)"),
+        (
+            &["--gamma", "abc"],
+            "--gamma abc: expected a number in (0, 1)",
+        ),
+        (&["--gamma", "NaN"], "--gamma NaN"),
+        (
+            &["--order", "0"],
+            "--order 0: expected an integer in 1..=24",
+        ),
+        (&["--order", "25"], "--order 25"),
+        (
+            &["--degree", "13"],
+            "--degree 13: expected an integer in 0..=12",
+        ),
+        (&["--degree", "5", "--samples", "5"], "--samples 5"),
+        (
+            &["--horizon", "0"],
+            "--horizon 0: expected an integer in 1..=100000",
+        ),
+        (&["--horizon", "100001"], "--horizon 100001"),
+        (
+            &["--replan", "11"],
+            "--replan 11: expected an integer in 1..=10",
+        ),
+        (&["--order", "4", "--replan", "5"], "--replan 5"),
+        (&["--replan", "0"], "--replan 0"),
+        (
+            &["--q", "1,2,3"],
+            "--q 1,2,3: expected four finite non-negative weights",
+        ),
+        (&["--q", "1,2,-3,4"], "--q 1,2,-3,4"),
+        (&["--q", "1,2,inf,4"], "--q 1,2,inf,4"),
+        (
+            &["--state", "0,0,nan,0"],
+            "--state 0,0,nan,0: expected four finite numbers",
+        ),
+        (&["--state", "0,0"], "--state 0,0"),
+        (
+            &["--preset", "nope"],
+            "--preset nope: expected one of approx-paper, exact-paper",
+        ),
+        (
+            &["--cost", "linear"],
+            "--cost linear: expected one of quadratic, alive",
+        ),
+        (
+            &["--controller", "pid"],
+            "--controller pid: expected one of approx, exact",
+        ),
+        (
+            &["--optimizer", "adam"],
+            "--optimizer adam: expected one of global, paper",
+        ),
+        (&["--seed", "-1"], "--seed -1"),
+        (
+            &["--json", "/no/such/folder/out.json"],
+            "--json /no/such/folder/out.json: folder /no/such/folder does not exist",
+        ),
+        (&["--json", "/tmp"], "--json /tmp: is a directory"),
+        (&["--bogus"], "unexpected argument '--bogus'"),
+    ];
+    for (args, message) in cases {
+        let assert = bin().args(*args).assert().code(2).stdout("");
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.starts_with("error: ") && stderr.contains(message),
+            "{args:?}: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn a_failed_json_write_leaves_no_file_and_keeps_an_old_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.json");
+    std::fs::write(&path, "old").unwrap();
+    // the parameters are bad, so nothing is computed or written
+    bin()
+        .args(["--gamma", "2", "--json"])
+        .arg(&path)
+        .assert()
+        .code(2);
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "old");
+    bin()
+        .args(["--order", "3", "--samples", "10", "--json"])
+        .arg(&path)
+        .assert()
+        .success();
+    let doc: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(doc["nodes"].as_array().unwrap().len(), 9);
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 1, "{leftovers:?}");
+}
+
+#[test]
+fn help_and_version_exit_0() {
+    bin()
+        .arg("--help")
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("--gamma"));
+    bin().arg("--version").assert().success();
+}
