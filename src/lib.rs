@@ -12,6 +12,7 @@ pub mod episode;
 pub mod faber;
 pub mod figure;
 pub mod life;
+pub mod paper;
 pub mod params;
 pub mod poly;
 pub mod rng;
