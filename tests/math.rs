@@ -238,6 +238,12 @@ fn faber_derivative_is_the_right_slope_of_the_interpolant() {
     }
 }
 
+/// S has a jump at every dyadic point (digits then zeros on the right, then ones on the
+/// left), so the interpolants converge in mean, not uniformly: next to a node c of order
+/// <= n the order-n ramp spans 2^-n but the order-14 one only 2^-14, and the sup distance
+/// stays near (1 - 2^(n-14)) times the largest such jump. The test checks the mean distance
+/// (which must fall steadily) and bounds the sup distance by the oscillation of the fine
+/// node values over each order-n interval (both interpolants lie inside that range).
 #[test]
 fn faber_expansions_converge_to_the_finest_one() {
     const FINE: u32 = 14;
@@ -247,36 +253,53 @@ fn faber_expansions_converge_to_the_finest_one() {
             let fine = Faber::from_nodes(&fine_values);
             let grid: Vec<f64> = (0..=1usize << 16).map(|k| k as f64 * pow2(-16)).collect();
             let fine_on_grid: Vec<f64> = grid.iter().map(|&l| fine.eval(l)).collect();
-            let distances: Vec<f64> = (2..=12u32)
-                .map(|order| {
-                    // the order-n nodes are the order-14 nodes k 2^(14-n): same digits, same values
-                    let values = model.node_values(&state, order);
-                    let stride = 1usize << (FINE - order);
-                    for (k, v) in values.iter().enumerate() {
-                        assert_eq!(
-                            v.to_bits(),
-                            fine_values[k * stride].to_bits(),
-                            "order {order} node {k}"
-                        );
-                    }
-                    let coarse = Faber::from_nodes(&values);
-                    grid.iter()
-                        .zip(&fine_on_grid)
-                        .fold(0.0f64, |m, (&l, &f)| m.max((coarse.eval(l) - f).abs()))
-                })
-                .collect();
-            let label = format!("{:?} at {state:?}: {distances:?}", model.cost);
-            eprintln!("DIST {label}");
-            // non-increasing, up to rounding
-            for w in distances.windows(2) {
+            let scale = max_abs(&fine_values);
+            let mut means = Vec::new();
+            for order in 2..=12u32 {
+                // the order-n nodes are the order-14 nodes k 2^(14-n): same digits, same values
+                let values = model.node_values(&state, order);
+                let stride = 1usize << (FINE - order);
+                for (k, v) in values.iter().enumerate() {
+                    assert_eq!(
+                        v.to_bits(),
+                        fine_values[k * stride].to_bits(),
+                        "order {order} node {k}"
+                    );
+                }
+                let coarse = Faber::from_nodes(&values);
+                let distance: Vec<f64> = grid
+                    .iter()
+                    .zip(&fine_on_grid)
+                    .map(|(&l, &f)| (coarse.eval(l) - f).abs())
+                    .collect();
+                let sup = distance.iter().copied().fold(0.0f64, f64::max);
+                let oscillation = fine_values
+                    .windows(stride + 1)
+                    .step_by(stride)
+                    .map(|w| {
+                        w.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                            - w.iter().copied().fold(f64::INFINITY, f64::min)
+                    })
+                    .fold(0.0f64, f64::max);
                 assert!(
-                    w[1] <= w[0] * (1.0 + 1e-9) + 1e-12,
-                    "not non-increasing: {label}"
+                    sup <= oscillation + 1e-12 * scale,
+                    "order {order}: sup {sup} > oscillation {oscillation}"
                 );
+                means.push(distance.iter().sum::<f64>() / distance.len() as f64);
             }
-            assert!(distances[0] > 0.0, "{label}");
+            let label = format!("{:?} at {state:?}: mean distances {means:?}", model.cost);
+            if fine_values.iter().all(|&v| v == fine_values[0]) {
+                assert!(
+                    means.iter().all(|&d| d <= 1e-12 * scale),
+                    "constant S: {label}"
+                );
+                continue;
+            }
+            for w in means.windows(2) {
+                assert!(w[1] <= w[0] * (1.0 + 1e-9), "not non-increasing: {label}");
+            }
             assert!(
-                distances[10] <= 0.05 * distances[0],
+                means[10] <= 0.1 * means[0],
                 "order 12 is not much closer than order 2: {label}"
             );
         }
@@ -365,11 +388,12 @@ fn poly_recovers_known_polynomials() {
             let poly = Poly::fit(&ls, &ys, degree).expect("fit");
             assert_eq!(poly.degree, degree);
             assert_eq!(poly.coefficients.len(), degree + 1);
-            // the power basis on [0, 1] loses about a digit per degree
-            let coefficient_tolerance = 1e-13 * 10f64.powi(degree as i32);
+            // the power basis on [0, 1] is ill conditioned: the observed error grows like
+            // 5^degree (2.7e-8 at degree 12); the fitted values stay near rounding
+            let coefficient_tolerance = 1e-14 * 5f64.powi(degree as i32);
             for (k, (got, want)) in poly.coefficients.iter().zip(&truth).enumerate() {
                 assert!(
-                    close(*got, *want, coefficient_tolerance.max(1e-13)),
+                    close(*got, *want, coefficient_tolerance),
                     "degree {degree} coefficient {k}: {got} != {want}"
                 );
             }
@@ -380,12 +404,12 @@ fn poly_recovers_known_polynomials() {
             {
                 let (got, want) = (poly.eval(l), horner(&truth, l));
                 assert!(
-                    close(got, want, 1e-12),
+                    close(got, want, 1e-13),
                     "degree {degree} at {l}: {got} != {want}"
                 );
                 let power = horner(&poly.coefficients, l);
                 assert!(
-                    close(power, want, 1e-10),
+                    close(power, want, 1e-12),
                     "degree {degree} power form at {l}: {power} != {want}"
                 );
             }
