@@ -821,3 +821,28 @@ fn episodes_do_not_depend_on_the_thread_count() {
         assert_eq!(a, b, "{:?}", params.preset);
     }
 }
+
+/// Faber–Schauder is a Schauder basis of C([0, 1]): for a continuous function the sup-norm
+/// distance between the order-n expansion and a finer one shrinks as n grows. (The
+/// Score-life functions jump at dyadic points, so for them it is the mean distance that
+/// shrinks; see `faber_expansions_converge_to_the_finest_one`.)
+#[test]
+fn faber_sup_norm_distance_shrinks_for_a_continuous_function() {
+    let f = |l: f64| (7.0 * l).sin() + (l - 1.0 / 3.0).abs() + 0.25 * (40.0 * l).cos();
+    let nodes = |order: u32| -> Vec<f64> {
+        let n = 1u32 << order;
+        (0..=n).map(|k| f(f64::from(k) / f64::from(n))).collect()
+    };
+    let fine = Faber::from_nodes(&nodes(14));
+    let grid: Vec<f64> = (0..=20_000).map(|i| f64::from(i) / 20_000.0).collect();
+    let distances: Vec<f64> = (1..=12)
+        .map(|order| {
+            let coarse = Faber::from_nodes(&nodes(order));
+            grid.iter().map(|&l| (coarse.eval(l) - fine.eval(l)).abs()).fold(0.0, f64::max)
+        })
+        .collect();
+    for pair in distances.windows(2).skip(3) {
+        assert!(pair[1] <= pair[0] * 1.0001, "{distances:?}");
+    }
+    assert!(distances[11] < 1e-3 * distances[0], "{distances:?}");
+}
