@@ -232,3 +232,117 @@ pub fn trajectory_panel(episode: &Episode, velocities: bool) -> Panel {
         series,
     }
 }
+
+/// A vertical cursor at l across a panel's y range (the explorer's l cursor).
+pub fn cursor_series(panel: &Panel, l: f64) -> Series {
+    let [lo, hi] = panel.y.bounds;
+    Series::new("cursor", Role::Cursor, Kind::Line, vec![[l, lo], [l, hi]])
+}
+
+/// The trajectory as two panels with their own y scales: x with ±2.4, and θ with ±12°
+/// (on one shared axis θ, a tenth of x's range, would look flat). With `velocities`
+/// each panel also shows the matching velocity.
+pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
+    let states: Vec<State> = episode.states().copied().collect();
+    let column = |i: usize| -> Vec<[f64; 2]> {
+        states
+            .iter()
+            .enumerate()
+            .map(|(k, s)| [k as f64, s[i]])
+            .collect()
+    };
+    let last = (states.len().saturating_sub(1)).max(1) as f64;
+    let limit = |v: f64| vec![[0.0, v], [last, v]];
+    let panel = |title: &str,
+                 name: &str,
+                 role: Role,
+                 i: usize,
+                 vname: &str,
+                 vrole: Role,
+                 limit_name: &str,
+                 bound: f64| {
+        let mut series = vec![
+            Series::new(limit_name, Role::Limit, Kind::Line, limit(bound)),
+            Series::new("", Role::Limit, Kind::Line, limit(-bound)),
+        ];
+        if velocities {
+            series.push(Series::new(vname, vrole, Kind::Line, column(i + 1)));
+        }
+        series.push(Series::new(name, role, Kind::Line, column(i)));
+        let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
+        Panel {
+            title: format!("{title} · step {}", episode.steps()),
+            x: Axis {
+                label: "step".into(),
+                bounds: [0.0, last],
+            },
+            y: Axis {
+                label: name.into(),
+                bounds: y,
+            },
+            series,
+        }
+    };
+    [
+        panel(
+            "cart position",
+            "x",
+            Role::Position,
+            0,
+            "ẋ",
+            Role::Velocity,
+            "±2.4",
+            X_LIMIT,
+        ),
+        panel(
+            "pole angle",
+            "θ",
+            Role::Angle,
+            2,
+            "θ̇",
+            Role::AngularVelocity,
+            "±12°",
+            THETA_LIMIT,
+        ),
+    ]
+}
+
+/// The cart-pole at a state, in metres, for any medium: the track along y = 0 with the
+/// ±2.4 limits, the cart (gymnasium's proportions: 0.4 × 0.24 for a 4.8 m wide world) and
+/// the pole (its full length 1 m) from the top of the cart, leaning right for θ > 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CartPoleDrawing {
+    /// x from, x to of the track line.
+    pub track: [f64; 2],
+    /// x of the two termination limits.
+    pub limits: [f64; 2],
+    /// Lower-left corner and size of the cart.
+    pub cart: [f64; 4],
+    /// Pivot and tip of the pole.
+    pub pole: [[f64; 2]; 2],
+    /// Whether the state has terminated (outside a limit).
+    pub terminated: bool,
+}
+
+pub const CART_WIDTH: f64 = 0.4;
+pub const CART_HEIGHT: f64 = 0.24;
+pub const POLE_LENGTH: f64 = 2.0 * crate::cartpole::HALF_LENGTH;
+
+pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
+    use crate::system::System;
+    let [x, _, theta, _] = *state;
+    let pivot = [x, CART_HEIGHT];
+    CartPoleDrawing {
+        track: [-X_LIMIT - 0.3, X_LIMIT + 0.3],
+        limits: [-X_LIMIT, X_LIMIT],
+        cart: [x - CART_WIDTH / 2.0, 0.0, CART_WIDTH, CART_HEIGHT],
+        pole: [
+            pivot,
+            [
+                pivot[0] + POLE_LENGTH * theta.sin(),
+                pivot[1] + POLE_LENGTH * theta.cos(),
+            ],
+        ],
+        terminated: crate::cartpole::CartPole.terminated(state),
+    }
+}

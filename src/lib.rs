@@ -24,4 +24,6 @@ pub mod cli;
 pub mod headless;
 pub mod output;
 pub mod report;
+pub mod svg;
 pub mod theme;
+pub mod tui;

@@ -4,6 +4,8 @@ use clap::Parser;
 use clap::error::ErrorKind;
 use scorelife::cli::{Cli, one_line};
 use scorelife::headless;
+use scorelife::theme::Theme;
+use scorelife::tui;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -26,18 +28,14 @@ fn run() -> Result<(), String> {
         Err(e) => return Err(one_line(&e)),
     };
     let params = cli.params().map_err(|e| e.to_string())?;
+    if cli.export.is_some() {
+        return headless::export(&cli, &params);
+    }
     if let Some(target) = &cli.json {
         return headless::json(&cli, &params, target);
     }
-    let (episode, curve) = headless::run_episode(&params, cli.steps)?;
-    println!(
-        "state {:?} after {} steps: J* = {:.6} at l* = {:.6}; S_poly min {:.6} at {:.6}",
-        episode.state,
-        episode.steps(),
-        curve.exact_min.value,
-        curve.exact_min.l,
-        curve.poly.min.value,
-        curve.poly.min.l
-    );
-    Ok(())
+    // the theme is read and checked before the terminal is touched, so a bad one is a
+    // plain one-line error on a normal screen
+    let theme = Theme::load(cli.theme.as_deref().unwrap_or("default"))?;
+    tui::run(params, theme)
 }

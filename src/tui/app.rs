@@ -1,0 +1,748 @@
+//! The explorer's state and its one entry point for change, `App::update(Action)`.
+//! Heavy work goes to the worker; `poll` / `wait_idle` apply what comes back. Nothing here
+//! touches a terminal, so tests drive it key by key and render it on a TestBackend.
+
+use super::export;
+use super::keymap::Action;
+use super::worker::{Job, Kind, Outcome, Worker};
+use crate::control::{Controller, Decision, Optimizer};
+use crate::curve::Curve;
+use crate::episode::Episode;
+use crate::faber::Faber;
+use crate::figure::Window;
+use crate::life::Life;
+use crate::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
+use crate::poly::MAX_DEGREE;
+use crate::theme::{BUILTIN, Theme};
+use std::time::Duration;
+
+/// How the app presents itself, fixed at start.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Options {
+    /// No wall-clock text (compute times, spinner phase): the screen depends only on the
+    /// state, so snapshots and `--script` replays are identical on any machine.
+    pub deterministic: bool,
+    /// `NO_COLOR`: no colours at all.
+    pub no_color: bool,
+}
+
+/// The rows of the parameters panel, in order; `up`/`down` select, `+`/`-` change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    Preset,
+    Cost,
+    Gamma,
+    Horizon,
+    Order,
+    Degree,
+    Samples,
+    Controller,
+    Optimizer,
+    Replan,
+    Seed,
+}
+
+pub const PARAMS: [Param; 11] = [
+    Param::Preset,
+    Param::Cost,
+    Param::Gamma,
+    Param::Horizon,
+    Param::Order,
+    Param::Degree,
+    Param::Samples,
+    Param::Controller,
+    Param::Optimizer,
+    Param::Replan,
+    Param::Seed,
+];
+
+impl Param {
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Preset => "preset",
+            Param::Cost => "cost",
+            Param::Gamma => "gamma",
+            Param::Horizon => "horizon",
+            Param::Order => "order",
+            Param::Degree => "degree",
+            Param::Samples => "samples",
+            Param::Controller => "controller",
+            Param::Optimizer => "optimizer",
+            Param::Replan => "replan",
+            Param::Seed => "seed",
+        }
+    }
+
+    /// The parameter's value as the panel shows it.
+    pub fn value(self, params: &Params) -> String {
+        match self {
+            Param::Preset => params.preset.name().into(),
+            Param::Cost => match params.cost {
+                CostKind::Alive => "alive".into(),
+                CostKind::Quadratic => format!(
+                    "quadratic q={}",
+                    params.q.map(|v| v.to_string()).join(",")
+                ),
+            },
+            Param::Gamma => format!("{}", params.gamma),
+            Param::Horizon => params.horizon.to_string(),
+            Param::Order => format!("{}  ({} nodes)", params.order, (1u64 << params.order) + 1),
+            Param::Degree => params.degree.to_string(),
+            Param::Samples => params.samples.to_string(),
+            Param::Controller => controller_name(params.controller).into(),
+            Param::Optimizer => optimizer_name(params.optimizer).into(),
+            Param::Replan => params.replan.to_string(),
+            Param::Seed => match params.state {
+                Some(_) => format!("{} (state given)", params.seed),
+                None => params.seed.to_string(),
+            },
+        }
+    }
+}
+
+pub fn controller_name(kind: ControllerKind) -> &'static str {
+    match kind {
+        ControllerKind::Approx => "approx",
+        ControllerKind::Exact => "exact",
+    }
+}
+
+pub fn optimizer_name(kind: Optimizer) -> &'static str {
+    match kind {
+        Optimizer::Global => "global",
+        Optimizer::Paper => "paper",
+    }
+}
+
+/// The chart marker (`m`): braille by default, dot and half-block for fonts without braille.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum ChartMarker {
+    #[default]
+    Braille,
+    Dot,
+    HalfBlock,
+}
+
+impl ChartMarker {
+    pub fn next(self) -> Self {
+        match self {
+            ChartMarker::Braille => ChartMarker::Dot,
+            ChartMarker::Dot => ChartMarker::HalfBlock,
+            ChartMarker::HalfBlock => ChartMarker::Braille,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartMarker::Braille => "braille",
+            ChartMarker::Dot => "dot",
+            ChartMarker::HalfBlock => "half-block",
+        }
+    }
+}
+
+/// The nodes of a finer level inside the zoomed window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fine {
+    pub order: u32,
+    pub nodes: Vec<[f64; 2]>,
+}
+
+/// The deepest level the zoom computes (l = k / 2^level stays exact in an f64).
+pub const MAX_FINE_ORDER: u32 = 50;
+/// The cursor moves by this fraction of the window.
+pub const CURSOR_STEPS: f64 = 64.0;
+/// How many digits of the cursor's l the screen spells as actions, at most.
+pub const MAX_SHOWN_DIGITS: usize = 24;
+
+pub struct App {
+    pub params: Params,
+    pub episode: Episode,
+    /// None while the worker holds it for a decision.
+    controller: Option<Box<dyn Controller>>,
+    /// The latest curve and the parameters it was computed with.
+    pub curve: Option<(Curve, Params)>,
+    pub curve_time: Option<Duration>,
+    /// Zoom depth: the window is 2^-zoom wide.
+    pub zoom: u32,
+    pub window: Window,
+    pub fine: Option<Fine>,
+    pub fine_time: Option<Duration>,
+    pub cursor: f64,
+    /// Index into PARAMS.
+    pub selected: usize,
+    pub themes: Vec<Theme>,
+    pub theme_index: usize,
+    pub marker: ChartMarker,
+    pub help: bool,
+    pub running: bool,
+    pub quit: bool,
+    /// The last message for the user (a change made, an error).
+    pub status: String,
+    pub status_is_error: bool,
+    pub options: Options,
+    /// Ticks so far (the spinner's phase).
+    pub ticks: u64,
+    generations: [u64; 3],
+    pending: [usize; 3],
+    worker: Worker,
+}
+
+fn slot(kind: Kind) -> usize {
+    match kind {
+        Kind::Curve => 0,
+        Kind::Fine => 1,
+        Kind::Decide => 2,
+    }
+}
+
+/// A change of one parameter and what it invalidates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Effect {
+    /// Only the controller is rebuilt (the curve does not depend on it).
+    Controller,
+    /// The model or the curve's settings: curve recomputed, controller rebuilt.
+    Curve,
+    /// A new initial state or a new preset: the episode starts again.
+    Reset,
+}
+
+fn round(value: f64) -> f64 {
+    (value * 1e9).round() / 1e9
+}
+
+impl App {
+    /// The explorer at the parameters' initial state; the first curve is requested at once.
+    pub fn new(params: Params, theme: Theme, options: Options) -> Self {
+        let mut themes: Vec<Theme> = BUILTIN
+            .iter()
+            .filter_map(|(name, _)| Theme::builtin(name))
+            .collect();
+        let theme_index = match themes.iter().position(|t| *t == theme) {
+            Some(i) => i,
+            None => {
+                themes.push(theme);
+                themes.len() - 1
+            }
+        };
+        let episode = Episode::new(params.model(), params.initial_state());
+        let controller = Some(params.controller());
+        let mut app = Self {
+            params,
+            episode,
+            controller,
+            curve: None,
+            curve_time: None,
+            zoom: 0,
+            window: Window::default(),
+            fine: None,
+            fine_time: None,
+            cursor: 0.5,
+            selected: 0,
+            themes,
+            theme_index,
+            marker: ChartMarker::default(),
+            help: false,
+            running: false,
+            quit: false,
+            status: "? for help".into(),
+            status_is_error: false,
+            options,
+            ticks: 0,
+            generations: [0; 3],
+            pending: [0; 3],
+            worker: Worker::spawn(),
+        };
+        app.request_curve();
+        app
+    }
+
+    pub fn theme(&self) -> &Theme {
+        &self.themes[self.theme_index]
+    }
+
+    pub fn selected_param(&self) -> Param {
+        PARAMS[self.selected]
+    }
+
+    /// The last decision taken in the episode.
+    pub fn last_decision(&self) -> Option<&Decision> {
+        self.episode.decisions.last()
+    }
+
+    /// Whether current work of this kind is in flight.
+    pub fn busy_with(&self, kind: Kind) -> bool {
+        match kind {
+            Kind::Decide => self.controller.is_none(),
+            _ => self.pending[slot(kind)] > 0,
+        }
+    }
+
+    /// Whether any work is in flight (stale work included).
+    pub fn busy(&self) -> bool {
+        self.pending.iter().any(|&n| n > 0)
+    }
+
+    fn say(&mut self, text: impl Into<String>) {
+        self.status = text.into();
+        self.status_is_error = false;
+    }
+
+    fn complain(&mut self, text: impl Into<String>) {
+        self.status = text.into();
+        self.status_is_error = true;
+    }
+
+    fn send(&mut self, kind: Kind, job: impl FnOnce(u64) -> Job) {
+        let s = slot(kind);
+        self.generations[s] += 1;
+        self.pending[s] += 1;
+        self.worker.send(job(self.generations[s]));
+    }
+
+    /// Invalidates work of a kind in flight, without asking for new work.
+    fn supersede(&mut self, kind: Kind) {
+        self.generations[slot(kind)] += 1;
+    }
+
+    fn request_curve(&mut self) {
+        let params = Box::new(self.params.clone());
+        let state = self.episode.state;
+        self.send(Kind::Curve, |generation| Job::Curve {
+            generation,
+            params,
+            state,
+        });
+        self.request_fine();
+    }
+
+    /// The level whose nodes fill the window: as many nodes in it as the order gives [0, 1].
+    pub fn fine_order(&self) -> u32 {
+        (self.params.order + self.zoom).min(MAX_FINE_ORDER)
+    }
+
+    fn request_fine(&mut self) {
+        if self.zoom == 0 {
+            self.fine = None;
+            self.supersede(Kind::Fine);
+            return;
+        }
+        let order = self.fine_order();
+        let scale = f64::from(order).exp2();
+        let first = (self.window.lo * scale).ceil() as u64;
+        let last = (self.window.hi * scale).floor() as u64;
+        let params = Box::new(self.params.clone());
+        let state = self.episode.state;
+        self.send(Kind::Fine, |generation| Job::Fine {
+            generation,
+            params,
+            state,
+            order,
+            first,
+            last,
+        });
+    }
+
+    fn request_decision(&mut self) {
+        let Some(controller) = self.controller.take() else {
+            return;
+        };
+        let state = self.episode.state;
+        self.send(Kind::Decide, |generation| Job::Decide {
+            generation,
+            controller,
+            state,
+        });
+    }
+
+    fn rebuild_controller(&mut self) {
+        self.supersede(Kind::Decide);
+        self.controller = Some(self.params.controller());
+    }
+
+    fn reset(&mut self) {
+        self.episode = Episode::new(self.params.model(), self.params.initial_state());
+        self.running = false;
+        self.rebuild_controller();
+        self.request_curve();
+    }
+
+    /// Applies every outcome that is ready; true if anything changed on screen.
+    pub fn poll(&mut self) -> bool {
+        let mut changed = false;
+        while let Some(outcome) = self.worker.try_recv() {
+            self.apply(outcome);
+            changed = true;
+        }
+        changed
+    }
+
+    /// Blocks until no work is in flight, applying each outcome (tests, `--script`).
+    /// Continuous stepping only asks for a step on `tick`, so this always returns.
+    pub fn wait_idle(&mut self) {
+        while self.busy() {
+            match self.worker.recv_timeout(Duration::from_secs(600)) {
+                Ok(Some(outcome)) => self.apply(outcome),
+                Ok(None) => {
+                    self.complain("the worker did not answer within 10 minutes");
+                    return;
+                }
+                Err(e) => {
+                    self.pending = [0; 3];
+                    self.complain(e);
+                    return;
+                }
+            }
+        }
+    }
+
+    fn apply(&mut self, outcome: Outcome) {
+        let s = slot(outcome.kind());
+        self.pending[s] = self.pending[s].saturating_sub(1);
+        let current = self.generations[s];
+        match outcome {
+            Outcome::Skipped { .. } => {}
+            Outcome::Curve {
+                generation,
+                params,
+                result,
+                elapsed,
+            } if generation == current => match result {
+                Ok(curve) => {
+                    self.curve = Some((curve, *params));
+                    self.curve_time = Some(elapsed);
+                }
+                Err(e) => self.complain(format!("curve: {e}")),
+            },
+            Outcome::Fine {
+                generation,
+                order,
+                nodes,
+                elapsed,
+            } if generation == current => {
+                self.fine = Some(Fine { order, nodes });
+                self.fine_time = Some(elapsed);
+            }
+            Outcome::Decision {
+                generation,
+                controller,
+                result,
+                ..
+            } if generation == current => {
+                self.controller = Some(controller);
+                match result {
+                    Ok(decision) => {
+                        self.episode.apply(decision);
+                        self.request_curve();
+                        if self.episode.done() {
+                            self.running = false;
+                            let how = if self.episode.terminated {
+                                "terminated"
+                            } else {
+                                "truncated"
+                            };
+                            self.say(format!(
+                                "episode {how} after {} steps · R resets",
+                                self.episode.steps()
+                            ));
+                        }
+                    }
+                    Err(e) => {
+                        self.running = false;
+                        self.complain(format!("decision: {e}"));
+                    }
+                }
+            }
+            // an older generation: superseded, dropped (a stale controller with it)
+            _ => {}
+        }
+    }
+
+    /// The clock: continuous stepping asks for the next step when the last one is in.
+    pub fn tick(&mut self) {
+        self.ticks = self.ticks.wrapping_add(1);
+        if self.running && !self.busy_with(Kind::Decide) {
+            if self.episode.done() {
+                self.running = false;
+            } else {
+                self.request_decision();
+            }
+        }
+    }
+
+    /// Keys in, state out.
+    pub fn update(&mut self, action: Action) {
+        match action {
+            Action::Quit => self.quit = true,
+            Action::Help => self.help = !self.help,
+            Action::Step => self.step(),
+            Action::RunPause => {
+                if self.episode.done() {
+                    self.complain("the episode is over · R resets");
+                } else {
+                    self.running = !self.running;
+                    self.say(if self.running { "running" } else { "paused" });
+                    self.tick();
+                }
+            }
+            Action::Reset => {
+                self.reset();
+                self.say("episode reset");
+            }
+            Action::SwitchController => self.adjust(Param::Controller, 1),
+            Action::SwitchOptimizer => self.adjust(Param::Optimizer, 1),
+            Action::GammaDown => self.adjust(Param::Gamma, -1),
+            Action::GammaUp => self.adjust(Param::Gamma, 1),
+            Action::DegreeDown => self.adjust(Param::Degree, -1),
+            Action::DegreeUp => self.adjust(Param::Degree, 1),
+            Action::OrderDown => self.adjust(Param::Order, -1),
+            Action::OrderUp => self.adjust(Param::Order, 1),
+            Action::HorizonDown => self.adjust(Param::Horizon, -1),
+            Action::HorizonUp => self.adjust(Param::Horizon, 1),
+            Action::SelectPrev => {
+                self.selected = (self.selected + PARAMS.len() - 1) % PARAMS.len();
+            }
+            Action::SelectNext => self.selected = (self.selected + 1) % PARAMS.len(),
+            Action::Increase => self.adjust(self.selected_param(), 1),
+            Action::Decrease => self.adjust(self.selected_param(), -1),
+            Action::CursorLeft => self.move_cursor(-1.0),
+            Action::CursorRight => self.move_cursor(1.0),
+            Action::ZoomIn => self.zoom_in(),
+            Action::ZoomOut => self.zoom_out(),
+            Action::NextPreset => self.adjust(Param::Preset, 1),
+            Action::NextTheme => {
+                self.theme_index = (self.theme_index + 1) % self.themes.len();
+                let name = self.theme().name.clone();
+                self.say(format!("theme {name}"));
+            }
+            Action::NextMarker => {
+                self.marker = self.marker.next();
+                self.say(format!("marker {}", self.marker.name()));
+            }
+            Action::Export => match export::export(self) {
+                Ok(message) => self.say(message),
+                Err(message) => self.complain(message),
+            },
+        }
+    }
+
+    fn step(&mut self) {
+        if self.episode.done() {
+            self.complain("the episode is over · R resets");
+        } else if self.busy_with(Kind::Decide) {
+            self.say("a step is already being computed");
+        } else {
+            self.running = false;
+            self.request_decision();
+        }
+    }
+
+    /// Changes one parameter by one notch up (`dir` > 0) or down; an out-of-range value is
+    /// refused with the reason.
+    fn adjust(&mut self, param: Param, dir: i64) {
+        let mut next = self.params.clone();
+        let up = dir > 0;
+        let effect = match param {
+            Param::Preset => {
+                let i = PRESETS.iter().position(|p| *p == next.preset).unwrap_or(0);
+                let n = PRESETS.len();
+                let preset = PRESETS[if up { (i + 1) % n } else { (i + n - 1) % n }];
+                next = Params {
+                    state: next.state,
+                    seed: next.seed,
+                    ..preset.params()
+                };
+                Effect::Reset
+            }
+            Param::Cost => {
+                next.cost = match next.cost {
+                    CostKind::Alive => CostKind::Quadratic,
+                    CostKind::Quadratic => CostKind::Alive,
+                };
+                Effect::Curve
+            }
+            Param::Gamma => {
+                next.gamma = round(next.gamma + if up { 0.05 } else { -0.05 });
+                Effect::Curve
+            }
+            Param::Horizon => {
+                next.horizon = if up {
+                    (next.horizon + 10).min(MAX_HORIZON)
+                } else {
+                    next.horizon.saturating_sub(10).max(1)
+                };
+                Effect::Curve
+            }
+            Param::Order => {
+                next.order = if up {
+                    (next.order + 1).min(MAX_ORDER)
+                } else {
+                    next.order.saturating_sub(1).max(1)
+                };
+                // replan may not exceed the order: it follows a smaller order down
+                next.replan = next.replan.min(next.order as usize);
+                Effect::Curve
+            }
+            Param::Degree => {
+                next.degree = if up {
+                    (next.degree + 1).min(MAX_DEGREE)
+                } else {
+                    next.degree.saturating_sub(1)
+                };
+                Effect::Curve
+            }
+            Param::Samples => {
+                next.samples = if up {
+                    next.samples + 50
+                } else {
+                    next.samples.saturating_sub(50).max(next.degree + 1)
+                };
+                Effect::Curve
+            }
+            Param::Controller => {
+                next.controller = match next.controller {
+                    ControllerKind::Approx => ControllerKind::Exact,
+                    ControllerKind::Exact => ControllerKind::Approx,
+                };
+                Effect::Controller
+            }
+            Param::Optimizer => {
+                next.optimizer = match next.optimizer {
+                    Optimizer::Global => Optimizer::Paper,
+                    Optimizer::Paper => Optimizer::Global,
+                };
+                Effect::Controller
+            }
+            Param::Replan => {
+                next.replan = if up {
+                    (next.replan + 1).min(next.order as usize)
+                } else {
+                    next.replan.saturating_sub(1).max(1)
+                };
+                Effect::Controller
+            }
+            Param::Seed => {
+                next.seed = if up {
+                    next.seed.wrapping_add(1)
+                } else {
+                    next.seed.wrapping_sub(1)
+                };
+                Effect::Reset
+            }
+        };
+        if let Err(e) = next.validate() {
+            self.complain(format!("{} not changed: {e}", param.name()));
+            return;
+        }
+        if next == self.params {
+            self.complain(format!(
+                "{} stays {}: at its limit",
+                param.name(),
+                param.value(&self.params)
+            ));
+            return;
+        }
+        self.params = next;
+        self.say(format!("{} {}", param.name(), param.value(&self.params)));
+        match effect {
+            Effect::Controller => self.rebuild_controller(),
+            Effect::Curve => {
+                // the episode goes on from where it is, under the new model
+                self.episode.model = self.params.model();
+                self.rebuild_controller();
+                self.request_curve();
+            }
+            Effect::Reset => self.reset(),
+        }
+    }
+
+    fn move_cursor(&mut self, dir: f64) {
+        let width = self.window.hi - self.window.lo;
+        let step = width / CURSOR_STEPS;
+        // snap to the window's grid so the shown l stays a short dyadic number
+        let k = ((self.cursor - self.window.lo) / step).round() + dir;
+        self.cursor = (self.window.lo + k * step).clamp(self.window.lo, self.window.hi);
+    }
+
+    fn zoom_in(&mut self) {
+        if self.params.order + self.zoom >= MAX_FINE_ORDER {
+            self.complain(format!("zoom: at the deepest level ({MAX_FINE_ORDER})"));
+            return;
+        }
+        self.zoom += 1;
+        self.set_window();
+        self.request_fine();
+        self.say(format!(
+            "zoom ×{} · level {} nodes",
+            1u64 << self.zoom,
+            self.fine_order()
+        ));
+    }
+
+    fn zoom_out(&mut self) {
+        if self.zoom == 0 {
+            self.complain("zoom: already the whole of [0, 1]");
+            return;
+        }
+        self.zoom -= 1;
+        self.set_window();
+        self.request_fine();
+        self.say(if self.zoom == 0 {
+            "zoom: all of [0, 1]".to_string()
+        } else {
+            format!("zoom ×{}", 1u64 << self.zoom)
+        });
+    }
+
+    /// The window 2^-zoom wide around the cursor, kept inside [0, 1] and on the grid of its
+    /// own width / 2 (so its ends are short dyadic numbers).
+    fn set_window(&mut self) {
+        let width = (-f64::from(self.zoom)).exp2();
+        let grid = width / 2.0;
+        let lo = ((self.cursor - width / 2.0) / grid).round() * grid;
+        let lo = lo.clamp(0.0, 1.0 - width);
+        self.window = Window { lo, hi: lo + width };
+        self.cursor = self.cursor.clamp(self.window.lo, self.window.hi);
+    }
+
+    /// S at the cursor from the finest expansion at hand: the zoomed window's nodes
+    /// (linear between them: the finer expansion) or else the curve's own. With its order.
+    pub fn cursor_value(&self) -> Option<(f64, u32)> {
+        let l = self.cursor;
+        if let Some(fine) = &self.fine
+            && let (Some(first), Some(last)) = (fine.nodes.first(), fine.nodes.last())
+            && (first[0]..=last[0]).contains(&l)
+        {
+            let i = fine.nodes.partition_point(|p| p[0] <= l).max(1);
+            let value = match fine.nodes.get(i) {
+                Some(b) => {
+                    let a = fine.nodes[i - 1];
+                    a[1] + (b[1] - a[1]) * (l - a[0]) / (b[0] - a[0])
+                }
+                None => last[1],
+            };
+            return Some((value, fine.order));
+        }
+        let (curve, params) = self.curve.as_ref()?;
+        Some((curve.faber.eval(l), params.order))
+    }
+
+    /// The first digits of the cursor's l (as many as the finest level shown has).
+    pub fn cursor_digits(&self) -> Vec<u8> {
+        let n = (self.params.order + self.zoom) as usize;
+        Life::from_f64(self.cursor, n.min(MAX_SHOWN_DIGITS)).prefix(n.min(MAX_SHOWN_DIGITS))
+    }
+
+    /// The curve's expansion, if one has arrived.
+    pub fn faber(&self) -> Option<&Faber> {
+        self.curve.as_ref().map(|(c, _)| &c.faber)
+    }
+}
+
+/// Actions as letters: 0 pushes left, 1 pushes right.
+pub fn actions(digits: &[u8]) -> String {
+    digits
+        .iter()
+        .map(|&d| if d == 0 { 'L' } else { 'R' })
+        .collect()
+}

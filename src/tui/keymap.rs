@@ -1,0 +1,209 @@
+//! The default keymap: ONE table of (keys, action, description). The event handler looks
+//! keys up in it and the help overlay (and docs/keys.md) are generated from it, so what the
+//! screen says is what the keys do.
+
+use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+/// Everything a key can ask the explorer to do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Action {
+    Quit,
+    Help,
+    Step,
+    RunPause,
+    Reset,
+    SwitchController,
+    SwitchOptimizer,
+    GammaDown,
+    GammaUp,
+    DegreeDown,
+    DegreeUp,
+    OrderDown,
+    OrderUp,
+    HorizonDown,
+    HorizonUp,
+    SelectPrev,
+    SelectNext,
+    Increase,
+    Decrease,
+    CursorLeft,
+    CursorRight,
+    ZoomIn,
+    ZoomOut,
+    NextPreset,
+    NextTheme,
+    NextMarker,
+    Export,
+}
+
+/// A key as the table names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key {
+    Char(char),
+    Ctrl(char),
+    Esc,
+    Space,
+    Up,
+    Down,
+    Left,
+    Right,
+}
+
+impl Key {
+    /// How the help overlay writes the key.
+    pub fn label(self) -> String {
+        match self {
+            Key::Char(c) => c.to_string(),
+            Key::Ctrl(c) => format!("Ctrl-{}", c.to_ascii_uppercase()),
+            Key::Esc => "Esc".into(),
+            Key::Space => "space".into(),
+            Key::Up => "↑".into(),
+            Key::Down => "↓".into(),
+            Key::Left => "←".into(),
+            Key::Right => "→".into(),
+        }
+    }
+
+    fn matches(self, event: &KeyEvent) -> bool {
+        let ctrl = event.modifiers.contains(KeyModifiers::CONTROL);
+        match (self, event.code) {
+            (Key::Ctrl(c), KeyCode::Char(k)) => ctrl && k.eq_ignore_ascii_case(&c),
+            // shifted characters arrive as themselves ('G', '+', '?'); Shift is not a modifier
+            // the table cares about, Ctrl and Alt are
+            (Key::Char(c), KeyCode::Char(k)) => {
+                !ctrl && !event.modifiers.contains(KeyModifiers::ALT) && k == c
+            }
+            (Key::Space, KeyCode::Char(' ')) => !ctrl,
+            (Key::Esc, KeyCode::Esc) => true,
+            (Key::Up, KeyCode::Up) => true,
+            (Key::Down, KeyCode::Down) => true,
+            (Key::Left, KeyCode::Left) => true,
+            (Key::Right, KeyCode::Right) => true,
+            _ => false,
+        }
+    }
+}
+
+/// One row of the keymap.
+#[derive(Debug, Clone, Copy)]
+pub struct Binding {
+    pub keys: &'static [Key],
+    pub action: Action,
+    pub description: &'static str,
+}
+
+const fn bind(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
+    Binding {
+        keys,
+        action,
+        description,
+    }
+}
+
+use Key::{Char, Ctrl};
+
+/// The default keymap, in the order the help lists it.
+pub const KEYMAP: &[Binding] = &[
+    bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
+    bind(&[Char('?')], Action::Help, "show or hide this help"),
+    bind(&[Key::Space], Action::Step, "one controller step"),
+    bind(&[Char('r')], Action::RunPause, "run / pause continuous stepping"),
+    bind(&[Char('R')], Action::Reset, "reset the episode to its initial state"),
+    bind(&[Char('c')], Action::SwitchController, "switch controller (approx, exact)"),
+    bind(&[Char('o')], Action::SwitchOptimizer, "switch optimizer (global, paper)"),
+    bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),
+    bind(&[Char('G')], Action::GammaUp, "gamma + 0.05"),
+    bind(&[Char('d')], Action::DegreeDown, "polynomial degree - 1"),
+    bind(&[Char('D')], Action::DegreeUp, "polynomial degree + 1"),
+    bind(&[Char('n')], Action::OrderDown, "Faber–Schauder order - 1"),
+    bind(&[Char('N')], Action::OrderUp, "Faber–Schauder order + 1"),
+    bind(&[Char('h')], Action::HorizonDown, "horizon - 10"),
+    bind(&[Char('H')], Action::HorizonUp, "horizon + 10"),
+    bind(&[Key::Up], Action::SelectPrev, "select the previous parameter"),
+    bind(&[Key::Down], Action::SelectNext, "select the next parameter"),
+    bind(&[Char('+')], Action::Increase, "increase the selected parameter"),
+    bind(&[Char('-')], Action::Decrease, "decrease the selected parameter"),
+    bind(&[Key::Left], Action::CursorLeft, "move the l cursor left"),
+    bind(&[Key::Right], Action::CursorRight, "move the l cursor right"),
+    bind(&[Char('z')], Action::ZoomIn, "zoom in around the cursor (finer nodes)"),
+    bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
+    bind(&[Char('p')], Action::NextPreset, "next preset (resets the episode)"),
+    bind(&[Char('t')], Action::NextTheme, "next theme"),
+    bind(&[Char('m')], Action::NextMarker, "chart marker: braille, dot, half-block"),
+    bind(&[Char('e')], Action::Export, "export the current view as SVG"),
+];
+
+/// The action of a key press (releases and repeats of other kinds are ignored).
+pub fn action_for(event: &KeyEvent) -> Option<Action> {
+    if event.kind == KeyEventKind::Release {
+        return None;
+    }
+    KEYMAP
+        .iter()
+        .find(|b| b.keys.iter().any(|k| k.matches(event)))
+        .map(|b| b.action)
+}
+
+/// The keys of a binding as one label, e.g. "q Esc Ctrl-C".
+pub fn keys_label(binding: &Binding) -> String {
+    binding
+        .keys
+        .iter()
+        .map(|k| k.label())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The keymap as a markdown table (docs/keys.md is this text).
+pub fn markdown() -> String {
+    let mut text = String::from("| key | action |\n|---|---|\n");
+    for binding in KEYMAP {
+        let keys: Vec<String> = binding
+            .keys
+            .iter()
+            .map(|k| format!("`{}`", k.label()))
+            .collect();
+        text.push_str(&format!("| {} | {} |\n", keys.join(" "), binding.description));
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn press(code: KeyCode, modifiers: KeyModifiers) -> KeyEvent {
+        KeyEvent::new(code, modifiers)
+    }
+
+    #[test]
+    fn every_action_has_exactly_one_row() {
+        for (i, a) in KEYMAP.iter().enumerate() {
+            for b in &KEYMAP[i + 1..] {
+                assert_ne!(a.action, b.action);
+            }
+        }
+    }
+
+    #[test]
+    fn keys_resolve() {
+        let none = KeyModifiers::NONE;
+        let shift = KeyModifiers::SHIFT;
+        assert_eq!(action_for(&press(KeyCode::Char('q'), none)), Some(Action::Quit));
+        assert_eq!(
+            action_for(&press(KeyCode::Char('c'), KeyModifiers::CONTROL)),
+            Some(Action::Quit)
+        );
+        assert_eq!(
+            action_for(&press(KeyCode::Char('c'), none)),
+            Some(Action::SwitchController)
+        );
+        assert_eq!(action_for(&press(KeyCode::Char('G'), shift)), Some(Action::GammaUp));
+        assert_eq!(action_for(&press(KeyCode::Char('g'), none)), Some(Action::GammaDown));
+        assert_eq!(action_for(&press(KeyCode::Char('R'), shift)), Some(Action::Reset));
+        assert_eq!(action_for(&press(KeyCode::Char(' '), none)), Some(Action::Step));
+        assert_eq!(action_for(&press(KeyCode::Esc, none)), Some(Action::Quit));
+        assert_eq!(action_for(&press(KeyCode::Char('+'), shift)), Some(Action::Increase));
+        assert_eq!(action_for(&press(KeyCode::Char('x'), none)), None);
+    }
+}

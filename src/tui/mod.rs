@@ -1,0 +1,43 @@
+//! The interactive explorer: app state and update (keys in, state out), a pure view, a
+//! worker thread for heavy computation, and the terminal loop around them.
+
+pub mod app;
+pub mod export;
+pub mod keymap;
+pub mod terminal;
+pub mod view;
+pub mod worker;
+
+pub use app::{App, Options};
+pub use keymap::{Action, KEYMAP, action_for};
+pub use terminal::run;
+
+use ratatui::buffer::Buffer;
+
+/// A buffer as plain text, one line per row (snapshots, `--snapshot`).
+pub fn buffer_text(buffer: &Buffer) -> String {
+    let area = buffer.area;
+    let mut text = String::with_capacity(usize::from(area.width + 1) * usize::from(area.height));
+    for y in area.top()..area.bottom() {
+        let mut skip = 0;
+        for x in area.left()..area.right() {
+            if skip > 0 {
+                skip -= 1;
+                continue;
+            }
+            let symbol = buffer[(x, y)].symbol();
+            // a wide character covers the cells after it
+            skip = unicode_width(symbol).saturating_sub(1);
+            text.push_str(symbol);
+        }
+        let trimmed = text.trim_end_matches(' ').len();
+        text.truncate(trimmed);
+        text.push('\n');
+    }
+    text
+}
+
+fn unicode_width(symbol: &str) -> usize {
+    use ratatui::text::Span;
+    Span::raw(symbol).width()
+}

@@ -1,0 +1,243 @@
+//! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
+//! decisions. One std::thread takes jobs from a channel and sends outcomes back; every job
+//! carries the generation of its kind at the time it was asked for. Waiting jobs of a kind
+//! that a newer job supersedes are skipped, and the app drops any outcome whose generation
+//! is no longer current, so a stale result is never drawn.
+
+use crate::cartpole::State;
+use crate::control::{Controller, Decision};
+use crate::curve::Curve;
+use crate::params::Params;
+use std::collections::VecDeque;
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+/// The kinds of work; each has its own generation counter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Curve,
+    Fine,
+    Decide,
+}
+
+pub enum Job {
+    /// Nodes, samples and fit at a state.
+    Curve {
+        generation: u64,
+        params: Box<Params>,
+        state: State,
+    },
+    /// S at the nodes k / 2^order, k in first..=last (the zoomed window).
+    Fine {
+        generation: u64,
+        params: Box<Params>,
+        state: State,
+        order: u32,
+        first: u64,
+        last: u64,
+    },
+    /// The controller's next decision; the controller travels with the job and comes back.
+    Decide {
+        generation: u64,
+        controller: Box<dyn Controller>,
+        state: State,
+    },
+}
+
+impl Job {
+    pub fn kind(&self) -> Kind {
+        match self {
+            Job::Curve { .. } => Kind::Curve,
+            Job::Fine { .. } => Kind::Fine,
+            Job::Decide { .. } => Kind::Decide,
+        }
+    }
+
+    pub fn generation(&self) -> u64 {
+        match self {
+            Job::Curve { generation, .. }
+            | Job::Fine { generation, .. }
+            | Job::Decide { generation, .. } => *generation,
+        }
+    }
+}
+
+pub enum Outcome {
+    Curve {
+        generation: u64,
+        params: Box<Params>,
+        result: Result<Curve, String>,
+        elapsed: Duration,
+    },
+    Fine {
+        generation: u64,
+        order: u32,
+        nodes: Vec<[f64; 2]>,
+        elapsed: Duration,
+    },
+    Decision {
+        generation: u64,
+        controller: Box<dyn Controller>,
+        result: Result<Decision, String>,
+        elapsed: Duration,
+    },
+    /// A job superseded before it started: nothing was computed.
+    Skipped { kind: Kind, generation: u64 },
+}
+
+impl Outcome {
+    pub fn kind(&self) -> Kind {
+        match self {
+            Outcome::Curve { .. } => Kind::Curve,
+            Outcome::Fine { .. } => Kind::Fine,
+            Outcome::Decision { .. } => Kind::Decide,
+            Outcome::Skipped { kind, .. } => *kind,
+        }
+    }
+}
+
+/// The worker thread and its two channels. Dropping it closes the job channel; the thread
+/// finishes its current job and ends.
+pub struct Worker {
+    jobs: Option<Sender<Job>>,
+    outcomes: Receiver<Outcome>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Default for Worker {
+    fn default() -> Self {
+        Self::spawn()
+    }
+}
+
+impl Worker {
+    pub fn spawn() -> Self {
+        let (job_tx, job_rx) = mpsc::channel::<Job>();
+        let (out_tx, out_rx) = mpsc::channel::<Outcome>();
+        let thread = std::thread::Builder::new()
+            .name("scorelife-worker".into())
+            .spawn(move || serve(&job_rx, &out_tx))
+            .expect("cannot start the worker thread");
+        Self {
+            jobs: Some(job_tx),
+            outcomes: out_rx,
+            thread: Some(thread),
+        }
+    }
+
+    pub fn send(&self, job: Job) {
+        if let Some(jobs) = &self.jobs {
+            // a closed channel means the worker is gone (it panicked); the app then
+            // sees no outcome and reports the work as lost through `recv`
+            let _ = jobs.send(job);
+        }
+    }
+
+    /// An outcome if one is ready.
+    pub fn try_recv(&self) -> Option<Outcome> {
+        match self.outcomes.try_recv() {
+            Ok(outcome) => Some(outcome),
+            Err(TryRecvError::Empty | TryRecvError::Disconnected) => None,
+        }
+    }
+
+    /// Waits up to `timeout` for an outcome; Err when the worker has died.
+    pub fn recv_timeout(&self, timeout: Duration) -> Result<Option<Outcome>, String> {
+        match self.outcomes.recv_timeout(timeout) {
+            Ok(outcome) => Ok(Some(outcome)),
+            Err(RecvTimeoutError::Timeout) => Ok(None),
+            Err(RecvTimeoutError::Disconnected) => Err("the worker thread stopped".into()),
+        }
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.jobs.take();
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>) {
+    let mut queue: VecDeque<Job> = VecDeque::new();
+    loop {
+        if queue.is_empty() {
+            match jobs.recv() {
+                Ok(job) => queue.push_back(job),
+                Err(_) => return,
+            }
+        }
+        // take in everything waiting, then skip each job a later one of its kind supersedes
+        queue.extend(jobs.try_iter());
+        let Some(job) = queue.pop_front() else {
+            continue;
+        };
+        if queue.iter().any(|later| later.kind() == job.kind()) {
+            let skipped = Outcome::Skipped {
+                kind: job.kind(),
+                generation: job.generation(),
+            };
+            if outcomes.send(skipped).is_err() {
+                return;
+            }
+            continue;
+        }
+        if outcomes.send(run(job)).is_err() {
+            return;
+        }
+    }
+}
+
+/// Does one job.
+pub fn run(job: Job) -> Outcome {
+    let start = Instant::now();
+    match job {
+        Job::Curve {
+            generation,
+            params,
+            state,
+        } => {
+            let result = Curve::compute(&params, &state).map_err(|e| e.to_string());
+            Outcome::Curve {
+                generation,
+                params,
+                result,
+                elapsed: start.elapsed(),
+            }
+        }
+        Job::Fine {
+            generation,
+            params,
+            state,
+            order,
+            first,
+            last,
+        } => {
+            let nodes = params
+                .model()
+                .node_values_between(&state, order, first, last);
+            Outcome::Fine {
+                generation,
+                order,
+                nodes,
+                elapsed: start.elapsed(),
+            }
+        }
+        Job::Decide {
+            generation,
+            mut controller,
+            state,
+        } => {
+            let result = controller.decide(&state).map_err(|e| e.to_string());
+            Outcome::Decision {
+                generation,
+                controller,
+                result,
+                elapsed: start.elapsed(),
+            }
+        }
+    }
+}

@@ -1,0 +1,314 @@
+//! The explorer without a terminal: keys in, state out, and the screen rendered on
+//! ratatui's TestBackend (insta snapshots of the buffer as text).
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use scorelife::params::{ControllerKind, Params, Preset};
+use scorelife::theme::Theme;
+use scorelife::tui::{Action, App, Options, buffer_text, view};
+
+const OPTIONS: Options = Options {
+    deterministic: true,
+    no_color: false,
+};
+
+/// Small, fast settings (order 7 = 129 nodes, 60 samples).
+fn small(preset: Preset) -> Params {
+    let mut params = preset.params();
+    params.order = 7;
+    params.replan = params.replan.min(7);
+    params.samples = 60;
+    params.horizon = params.horizon.min(60);
+    params
+}
+
+fn app(params: Params) -> App {
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
+    app.wait_idle();
+    app
+}
+
+fn screen(app: &App, width: u16, height: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|frame| view::render(app, frame)).unwrap();
+    buffer_text(terminal.backend().buffer())
+}
+
+fn press(app: &mut App, actions: &[Action]) {
+    for &action in actions {
+        app.update(action);
+        app.wait_idle();
+    }
+}
+
+#[test]
+fn start_screen() {
+    let app = app(small(Preset::ApproxPaper));
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn help_overlay() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::Help]);
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn approx_after_steps() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::Step, Action::Step, Action::Step, Action::Step]);
+    assert_eq!(app.episode.steps(), 4);
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn exact_after_steps() {
+    let mut app = app(small(Preset::ExactPaper));
+    assert_eq!(app.params.controller, ControllerKind::Exact);
+    press(&mut app, &[Action::Step, Action::Step, Action::Step, Action::Step]);
+    assert_eq!(app.episode.steps(), 4);
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn tiny_terminal() {
+    let app = app(small(Preset::ApproxPaper));
+    insta::assert_snapshot!(screen(&app, 60, 16));
+}
+
+#[test]
+fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
+    let mut app = app(small(Preset::ApproxPaper));
+    let before = app.curve.clone().unwrap().0;
+    press(&mut app, &[Action::GammaDown]);
+    assert!((app.params.gamma - 0.75).abs() < 1e-12);
+    let (curve, used) = app.curve.clone().unwrap();
+    assert!((used.gamma - 0.75).abs() < 1e-12, "curve computed with the new gamma");
+    assert_ne!(curve.nodes, before.nodes);
+    // the same curve the engine gives for those parameters
+    let expected = scorelife::curve::Curve::compute(&app.params, &app.episode.state).unwrap();
+    assert_eq!(curve, expected);
+    press(&mut app, &[Action::GammaUp]);
+    assert!((app.params.gamma - 0.8).abs() < 1e-12);
+}
+
+#[test]
+fn degree_order_horizon_keys() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::DegreeUp, Action::OrderDown, Action::HorizonUp]);
+    assert_eq!(app.params.degree, 3);
+    assert_eq!(app.params.order, 6);
+    assert_eq!(app.params.horizon, 70);
+    let (curve, used) = app.curve.as_ref().unwrap();
+    assert_eq!(curve.poly.degree, 3);
+    assert_eq!(curve.nodes.len(), 65);
+    assert_eq!(used.horizon, 70);
+    // replan follows a smaller order down
+    assert!(app.params.replan <= 6);
+}
+
+#[test]
+fn limits_are_refused_with_a_reason() {
+    let mut params = small(Preset::ApproxPaper);
+    params.gamma = 0.05;
+    let mut app = app(params);
+    press(&mut app, &[Action::GammaDown]);
+    assert!((app.params.gamma - 0.05).abs() < 1e-12);
+    assert!(app.status_is_error);
+    assert!(app.status.contains("gamma"), "{}", app.status);
+}
+
+#[test]
+fn selected_parameter_changes_with_plus_minus() {
+    let mut app = app(small(Preset::ApproxPaper));
+    // preset, cost, gamma
+    press(&mut app, &[Action::SelectNext, Action::SelectNext, Action::Increase]);
+    assert!((app.params.gamma - 0.85).abs() < 1e-12);
+    press(&mut app, &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev]);
+    assert_eq!(app.selected, 10);
+    press(&mut app, &[Action::Increase]);
+    assert_eq!(app.params.seed, 1);
+    assert_eq!(app.episode.initial, scorelife::cartpole::CartPole::reset(1));
+}
+
+#[test]
+fn controller_switch_and_reset() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::Step, Action::Step]);
+    assert_eq!(app.episode.steps(), 2);
+    press(&mut app, &[Action::SwitchController]);
+    assert_eq!(app.params.controller, ControllerKind::Exact);
+    // the episode goes on under the new controller
+    press(&mut app, &[Action::Step]);
+    assert_eq!(app.episode.steps(), 3);
+    press(&mut app, &[Action::Reset]);
+    assert_eq!(app.episode.steps(), 0);
+    assert_eq!(app.episode.state, app.params.initial_state());
+}
+
+#[test]
+fn steps_match_the_headless_episode() {
+    let params = small(Preset::ApproxPaper);
+    let mut app = app(params.clone());
+    press(&mut app, &[Action::Step; 5]);
+    let (episode, _) = scorelife::headless::run_episode(&params, 5).unwrap();
+    assert_eq!(app.episode.trajectory, episode.trajectory);
+}
+
+#[test]
+fn run_pause_steps_on_ticks() {
+    let mut app = app(small(Preset::ApproxPaper));
+    // `r` takes the first step at once, each tick the next one
+    press(&mut app, &[Action::RunPause]);
+    assert!(app.running);
+    assert_eq!(app.episode.steps(), 1);
+    for _ in 0..3 {
+        app.tick();
+        app.wait_idle();
+    }
+    assert_eq!(app.episode.steps(), 4);
+    press(&mut app, &[Action::RunPause]);
+    assert!(!app.running);
+    app.tick();
+    app.wait_idle();
+    assert_eq!(app.episode.steps(), 4);
+}
+
+#[test]
+fn a_superseded_result_is_dropped() {
+    let mut app = App::new(small(Preset::ApproxPaper), Theme::builtin("default").unwrap(), OPTIONS);
+    // three changes before anything comes back: only the last curve may be drawn
+    app.update(Action::GammaDown);
+    app.update(Action::GammaDown);
+    app.update(Action::GammaDown);
+    app.wait_idle();
+    let (_, used) = app.curve.as_ref().unwrap();
+    assert!((used.gamma - 0.65).abs() < 1e-12);
+    // a step asked for, then a reset: the step never lands
+    app.update(Action::Step);
+    app.update(Action::Reset);
+    app.wait_idle();
+    assert_eq!(app.episode.steps(), 0);
+}
+
+#[test]
+fn zoom_dives_into_finer_nodes() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::ZoomIn, Action::ZoomIn]);
+    assert_eq!(app.zoom, 2);
+    assert!((app.window.hi - app.window.lo - 0.25).abs() < 1e-15);
+    assert!(app.window.contains(app.cursor));
+    let fine = app.fine.as_ref().unwrap();
+    assert_eq!(fine.order, 9);
+    // 2^7 intervals inside a window a quarter wide, at level 9
+    assert_eq!(fine.nodes.len(), 129);
+    let model = app.params.model();
+    for node in fine.nodes.iter().step_by(16) {
+        let k = (node[0] * 512.0).round() as u64;
+        let life = scorelife::life::Life::node(k, 9);
+        assert_eq!(node[1], model.score(&life, &app.episode.state));
+    }
+    press(&mut app, &[Action::ZoomOut, Action::ZoomOut]);
+    assert_eq!(app.zoom, 0);
+    assert!(app.fine.is_none());
+    assert_eq!((app.window.lo, app.window.hi), (0.0, 1.0));
+}
+
+#[test]
+fn zoomed_screen() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::CursorRight; 8]);
+    press(&mut app, &[Action::ZoomIn, Action::ZoomIn, Action::ZoomIn]);
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn cursor_shows_l_digits_and_value() {
+    let mut app = app(small(Preset::ApproxPaper));
+    // 0.5 + 16/64 = 0.75: digits 1, 1, 0, 0...
+    press(&mut app, &[Action::CursorRight; 16]);
+    assert_eq!(app.cursor, 0.75);
+    assert_eq!(scorelife::tui::app::actions(&app.cursor_digits()[..4]), "RRLL");
+    let (value, order) = app.cursor_value().unwrap();
+    assert_eq!(order, 7);
+    let (curve, _) = app.curve.as_ref().unwrap();
+    // 0.75 is node 96 of 128
+    assert_eq!(value, curve.nodes[96][1]);
+}
+
+#[test]
+fn themes_markers_help_quit() {
+    let mut app = app(small(Preset::ApproxPaper));
+    assert_eq!(app.theme().name, "default");
+    press(&mut app, &[Action::NextTheme]);
+    assert_eq!(app.theme().name, "light");
+    press(&mut app, &[Action::NextMarker]);
+    assert_eq!(app.marker.name(), "dot");
+    press(&mut app, &[Action::Help, Action::Help]);
+    assert!(!app.help);
+    press(&mut app, &[Action::Export]);
+    assert_eq!(app.status, "export: not available yet");
+    press(&mut app, &[Action::Quit]);
+    assert!(app.quit);
+}
+
+#[test]
+fn light_theme_and_no_color_render() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::NextTheme, Action::NextMarker]);
+    let _ = screen(&app, 200, 60);
+    let plain = App::new(
+        small(Preset::ApproxPaper),
+        Theme::builtin("ansi").unwrap(),
+        Options {
+            deterministic: true,
+            no_color: true,
+        },
+    );
+    let mut plain = plain;
+    plain.wait_idle();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| view::render(&plain, frame)).unwrap();
+    let buffer = terminal.backend().buffer();
+    for cell in buffer.content() {
+        assert_eq!(cell.fg, ratatui::style::Color::Reset);
+        assert_eq!(cell.bg, ratatui::style::Color::Reset);
+    }
+}
+
+#[test]
+fn keymap_doc_is_current() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();
+    assert!(
+        doc.contains(&scorelife::tui::keymap::markdown()),
+        "docs/keys.md is out of date: regenerate it from keymap::markdown()"
+    );
+}
+
+#[test]
+fn event_loop_runs_on_a_test_backend() {
+    use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use scorelife::tui::terminal::{Events, event_loop};
+    use std::time::Duration;
+    struct Script(Vec<Event>);
+    impl Events for Script {
+        fn next(&mut self, _: Duration) -> Result<Option<Event>, String> {
+            Ok(if self.0.is_empty() { None } else { Some(self.0.remove(0)) })
+        }
+    }
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    let mut app = app(small(Preset::ApproxPaper));
+    let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
+    let mut events = Script(vec![key('?'), Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE)), key('g'), key('q')]);
+    event_loop(&mut terminal, &mut app, &mut events).unwrap();
+    assert!(app.quit);
+    assert!(!app.help, "Esc closed the help first");
+    assert!((app.params.gamma - 0.75).abs() < 1e-12);
+}
+
+#[test]
+#[ignore = "prints the keymap table for docs/keys.md"]
+fn print_keymap() {
+    print!("{}", scorelife::tui::keymap::markdown());
+}
