@@ -55,6 +55,12 @@ pub fn check_file(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
         ));
     }
     let folder = folder_of(path);
+    if folder.exists() && !folder.is_dir() {
+        return Err(format!(
+            "--{flag} {shown}: {} is not a folder",
+            folder.display()
+        ));
+    }
     if !folder.is_dir() {
         return Err(format!(
             "--{flag} {shown}: folder {} does not exist",
@@ -62,6 +68,24 @@ pub fn check_file(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
         ));
     }
     Ok(())
+}
+
+/// Whether a file can be created in the path's folder, tried with a temporary file that
+/// is removed at once (so an unwritable place fails before any work).
+pub fn check_writable(flag: &str, path: &Path) -> Result<(), String> {
+    let folder = folder_of(path);
+    tempfile::Builder::new()
+        .prefix(".scorelife-")
+        .suffix(".tmp")
+        .tempfile_in(&folder)
+        .map(drop)
+        .map_err(|e| {
+            format!(
+                "--{flag} {}: cannot write in folder {}: {e}",
+                path.display(),
+                folder.display()
+            )
+        })
 }
 
 fn folder_of(path: &Path) -> PathBuf {
