@@ -70,6 +70,12 @@ pub struct Cli {
     /// Headless: write the data as JSON ("-" for stdout) and exit.
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<String>,
+    /// --export: figure width in pixels, 100..=10000.
+    #[arg(long, value_name = "PX", default_value_t = 1200, value_parser = parse_size)]
+    pub width: u32,
+    /// --export: figure height in pixels, 100..=10000.
+    #[arg(long, value_name = "PX", default_value_t = 900, value_parser = parse_size)]
+    pub height: u32,
 }
 
 impl Cli {
@@ -250,6 +256,20 @@ fn parse_replan(text: &str) -> Result<usize, String> {
 
 fn parse_seed(text: &str) -> Result<u64, String> {
     number(text, "a non-negative integer below 2^64")
+}
+
+fn parse_size(text: &str) -> Result<u32, String> {
+    let range = crate::svg::SIZE_RANGE;
+    in_range(
+        text,
+        *range.start(),
+        *range.end(),
+        &format!(
+            "an integer number of pixels in {}..={}",
+            range.start(),
+            range.end()
+        ),
+    )
 }
 
 fn parse_steps(text: &str) -> Result<usize, String> {

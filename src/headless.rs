@@ -3,9 +3,12 @@
 use crate::cli::Cli;
 use crate::curve::Curve;
 use crate::episode::Episode;
-use crate::output::Target;
+use crate::figure::Window;
+use crate::output::{self, Target};
 use crate::params::Params;
 use crate::report;
+use crate::svg;
+use crate::theme::Theme;
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
@@ -26,4 +29,41 @@ pub fn json(cli: &Cli, params: &Params, target: &str) -> Result<(), String> {
         .map_err(|e| format!("--json: cannot encode: {e}"))?;
     text.push('\n');
     target.write("json", text.as_bytes())
+}
+
+/// The theme an exported figure uses when `--theme` is not given: made for paper.
+pub const EXPORT_THEME: &str = "light";
+
+/// `--export` (and `--json` beside it): the path, the folder and the theme are checked
+/// before the computation starts; the figure is written atomically.
+pub fn export(cli: &Cli, params: &Params) -> Result<(), String> {
+    let Some(path) = &cli.export else {
+        return Ok(());
+    };
+    output::check_file("export", path, Some("svg"))?;
+    output::check_writable("export", path)?;
+    let json = cli
+        .json
+        .as_deref()
+        .map(|t| Target::parse("json", t, None))
+        .transpose()?;
+    let theme = Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))?;
+    let (episode, curve) = run_episode(params, cli.steps)?;
+    let figure = svg::render(
+        params,
+        &episode,
+        &curve,
+        Window::default(),
+        &theme,
+        cli.width,
+        cli.height,
+    )
+    .map_err(|e| format!("--export {}: {e}", path.display()))?;
+    if let Some(target) = json {
+        let mut text = serde_json::to_string(&report::json(params, &episode, &curve))
+            .map_err(|e| format!("--json: cannot encode: {e}"))?;
+        text.push('\n');
+        target.write("json", text.as_bytes())?;
+    }
+    output::write_atomic("export", path, figure.as_bytes())
 }
