@@ -13,9 +13,14 @@ fn main() {
     let start = Instant::now();
     let mut lengths = Vec::new();
     for seed in 0..20 {
-        let params = Params { seed, ..base.clone() };
+        let params = Params {
+            seed,
+            ..base.clone()
+        };
         let mut episode = Episode::new(params.model(), params.initial_state());
-        episode.run(params.controller().as_mut(), usize::MAX).expect("episode");
+        episode
+            .run(params.controller().as_mut(), usize::MAX)
+            .expect("episode");
         lengths.push(episode.steps());
     }
     let ms = start.elapsed().as_secs_f64() * 1e3 / lengths.iter().sum::<usize>() as f64;

@@ -838,7 +838,9 @@ fn faber_sup_norm_distance_shrinks_for_a_continuous_function() {
     let distances: Vec<f64> = (1..=12)
         .map(|order| {
             let coarse = Faber::from_nodes(&nodes(order));
-            grid.iter().map(|&l| (coarse.eval(l) - fine.eval(l)).abs()).fold(0.0, f64::max)
+            grid.iter()
+                .map(|&l| (coarse.eval(l) - fine.eval(l)).abs())
+                .fold(0.0, f64::max)
         })
         .collect();
     for pair in distances.windows(2).skip(3) {
