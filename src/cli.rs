@@ -2,6 +2,7 @@
 
 use crate::cartpole::State;
 use crate::control::Optimizer;
+use crate::paper::FigureName;
 use crate::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
 };
@@ -67,6 +68,10 @@ pub struct Cli {
     /// Headless: write the figure as SVG and exit.
     #[arg(long, value_name = "FILE.svg")]
     pub export: Option<PathBuf>,
+    /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
+    /// (selfsim, spectrum), with its parameters as defaults; with --export, written as SVG.
+    #[arg(long, value_name = "NAME", value_parser = parse_figure)]
+    pub figure: Option<FigureName>,
     /// Headless: write the data as JSON ("-" for stdout) and exit.
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<String>,
@@ -81,7 +86,12 @@ pub struct Cli {
 impl Cli {
     /// The preset's parameters with every given flag on top, validated.
     pub fn params(&self) -> Result<Params, ParamError> {
-        let base = self.preset.unwrap_or(Preset::ApproxPaper).params();
+        // a figure brings the paper's parameters for it; an explicit preset replaces them
+        let base = match (self.preset, self.figure) {
+            (Some(preset), _) => preset.params(),
+            (None, Some(figure)) => figure.defaults(),
+            (None, None) => Preset::ApproxPaper.params(),
+        };
         let params = Params {
             preset: base.preset,
             cost: self.cost.unwrap_or(base.cost),
@@ -176,6 +186,10 @@ fn parse_preset(text: &str) -> Result<Preset, String> {
             ("exact-paper", Preset::ExactPaper),
         ],
     )
+}
+
+fn parse_figure(text: &str) -> Result<FigureName, String> {
+    FigureName::parse(text)
 }
 
 fn parse_cost(text: &str) -> Result<CostKind, String> {

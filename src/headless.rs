@@ -5,6 +5,7 @@ use crate::curve::Curve;
 use crate::episode::Episode;
 use crate::figure::Window;
 use crate::output::{self, Target};
+use crate::paper::{self, FigureName};
 use crate::params::Params;
 use crate::report;
 use crate::svg;
@@ -33,6 +34,29 @@ pub fn json(cli: &Cli, params: &Params, target: &str) -> Result<(), String> {
 
 /// The theme an exported figure uses when `--theme` is not given: made for paper.
 pub const EXPORT_THEME: &str = "light";
+
+/// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG. `--steps` (when
+/// not given) takes the figure's own default.
+pub fn figure(cli: &Cli, params: &Params, name: FigureName) -> Result<(), String> {
+    let Some(path) = &cli.export else {
+        return Err(format!(
+            "--figure {}: expected --export FILE.svg beside it",
+            name.name()
+        ));
+    };
+    output::check_file("export", path, Some("svg"))?;
+    output::check_writable("export", path)?;
+    let theme = Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))?;
+    let steps = if cli.steps == 0 {
+        name.default_steps()
+    } else {
+        cli.steps
+    };
+    let sheet = paper::build(name, params, steps)?;
+    let svg = svg::render_sheet(&sheet, &theme, cli.width, cli.height)
+        .map_err(|e| format!("--export {}: {e}", path.display()))?;
+    output::write_atomic("export", path, svg.as_bytes())
+}
 
 /// `--export` (and `--json` beside it): the path, the folder and the theme are checked
 /// before the computation starts; the figure is written atomically.

@@ -28,6 +28,9 @@ fn run() -> Result<(), String> {
         Err(e) => return Err(one_line(&e)),
     };
     let params = cli.params().map_err(|e| e.to_string())?;
+    if let Some(name) = cli.figure {
+        return headless::figure(&cli, &params, name);
+    }
     if cli.export.is_some() {
         return headless::export(&cli, &params);
     }

@@ -370,15 +370,13 @@ fn episodes(params: &Params, steps: usize) -> Result<Sheet, String> {
                 .collect::<Vec<_>>()
         };
         sheet_panels.push(step_panel(
-            format!("{name} controller: state trajectory"),
+            format!("{name} controller: x and θ"),
             "state",
             vec![
                 Series::new("x", Role::Position, Kind::Line, col(0)),
-                Series::new("ẋ", Role::Velocity, Kind::Line, col(1)),
                 Series::new("θ", Role::Angle, Kind::Line, col(2)),
-                Series::new("θ̇", Role::AngularVelocity, Kind::Line, col(3)),
             ],
-            longest,
+            states.len().saturating_sub(1),
         ));
     }
     let x0 = params.initial_state();
@@ -457,8 +455,8 @@ impl SelfSimilarity {
     pub fn panel(&self) -> Panel {
         panel(
             format!(
-                "Theorem 2 at N = {}: φ_N = {:.6}, ψ_N = {:.4}, max |difference| = {:.2e}",
-                self.steps, self.phi, self.psi, self.max_difference
+                "S(·, x_N) and x_0's window rescaled: max |Δ| = {:.1e}",
+                self.max_difference
             ),
             "S(l, x_N)",
             vec![
@@ -491,17 +489,14 @@ fn selfsim(params: &Params, steps: usize) -> Result<Sheet, String> {
     let values = model.node_values(&episode.initial, params.order);
     let width = (-(sim.steps as f64)).exp2();
     let mut whole = panel(
-        format!(
-            "S(l, x_0), x_0 = {}: the window [φ_N, φ_N + 2^-N]",
-            fmt_state(&episode.initial)
-        ),
+        "S(·, x_0) and the window [φ_N, φ_N + 2^-N]".to_string(),
         "S(l, x_0)",
         vec![node_line("S(l, x_0)", Role::Faber, &values)],
     );
     let [lo, hi] = whole.y.bounds;
-    for edge in [sim.phi, sim.phi + width] {
+    for (name, edge) in [("window", sim.phi), ("", sim.phi + width)] {
         whole.series.push(Series::new(
-            "window",
+            name,
             Role::Cursor,
             Kind::Line,
             vec![[edge, lo], [edge, hi]],
@@ -509,8 +504,11 @@ fn selfsim(params: &Params, steps: usize) -> Result<Sheet, String> {
     }
     Ok(Sheet {
         title: format!(
-            "Self-similarity (Theorem 2) after {} steps · {} · γ {} · H {}",
+            "Theorem 2 after N = {} steps: φ_N = {:.6}, ψ_N = {:.4} · x_0 = {} · {} · γ {} · H {}",
             sim.steps,
+            sim.phi,
+            sim.psi,
+            fmt_state(&episode.initial),
             cost_label(params),
             params.gamma,
             params.horizon

@@ -11,6 +11,7 @@ use crate::cartpole::X_LIMIT;
 use crate::curve::Curve;
 use crate::episode::Episode;
 use crate::figure::{self, Kind, Panel, Role, Series, Window};
+use crate::paper::Sheet;
 use crate::params::{ControllerKind, Params};
 use crate::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
@@ -32,13 +33,7 @@ pub fn render(
     width: u32,
     height: u32,
 ) -> Result<String, String> {
-    if !SIZE_RANGE.contains(&width) || !SIZE_RANGE.contains(&height) {
-        return Err(format!(
-            "figure size {width}x{height}: expected each side in {}..={}",
-            SIZE_RANGE.start(),
-            SIZE_RANGE.end()
-        ));
-    }
+    check_size(width, height)?;
     let score = figure::score_panel(params, curve, window, None);
     let [position, angle] = figure::trajectory_panels(episode, false);
     let drawing = figure::cartpole_drawing(&episode.state);
@@ -61,6 +56,70 @@ pub fn render(
             .map_err(|e| format!("cannot draw the figure: {e}"))?;
     }
     Ok(out)
+}
+
+/// A sheet of panels (the paper's figures) as an SVG document: its title, then the panels
+/// in a grid of `sheet.columns`; when they do not fill the grid, the first spans a row.
+pub fn render_sheet(
+    sheet: &Sheet,
+    theme: &Theme,
+    width: u32,
+    height: u32,
+) -> Result<String, String> {
+    check_size(width, height)?;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+        let style = Style::new(theme, width, height);
+        draw_sheet(&root, &style, sheet).map_err(|e| format!("cannot draw the figure: {e}"))?;
+        root.present()
+            .map_err(|e| format!("cannot draw the figure: {e}"))?;
+    }
+    Ok(out)
+}
+
+fn check_size(width: u32, height: u32) -> Result<(), String> {
+    if !SIZE_RANGE.contains(&width) || !SIZE_RANGE.contains(&height) {
+        return Err(format!(
+            "figure size {width}x{height}: expected each side in {}..={}",
+            SIZE_RANGE.start(),
+            SIZE_RANGE.end()
+        ));
+    }
+    Ok(())
+}
+
+fn draw_sheet(root: &Area, style: &Style, sheet: &Sheet) -> DrawResult {
+    root.fill(&style.rgb(style.theme.background))?;
+    let (width, _) = root.dim_in_pixel();
+    let pad = style.px(22.0);
+    let items: Vec<String> = sheet.title.split(" · ").map(str::to_string).collect();
+    let lines = wrap(&items, 18.0 * style.text, width as i32 - 2 * pad);
+    let line_height = style.tx(26.0);
+    for (i, line) in lines.iter().enumerate() {
+        root.draw_text(
+            line,
+            &style.bold(18.0, style.fg()),
+            (pad, style.tx(16.0) + i as i32 * line_height),
+        )?;
+    }
+    let header = style.tx(24.0) + lines.len() as i32 * line_height;
+    let body = root.margin(header, pad / 2, pad / 2, pad / 2);
+    let columns = sheet.columns.max(1);
+    let count = sheet.panels.len();
+    let spanning = usize::from(count % columns != 0 && count > 1);
+    let rows = spanning + (count - spanning).div_ceil(columns);
+    let row_areas = body.split_evenly((rows.max(1), 1));
+    let mut panels = sheet.panels.iter();
+    for (row, area) in row_areas.iter().enumerate() {
+        let cells = if row < spanning { 1 } else { columns };
+        for cell in area.split_evenly((1, cells)) {
+            if let Some(panel) = panels.next() {
+                draw_panel(&cell, style, panel, cells == 1)?;
+            }
+        }
+    }
+    Ok(())
 }
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
@@ -354,11 +413,11 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         .set_all_tick_mark_size(style.tx(5.0))
         .draw()?;
 
-    for series in &panel.series {
+    for (index, series) in panel.series.iter().enumerate() {
         if series.points.is_empty() {
             continue;
         }
-        let color = style.role(series.role);
+        let color = shade(style, panel, index);
         let points = series.points.iter().map(|p| (p[0], p[1]));
         match series.kind {
             Kind::Line if series.role == Role::Limit => {
@@ -394,6 +453,28 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         }
     }
     Ok(())
+}
+
+/// A series' colour; when several series of a panel share a role (a sheet's partial sums,
+/// say), the earlier ones fade towards the background so each stays distinguishable.
+fn shade(style: &Style, panel: &Panel, index: usize) -> RGBColor {
+    let role = panel.series[index].role;
+    let color = style.role(role);
+    let same: Vec<usize> = (0..panel.series.len())
+        .filter(|&i| panel.series[i].role == role)
+        .collect();
+    if role == Role::Limit || same.len() < 2 {
+        return color;
+    }
+    let rank = same.iter().position(|&i| i == index).unwrap_or(0) as f64;
+    let weight = 0.3 + 0.7 * (rank + 1.0) / same.len() as f64;
+    let background = style.rgb(style.theme.background);
+    let mix = |c: u8, b: u8| (c as f64 * weight + b as f64 * (1.0 - weight)).round() as u8;
+    RGBColor(
+        mix(color.0, background.0),
+        mix(color.1, background.1),
+        mix(color.2, background.2),
+    )
 }
 
 type Chart<'a, 'b> = ChartContext<
