@@ -346,3 +346,37 @@ pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
         terminated: crate::cartpole::CartPole.terminated(state),
     }
 }
+
+/// A line of many points reduced to what `buckets` columns across `bounds` can show: per
+/// column its first, lowest, highest and last point, in order. The drawn picture (the
+/// fractal's envelope included) is the same; its cost no longer grows with the order.
+pub fn envelope(points: &[[f64; 2]], [lo, hi]: [f64; 2], buckets: usize) -> Vec<[f64; 2]> {
+    if points.len() <= buckets.saturating_mul(4) || hi <= lo {
+        return points.to_vec();
+    }
+    let column = |x: f64| (((x - lo) / (hi - lo)) * (buckets - 1) as f64).round() as i64;
+    let mut out = Vec::with_capacity(buckets * 4);
+    let mut i = 0;
+    while i < points.len() {
+        let c = column(points[i][0]);
+        let (mut j, mut min, mut max) = (i, i, i);
+        while j < points.len() && column(points[j][0]) == c {
+            if points[j][1] < points[min][1] {
+                min = j;
+            }
+            if points[j][1] > points[max][1] {
+                max = j;
+            }
+            j += 1;
+        }
+        let mut keep = [i, min, max, j - 1];
+        keep.sort_unstable();
+        for (n, &k) in keep.iter().enumerate() {
+            if n == 0 || k != keep[n - 1] {
+                out.push(points[k]);
+            }
+        }
+        i = j;
+    }
+    out
+}

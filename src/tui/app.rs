@@ -146,6 +146,8 @@ impl ChartMarker {
 pub struct Fine {
     pub order: u32,
     pub nodes: Vec<[f64; 2]>,
+    /// The nodes reduced for the screen (figure::envelope).
+    pub display: Vec<[f64; 2]>,
 }
 
 /// The deepest level the zoom computes (l = k / 2^level stays exact in an f64).
@@ -162,6 +164,8 @@ pub struct App {
     controller: Option<Box<dyn Controller>>,
     /// The latest curve and the parameters it was computed with.
     pub curve: Option<(Curve, Params)>,
+    /// The same curve for the screen: nodes reduced to their envelope, no coefficients.
+    pub display: Option<Curve>,
     pub curve_time: Option<Duration>,
     /// Zoom depth: the window is 2^-zoom wide.
     pub zoom: u32,
@@ -232,6 +236,7 @@ impl App {
             episode,
             controller,
             curve: None,
+            display: None,
             curve_time: None,
             zoom: 0,
             window: Window::default(),
@@ -370,11 +375,25 @@ impl App {
     /// Applies every outcome that is ready; true if anything changed on screen.
     pub fn poll(&mut self) -> bool {
         let mut changed = false;
-        while let Some(outcome) = self.worker.try_recv() {
-            self.apply(outcome);
-            changed = true;
+        loop {
+            match self.worker.try_recv() {
+                Ok(Some(outcome)) => {
+                    self.apply(outcome);
+                    changed = true;
+                }
+                Ok(None) => return changed,
+                Err(e) => {
+                    // nothing more will come back: say so once instead of spinning forever
+                    if self.busy() {
+                        self.pending = [0; 3];
+                        self.running = false;
+                        self.complain(e);
+                        return true;
+                    }
+                    return changed;
+                }
+            }
         }
-        changed
     }
 
     /// Blocks until no work is in flight, applying each outcome (tests, `--script`).
@@ -408,8 +427,9 @@ impl App {
                 result,
                 elapsed,
             } if generation == current => match result {
-                Ok(curve) => {
+                Ok((curve, display)) => {
                     self.curve = Some((curve, *params));
+                    self.display = Some(display);
                     self.curve_time = Some(elapsed);
                 }
                 Err(e) => self.complain(format!("curve: {e}")),
@@ -418,9 +438,14 @@ impl App {
                 generation,
                 order,
                 nodes,
+                display,
                 elapsed,
             } if generation == current => {
-                self.fine = Some(Fine { order, nodes });
+                self.fine = Some(Fine {
+                    order,
+                    nodes,
+                    display,
+                });
                 self.fine_time = Some(elapsed);
             }
             Outcome::Decision {

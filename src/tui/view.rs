@@ -277,6 +277,18 @@ pub fn dyadic_ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
     }
 }
 
+/// Bounds with room to read: a (nearly) flat range, e.g. S = 0 everywhere at a terminated
+/// state, gets a unit either side instead of ticks in the tenth decimal.
+fn readable(bounds: [f64; 2]) -> [f64; 2] {
+    let [lo, hi] = bounds;
+    let mid = (lo + hi) / 2.0;
+    if hi - lo < 1e-9 * mid.abs().max(1.0) {
+        [mid - 1.0, mid + 1.0]
+    } else {
+        bounds
+    }
+}
+
 /// How a plot's axis is drawn: its bounds and its labelled ticks.
 struct AxisSpec {
     bounds: [f64; 2],
@@ -423,17 +435,29 @@ fn datasets<'a>(
         .collect()
 }
 
-fn points(series: &[Series]) -> Vec<Vec<(f64, f64)>> {
+/// The points to hand the chart: lines with far more points than the plot has dots keep
+/// their envelope (figure::envelope), so a frame costs the same at any order.
+fn points(series: &[Series], x_bounds: [f64; 2], columns: u16) -> Vec<Vec<(f64, f64)>> {
+    let dots = usize::from(columns.max(1)) * 2;
     series
         .iter()
-        .map(|s| s.points.iter().map(|p| (p[0], p[1])).collect())
+        .map(|s| {
+            let reduced;
+            let points = if s.kind == Kind::Line {
+                reduced = figure::envelope(&s.points, x_bounds, dots);
+                &reduced
+            } else {
+                &s.points
+            };
+            points.iter().map(|p| (p[0], p[1])).collect()
+        })
         .collect()
 }
 
 // ---- panels --------------------------------------------------------------------------
 
 fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
-    let Some((curve, params)) = &app.curve else {
+    let (Some(curve), Some((_, params))) = (&app.display, &app.curve) else {
         let block = palette.block(Line::styled(" Score-life S(l, x) ", palette.highlight()));
         let inner = block.inner(area);
         frame.render_widget(block, area);
@@ -445,8 +469,9 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         );
         return;
     };
-    let fine = app.fine.as_ref().map(|f| f.nodes.as_slice());
+    let fine = app.fine.as_ref().map(|f| f.display.as_slice());
     let mut panel = figure::score_panel(params, curve, app.window, fine);
+    panel.y.bounds = readable(panel.y.bounds);
     let mut title = vec![Span::styled(
         format!(" Score-life {} ", panel.title.replace("  ", " ")),
         palette.highlight(),
@@ -489,7 +514,7 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         bounds: panel.y.bounds,
         ticks: ticks(panel.y.bounds, (chart_area.height as usize / 3).clamp(2, 8)),
     };
-    let data = points(&panel.series);
+    let data = points(&panel.series, panel.x.bounds, chart_area.width);
     plot(
         frame,
         chart_area,
@@ -708,11 +733,12 @@ fn trajectory(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel
         bounds: x_bounds,
         ticks: ticks(x_bounds, (inner.width as usize / 10).clamp(2, 11)),
     };
+    let y_bounds = readable(panel.y.bounds);
     let y = AxisSpec {
-        bounds: panel.y.bounds,
-        ticks: ticks(panel.y.bounds, (inner.height as usize / 2).clamp(2, 5)),
+        bounds: y_bounds,
+        ticks: ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
     };
-    let data = points(&series);
+    let data = points(&series, x_bounds, inner.width);
     plot(frame, inner, datasets(&series, &data, app, palette), &x, &y, palette);
 }
 

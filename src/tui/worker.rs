@@ -8,10 +8,33 @@ use crate::cartpole::State;
 use crate::control::{Controller, Decision};
 use crate::curve::Curve;
 use crate::params::Params;
+use crate::faber::Faber;
+use crate::figure::envelope;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
+
+/// Columns the screen copy of a curve keeps (per column 4 points at most): several times
+/// the dots of the widest chart.
+pub const DISPLAY_COLUMNS: usize = 2048;
+
+/// The curve as the screen needs it: its nodes reduced to their envelope, the small parts
+/// (state, minimum, fit, samples) copied, the Faber coefficients left out.
+fn screen_copy(curve: &Curve) -> Curve {
+    Curve {
+        state: curve.state,
+        nodes: envelope(&curve.nodes, [0.0, 1.0], DISPLAY_COLUMNS),
+        faber: Faber {
+            a0: curve.faber.a0,
+            a1: curve.faber.a1,
+            levels: Vec::new(),
+        },
+        exact_min: curve.exact_min,
+        poly: curve.poly.clone(),
+        samples: curve.samples.clone(),
+    }
+}
 
 /// The kinds of work; each has its own generation counter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,16 +87,20 @@ impl Job {
 }
 
 pub enum Outcome {
+    /// The curve, and a copy for the screen whose nodes are reduced to their envelope (and
+    /// without Faber coefficients), so the UI thread never walks millions of nodes.
     Curve {
         generation: u64,
         params: Box<Params>,
-        result: Result<Curve, String>,
+        result: Result<(Curve, Curve), String>,
         elapsed: Duration,
     },
     Fine {
         generation: u64,
         order: u32,
         nodes: Vec<[f64; 2]>,
+        /// The nodes reduced to their envelope for the screen.
+        display: Vec<[f64; 2]>,
         elapsed: Duration,
     },
     Decision {
@@ -134,11 +161,12 @@ impl Worker {
         }
     }
 
-    /// An outcome if one is ready.
-    pub fn try_recv(&self) -> Option<Outcome> {
+    /// An outcome if one is ready; Err when the worker has died.
+    pub fn try_recv(&self) -> Result<Option<Outcome>, String> {
         match self.outcomes.try_recv() {
-            Ok(outcome) => Some(outcome),
-            Err(TryRecvError::Empty | TryRecvError::Disconnected) => None,
+            Ok(outcome) => Ok(Some(outcome)),
+            Err(TryRecvError::Empty) => Ok(None),
+            Err(TryRecvError::Disconnected) => Err("the worker thread stopped".into()),
         }
     }
 
@@ -200,7 +228,12 @@ pub fn run(job: Job) -> Outcome {
             params,
             state,
         } => {
-            let result = Curve::compute(&params, &state).map_err(|e| e.to_string());
+            let result = Curve::compute(&params, &state)
+                .map(|curve| {
+                    let display = screen_copy(&curve);
+                    (curve, display)
+                })
+                .map_err(|e| e.to_string());
             Outcome::Curve {
                 generation,
                 params,
@@ -219,10 +252,16 @@ pub fn run(job: Job) -> Outcome {
             let nodes = params
                 .model()
                 .node_values_between(&state, order, first, last);
+            let window = [
+                first as f64 * (-f64::from(order)).exp2(),
+                last as f64 * (-f64::from(order)).exp2(),
+            ];
+            let display = envelope(&nodes, window, DISPLAY_COLUMNS);
             Outcome::Fine {
                 generation,
                 order,
                 nodes,
+                display,
                 elapsed: start.elapsed(),
             }
         }
