@@ -15,7 +15,11 @@ use std::time::{Duration, Instant};
 fn ready_app(order: u32) -> App {
     let mut params = Preset::ApproxPaper.params();
     params.order = order;
-    let mut app = App::new(params, Theme::builtin("default").unwrap(), Options::default());
+    let mut app = App::new(
+        params,
+        Theme::builtin("default").unwrap(),
+        Options::default(),
+    );
     app.wait_idle();
     for _ in 0..20 {
         app.update(Action::Step);
@@ -31,7 +35,9 @@ fn render(c: &mut Criterion) {
         let mut terminal = Terminal::new(TestBackend::new(200, 60)).unwrap();
         group.bench_function(format!("frame_200x60_order{order}"), |b| {
             b.iter(|| {
-                terminal.draw(|frame| view::render(black_box(&app), frame)).unwrap();
+                terminal
+                    .draw(|frame| view::render(black_box(&app), frame))
+                    .unwrap();
             })
         });
     }
@@ -46,7 +52,11 @@ fn key_during_work(c: &mut Criterion) {
     let keep_busy = |app: &mut App| {
         if !app.busy() {
             // alternate between two heavy orders so each press asks for new work
-            let action = if app.params.order >= 20 { Action::OrderDown } else { Action::OrderUp };
+            let action = if app.params.order >= 20 {
+                Action::OrderDown
+            } else {
+                Action::OrderUp
+            };
             while app.params.order < 19 {
                 app.update(Action::OrderUp);
             }
@@ -59,7 +69,11 @@ fn key_during_work(c: &mut Criterion) {
             let mut total = Duration::ZERO;
             for i in 0..iters {
                 keep_busy(&mut app);
-                let action = if i % 2 == 0 { Action::CursorRight } else { Action::CursorLeft };
+                let action = if i % 2 == 0 {
+                    Action::CursorRight
+                } else {
+                    Action::CursorLeft
+                };
                 let start = Instant::now();
                 app.update(action);
                 app.poll();

@@ -57,7 +57,10 @@ fn help_overlay() {
 #[test]
 fn approx_after_steps() {
     let mut app = app(small(Preset::ApproxPaper));
-    press(&mut app, &[Action::Step, Action::Step, Action::Step, Action::Step]);
+    press(
+        &mut app,
+        &[Action::Step, Action::Step, Action::Step, Action::Step],
+    );
     assert_eq!(app.episode.steps(), 4);
     insta::assert_snapshot!(screen(&app, 120, 40));
 }
@@ -66,7 +69,10 @@ fn approx_after_steps() {
 fn exact_after_steps() {
     let mut app = app(small(Preset::ExactPaper));
     assert_eq!(app.params.controller, ControllerKind::Exact);
-    press(&mut app, &[Action::Step, Action::Step, Action::Step, Action::Step]);
+    press(
+        &mut app,
+        &[Action::Step, Action::Step, Action::Step, Action::Step],
+    );
     assert_eq!(app.episode.steps(), 4);
     insta::assert_snapshot!(screen(&app, 120, 40));
 }
@@ -84,7 +90,10 @@ fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
     press(&mut app, &[Action::GammaDown]);
     assert!((app.params.gamma - 0.75).abs() < 1e-12);
     let (curve, used) = app.curve.clone().unwrap();
-    assert!((used.gamma - 0.75).abs() < 1e-12, "curve computed with the new gamma");
+    assert!(
+        (used.gamma - 0.75).abs() < 1e-12,
+        "curve computed with the new gamma"
+    );
     assert_ne!(curve.nodes, before.nodes);
     // the same curve the engine gives for those parameters
     let expected = scorelife::curve::Curve::compute(&app.params, &app.episode.state).unwrap();
@@ -96,7 +105,10 @@ fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
 #[test]
 fn degree_order_horizon_keys() {
     let mut app = app(small(Preset::ApproxPaper));
-    press(&mut app, &[Action::DegreeUp, Action::OrderDown, Action::HorizonUp]);
+    press(
+        &mut app,
+        &[Action::DegreeUp, Action::OrderDown, Action::HorizonUp],
+    );
     assert_eq!(app.params.degree, 3);
     assert_eq!(app.params.order, 6);
     assert_eq!(app.params.horizon, 70);
@@ -123,9 +135,15 @@ fn limits_are_refused_with_a_reason() {
 fn selected_parameter_changes_with_plus_minus() {
     let mut app = app(small(Preset::ApproxPaper));
     // preset, cost, gamma
-    press(&mut app, &[Action::SelectNext, Action::SelectNext, Action::Increase]);
+    press(
+        &mut app,
+        &[Action::SelectNext, Action::SelectNext, Action::Increase],
+    );
     assert!((app.params.gamma - 0.85).abs() < 1e-12);
-    press(&mut app, &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev]);
+    press(
+        &mut app,
+        &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev],
+    );
     assert_eq!(app.selected, 10);
     press(&mut app, &[Action::Increase]);
     assert_eq!(app.params.seed, 1);
@@ -177,7 +195,11 @@ fn run_pause_steps_on_ticks() {
 
 #[test]
 fn a_superseded_result_is_dropped() {
-    let mut app = App::new(small(Preset::ApproxPaper), Theme::builtin("default").unwrap(), OPTIONS);
+    let mut app = App::new(
+        small(Preset::ApproxPaper),
+        Theme::builtin("default").unwrap(),
+        OPTIONS,
+    );
     // three changes before anything comes back: only the last curve may be drawn
     app.update(Action::GammaDown);
     app.update(Action::GammaDown);
@@ -229,7 +251,10 @@ fn cursor_shows_l_digits_and_value() {
     // 0.5 + 16/64 = 0.75: digits 1, 1, 0, 0...
     press(&mut app, &[Action::CursorRight; 16]);
     assert_eq!(app.cursor, 0.75);
-    assert_eq!(scorelife::tui::app::actions(&app.cursor_digits()[..4]), "RRLL");
+    assert_eq!(
+        scorelife::tui::app::actions(&app.cursor_digits()[..4]),
+        "RRLL"
+    );
     let (value, order) = app.cursor_value().unwrap();
     assert_eq!(order, 7);
     let (curve, _) = app.curve.as_ref().unwrap();
@@ -279,7 +304,8 @@ fn light_theme_and_no_color_render() {
 
 #[test]
 fn keymap_doc_is_current() {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();
     assert!(
         doc.contains(&scorelife::tui::keymap::markdown()),
         "docs/keys.md is out of date: regenerate it from keymap::markdown()"
@@ -294,13 +320,22 @@ fn event_loop_runs_on_a_test_backend() {
     struct Script(Vec<Event>);
     impl Events for Script {
         fn next(&mut self, _: Duration) -> Result<Option<Event>, String> {
-            Ok(if self.0.is_empty() { None } else { Some(self.0.remove(0)) })
+            Ok(if self.0.is_empty() {
+                None
+            } else {
+                Some(self.0.remove(0))
+            })
         }
     }
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     let mut app = app(small(Preset::ApproxPaper));
     let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
-    let mut events = Script(vec![key('?'), Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE)), key('g'), key('q')]);
+    let mut events = Script(vec![
+        key('?'),
+        Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE)),
+        key('g'),
+        key('q'),
+    ]);
     event_loop(&mut terminal, &mut app, &mut events).unwrap();
     assert!(app.quit);
     assert!(!app.help, "Esc closed the help first");

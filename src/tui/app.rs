@@ -79,10 +79,9 @@ impl Param {
             Param::Preset => params.preset.name().into(),
             Param::Cost => match params.cost {
                 CostKind::Alive => "alive".into(),
-                CostKind::Quadratic => format!(
-                    "quadratic q={}",
-                    params.q.map(|v| v.to_string()).join(",")
-                ),
+                CostKind::Quadratic => {
+                    format!("quadratic q={}", params.q.map(|v| v.to_string()).join(","))
+                }
             },
             Param::Gamma => format!("{}", params.gamma),
             Param::Horizon => params.horizon.to_string(),
@@ -427,7 +426,8 @@ impl App {
                 result,
                 elapsed,
             } if generation == current => match result {
-                Ok((curve, display)) => {
+                Ok(pair) => {
+                    let (curve, display) = *pair;
                     self.curve = Some((curve, *params));
                     self.display = Some(display);
                     self.curve_time = Some(elapsed);

@@ -107,10 +107,26 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
     bind(&[Char('?')], Action::Help, "show or hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
-    bind(&[Char('r')], Action::RunPause, "run / pause continuous stepping"),
-    bind(&[Char('R')], Action::Reset, "reset the episode to its initial state"),
-    bind(&[Char('c')], Action::SwitchController, "switch controller (approx, exact)"),
-    bind(&[Char('o')], Action::SwitchOptimizer, "switch optimizer (global, paper)"),
+    bind(
+        &[Char('r')],
+        Action::RunPause,
+        "run / pause continuous stepping",
+    ),
+    bind(
+        &[Char('R')],
+        Action::Reset,
+        "reset the episode to its initial state",
+    ),
+    bind(
+        &[Char('c')],
+        Action::SwitchController,
+        "switch controller (approx, exact)",
+    ),
+    bind(
+        &[Char('o')],
+        Action::SwitchOptimizer,
+        "switch optimizer (global, paper)",
+    ),
     bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),
     bind(&[Char('G')], Action::GammaUp, "gamma + 0.05"),
     bind(&[Char('d')], Action::DegreeDown, "polynomial degree - 1"),
@@ -119,18 +135,54 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('N')], Action::OrderUp, "Faber–Schauder order + 1"),
     bind(&[Char('h')], Action::HorizonDown, "horizon - 10"),
     bind(&[Char('H')], Action::HorizonUp, "horizon + 10"),
-    bind(&[Key::Up], Action::SelectPrev, "select the previous parameter"),
-    bind(&[Key::Down], Action::SelectNext, "select the next parameter"),
-    bind(&[Char('+')], Action::Increase, "increase the selected parameter"),
-    bind(&[Char('-')], Action::Decrease, "decrease the selected parameter"),
+    bind(
+        &[Key::Up],
+        Action::SelectPrev,
+        "select the previous parameter",
+    ),
+    bind(
+        &[Key::Down],
+        Action::SelectNext,
+        "select the next parameter",
+    ),
+    bind(
+        &[Char('+')],
+        Action::Increase,
+        "increase the selected parameter",
+    ),
+    bind(
+        &[Char('-')],
+        Action::Decrease,
+        "decrease the selected parameter",
+    ),
     bind(&[Key::Left], Action::CursorLeft, "move the l cursor left"),
-    bind(&[Key::Right], Action::CursorRight, "move the l cursor right"),
-    bind(&[Char('z')], Action::ZoomIn, "zoom in around the cursor (finer nodes)"),
+    bind(
+        &[Key::Right],
+        Action::CursorRight,
+        "move the l cursor right",
+    ),
+    bind(
+        &[Char('z')],
+        Action::ZoomIn,
+        "zoom in around the cursor (finer nodes)",
+    ),
     bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
-    bind(&[Char('p')], Action::NextPreset, "next preset (resets the episode)"),
+    bind(
+        &[Char('p')],
+        Action::NextPreset,
+        "next preset (resets the episode)",
+    ),
     bind(&[Char('t')], Action::NextTheme, "next theme"),
-    bind(&[Char('m')], Action::NextMarker, "chart marker: braille, dot, half-block"),
-    bind(&[Char('e')], Action::Export, "export the current view as SVG"),
+    bind(
+        &[Char('m')],
+        Action::NextMarker,
+        "chart marker: braille, dot, half-block",
+    ),
+    bind(
+        &[Char('e')],
+        Action::Export,
+        "export the current view as SVG",
+    ),
 ];
 
 /// The action of a key press (releases and repeats of other kinds are ignored).
@@ -163,7 +215,11 @@ pub fn markdown() -> String {
             .iter()
             .map(|k| format!("`{}`", k.label()))
             .collect();
-        text.push_str(&format!("| {} | {} |\n", keys.join(" "), binding.description));
+        text.push_str(&format!(
+            "| {} | {} |\n",
+            keys.join(" "),
+            binding.description
+        ));
     }
     text
 }
@@ -189,7 +245,10 @@ mod tests {
     fn keys_resolve() {
         let none = KeyModifiers::NONE;
         let shift = KeyModifiers::SHIFT;
-        assert_eq!(action_for(&press(KeyCode::Char('q'), none)), Some(Action::Quit));
+        assert_eq!(
+            action_for(&press(KeyCode::Char('q'), none)),
+            Some(Action::Quit)
+        );
         assert_eq!(
             action_for(&press(KeyCode::Char('c'), KeyModifiers::CONTROL)),
             Some(Action::Quit)
@@ -198,12 +257,27 @@ mod tests {
             action_for(&press(KeyCode::Char('c'), none)),
             Some(Action::SwitchController)
         );
-        assert_eq!(action_for(&press(KeyCode::Char('G'), shift)), Some(Action::GammaUp));
-        assert_eq!(action_for(&press(KeyCode::Char('g'), none)), Some(Action::GammaDown));
-        assert_eq!(action_for(&press(KeyCode::Char('R'), shift)), Some(Action::Reset));
-        assert_eq!(action_for(&press(KeyCode::Char(' '), none)), Some(Action::Step));
+        assert_eq!(
+            action_for(&press(KeyCode::Char('G'), shift)),
+            Some(Action::GammaUp)
+        );
+        assert_eq!(
+            action_for(&press(KeyCode::Char('g'), none)),
+            Some(Action::GammaDown)
+        );
+        assert_eq!(
+            action_for(&press(KeyCode::Char('R'), shift)),
+            Some(Action::Reset)
+        );
+        assert_eq!(
+            action_for(&press(KeyCode::Char(' '), none)),
+            Some(Action::Step)
+        );
         assert_eq!(action_for(&press(KeyCode::Esc, none)), Some(Action::Quit));
-        assert_eq!(action_for(&press(KeyCode::Char('+'), shift)), Some(Action::Increase));
+        assert_eq!(
+            action_for(&press(KeyCode::Char('+'), shift)),
+            Some(Action::Increase)
+        );
         assert_eq!(action_for(&press(KeyCode::Char('x'), none)), None);
     }
 }

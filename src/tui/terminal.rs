@@ -60,9 +60,7 @@ pub fn handle(app: &mut App, event: &Event) -> bool {
     match event {
         Event::Key(key) => match action_for(key) {
             // Esc closes the help before it quits
-            Some(super::Action::Quit)
-                if app.help && key.code == crossterm::event::KeyCode::Esc =>
-            {
+            Some(super::Action::Quit) if app.help && key.code == crossterm::event::KeyCode::Esc => {
                 app.help = false;
                 true
             }

@@ -69,7 +69,11 @@ impl<'a> Palette<'a> {
 
     /// A canvas colour (Reset under NO_COLOR).
     fn paint(&self, c: ThemeColor) -> Color {
-        if self.no_color { Color::Reset } else { color(c) }
+        if self.no_color {
+            Color::Reset
+        } else {
+            color(c)
+        }
     }
 
     fn base(&self) -> Style {
@@ -221,7 +225,7 @@ fn nice_step(raw: f64) -> f64 {
 pub fn ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
     let [lo, hi] = bounds;
     let max_ticks = max_ticks.max(2);
-    if !(hi > lo) || !lo.is_finite() || !hi.is_finite() {
+    if hi <= lo || !lo.is_finite() || !hi.is_finite() {
         return vec![(lo, num(lo, 4))];
     }
     let mut step = nice_step((hi - lo) / (max_ticks - 1) as f64);
@@ -249,7 +253,7 @@ pub fn ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
 /// labelled exactly.
 pub fn dyadic_ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
     let [lo, hi] = bounds;
-    if !(hi > lo) {
+    if hi <= lo || !lo.is_finite() || !hi.is_finite() {
         return vec![(lo, num(lo, 4))];
     }
     let mut k = ((max_ticks.max(2) - 1) as f64 / (hi - lo)).log2().floor() as i32;
@@ -398,7 +402,10 @@ fn legend(series: &[Series], palette: &Palette) -> Line<'static> {
         if !spans.is_empty() {
             spans.push(Span::raw("  "));
         }
-        spans.push(Span::styled(format!("{} ", symbol(s)), palette.role(s.role)));
+        spans.push(Span::styled(
+            format!("{} ", symbol(s)),
+            palette.role(s.role),
+        ));
         spans.push(Span::styled(s.name.clone(), palette.muted()));
     }
     Line::from(spans)
@@ -497,10 +504,7 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         Constraint::Length(1),
     ]));
 
-    frame.render_widget(
-        Paragraph::new(legend(&panel.series, palette)),
-        legend_area,
-    );
+    frame.render_widget(Paragraph::new(legend(&panel.series, palette)), legend_area);
 
     // the cursor goes first so every curve is drawn over it
     panel
@@ -531,7 +535,10 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         Span::styled(cursor_text(app), palette.fg(app.theme().cursor)),
     ];
     if let Some((value, order)) = app.cursor_value() {
-        readout.push(Span::styled(format!("  S{}(l) ", subscript(order)), palette.muted()));
+        readout.push(Span::styled(
+            format!("  S{}(l) ", subscript(order)),
+            palette.muted(),
+        ));
         readout.push(Span::raw(num(value, 6)));
     }
     readout.push(Span::styled("  actions ", palette.muted()));
@@ -589,7 +596,10 @@ fn details(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
             } => {
                 spans.push(Span::styled("  l* ", muted));
                 spans.push(Span::raw(num(min.l, 5)));
-                spans.push(Span::styled(if *replanned { " plan " } else { " rest " }, muted));
+                spans.push(Span::styled(
+                    if *replanned { " plan " } else { " rest " },
+                    muted,
+                ));
                 spans.push(Span::raw(actions(planned)));
             }
         }
@@ -612,7 +622,11 @@ fn parameters(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         Span::styled("↑↓ select · +- change ", palette.muted()),
     ]);
     let footer = Line::styled(
-        format!(" theme {} · marker {} ", app.theme().name, app.marker.name()),
+        format!(
+            " theme {} · marker {} ",
+            app.theme().name,
+            app.marker.name()
+        ),
         palette.muted(),
     )
     .right_aligned();
@@ -717,7 +731,10 @@ fn trajectory(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel
     for s in panel.series.iter().rev().filter(|s| !s.name.is_empty()) {
         title.push(Span::styled(format!("━ {} ", s.name), palette.role(s.role)));
     }
-    title.push(Span::styled(format!("· step {} ", app.episode.steps()), palette.muted()));
+    title.push(Span::styled(
+        format!("· step {} ", app.episode.steps()),
+        palette.muted(),
+    ));
     let block = palette.block(Line::from(title));
     let inner = block.inner(area);
     frame.render_widget(block, area);
@@ -739,7 +756,14 @@ fn trajectory(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel
         ticks: ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
     };
     let data = points(&series, x_bounds, inner.width);
-    plot(frame, inner, datasets(&series, &data, app, palette), &x, &y, palette);
+    plot(
+        frame,
+        inner,
+        datasets(&series, &data, app, palette),
+        &x,
+        &y,
+        palette,
+    );
 }
 
 fn spinner(app: &App) -> &'static str {
@@ -882,14 +906,21 @@ fn help(frame: &mut Frame, area: Rect, palette: &Palette) {
         .iter()
         .map(|b| {
             Line::from(vec![
-                Span::styled(format!("{:>key_width$}", keys_label(b)), palette.highlight()),
+                Span::styled(
+                    format!("{:>key_width$}", keys_label(b)),
+                    palette.highlight(),
+                ),
                 Span::raw("  "),
                 Span::raw(b.description),
             ])
         })
         .collect();
     // one column when it fits, else two
-    let columns = if rows.len() as u16 + 4 <= area.height { 1 } else { 2 };
+    let columns = if rows.len() as u16 + 4 <= area.height {
+        1
+    } else {
+        2
+    };
     let per_column = rows.len().div_ceil(columns);
     let width = ((row_width + 3) * columns + 2).min(area.width as usize) as u16;
     let height = (per_column as u16 + 4).min(area.height);
@@ -903,7 +934,10 @@ fn help(frame: &mut Frame, area: Rect, palette: &Palette) {
     frame.render_widget(block, popup);
     let inner = inner.inner(ratatui::layout::Margin::new(1, 1));
     let areas = inner.layout_vec(&Layout::horizontal(vec![
-        Constraint::Ratio(1, columns as u32);
+        Constraint::Ratio(
+            1,
+            columns as u32
+        );
         columns
     ]));
     for (chunk, column) in rows.chunks(per_column).zip(areas) {

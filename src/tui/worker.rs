@@ -7,9 +7,9 @@
 use crate::cartpole::State;
 use crate::control::{Controller, Decision};
 use crate::curve::Curve;
-use crate::params::Params;
 use crate::faber::Faber;
 use crate::figure::envelope;
+use crate::params::Params;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
@@ -92,7 +92,7 @@ pub enum Outcome {
     Curve {
         generation: u64,
         params: Box<Params>,
-        result: Result<(Curve, Curve), String>,
+        result: Result<Box<(Curve, Curve)>, String>,
         elapsed: Duration,
     },
     Fine {
@@ -231,7 +231,7 @@ pub fn run(job: Job) -> Outcome {
             let result = Curve::compute(&params, &state)
                 .map(|curve| {
                     let display = screen_copy(&curve);
-                    (curve, display)
+                    Box::new((curve, display))
                 })
                 .map_err(|e| e.to_string());
             Outcome::Curve {
