@@ -1,0 +1,23 @@
+//! Regenerates the README's figures: `cargo run --release --example figures` writes
+//! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
+//! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does.
+
+use scorelife::output::write_atomic;
+use scorelife::paper::{self, FIGURES};
+use scorelife::svg;
+use scorelife::theme::Theme;
+use std::path::Path;
+
+fn main() -> Result<(), String> {
+    let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures");
+    std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let theme = Theme::builtin("light").ok_or("the light theme is built in")?;
+    for (name, figure) in FIGURES {
+        let sheet = paper::build(figure, &figure.defaults(), figure.default_steps())?;
+        let svg = svg::render_sheet(&sheet, &theme, 1200, 900)?;
+        let path = folder.join(format!("{name}.svg"));
+        write_atomic("export", &path, svg.as_bytes())?;
+        println!("{}", path.display());
+    }
+    Ok(())
+}
