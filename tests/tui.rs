@@ -347,3 +347,10 @@ fn event_loop_runs_on_a_test_backend() {
 fn print_keymap() {
     print!("{}", scorelife::tui::keymap::markdown());
 }
+
+#[test]
+fn smallest_layout_with_help() {
+    let mut app = app(small(Preset::ExactPaper));
+    press(&mut app, &[Action::Step, Action::Help]);
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}

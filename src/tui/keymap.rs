@@ -105,27 +105,27 @@ use Key::{Char, Ctrl};
 /// The default keymap, in the order the help lists it.
 pub const KEYMAP: &[Binding] = &[
     bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
-    bind(&[Char('?')], Action::Help, "show or hide this help"),
+    bind(&[Char('?')], Action::Help, "show / hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
     bind(
         &[Char('r')],
         Action::RunPause,
-        "run / pause continuous stepping",
+        "run / pause stepping",
     ),
     bind(
         &[Char('R')],
         Action::Reset,
-        "reset the episode to its initial state",
+        "reset the episode",
     ),
     bind(
         &[Char('c')],
         Action::SwitchController,
-        "switch controller (approx, exact)",
+        "switch controller",
     ),
     bind(
         &[Char('o')],
         Action::SwitchOptimizer,
-        "switch optimizer (global, paper)",
+        "switch optimizer",
     ),
     bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),
     bind(&[Char('G')], Action::GammaUp, "gamma + 0.05"),
@@ -164,24 +164,24 @@ pub const KEYMAP: &[Binding] = &[
     bind(
         &[Char('z')],
         Action::ZoomIn,
-        "zoom in around the cursor (finer nodes)",
+        "zoom in around the cursor",
     ),
     bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
     bind(
         &[Char('p')],
         Action::NextPreset,
-        "next preset (resets the episode)",
+        "next preset (resets)",
     ),
     bind(&[Char('t')], Action::NextTheme, "next theme"),
     bind(
         &[Char('m')],
         Action::NextMarker,
-        "chart marker: braille, dot, half-block",
+        "marker: braille, dot, half-block",
     ),
     bind(
         &[Char('e')],
         Action::Export,
-        "export the current view as SVG",
+        "export the view as SVG",
     ),
 ];
 

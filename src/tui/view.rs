@@ -891,56 +891,59 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
 }
 
 fn help(frame: &mut Frame, area: Rect, palette: &Palette) {
-    let key_width = KEYMAP
-        .iter()
-        .map(|b| keys_label(b).chars().count())
-        .max()
-        .unwrap_or(0);
-    let desc_width = KEYMAP
-        .iter()
-        .map(|b| b.description.chars().count())
-        .max()
-        .unwrap_or(0);
-    let row_width = key_width + 2 + desc_width;
-    let rows: Vec<Line> = KEYMAP
-        .iter()
-        .map(|b| {
-            Line::from(vec![
-                Span::styled(
-                    format!("{:>key_width$}", keys_label(b)),
-                    palette.highlight(),
-                ),
-                Span::raw("  "),
-                Span::raw(b.description),
-            ])
-        })
-        .collect();
-    // one column when it fits, else two
-    let columns = if rows.len() as u16 + 4 <= area.height {
+    // one column when it fits, else two; each column as wide as its own rows need
+    let columns = if KEYMAP.len() as u16 + 4 <= area.height {
         1
     } else {
         2
     };
-    let per_column = rows.len().div_ceil(columns);
-    let width = ((row_width + 3) * columns + 2).min(area.width as usize) as u16;
-    let height = (per_column as u16 + 4).min(area.height);
+    let per_column = KEYMAP.len().div_ceil(columns);
+    let chunks: Vec<&[super::keymap::Binding]> = KEYMAP.chunks(per_column).collect();
+    let widths: Vec<(usize, usize)> = chunks
+        .iter()
+        .map(|chunk| {
+            let keys = chunk.iter().map(|b| keys_label(b).chars().count()).max();
+            let text = chunk.iter().map(|b| b.description.chars().count()).max();
+            (keys.unwrap_or(0), text.unwrap_or(0))
+        })
+        .collect();
+    // key, 2 spaces, description; 3 spaces between columns; 1 of padding each side
+    let total: usize = widths.iter().map(|(k, d)| k + 2 + d).sum::<usize>() + 3 * (columns - 1);
+    let width = (total + 4).min(area.width as usize) as u16;
+    let margin = u16::from(per_column as u16 + 4 <= area.height);
+    let height = (per_column as u16 + 2 + 2 * margin).min(area.height);
     let popup = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, popup);
     let block = palette
         .block(Line::styled(" keys ", palette.highlight()))
         .title_bottom(Line::styled(" ? or Esc closes ", palette.muted()).right_aligned())
         .style(palette.base());
-    let inner = block.inner(popup);
+    let inner = block
+        .inner(popup)
+        .inner(ratatui::layout::Margin::new(1, margin));
     frame.render_widget(block, popup);
-    let inner = inner.inner(ratatui::layout::Margin::new(1, 1));
-    let areas = inner.layout_vec(&Layout::horizontal(vec![
-        Constraint::Ratio(
-            1,
-            columns as u32
-        );
-        columns
-    ]));
-    for (chunk, column) in rows.chunks(per_column).zip(areas) {
-        frame.render_widget(Paragraph::new(chunk.to_vec()), column);
+    let constraints: Vec<Constraint> = widths
+        .iter()
+        .enumerate()
+        .map(|(i, (k, d))| {
+            Constraint::Length((k + 2 + d + if i + 1 < columns { 3 } else { 0 }) as u16)
+        })
+        .collect();
+    let areas = inner.layout_vec(&Layout::horizontal(constraints));
+    for ((chunk, &(key_width, _)), column) in chunks.iter().zip(&widths).zip(areas) {
+        let rows: Vec<Line> = chunk
+            .iter()
+            .map(|b| {
+                Line::from(vec![
+                    Span::styled(
+                        format!("{:>key_width$}", keys_label(b)),
+                        palette.highlight(),
+                    ),
+                    Span::raw("  "),
+                    Span::raw(b.description),
+                ])
+            })
+            .collect();
+        frame.render_widget(Paragraph::new(rows), column);
     }
 }
