@@ -272,8 +272,16 @@ fn themes_markers_help_quit() {
     assert_eq!(app.marker.name(), "dot");
     press(&mut app, &[Action::Help, Action::Help]);
     assert!(!app.help);
-    press(&mut app, &[Action::Export]);
-    assert_eq!(app.status, "export: not available yet");
+    let dir = tempfile::tempdir().unwrap();
+    app.export_dir = dir.path().to_path_buf();
+    press(&mut app, &[Action::Export, Action::Export]);
+    assert!(!app.status_is_error, "{}", app.status);
+    let svg = std::fs::read_to_string(dir.path().join("scorelife-step0.svg")).unwrap();
+    assert!(svg.starts_with("<svg") || svg.contains("<svg"));
+    assert!(
+        dir.path().join("scorelife-step0-2.svg").exists(),
+        "never overwrites"
+    );
     press(&mut app, &[Action::Quit]);
     assert!(app.quit);
 }

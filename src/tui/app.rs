@@ -186,6 +186,8 @@ pub struct App {
     pub options: Options,
     /// Ticks so far (the spinner's phase).
     pub ticks: u64,
+    /// Where `e` writes its SVG files (the current directory by default).
+    pub export_dir: std::path::PathBuf,
     generations: [u64; 3],
     pending: [usize; 3],
     worker: Worker,
@@ -253,6 +255,7 @@ impl App {
             status_is_error: false,
             options,
             ticks: 0,
+            export_dir: std::path::PathBuf::from("."),
             generations: [0; 3],
             pending: [0; 3],
             worker: Worker::spawn(),
