@@ -44,7 +44,51 @@ fn rows() -> Vec<Row> {
             params: Params {
                 optimizer: Optimizer::Global,
                 replan: 1,
+                ..exact.clone()
+            },
+        },
+        // beyond the paper: a longer effective lookahead (gamma 0.8) and frequent replanning
+        Row {
+            name: "exact, global, γ 0.8, replan 2",
+            params: Params {
+                optimizer: Optimizer::Global,
+                gamma: 0.8,
+                replan: 2,
+                ..exact.clone()
+            },
+        },
+        Row {
+            name: "exact, global, γ 0.8, H 200, replan 1",
+            params: Params {
+                optimizer: Optimizer::Global,
+                gamma: 0.8,
+                horizon: 200,
+                replan: 1,
+                ..exact.clone()
+            },
+        },
+        Row {
+            name: "exact, global, γ 0.75, H 200, replan 2",
+            params: Params {
+                optimizer: Optimizer::Global,
+                gamma: 0.75,
+                horizon: 200,
+                replan: 2,
                 ..exact
+            },
+        },
+        Row {
+            name: "approx, 400 samples",
+            params: Params {
+                samples: 400,
+                ..approx
+            },
+        },
+        Row {
+            name: "approx, alive, γ 0.9",
+            params: Params {
+                gamma: 0.9,
+                ..approx
             },
         },
     ]
