@@ -107,7 +107,7 @@ fn draw_sheet(root: &Area, style: &Style, sheet: &Sheet) -> DrawResult {
     let body = root.margin(header, pad / 2, pad / 2, pad / 2);
     let columns = sheet.columns.max(1);
     let count = sheet.panels.len();
-    let spanning = usize::from(count % columns != 0 && count > 1);
+    let spanning = usize::from(!count.is_multiple_of(columns) && count > 1);
     let rows = spanning + (count - spanning).div_ceil(columns);
     let row_areas = body.split_evenly((rows.max(1), 1));
     let mut panels = sheet.panels.iter();
