@@ -24,10 +24,10 @@ pub struct Cli {
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
     /// Discount factor, in (0, 1).
-    #[arg(long, value_name = "F", value_parser = parse_gamma)]
+    #[arg(long, value_name = "F", value_parser = parse_gamma, allow_hyphen_values = true)]
     pub gamma: Option<f64>,
     /// Rollout length H (steps), 1..=100000.
-    #[arg(long, value_name = "N", value_parser = parse_horizon)]
+    #[arg(long, value_name = "N", value_parser = parse_horizon, allow_hyphen_values = true)]
     pub horizon: Option<usize>,
     /// Stage cost: quadratic or alive.
     #[arg(long, value_name = "COST", value_parser = parse_cost)]
@@ -36,13 +36,13 @@ pub struct Cli {
     #[arg(long, value_name = "a,b,c,d", value_parser = parse_q, allow_hyphen_values = true)]
     pub q: Option<[f64; 4]>,
     /// Faber–Schauder order n (2^n + 1 nodes), 1..=24.
-    #[arg(long, value_name = "N", value_parser = parse_order)]
+    #[arg(long, value_name = "N", value_parser = parse_order, allow_hyphen_values = true)]
     pub order: Option<u32>,
     /// Polynomial degree, 0..=12, below --samples.
-    #[arg(long, value_name = "D", value_parser = parse_degree)]
+    #[arg(long, value_name = "D", value_parser = parse_degree, allow_hyphen_values = true)]
     pub degree: Option<usize>,
     /// Random life values per polynomial fit.
-    #[arg(long, value_name = "N", value_parser = parse_samples)]
+    #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
     /// Controller: approx or exact.
     #[arg(long, value_name = "KIND", value_parser = parse_controller)]
@@ -51,19 +51,19 @@ pub struct Cli {
     #[arg(long, value_name = "KIND", value_parser = parse_optimizer)]
     pub optimizer: Option<Optimizer>,
     /// Digits of l* executed before replanning, 1..=order.
-    #[arg(long, value_name = "K", value_parser = parse_replan)]
+    #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
     pub replan: Option<usize>,
     /// Initial state x,xd,th,thd (wins over --seed).
     #[arg(long, value_name = "x,xd,th,thd", value_parser = parse_state, allow_hyphen_values = true)]
     pub state: Option<State>,
     /// Seed: the initial state of gymnasium's env.reset(seed=S), and all random draws.
-    #[arg(long, value_name = "S", value_parser = parse_seed)]
+    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: Option<u64>,
     /// Theme: default, light, ansi, or a path to a theme file.
     #[arg(long, value_name = "NAME|PATH")]
     pub theme: Option<String>,
     /// Headless: run the controller K steps first.
-    #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps)]
+    #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps, allow_hyphen_values = true)]
     pub steps: usize,
     /// Headless: write the figure as SVG and exit.
     #[arg(long, value_name = "FILE.svg")]
@@ -76,11 +76,20 @@ pub struct Cli {
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<String>,
     /// --export: figure width in pixels, 100..=10000.
-    #[arg(long, value_name = "PX", default_value_t = 1200, value_parser = parse_size)]
+    #[arg(long, value_name = "PX", default_value_t = 1200, value_parser = parse_size, allow_hyphen_values = true)]
     pub width: u32,
     /// --export: figure height in pixels, 100..=10000.
-    #[arg(long, value_name = "PX", default_value_t = 900, value_parser = parse_size)]
+    #[arg(long, value_name = "PX", default_value_t = 900, value_parser = parse_size, allow_hyphen_values = true)]
     pub height: u32,
+    /// Headless: replay this key script on a virtual terminal (needs --snapshot).
+    #[arg(long, value_name = "FILE")]
+    pub script: Option<PathBuf>,
+    /// --script: write the final screen as text to FILE ("-" for stdout).
+    #[arg(long, value_name = "FILE|-")]
+    pub snapshot: Option<String>,
+    /// --script: the virtual terminal's size in cells, 20x10..=1000x500 [default: 120x40].
+    #[arg(long, value_name = "WxH", value_parser = parse_terminal_size)]
+    pub size: Option<crate::tui::script::Size>,
 }
 
 impl Cli {
@@ -321,4 +330,8 @@ fn parse_q(text: &str) -> Result<[f64; 4], String> {
 
 fn parse_state(text: &str) -> Result<State, String> {
     four(text, "four finite numbers x,xd,th,thd")
+}
+
+fn parse_terminal_size(text: &str) -> Result<crate::tui::script::Size, String> {
+    crate::tui::script::Size::parse(text)
 }

@@ -28,6 +28,33 @@ fn run() -> Result<(), String> {
         Err(e) => return Err(one_line(&e)),
     };
     let params = cli.params().map_err(|e| e.to_string())?;
+    if let Some(script) = &cli.script {
+        if let Some(other) = [
+            cli.figure.is_some().then_some("--figure"),
+            cli.export.is_some().then_some("--export"),
+            cli.json.is_some().then_some("--json"),
+        ]
+        .into_iter()
+        .flatten()
+        .next()
+        {
+            return Err(format!(
+                "--script {}: cannot be combined with {other}",
+                script.display()
+            ));
+        }
+        return tui::script::run(&cli, &params);
+    }
+    if let Some(flag) = [
+        cli.snapshot.is_some().then_some("--snapshot"),
+        cli.size.is_some().then_some("--size"),
+    ]
+    .into_iter()
+    .flatten()
+    .next()
+    {
+        return Err(format!("{flag}: expected --script FILE beside it"));
+    }
     if let Some(name) = cli.figure {
         return headless::figure(&cli, &params, name);
     }

@@ -4,6 +4,7 @@
 pub mod app;
 pub mod export;
 pub mod keymap;
+pub mod script;
 pub mod terminal;
 pub mod view;
 pub mod worker;

@@ -1,0 +1,361 @@
+//! Scripted sessions (`--script FILE --snapshot FILE|- --size WxH`): a key script replayed
+//! against the real [`App`] on a ratatui TestBackend, and the final screen written as text.
+//!
+//! # Script format
+//! One command a line; surrounding spaces are ignored, and so is a comment after ` #`:
+//! - a key as the keymap names it: `space`, `enter`, `esc`, `left`, `right`, `up`, `down`,
+//!   `tab`, `backspace`, `ctrl-c` (any `ctrl-LETTER`), or one printable character (`q`, `G`,
+//!   `?`, `+`...); names are case-insensitive, single characters are not;
+//! - `wait`: until no computation is in flight (every outcome of the worker applied);
+//! - `resize WxH`: the virtual terminal takes that size (as a terminal resize does);
+//! - blank lines, and lines starting with `#` (comments).
+//!
+//! The script ends with an implicit `wait`. A bad line is an error naming its number and its
+//! text, found before anything is replayed.
+//!
+//! # Determinism
+//! The snapshot depends on the script, the flags and nothing else (not the machine, the
+//! thread count or the timing):
+//! - the app runs in deterministic mode (no compute times, no spinner phase);
+//! - the worker's results are taken in only at a `wait` (and at the end). Between two waits
+//!   keys act on the state as of the last wait, as if typed faster than anything computes:
+//!   `space` `space` asks for one step (the second finds it in flight), while `space` `wait`
+//!   `space` `wait` takes two;
+//! - a replay has no clock: nothing happens on ticks. `r` takes its first step at once, as in
+//!   the explorer, but continuous stepping needs the clock; step with `space` and `wait`.
+//!
+//! Keys go through the explorer's own event handler ([`terminal::handle`]), so `esc` closes
+//! the help before it quits. Once a key quits (`q`, `esc`, `ctrl-c`), the rest of the script
+//! is not replayed; the final screen (after the implicit wait) is still written.
+
+use super::app::{App, Options};
+use super::terminal;
+use super::{buffer_text, view};
+use crate::params::Params;
+use crate::theme::Theme;
+use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use std::path::Path;
+
+/// The virtual terminal's size when `--size` is not given.
+pub const DEFAULT_SIZE: Size = Size {
+    width: 120,
+    height: 40,
+};
+/// The sizes `--size` and `resize` accept (width, height).
+pub const MIN_SIZE: Size = Size {
+    width: 20,
+    height: 10,
+};
+pub const MAX_SIZE: Size = Size {
+    width: 1000,
+    height: 500,
+};
+
+/// A terminal size in cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Size {
+    pub width: u16,
+    pub height: u16,
+}
+
+impl std::fmt::Display for Size {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}x{}", self.width, self.height)
+    }
+}
+
+impl Size {
+    /// `WxH` (or `W×H`), each within [`MIN_SIZE`]..=[`MAX_SIZE`]; the error says what is allowed.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let allowed = || {
+            format!(
+                "expected WxH with W in {}..={} and H in {}..={} (e.g. {DEFAULT_SIZE})",
+                MIN_SIZE.width, MAX_SIZE.width, MIN_SIZE.height, MAX_SIZE.height
+            )
+        };
+        let text = text.trim();
+        let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(allowed)?;
+        let number = |t: &str| t.trim().parse::<u16>().map_err(|_| allowed());
+        let size = Size {
+            width: number(w)?,
+            height: number(h)?,
+        };
+        if !(MIN_SIZE.width..=MAX_SIZE.width).contains(&size.width)
+            || !(MIN_SIZE.height..=MAX_SIZE.height).contains(&size.height)
+        {
+            return Err(allowed());
+        }
+        Ok(size)
+    }
+}
+
+/// One command of a script.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Command {
+    Key(KeyEvent),
+    Wait,
+    Resize(Size),
+}
+
+/// A parsed script: its commands with the line each came from (1-based).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Script {
+    pub commands: Vec<(usize, Command)>,
+}
+
+const EXPECTED: &str = "expected a key (space, enter, esc, left, right, up, down, tab, backspace, ctrl-c, \
+     or one character), wait, or resize WxH";
+
+/// A key by name, as the script writes it.
+pub fn key(name: &str) -> Option<KeyEvent> {
+    let mut chars = name.chars();
+    if let (Some(c), None) = (chars.next(), chars.clone().next()) {
+        if c.is_control() || c == ' ' {
+            return None;
+        }
+        // shifted characters arrive as themselves, with Shift, as from a terminal
+        let modifiers = if c.is_uppercase() {
+            KeyModifiers::SHIFT
+        } else {
+            KeyModifiers::NONE
+        };
+        return Some(KeyEvent::new(KeyCode::Char(c), modifiers));
+    }
+    let lower = name.to_ascii_lowercase();
+    let code = match lower.as_str() {
+        "space" => KeyCode::Char(' '),
+        "enter" => KeyCode::Enter,
+        "esc" => KeyCode::Esc,
+        "left" => KeyCode::Left,
+        "right" => KeyCode::Right,
+        "up" => KeyCode::Up,
+        "down" => KeyCode::Down,
+        "tab" => KeyCode::Tab,
+        "backspace" => KeyCode::Backspace,
+        _ => {
+            let letter = lower.strip_prefix("ctrl-")?;
+            let mut chars = letter.chars();
+            return match (chars.next(), chars.next()) {
+                (Some(c), None) if c.is_ascii_alphabetic() => {
+                    Some(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL))
+                }
+                _ => None,
+            };
+        }
+    };
+    Some(KeyEvent::new(code, KeyModifiers::NONE))
+}
+
+fn command(text: &str) -> Result<Command, String> {
+    if text == "wait" {
+        return Ok(Command::Wait);
+    }
+    if let Some(size) = text.strip_prefix("resize") {
+        if size.starts_with(char::is_whitespace) {
+            return Size::parse(size).map(Command::Resize);
+        }
+        if size.is_empty() {
+            return Err("expected resize WxH".into());
+        }
+    }
+    key(text).map(Command::Key).ok_or_else(|| EXPECTED.into())
+}
+
+/// Parses a script; `name` (the file as given) starts the error:
+/// `--script NAME: line N: "TEXT": expected ...`.
+pub fn parse(name: &str, text: &str) -> Result<Script, String> {
+    let mut script = Script::default();
+    for (i, raw) in text.lines().enumerate() {
+        let number = i + 1;
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        // a comment after the command: ` #...` (the key `#` alone is a comment line)
+        let line = match line.find(" #").or_else(|| line.find("\t#")) {
+            Some(at) => line[..at].trim_end(),
+            None => line,
+        };
+        let command = command(line)
+            .map_err(|reason| format!("--script {name}: line {number}: {line:?}: {reason}"))?;
+        script.commands.push((number, command));
+    }
+    Ok(script)
+}
+
+/// Replays a script against the app on a virtual terminal of `size`, after `steps`
+/// controller steps (`--steps`); the final screen as text, one line per row.
+/// `e` writes its SVG files into `export_dir`.
+pub fn replay(
+    script: &Script,
+    params: Params,
+    theme: Theme,
+    size: Size,
+    steps: usize,
+    export_dir: &Path,
+) -> Result<String, String> {
+    let options = Options {
+        deterministic: true,
+        no_color: false,
+    };
+    let mut app = App::new(params, theme, options);
+    app.export_dir = export_dir.to_path_buf();
+    app.wait_idle();
+    for _ in 0..steps {
+        if app.episode.done() {
+            break;
+        }
+        app.update(super::Action::Step);
+        app.wait_idle();
+    }
+    let mut terminal = Terminal::new(TestBackend::new(size.width, size.height))
+        .map_err(|e| format!("--script: virtual terminal: {e}"))?;
+    let draw = |terminal: &mut Terminal<TestBackend>, app: &App| {
+        terminal
+            .draw(|frame| view::render(app, frame))
+            .map(drop)
+            .map_err(|e| format!("--script: virtual terminal: {e}"))
+    };
+    draw(&mut terminal, &app)?;
+    for (_, command) in &script.commands {
+        match command {
+            Command::Key(key) => {
+                terminal::handle(&mut app, &Event::Key(*key));
+            }
+            Command::Wait => app.wait_idle(),
+            Command::Resize(size) => {
+                terminal.backend_mut().resize(size.width, size.height);
+                terminal
+                    .autoresize()
+                    .map_err(|e| format!("--script: virtual terminal: {e}"))?;
+                terminal::handle(&mut app, &Event::Resize(size.width, size.height));
+            }
+        }
+        if app.quit {
+            break;
+        }
+        draw(&mut terminal, &app)?;
+    }
+    app.wait_idle();
+    draw(&mut terminal, &app)?;
+    Ok(buffer_text(terminal.backend().buffer()))
+}
+
+/// `--script FILE --snapshot FILE|-`: every path is checked and the script parsed before
+/// anything is replayed; the screen is written atomically (or to stdout).
+pub fn run(cli: &crate::cli::Cli, params: &Params) -> Result<(), String> {
+    use crate::output::{self, Target};
+    let Some(path) = &cli.script else {
+        return Ok(());
+    };
+    let name = path.display().to_string();
+    let Some(snapshot) = &cli.snapshot else {
+        return Err(format!(
+            "--script {name}: expected --snapshot FILE (or - for stdout) beside it"
+        ));
+    };
+    let text = if path.is_dir() {
+        Err(format!("--script {name}: is a directory, expected a file"))
+    } else {
+        std::fs::read_to_string(path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => format!("--script {name}: no such file"),
+            _ => format!("--script {name}: cannot read: {e}"),
+        })
+    }?;
+    let script = parse(&name, &text)?;
+    let target = Target::parse("snapshot", snapshot, None)?;
+    if let Target::File(file) = &target {
+        output::check_writable("snapshot", file)?;
+    }
+    let theme = Theme::load(cli.theme.as_deref().unwrap_or("default"))?;
+    let size = cli.size.unwrap_or(DEFAULT_SIZE);
+    let screen = replay(
+        &script,
+        params.clone(),
+        theme,
+        size,
+        cli.steps,
+        Path::new("."),
+    )?;
+    target.write("snapshot", screen.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_by_name() {
+        assert_eq!(key("space"), Some(KeyEvent::from(KeyCode::Char(' '))));
+        assert_eq!(key("Esc"), Some(KeyEvent::from(KeyCode::Esc)));
+        assert_eq!(
+            key("ctrl-c"),
+            Some(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL))
+        );
+        assert_eq!(
+            key("G"),
+            Some(KeyEvent::new(KeyCode::Char('G'), KeyModifiers::SHIFT))
+        );
+        assert_eq!(key("?"), Some(KeyEvent::from(KeyCode::Char('?'))));
+        assert_eq!(key("é"), Some(KeyEvent::from(KeyCode::Char('é'))));
+        assert_eq!(key("foo"), None);
+        assert_eq!(key("ctrl-"), None);
+        assert_eq!(key("ctrl-cc"), None);
+    }
+
+    #[test]
+    fn parse_lines_comments_and_errors() {
+        let script = parse(
+            "s.keys",
+            "# start\n\nspace\nwait  # let it land\n  resize 80x24\nq\n",
+        )
+        .unwrap();
+        assert_eq!(
+            script.commands,
+            vec![
+                (3, Command::Key(KeyEvent::from(KeyCode::Char(' ')))),
+                (4, Command::Wait),
+                (
+                    5,
+                    Command::Resize(Size {
+                        width: 80,
+                        height: 24
+                    })
+                ),
+                (6, Command::Key(KeyEvent::from(KeyCode::Char('q')))),
+            ]
+        );
+        let error = parse("demo.keys", "space\nwait\nfoo\n").unwrap_err();
+        assert!(
+            error.starts_with("--script demo.keys: line 3: \"foo\": expected a key (space"),
+            "{error}"
+        );
+        let error = parse("s.keys", "resize 5x5").unwrap_err();
+        assert!(
+            error.contains("line 1: \"resize 5x5\": expected WxH"),
+            "{error}"
+        );
+        let error = parse("s.keys", "resize").unwrap_err();
+        assert!(error.contains("expected resize WxH"), "{error}");
+    }
+
+    #[test]
+    fn sizes() {
+        assert_eq!(
+            Size::parse("120x40"),
+            Ok(Size {
+                width: 120,
+                height: 40
+            })
+        );
+        assert!(Size::parse("20x10").is_ok());
+        assert!(Size::parse("1000X500").is_ok());
+        for bad in [
+            "19x10", "20x9", "1001x40", "120", "x40", "120x", "-1x40", "axb",
+        ] {
+            assert!(Size::parse(bad).is_err(), "{bad}");
+        }
+    }
+}
