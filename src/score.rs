@@ -6,6 +6,7 @@ use crate::cost::Cost;
 use crate::life::Life;
 use crate::system::System;
 use rayon::prelude::*;
+use std::borrow::Borrow;
 
 /// Rollouts interleaved per batch job.
 const LANES: usize = 4;
@@ -97,7 +98,7 @@ impl ScoreLife {
     /// S for `LANES` rollouts advanced in lockstep: one rollout is a chain of dependent
     /// divisions and trigonometry, so interleaving independent ones keeps the CPU busy.
     /// Each lane does exactly the arithmetic of [`ScoreLife::score`], so results are equal.
-    fn score_lanes(&self, lives: &[Life], states: &[State], out: &mut Vec<f64>) {
+    fn score_lanes<L: Borrow<Life>>(&self, lives: &[L], states: &[State], out: &mut Vec<f64>) {
         let mut x = [[0.0; 4]; LANES];
         let mut total = [0.0; LANES];
         let mut live = [false; LANES];
@@ -110,7 +111,7 @@ impl ScoreLife {
             for i in 0..n {
                 live[i] = live[i] && !self.absorbed(&x[i]);
                 if live[i] {
-                    let (g, next) = self.step(&x[i], lives[i].digit(k));
+                    let (g, next) = self.step(&x[i], lives[i].borrow().digit(k));
                     total[i] += discount * g;
                     x[i] = next;
                     any = true;
@@ -126,16 +127,17 @@ impl ScoreLife {
 
     /// S for jobs 0..count, where `job(i)` gives the i-th (life, state): in parallel, in
     /// input order, each value one sequential rollout, so the same on any number of threads.
-    pub fn batch<F>(&self, count: usize, job: F) -> Vec<f64>
+    pub fn batch<L, F>(&self, count: usize, job: F) -> Vec<f64>
     where
-        F: Fn(usize) -> (Life, State) + Sync,
+        L: Borrow<Life>,
+        F: Fn(usize) -> (L, State) + Sync,
     {
         (0..count.div_ceil(LANES))
             .into_par_iter()
             .with_min_len(2)
             .flat_map_iter(|chunk| {
                 let range = chunk * LANES..((chunk + 1) * LANES).min(count);
-                let (lives, states): (Vec<Life>, Vec<State>) = range.map(&job).unzip();
+                let (lives, states): (Vec<L>, Vec<State>) = range.map(&job).unzip();
                 let mut out = Vec::with_capacity(LANES);
                 self.score_lanes(&lives, &states, &mut out);
                 out
@@ -145,12 +147,12 @@ impl ScoreLife {
 
     /// S at many life values from one state.
     pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
-        self.batch(lives.len(), |i| (lives[i].clone(), *state))
+        self.batch(lives.len(), |i| (&lives[i], *state))
     }
 
     /// S at many (life, state) pairs.
     pub fn scores_at(&self, jobs: &[(&Life, State)]) -> Vec<f64> {
-        self.batch(jobs.len(), |i| (jobs[i].0.clone(), jobs[i].1))
+        self.batch(jobs.len(), |i| (jobs[i].0, jobs[i].1))
     }
 
     /// S at the 2^order + 1 binary nodes k / 2^order.
