@@ -362,3 +362,28 @@ fn smallest_layout_with_help() {
     press(&mut app, &[Action::Step, Action::Help]);
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
+
+#[test]
+fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
+    let mut app = app(small(Preset::ExactPaper));
+    let (curve, params) = app.curve.clone().unwrap();
+    let spectrum = app.spectrum.clone().expect("spectrum with the curve");
+    // the same spectrum the paper's figure computes from this curve's coefficients
+    assert_eq!(
+        spectrum,
+        scorelife::paper::Spectrum::of(&curve.faber, params.gamma)
+    );
+    assert_eq!(spectrum.levels.len(), 7);
+    assert!((spectrum.holder - 1.0).abs() < 1e-12, "log2(1/0.5) = 1");
+    assert!(app.show_spectrum, "shown by default");
+    assert!(screen(&app, 120, 40).contains("spectrum ━ log₁₀max|α_ij|"));
+    press(&mut app, &[Action::ToggleSpectrum]);
+    assert!(!app.show_spectrum);
+    assert!(!screen(&app, 120, 40).contains("spectrum ━"));
+    // a new curve brings its own spectrum
+    press(&mut app, &[Action::ToggleSpectrum, Action::GammaUp]);
+    let spectrum = app.spectrum.as_ref().unwrap();
+    assert!((spectrum.holder - (1.0f64 / 0.55).log2()).abs() < 1e-12);
+    // too narrow for it: not drawn, the trajectories keep the bottom row
+    assert!(!screen(&app, 90, 30).contains("spectrum ━"));
+}

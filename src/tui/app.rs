@@ -11,6 +11,7 @@ use crate::episode::Episode;
 use crate::faber::Faber;
 use crate::figure::Window;
 use crate::life::Life;
+use crate::paper::Spectrum;
 use crate::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
 use crate::poly::MAX_DEGREE;
 use crate::theme::{BUILTIN, Theme};
@@ -171,6 +172,12 @@ pub struct App {
     pub window: Window,
     pub fine: Option<Fine>,
     pub fine_time: Option<Duration>,
+    /// The coefficient spectrum of the latest curve (computed from its Faber coefficients
+    /// when it arrives: one pass over them).
+    pub spectrum: Option<Spectrum>,
+    /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
+    /// enough for it).
+    pub show_spectrum: bool,
     pub cursor: f64,
     /// Index into PARAMS.
     pub selected: usize,
@@ -243,6 +250,8 @@ impl App {
             window: Window::default(),
             fine: None,
             fine_time: None,
+            spectrum: None,
+            show_spectrum: true,
             cursor: 0.5,
             selected: 0,
             themes,
@@ -431,6 +440,7 @@ impl App {
             } if generation == current => match result {
                 Ok(pair) => {
                     let (curve, display) = *pair;
+                    self.spectrum = Some(Spectrum::of(&curve.faber, params.gamma));
                     self.curve = Some((curve, *params));
                     self.display = Some(display);
                     self.curve_time = Some(elapsed);
@@ -546,6 +556,14 @@ impl App {
             Action::NextMarker => {
                 self.marker = self.marker.next();
                 self.say(format!("marker {}", self.marker.name()));
+            }
+            Action::ToggleSpectrum => {
+                self.show_spectrum = !self.show_spectrum;
+                self.say(if self.show_spectrum {
+                    "spectrum panel shown (needs a terminal 100 columns wide)"
+                } else {
+                    "spectrum panel hidden"
+                });
             }
             Action::Export => match export::export(self) {
                 Ok(message) => self.say(message),

@@ -33,6 +33,7 @@ pub enum Action {
     NextPreset,
     NextTheme,
     NextMarker,
+    ToggleSpectrum,
     Export,
 }
 
@@ -107,26 +108,10 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
     bind(&[Char('?')], Action::Help, "show / hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
-    bind(
-        &[Char('r')],
-        Action::RunPause,
-        "run / pause stepping",
-    ),
-    bind(
-        &[Char('R')],
-        Action::Reset,
-        "reset the episode",
-    ),
-    bind(
-        &[Char('c')],
-        Action::SwitchController,
-        "switch controller",
-    ),
-    bind(
-        &[Char('o')],
-        Action::SwitchOptimizer,
-        "switch optimizer",
-    ),
+    bind(&[Char('r')], Action::RunPause, "run / pause stepping"),
+    bind(&[Char('R')], Action::Reset, "reset the episode"),
+    bind(&[Char('c')], Action::SwitchController, "switch controller"),
+    bind(&[Char('o')], Action::SwitchOptimizer, "switch optimizer"),
     bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),
     bind(&[Char('G')], Action::GammaUp, "gamma + 0.05"),
     bind(&[Char('d')], Action::DegreeDown, "polynomial degree - 1"),
@@ -161,17 +146,9 @@ pub const KEYMAP: &[Binding] = &[
         Action::CursorRight,
         "move the l cursor right",
     ),
-    bind(
-        &[Char('z')],
-        Action::ZoomIn,
-        "zoom in around the cursor",
-    ),
+    bind(&[Char('z')], Action::ZoomIn, "zoom in around the cursor"),
     bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
-    bind(
-        &[Char('p')],
-        Action::NextPreset,
-        "next preset (resets)",
-    ),
+    bind(&[Char('p')], Action::NextPreset, "next preset (resets)"),
     bind(&[Char('t')], Action::NextTheme, "next theme"),
     bind(
         &[Char('m')],
@@ -179,10 +156,11 @@ pub const KEYMAP: &[Binding] = &[
         "marker: braille, dot, half-block",
     ),
     bind(
-        &[Char('e')],
-        Action::Export,
-        "export the view as SVG",
+        &[Char('f')],
+        Action::ToggleSpectrum,
+        "spectrum panel on / off",
     ),
+    bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];
 
 /// The action of a key press (releases and repeats of other kinds are ignored).

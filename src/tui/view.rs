@@ -21,6 +21,8 @@ use ratatui::widgets::{
 /// Below this the layout cannot show its panels; a message says so instead.
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
+/// The spectrum panel (`f`) is drawn on terminals at least this wide.
+pub const SPECTRUM_MIN_WIDTH: u16 = 100;
 
 const SPINNER: [&str; 10] = ["⠋", "⠙", "⠹", "⠸", "⠼", "⠴", "⠦", "⠧", "⠇", "⠏"];
 
@@ -137,7 +139,14 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Min(4),
         Constraint::Length(cart_height),
     ]));
-    let [x_panel, theta_panel] = bottom.layout(&Layout::horizontal([
+    // the spectrum sits under the side column, as wide as it, when there is room
+    let with_spectrum = app.show_spectrum && area.width >= SPECTRUM_MIN_WIDTH;
+    let spectrum_width = if with_spectrum { side_width } else { 0 };
+    let [trajectories, spectrum_area] = bottom.layout(&Layout::horizontal([
+        Constraint::Min(40),
+        Constraint::Length(spectrum_width),
+    ]));
+    let [x_panel, theta_panel] = trajectories.layout(&Layout::horizontal([
         Constraint::Ratio(1, 2),
         Constraint::Ratio(1, 2),
     ]));
@@ -149,6 +158,9 @@ pub fn render(app: &App, frame: &mut Frame) {
     let [x, theta] = figure::trajectory_panels(&app.episode, false);
     trajectory(app, frame, x_panel, &palette, &x);
     trajectory(app, frame, theta_panel, &palette, &theta);
+    if with_spectrum {
+        spectrum(app, frame, spectrum_area, &palette);
+    }
     status_line(app, frame, status, &palette);
     if app.help {
         help(frame, area, &palette);
@@ -764,6 +776,109 @@ fn trajectory(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel
         &y,
         palette,
     );
+}
+
+/// Integer ticks (levels j) inside `bounds`, at a step of 1, 2, 5, 10...
+fn integer_ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
+    let [lo, hi] = bounds;
+    let mut step = 1i64;
+    let mut k = 0;
+    loop {
+        let first = (lo / step as f64).ceil() as i64;
+        let last = (hi / step as f64).floor() as i64;
+        if last - first < max_ticks.max(2) as i64 {
+            return (first..=last)
+                .map(|i| ((i * step) as f64, (i * step).to_string()))
+                .collect();
+        }
+        step = [2, 5, 10][k % 3] * 10i64.pow((k / 3) as u32);
+        k += 1;
+    }
+}
+
+/// The coefficient spectrum of the current curve: log10 of the largest |alpha_ij| per level
+/// j against j, beside gamma^j scaled to level 0; the Hölder exponent and the fitted decay.
+fn spectrum(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let (Some(spectrum), Some((_, params))) = (&app.spectrum, &app.curve) else {
+        let block = palette.block(Line::styled(" spectrum ", palette.highlight()));
+        let inner = block.inner(area);
+        frame.render_widget(block, area);
+        frame.render_widget(
+            Paragraph::new(format!("{} waiting for the curve…", spinner(app)))
+                .style(palette.muted())
+                .alignment(Alignment::Center),
+            inner.centered_vertically(Constraint::Length(1)),
+        );
+        return;
+    };
+    let gamma = params.gamma;
+    let mut panel = spectrum.panel(gamma);
+    let title = vec![
+        Span::styled(" spectrum ", palette.highlight()),
+        Span::styled("━ ", palette.role(Role::Faber)),
+        Span::styled("log₁₀max|α_ij| ", palette.muted()),
+        Span::styled("━ ", palette.role(Role::Reference)),
+        Span::styled("γ^j ", palette.muted()),
+    ];
+    let block = palette.block(Line::from(title));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let [chart_area, readout_area] = inner.layout(&Layout::vertical([
+        Constraint::Min(3),
+        Constraint::Length(1),
+    ]));
+    panel.y.bounds = readable(panel.y.bounds);
+    let x = AxisSpec {
+        bounds: panel.x.bounds,
+        ticks: integer_ticks(panel.x.bounds, (chart_area.width as usize / 5).clamp(2, 12)),
+    };
+    let y = AxisSpec {
+        bounds: panel.y.bounds,
+        ticks: ticks(panel.y.bounds, (chart_area.height as usize / 2).clamp(2, 5)),
+    };
+    let data = points(&panel.series, panel.x.bounds, chart_area.width);
+    plot(
+        frame,
+        chart_area,
+        datasets(&panel.series, &data, app, palette),
+        &x,
+        &y,
+        palette,
+    );
+    // max |alpha_j| ~ 2^(-fitted j): the exponent with its sign (a growing spectrum is +)
+    let fitted = if spectrum.fitted.is_finite() {
+        format!("{:+.3}", -spectrum.fitted)
+    } else {
+        "?".into()
+    };
+    let muted = palette.muted();
+    let long = readout_area.width >= 46;
+    let mut readout = if gamma > 0.5 {
+        vec![
+            Span::styled(
+                if long {
+                    "Hölder log₂(1/γ) "
+                } else {
+                    "Hölder "
+                },
+                muted,
+            ),
+            Span::raw(format!("{:.3}", spectrum.holder)),
+        ]
+    } else {
+        vec![Span::styled("γ ≤ ½: Lipschitz", muted)]
+    };
+    readout.push(Span::styled(
+        if long {
+            " · fitted decay 2^"
+        } else {
+            " · fit 2^"
+        },
+        muted,
+    ));
+    readout.push(Span::raw(fitted));
+    readout.push(Span::styled("j", muted));
+    frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
 }
 
 fn spinner(app: &App) -> &'static str {
