@@ -387,3 +387,164 @@ fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
     // too narrow for it: not drawn, the trajectories keep the bottom row
     assert!(!screen(&app, 90, 30).contains("spectrum ━"));
 }
+
+/// Figures at a small order (the paper's parameters otherwise), episodes cut to 60 steps.
+fn quick_figure(name: scorelife::paper::FigureName) -> (Params, usize) {
+    let params = Params {
+        order: 6,
+        replan: 6,
+        samples: 60,
+        ..name.defaults()
+    };
+    (params, name.default_steps().min(60))
+}
+
+#[test]
+fn selfsim_view_follows_the_episode_and_theorem_2_holds() {
+    let mut params = small(Preset::ExactPaper);
+    params.order = 6;
+    params.replan = 6;
+    let mut app = app(params);
+    press(&mut app, &[Action::SelfSimilarity]);
+    assert!(app.selfsim_view);
+    // N = 0: nothing to compare yet, and the screen says so
+    let view = app.selfsim.clone().expect("a result for N = 0");
+    assert_eq!(view.steps, 0);
+    assert!(view.result.is_none());
+    assert!(screen(&app, 120, 40).contains("N = 0: no step taken yet"));
+    press(&mut app, &[Action::Step, Action::Step, Action::Step]);
+    let view = app.selfsim.clone().unwrap();
+    assert_eq!(view.steps, 3);
+    let sim = view.result.expect("0 < N < H");
+    assert_eq!(sim.steps, 3);
+    assert!(sim.max_difference < 1e-12, "{}", sim.max_difference);
+    assert_eq!(sim.direct.len(), 65);
+    let expected =
+        scorelife::paper::SelfSimilarity::compute(&app.params.model(), &app.episode, 6).unwrap();
+    assert_eq!(sim, expected);
+    // the window starts at the life value of the actions taken
+    assert!((0.0..1.0).contains(&sim.phi));
+    // e exports the view shown: the two series as a sheet
+    let dir = tempfile::tempdir().unwrap();
+    app.export_dir = dir.path().to_path_buf();
+    press(&mut app, &[Action::Export]);
+    assert!(!app.status_is_error, "{}", app.status);
+    let svg = std::fs::read_to_string(dir.path().join("scorelife-selfsim-step3.svg")).unwrap();
+    assert!(svg.contains("S(l, x_N) directly"));
+    press(&mut app, &[Action::SelfSimilarity]);
+    assert!(!app.selfsim_view);
+    assert!(app.selfsim.is_none());
+}
+
+#[test]
+fn selfsim_results_of_earlier_steps_are_dropped() {
+    let mut params = small(Preset::ExactPaper);
+    params.order = 6;
+    params.replan = 6;
+    let mut app = app(params);
+    press(&mut app, &[Action::SelfSimilarity]);
+    // steps asked for while earlier results are still in flight: only the latest is kept
+    for _ in 0..4 {
+        app.update(Action::Step);
+        while app.busy_with(scorelife::tui::worker::Kind::Decide) {
+            app.poll();
+        }
+    }
+    app.wait_idle();
+    assert_eq!(app.episode.steps(), 4);
+    assert_eq!(app.selfsim.as_ref().unwrap().steps, 4);
+}
+
+#[test]
+fn selfsim_at_the_horizon_says_so() {
+    let mut params = small(Preset::ExactPaper);
+    params.order = 6;
+    params.replan = 2;
+    params.horizon = 2;
+    let mut app = app(params);
+    press(
+        &mut app,
+        &[Action::SelfSimilarity, Action::Step, Action::Step],
+    );
+    let view = app.selfsim.clone().unwrap();
+    assert_eq!((view.steps, view.horizon), (2, 2));
+    assert!(view.result.is_none());
+    assert!(screen(&app, 120, 40).contains("N = 2 ≥ H = 2: no horizon left"));
+}
+
+#[test]
+fn selfsim_screen() {
+    let mut params = small(Preset::ExactPaper);
+    params.order = 6;
+    params.replan = 6;
+    let mut app = app(params);
+    press(
+        &mut app,
+        &[
+            Action::SelfSimilarity,
+            Action::Step,
+            Action::Step,
+            Action::Step,
+        ],
+    );
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn figures_cycle_and_export() {
+    use scorelife::paper::{FIGURES, FigureName};
+    let mut app = app(small(Preset::ApproxPaper));
+    app.figure_setup = quick_figure;
+    press(&mut app, &[Action::NextFigure]);
+    assert_eq!(app.figure, Some(FigureName::Origin));
+    let sheet = app.shown_sheet().expect("origin built").clone();
+    let (params, steps) = quick_figure(FigureName::Origin);
+    assert_eq!(
+        sheet,
+        scorelife::paper::build(FigureName::Origin, &params, steps).unwrap()
+    );
+    insta::assert_snapshot!("figure_origin", screen(&app, 120, 40));
+    // e exports the figure shown, as a sheet
+    let dir = tempfile::tempdir().unwrap();
+    app.export_dir = dir.path().to_path_buf();
+    press(&mut app, &[Action::Export]);
+    assert!(!app.status_is_error, "{}", app.status);
+    let svg = std::fs::read_to_string(dir.path().join("scorelife-figure-origin.svg")).unwrap();
+    assert!(svg.contains("f(x, 0) (push left)"));
+    // each F the next figure; past the last, the live chart again
+    for (_, name) in &FIGURES[1..] {
+        press(&mut app, &[Action::NextFigure]);
+        assert_eq!(app.figure, Some(*name));
+        assert!(app.shown_sheet().is_some(), "{} built", name.name());
+        assert!(!app.status_is_error, "{}", app.status);
+    }
+    press(&mut app, &[Action::NextFigure]);
+    assert_eq!(app.figure, None);
+    assert!(app.sheet.is_none());
+    assert!(screen(&app, 120, 40).contains("Score-life S(l, x)"));
+}
+
+#[test]
+fn esc_closes_a_figure_then_the_selfsim_view_then_quits() {
+    use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use scorelife::tui::terminal::handle;
+    let esc = Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE));
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    let mut app = app(small(Preset::ApproxPaper));
+    app.figure_setup = quick_figure;
+    handle(&mut app, &key('s'));
+    handle(&mut app, &key('F'));
+    app.wait_idle();
+    assert!(app.selfsim_view);
+    assert!(app.figure.is_some());
+    handle(&mut app, &esc);
+    assert!(app.figure.is_none() && !app.quit);
+    handle(&mut app, &esc);
+    assert!(!app.selfsim_view && !app.quit);
+    handle(&mut app, &esc);
+    assert!(app.quit);
+    // f toggles the spectrum, s and F their views
+    let mut app2 = self::app(small(Preset::ApproxPaper));
+    handle(&mut app2, &key('f'));
+    assert!(!app2.show_spectrum);
+}

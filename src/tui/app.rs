@@ -11,7 +11,7 @@ use crate::episode::Episode;
 use crate::faber::Faber;
 use crate::figure::Window;
 use crate::life::Life;
-use crate::paper::Spectrum;
+use crate::paper::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
 use crate::poly::MAX_DEGREE;
 use crate::theme::{BUILTIN, Theme};
@@ -150,6 +150,27 @@ pub struct Fine {
     pub display: Vec<[f64; 2]>,
 }
 
+/// Theorem 2 at a step of the episode, as the worker computed it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelfSimView {
+    /// N: the steps the episode had taken.
+    pub steps: usize,
+    /// The horizon H of the model (Theorem 2 needs 0 < N < H).
+    pub horizon: usize,
+    /// None when N = 0 or N >= H. Its series are reduced to their envelope for the screen;
+    /// `max_difference` is over every node.
+    pub result: Option<SelfSimilarity>,
+    pub elapsed: Duration,
+}
+
+/// What a paper figure is built with: its parameters and episode steps.
+pub type FigureSetup = fn(FigureName) -> (Params, usize);
+
+/// The paper's parameters and steps for a figure (what `--figure NAME` uses by default).
+pub fn paper_setup(name: FigureName) -> (Params, usize) {
+    (name.defaults(), name.default_steps())
+}
+
 /// The deepest level the zoom computes (l = k / 2^level stays exact in an f64).
 pub const MAX_FINE_ORDER: u32 = 50;
 /// The cursor moves by this fraction of the window.
@@ -178,6 +199,16 @@ pub struct App {
     /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
     /// enough for it).
     pub show_spectrum: bool,
+    /// Whether the self-similarity view (`s`) replaces the Score-life chart.
+    pub selfsim_view: bool,
+    /// The latest Theorem 2 result while the view is on.
+    pub selfsim: Option<SelfSimView>,
+    /// The paper figure shown in place of the chart (`F` cycles, Esc returns).
+    pub figure: Option<FigureName>,
+    /// The latest figure built: its name and its sheet, or why it could not be built.
+    pub sheet: Option<(FigureName, Result<Sheet, String>)>,
+    /// How figures are built: the paper's parameters by default (tests use small orders).
+    pub figure_setup: FigureSetup,
     pub cursor: f64,
     /// Index into PARAMS.
     pub selected: usize,
@@ -195,16 +226,21 @@ pub struct App {
     pub ticks: u64,
     /// Where `e` writes its SVG files (the current directory by default).
     pub export_dir: std::path::PathBuf,
-    generations: [u64; 3],
-    pending: [usize; 3],
+    generations: [u64; SLOTS],
+    pending: [usize; SLOTS],
     worker: Worker,
 }
+
+/// One generation counter per kind of work.
+const SLOTS: usize = 5;
 
 fn slot(kind: Kind) -> usize {
     match kind {
         Kind::Curve => 0,
         Kind::Fine => 1,
         Kind::Decide => 2,
+        Kind::SelfSim => 3,
+        Kind::Figure => 4,
     }
 }
 
@@ -252,6 +288,11 @@ impl App {
             fine_time: None,
             spectrum: None,
             show_spectrum: true,
+            selfsim_view: false,
+            selfsim: None,
+            figure: None,
+            sheet: None,
+            figure_setup: paper_setup,
             cursor: 0.5,
             selected: 0,
             themes,
@@ -265,8 +306,8 @@ impl App {
             options,
             ticks: 0,
             export_dir: std::path::PathBuf::from("."),
-            generations: [0; 3],
-            pending: [0; 3],
+            generations: [0; SLOTS],
+            pending: [0; SLOTS],
             worker: Worker::spawn(),
         };
         app.request_curve();
@@ -330,6 +371,35 @@ impl App {
             state,
         });
         self.request_fine();
+        self.request_selfsim();
+    }
+
+    /// Theorem 2 at the current step, while its view is on (every new curve asks for it:
+    /// a step, a reset, a changed parameter).
+    fn request_selfsim(&mut self) {
+        if !self.selfsim_view {
+            return;
+        }
+        let model = Box::new(self.params.model());
+        let episode = Box::new(self.episode.clone());
+        let order = self.params.order;
+        self.send(Kind::SelfSim, |generation| Job::SelfSim {
+            generation,
+            model,
+            episode,
+            order,
+        });
+    }
+
+    fn request_figure(&mut self, name: FigureName) {
+        let (params, steps) = (self.figure_setup)(name);
+        let params = Box::new(params);
+        self.send(Kind::Figure, |generation| Job::Figure {
+            generation,
+            name,
+            params,
+            steps,
+        });
     }
 
     /// The level whose nodes fill the window: as many nodes in it as the order gives [0, 1].
@@ -396,7 +466,7 @@ impl App {
                 Err(e) => {
                     // nothing more will come back: say so once instead of spinning forever
                     if self.busy() {
-                        self.pending = [0; 3];
+                        self.pending = [0; SLOTS];
                         self.running = false;
                         self.complain(e);
                         return true;
@@ -418,7 +488,7 @@ impl App {
                     return;
                 }
                 Err(e) => {
-                    self.pending = [0; 3];
+                    self.pending = [0; SLOTS];
                     self.complain(e);
                     return;
                 }
@@ -490,6 +560,31 @@ impl App {
                         self.complain(format!("decision: {e}"));
                     }
                 }
+            }
+            Outcome::SelfSim {
+                generation,
+                steps,
+                horizon,
+                result,
+                elapsed,
+            } if generation == current => {
+                self.selfsim = Some(SelfSimView {
+                    steps,
+                    horizon,
+                    result: result.map(|r| *r),
+                    elapsed,
+                });
+            }
+            Outcome::Figure {
+                generation,
+                name,
+                result,
+                ..
+            } if generation == current => {
+                if let Err(e) = &result {
+                    self.complain(format!("figure {}: {e}", name.name()));
+                }
+                self.sheet = Some((name, result.map(|s| *s)));
             }
             // an older generation: superseded, dropped (a stale controller with it)
             _ => {}
@@ -565,10 +660,80 @@ impl App {
                     "spectrum panel hidden"
                 });
             }
+            Action::SelfSimilarity => self.toggle_selfsim(),
+            Action::NextFigure => self.next_figure(),
             Action::Export => match export::export(self) {
                 Ok(message) => self.say(message),
                 Err(message) => self.complain(message),
             },
+        }
+    }
+
+    /// Esc: closes the help, else the figure, else the self-similarity view; quits when
+    /// none is open.
+    pub fn escape(&mut self) {
+        if self.help {
+            self.help = false;
+        } else if self.figure.is_some() {
+            self.close_figure();
+        } else if self.selfsim_view {
+            self.toggle_selfsim();
+        } else {
+            self.quit = true;
+        }
+    }
+
+    fn toggle_selfsim(&mut self) {
+        self.selfsim_view = !self.selfsim_view;
+        self.selfsim = None;
+        if self.selfsim_view {
+            self.request_selfsim();
+            self.say("self-similarity (Theorem 2): S(·, x_N) against x_0's window · s closes");
+        } else {
+            self.supersede(Kind::SelfSim);
+            self.say("self-similarity view closed");
+        }
+    }
+
+    /// `F`: the next paper figure, or the live chart again after the last one.
+    fn next_figure(&mut self) {
+        let next = match self.figure {
+            None => Some(0),
+            Some(name) => FIGURES
+                .iter()
+                .position(|(_, f)| *f == name)
+                .map(|i| i + 1)
+                .filter(|&i| i < FIGURES.len()),
+        };
+        match next {
+            Some(i) => {
+                let (text, name) = FIGURES[i];
+                self.figure = Some(name);
+                self.request_figure(name);
+                self.say(format!(
+                    "figure {text} ({}/{}) with the paper's parameters · F next · Esc back · e exports it",
+                    i + 1,
+                    FIGURES.len()
+                ));
+            }
+            None => {
+                self.close_figure();
+            }
+        }
+    }
+
+    fn close_figure(&mut self) {
+        self.figure = None;
+        self.sheet = None;
+        self.supersede(Kind::Figure);
+        self.say("back to the live chart");
+    }
+
+    /// The sheet of the figure shown, once it has been built.
+    pub fn shown_sheet(&self) -> Option<&Sheet> {
+        match (&self.figure, &self.sheet) {
+            (Some(name), Some((built, Ok(sheet)))) if name == built => Some(sheet),
+            _ => None,
         }
     }
 

@@ -1,7 +1,9 @@
 //! `e`: export the current view as SVG with the exporter (`scorelife::svg::render`), from
-//! the same curve, episode, window and theme the screen shows.
+//! the same curve, episode, window and theme the screen shows; a paper figure or the
+//! self-similarity view, when shown, as a sheet (`scorelife::svg::render_sheet`).
 
-use super::app::App;
+use super::app::{App, SelfSimView};
+use crate::paper::Sheet;
 use std::path::PathBuf;
 
 /// The size of an exported view, in pixels.
@@ -11,6 +13,33 @@ pub const HEIGHT: u32 = 1000;
 /// Writes `scorelife-step<N>.svg` (or `-2`, `-3`... so nothing is overwritten) into the
 /// app's export directory; the message for the status line: Ok on success, Err on failure.
 pub fn export(app: &App) -> Result<String, String> {
+    if let Some(name) = app.figure {
+        let Some(sheet) = app.shown_sheet() else {
+            return Err(format!("export: figure {} is not built yet", name.name()));
+        };
+        let svg = crate::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
+            .map_err(|e| format!("export: {e}"))?;
+        return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
+    }
+    if app.selfsim_view {
+        let Some(SelfSimView {
+            result: Some(sim), ..
+        }) = &app.selfsim
+        else {
+            return Err("export: no self-similarity result at this step".into());
+        };
+        let sheet = Sheet {
+            title: format!(
+                "Theorem 2 after N = {} steps: φ_N = {}, ψ_N = {:.6}, max |Δ| = {:.1e}",
+                sim.steps, sim.phi, sim.psi, sim.max_difference
+            ),
+            columns: 1,
+            panels: vec![sim.panel()],
+        };
+        let svg = crate::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
+            .map_err(|e| format!("export: {e}"))?;
+        return write(app, &format!("scorelife-selfsim-step{}", sim.steps), &svg);
+    }
     let (Some(display), Some((_, params))) = (&app.display, &app.curve) else {
         return Err("export: no curve yet".into());
     };
@@ -24,13 +53,17 @@ pub fn export(app: &App) -> Result<String, String> {
         HEIGHT,
     )
     .map_err(|e| format!("export: {e}"))?;
-    let path = free_path(app);
+    write(app, &format!("scorelife-step{}", app.episode.steps()), &svg)
+}
+
+/// Writes `svg` to `<stem>.svg` (or `<stem>-2.svg`...) in the export directory.
+fn write(app: &App, stem: &str, svg: &str) -> Result<String, String> {
+    let path = free_path(app, stem);
     std::fs::write(&path, svg).map_err(|e| format!("export: {}: {e}", path.display()))?;
     Ok(format!("exported {}", path.display()))
 }
 
-fn free_path(app: &App) -> PathBuf {
-    let stem = format!("scorelife-step{}", app.episode.steps());
+fn free_path(app: &App, stem: &str) -> PathBuf {
     let mut path = app.export_dir.join(format!("{stem}.svg"));
     let mut n = 2;
     while path.exists() {

@@ -34,6 +34,8 @@ pub enum Action {
     NextTheme,
     NextMarker,
     ToggleSpectrum,
+    SelfSimilarity,
+    NextFigure,
     Export,
 }
 
@@ -159,6 +161,16 @@ pub const KEYMAP: &[Binding] = &[
         &[Char('f')],
         Action::ToggleSpectrum,
         "spectrum panel on / off",
+    ),
+    bind(
+        &[Char('s')],
+        Action::SelfSimilarity,
+        "Theorem 2 self-similarity view",
+    ),
+    bind(
+        &[Char('F')],
+        Action::NextFigure,
+        "next paper figure (Esc: back)",
     ),
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];

@@ -59,9 +59,9 @@ pub fn run(params: Params, theme: Theme) -> Result<(), String> {
 pub fn handle(app: &mut App, event: &Event) -> bool {
     match event {
         Event::Key(key) => match action_for(key) {
-            // Esc closes the help before it quits
-            Some(super::Action::Quit) if app.help && key.code == crossterm::event::KeyCode::Esc => {
-                app.help = false;
+            // Esc closes the help, a figure, the self-similarity view before it quits
+            Some(super::Action::Quit) if key.code == crossterm::event::KeyCode::Esc => {
+                app.escape();
                 true
             }
             Some(action) => {

@@ -151,7 +151,13 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Ratio(1, 2),
     ]));
 
-    score_chart(app, frame, score, &palette);
+    if app.figure.is_some() {
+        figure_view(app, frame, score, &palette);
+    } else if app.selfsim_view {
+        selfsim_view(app, frame, score, &palette);
+    } else {
+        score_chart(app, frame, score, &palette);
+    }
     parameters(app, frame, params, &palette);
     details(app, frame, info, &palette);
     cartpole(app, frame, cart, &palette);
@@ -556,6 +562,257 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     readout.push(Span::styled("  actions ", palette.muted()));
     readout.push(Span::raw(format!("{}…", actions(&app.cursor_digits()))));
     frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
+}
+
+/// A panel of `figure` in a bordered box: its legend, the plot, and a readout line.
+fn panel_box(
+    app: &App,
+    frame: &mut Frame,
+    area: Rect,
+    panel: &Panel,
+    title: Line<'static>,
+    readout: Option<Line<'static>>,
+    palette: &Palette,
+) {
+    let block = palette.block(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let legend_rows = u16::from(inner.height >= 7);
+    let readout_rows = u16::from(readout.is_some() && inner.height >= 6);
+    let [legend_area, chart_area, readout_area] = inner.layout(&Layout::vertical([
+        Constraint::Length(legend_rows),
+        Constraint::Min(3),
+        Constraint::Length(readout_rows),
+    ]));
+    if legend_rows > 0 {
+        frame.render_widget(Paragraph::new(legend(&panel.series, palette)), legend_area);
+    }
+    let x_bounds = if panel.x.bounds[1] > panel.x.bounds[0] {
+        panel.x.bounds
+    } else {
+        [panel.x.bounds[0], panel.x.bounds[0] + 1.0]
+    };
+    let x_count = (chart_area.width as usize / 12).clamp(2, 9);
+    let x = AxisSpec {
+        bounds: x_bounds,
+        ticks: match panel.x.label.as_str() {
+            "l" => dyadic_ticks(x_bounds, x_count),
+            "level j" => integer_ticks(x_bounds, x_count),
+            _ => ticks(x_bounds, x_count),
+        },
+    };
+    let y_bounds = readable(panel.y.bounds);
+    let y = AxisSpec {
+        bounds: y_bounds,
+        ticks: ticks(y_bounds, (chart_area.height as usize / 3).clamp(2, 8)),
+    };
+    let data = points(&panel.series, x_bounds, chart_area.width);
+    plot(
+        frame,
+        chart_area,
+        datasets(&panel.series, &data, app, palette),
+        &x,
+        &y,
+        palette,
+    );
+    if let Some(readout) = readout.filter(|_| readout_rows > 0) {
+        frame.render_widget(Paragraph::new(readout), readout_area);
+    }
+}
+
+/// A one-line message in the middle of a titled box (waiting, or why nothing is drawn).
+fn message_box(
+    frame: &mut Frame,
+    area: Rect,
+    title: Line<'static>,
+    text: Vec<Line<'static>>,
+    palette: &Palette,
+) {
+    let block = palette.block(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let height = (text.len() as u16 + 2).min(inner.height);
+    frame.render_widget(
+        Paragraph::new(text)
+            .alignment(Alignment::Center)
+            .wrap(Wrap { trim: true }),
+        inner
+            .inner(ratatui::layout::Margin::new(2, 0))
+            .centered_vertically(Constraint::Length(height)),
+    );
+}
+
+/// Theorem 2 live (`s`): S(., x_N) computed directly (line) and the window
+/// [phi_N, phi_N + 2^-N] of S(., x_0) rescaled (dots), with N, phi_N, psi_N and how much
+/// the two differ.
+fn selfsim_view(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let n = app.episode.steps();
+    let updating = app.busy_with(Work::SelfSim);
+    let mut title = vec![Span::styled(
+        " Theorem 2 · self-similarity ",
+        palette.highlight(),
+    )];
+    let shown = app.selfsim.as_ref();
+    if let Some(view) = shown {
+        title.push(Span::styled(
+            format!(
+                "· N = {} · H − N = {} · order {} ",
+                view.steps,
+                view.horizon.saturating_sub(view.steps),
+                app.params.order
+            ),
+            palette.muted(),
+        ));
+    }
+    if updating {
+        title.push(Span::styled(
+            format!("{} updating to N = {n} ", spinner(app)),
+            palette.muted(),
+        ));
+    }
+    let title = Line::from(title);
+    let muted = palette.muted();
+    let Some(view) = shown else {
+        let text = vec![Line::styled(
+            format!("{} computing Theorem 2 at step N = {n}…", spinner(app)),
+            muted,
+        )];
+        message_box(frame, area, title, text, palette);
+        return;
+    };
+    let Some(sim) = &view.result else {
+        let text = if view.steps == 0 {
+            vec![
+                Line::styled("N = 0: no step taken yet", palette.highlight()),
+                Line::raw("Theorem 2 finds S(·, x_N) inside S(·, x_0) after N ≥ 1 steps."),
+                Line::styled("space steps once, r runs · s closes this view", muted),
+            ]
+        } else {
+            vec![
+                Line::styled(
+                    format!("N = {} ≥ H = {}: no horizon left", view.steps, view.horizon),
+                    palette.highlight(),
+                ),
+                Line::raw(
+                    "Theorem 2 needs N below the horizon (S(·, x_N) looks H − N steps ahead).",
+                ),
+                Line::styled("H raises the horizon, R resets · s closes this view", muted),
+            ]
+        };
+        message_box(frame, area, title, text, palette);
+        return;
+    };
+    let mut panel = sim.panel();
+    // the line and the dots lie on each other when Theorem 2 holds
+    let scale = sim.direct.iter().map(|p| p[1].abs()).fold(1.0f64, f64::max);
+    let coincide = sim.max_difference <= 1e-9 * scale;
+    panel.y.bounds = readable(panel.y.bounds);
+    let readout = Line::from(vec![
+        Span::styled("N ", muted),
+        Span::raw(sim.steps.to_string()),
+        Span::styled("  φ_N ", muted),
+        Span::raw(num(sim.phi, 8)),
+        Span::styled("  ψ_N ", muted),
+        Span::raw(num(sim.psi, 6)),
+        Span::styled("  max |Δ| ", muted),
+        Span::styled(
+            format!("{:.1e}", sim.max_difference),
+            if coincide {
+                palette.fg(app.theme().exact_min)
+            } else {
+                palette.error()
+            },
+        ),
+        Span::styled(
+            if coincide {
+                "  they coincide (to rounding)"
+            } else {
+                "  they differ!"
+            },
+            muted,
+        ),
+    ]);
+    panel_box(app, frame, area, &panel, title, Some(readout), palette);
+}
+
+/// A paper figure (`F`) in place of the chart: its sheet's panels in a grid.
+fn figure_view(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let Some(name) = app.figure else {
+        return;
+    };
+    let index = crate::paper::FIGURES
+        .iter()
+        .position(|(_, f)| *f == name)
+        .map_or(0, |i| i + 1);
+    let mut title = vec![Span::styled(
+        format!(
+            " figure {} ({index}/{}) · ",
+            name.name(),
+            crate::paper::FIGURES.len()
+        ),
+        palette.highlight(),
+    )];
+    let footer = Line::styled(
+        " paper parameters · F next · Esc back · e exports ",
+        palette.muted(),
+    )
+    .right_aligned();
+    let Some(sheet) = app.shown_sheet() else {
+        let text = match &app.sheet {
+            Some((built, Err(e))) if *built == name => vec![
+                Line::styled(
+                    format!("figure {} could not be built", name.name()),
+                    palette.error(),
+                ),
+                Line::raw(e.clone()),
+            ],
+            _ => vec![Line::styled(
+                format!(
+                    "{} building figure {} with the paper's parameters…",
+                    spinner(app),
+                    name.name()
+                ),
+                palette.muted(),
+            )],
+        };
+        let block = palette.block(Line::from(title)).title_bottom(footer);
+        let inner = block.inner(area);
+        frame.render_widget(block, area);
+        frame.render_widget(
+            Paragraph::new(text)
+                .alignment(Alignment::Center)
+                .wrap(Wrap { trim: true }),
+            inner.centered_vertically(Constraint::Length(3)),
+        );
+        return;
+    };
+    title.push(Span::styled(format!("{} ", sheet.title), palette.muted()));
+    let block = palette.block(Line::from(title)).title_bottom(footer);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let count = sheet.panels.len().max(1);
+    let columns = sheet.columns.clamp(1, count);
+    let rows = count.div_ceil(columns);
+    let row_areas = inner.layout_vec(&Layout::vertical(vec![
+        Constraint::Ratio(1, rows as u32);
+        rows
+    ]));
+    for (r, row_area) in row_areas.iter().enumerate() {
+        let cells = row_area.layout_vec(&Layout::horizontal(vec![
+            Constraint::Ratio(
+                1,
+                columns as u32
+            );
+            columns
+        ]));
+        for (c, cell) in cells.iter().enumerate() {
+            let Some(panel) = sheet.panels.get(r * columns + c) else {
+                continue;
+            };
+            let title = Line::styled(format!(" {} ", panel.title), palette.highlight());
+            panel_box(app, frame, *cell, panel, title, None, palette);
+        }
+    }
 }
 
 /// The cursor's l with as many decimals as its grid (1/64 of the window) needs to be read.
@@ -975,6 +1232,12 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     }
     if app.busy_with(Work::Fine) {
         work.push("zoom nodes");
+    }
+    if app.busy_with(Work::SelfSim) {
+        work.push("self-similarity");
+    }
+    if app.busy_with(Work::Figure) {
+        work.push("figure");
     }
     let mut message = Vec::new();
     if !work.is_empty() {

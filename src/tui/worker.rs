@@ -1,15 +1,19 @@
 //! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
-//! decisions. One std::thread takes jobs from a channel and sends outcomes back; every job
-//! carries the generation of its kind at the time it was asked for. Waiting jobs of a kind
-//! that a newer job supersedes are skipped, and the app drops any outcome whose generation
-//! is no longer current, so a stale result is never drawn.
+//! decisions, Theorem 2's self-similarity, the paper's figures. One std::thread takes jobs
+//! from a channel and sends outcomes back; every job carries the generation of its kind at
+//! the time it was asked for. Waiting jobs of a kind that a newer job supersedes are
+//! skipped, and the app drops any outcome whose generation is no longer current, so a
+//! stale result is never drawn.
 
 use crate::cartpole::State;
 use crate::control::{Controller, Decision};
 use crate::curve::Curve;
+use crate::episode::Episode;
 use crate::faber::Faber;
 use crate::figure::envelope;
+use crate::paper::{self, FigureName, SelfSimilarity, Sheet};
 use crate::params::Params;
+use crate::score::ScoreLife;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
@@ -42,6 +46,8 @@ pub enum Kind {
     Curve,
     Fine,
     Decide,
+    SelfSim,
+    Figure,
 }
 
 pub enum Job {
@@ -66,6 +72,20 @@ pub enum Job {
         controller: Box<dyn Controller>,
         state: State,
     },
+    /// Theorem 2 at the episode's current step: S(., x_N) directly and x_0's window rescaled.
+    SelfSim {
+        generation: u64,
+        model: Box<ScoreLife>,
+        episode: Box<Episode>,
+        order: u32,
+    },
+    /// One of the paper's figures, with its parameters and steps.
+    Figure {
+        generation: u64,
+        name: FigureName,
+        params: Box<Params>,
+        steps: usize,
+    },
 }
 
 impl Job {
@@ -74,6 +94,8 @@ impl Job {
             Job::Curve { .. } => Kind::Curve,
             Job::Fine { .. } => Kind::Fine,
             Job::Decide { .. } => Kind::Decide,
+            Job::SelfSim { .. } => Kind::SelfSim,
+            Job::Figure { .. } => Kind::Figure,
         }
     }
 
@@ -81,7 +103,9 @@ impl Job {
         match self {
             Job::Curve { generation, .. }
             | Job::Fine { generation, .. }
-            | Job::Decide { generation, .. } => *generation,
+            | Job::Decide { generation, .. }
+            | Job::SelfSim { generation, .. }
+            | Job::Figure { generation, .. } => *generation,
         }
     }
 }
@@ -109,6 +133,23 @@ pub enum Outcome {
         result: Result<Decision, String>,
         elapsed: Duration,
     },
+    SelfSim {
+        generation: u64,
+        /// N, the steps the episode had taken.
+        steps: usize,
+        /// The horizon of the model (N must stay below it).
+        horizon: usize,
+        /// None when N = 0 or N >= H; the series reduced to their envelope for the screen
+        /// (the largest difference is over every node).
+        result: Option<Box<SelfSimilarity>>,
+        elapsed: Duration,
+    },
+    Figure {
+        generation: u64,
+        name: FigureName,
+        result: Result<Box<Sheet>, String>,
+        elapsed: Duration,
+    },
     /// A job superseded before it started: nothing was computed.
     Skipped { kind: Kind, generation: u64 },
 }
@@ -119,6 +160,8 @@ impl Outcome {
             Outcome::Curve { .. } => Kind::Curve,
             Outcome::Fine { .. } => Kind::Fine,
             Outcome::Decision { .. } => Kind::Decide,
+            Outcome::SelfSim { .. } => Kind::SelfSim,
+            Outcome::Figure { .. } => Kind::Figure,
             Outcome::Skipped { kind, .. } => *kind,
         }
     }
@@ -274,6 +317,39 @@ pub fn run(job: Job) -> Outcome {
             Outcome::Decision {
                 generation,
                 controller,
+                result,
+                elapsed: start.elapsed(),
+            }
+        }
+        Job::SelfSim {
+            generation,
+            model,
+            episode,
+            order,
+        } => {
+            let result = SelfSimilarity::compute(&model, &episode, order).map(|mut sim| {
+                sim.direct = envelope(&sim.direct, [0.0, 1.0], DISPLAY_COLUMNS);
+                sim.rescaled = envelope(&sim.rescaled, [0.0, 1.0], DISPLAY_COLUMNS);
+                Box::new(sim)
+            });
+            Outcome::SelfSim {
+                generation,
+                steps: episode.steps(),
+                horizon: model.horizon,
+                result,
+                elapsed: start.elapsed(),
+            }
+        }
+        Job::Figure {
+            generation,
+            name,
+            params,
+            steps,
+        } => {
+            let result = paper::build(name, &params, steps).map(Box::new);
+            Outcome::Figure {
+                generation,
+                name,
                 result,
                 elapsed: start.elapsed(),
             }
