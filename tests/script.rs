@@ -1,0 +1,253 @@
+//! `--script FILE --snapshot FILE|- --size WxH` as users meet it: the real binary replays
+//! each tests/scripts/*.keys and its final screen is an insta snapshot. A script's
+//! `# args:` comment holds its flags (the replay itself ignores comments). Every run happens
+//! in a fresh temporary folder, so `e` never writes into the repository.
+
+use assert_cmd::Command;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+fn bin() -> Command {
+    let mut cmd = Command::cargo_bin("scorelife-tui").expect("binary");
+    cmd.timeout(Duration::from_secs(120));
+    cmd
+}
+
+fn script_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/scripts")
+        .join(format!("{name}.keys"))
+}
+
+/// The flags of a script, from its `# args:` line.
+fn script_args(name: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(script_path(name)).expect("script");
+    text.lines()
+        .find_map(|line| line.strip_prefix("# args:"))
+        .map(|args| args.split_whitespace().map(String::from).collect())
+        .unwrap_or_default()
+}
+
+/// Replays a script in `dir` (the current folder of the run) with extra environment;
+/// returns the screen written to stdout.
+fn replay_in(dir: &Path, name: &str, env: &[(&str, &str)]) -> String {
+    let mut cmd = bin();
+    cmd.current_dir(dir)
+        .args(script_args(name))
+        .arg("--script")
+        .arg(script_path(name))
+        .args(["--snapshot", "-"]);
+    for (key, value) in env {
+        cmd.env(key, value);
+    }
+    let out = cmd.output().expect("run");
+    assert!(
+        out.status.success(),
+        "{name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty(), "{name}: stderr not empty");
+    String::from_utf8(out.stdout).expect("utf-8 screen")
+}
+
+fn replay(name: &str) -> String {
+    let dir = tempfile::tempdir().expect("temp dir");
+    replay_in(dir.path(), name, &[])
+}
+
+/// Runs that must fail: exit 2, one `error: ` line naming the problem, nothing on stdout.
+fn fails(args: &[&str]) -> String {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = bin()
+        .current_dir(dir.path())
+        .args(args)
+        .output()
+        .expect("run");
+    assert_eq!(out.status.code(), Some(2), "status of {args:?}");
+    assert!(out.stdout.is_empty(), "stdout of {args:?}");
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(stderr.lines().count(), 1, "one line: {stderr:?}");
+    assert!(stderr.starts_with("error: "), "{stderr:?}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+fn rows(screen: &str) -> Vec<&str> {
+    screen.lines().collect()
+}
+
+macro_rules! scripted {
+    ($($name:ident),* $(,)?) => {$(
+        #[test]
+        fn $name() {
+            insta::assert_snapshot!(stringify!($name), replay(stringify!($name)));
+        }
+    )*};
+}
+
+scripted!(
+    start,
+    approx_steps,
+    exact_steps,
+    exact_preset,
+    gamma,
+    degree,
+    order,
+    zoom,
+    help,
+    help_esc,
+    panel,
+    resize,
+    tiny,
+    grow,
+    no_wait,
+    quit,
+    spectrum,
+    selfsim,
+    figure,
+    figure_back,
+);
+
+#[test]
+fn screens_have_the_terminal_size() {
+    let start = replay("start");
+    assert_eq!(rows(&start).len(), 40);
+    assert!(rows(&start).iter().all(|r| r.chars().count() <= 120));
+    let resized = replay("resize");
+    assert_eq!(rows(&resized).len(), 24);
+    assert!(rows(&resized).iter().all(|r| r.chars().count() <= 80));
+    let grown = replay("grow");
+    assert_eq!(rows(&grown).len(), 30);
+}
+
+#[test]
+fn keys_after_quit_are_not_replayed() {
+    let screen = replay("quit");
+    assert!(screen.contains("step 1/500"), "{screen}");
+}
+
+#[test]
+fn export_key_writes_a_valid_svg_in_the_current_folder() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let screen = replay_in(dir.path(), "export", &[]);
+    insta::assert_snapshot!("export", screen);
+    assert!(
+        screen.contains("exported ./scorelife-step1.svg"),
+        "{screen}"
+    );
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, ["scorelife-step1.svg"]);
+    let svg = std::fs::read_to_string(dir.path().join("scorelife-step1.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("valid XML");
+    assert_eq!(doc.root_element().tag_name().name(), "svg");
+    assert!(
+        doc.descendants().any(|n| n.has_tag_name("polyline")),
+        "the figure draws lines"
+    );
+    // a second export never overwrites the first
+    let again = replay_in(dir.path(), "export", &[]);
+    assert!(
+        again.contains("exported ./scorelife-step1-2.svg"),
+        "{again}"
+    );
+    assert!(dir.path().join("scorelife-step1.svg").is_file());
+}
+
+#[test]
+fn same_script_same_screen_on_one_and_four_threads() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    for name in ["exact_steps", "zoom"] {
+        let one = replay_in(dir.path(), name, &[("RAYON_NUM_THREADS", "1")]);
+        let four = replay_in(dir.path(), name, &[("RAYON_NUM_THREADS", "4")]);
+        assert_eq!(one, four, "{name}");
+        assert_eq!(one, replay(name), "{name}: again, default threads");
+    }
+}
+
+#[test]
+fn snapshot_to_a_file_is_the_same_text() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("screen.txt");
+    let out = bin()
+        .current_dir(dir.path())
+        .args(script_args("approx_steps"))
+        .arg("--script")
+        .arg(script_path("approx_steps"))
+        .arg("--snapshot")
+        .arg(&file)
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.is_empty());
+    assert_eq!(
+        std::fs::read_to_string(&file).unwrap(),
+        replay("approx_steps")
+    );
+    // only the snapshot: no temporary file left beside it
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn a_bad_line_is_named_by_number_and_text() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let script = dir.path().join("demo.keys");
+    std::fs::write(&script, "# demo\nspace\n\nwiat\nq\n").unwrap();
+    let error = fails(&["--script", script.to_str().unwrap(), "--snapshot", "-"]);
+    assert!(
+        error.contains("demo.keys: line 4: \"wiat\": expected a key (space, enter"),
+        "{error}"
+    );
+    assert!(error.contains("wait, or resize WxH"), "{error}");
+    std::fs::write(&script, "space\nresize 10x5\n").unwrap();
+    let error = fails(&["--script", script.to_str().unwrap(), "--snapshot", "-"]);
+    assert!(
+        error.contains("line 2: \"resize 10x5\": expected WxH with W in 20..=1000"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_bad_size_is_refused() {
+    let script = script_path("start");
+    let script = script.to_str().unwrap();
+    for size in ["5x5", "120", "1001x40", "120x501", "wide"] {
+        let error = fails(&["--script", script, "--snapshot", "-", "--size", size]);
+        assert!(
+            error.starts_with(&format!("error: --size {size}: expected WxH")),
+            "{error}"
+        );
+    }
+}
+
+#[test]
+fn missing_or_unusable_paths_fail_before_replaying() {
+    let error = fails(&["--script", "no-such.keys", "--snapshot", "-"]);
+    assert_eq!(error.trim(), "error: --script no-such.keys: no such file");
+    let script = script_path("export");
+    let script = script.to_str().unwrap();
+    let error = fails(&["--script", script]);
+    assert!(error.contains("expected --snapshot"), "{error}");
+    let error = fails(&["--script", script, "--snapshot", "missing/screen.txt"]);
+    assert!(
+        error.contains("--snapshot missing/screen.txt: folder missing does not exist"),
+        "{error}"
+    );
+    let error = fails(&["--script", script, "--snapshot", "."]);
+    assert!(error.contains("is a directory"), "{error}");
+    let error = fails(&["--script", ".", "--snapshot", "-"]);
+    assert!(error.contains("--script .: is a directory"), "{error}");
+    let error = fails(&["--snapshot", "-"]);
+    assert!(
+        error.contains("--snapshot: expected --script FILE"),
+        "{error}"
+    );
+    let error = fails(&["--script", script, "--snapshot", "-", "--json", "-"]);
+    assert!(error.contains("cannot be combined with --json"), "{error}");
+}
