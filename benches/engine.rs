@@ -6,7 +6,6 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use scorelife::cartpole::CartPole;
 use scorelife::control::{Approx, Controller, Exact};
 use scorelife::cost::{Cost, PAPER_Q};
-use scorelife::episode::Episode;
 use scorelife::faber::Faber;
 use scorelife::params::Preset;
 use scorelife::rng::{Stream, stream};
@@ -68,10 +67,7 @@ fn approx(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(8));
     group.bench_function("approx-paper episode (500 steps, seed 0)", |b| {
         b.iter(|| {
-            let mut episode = Episode::new(params.model(), params.initial_state());
-            episode
-                .run(params.controller().as_mut(), usize::MAX)
-                .expect("episode");
+            let episode = params.run_episode(usize::MAX).expect("episode");
             assert_eq!(episode.steps(), 500);
         })
     });

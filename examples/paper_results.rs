@@ -3,7 +3,6 @@
 //! `cargo run --release --example paper_results` prints it as Markdown.
 
 use scorelife::control::Optimizer;
-use scorelife::episode::Episode;
 use scorelife::params::{ControllerKind, Params, Preset};
 use std::time::Instant;
 
@@ -114,11 +113,7 @@ fn main() {
                 seed,
                 ..row.params.clone()
             };
-            let mut episode = Episode::new(params.model(), params.initial_state());
-            let mut controller = params.controller();
-            episode
-                .run(controller.as_mut(), usize::MAX)
-                .expect("episode");
+            let episode = params.run_episode(usize::MAX).expect("episode");
             decisions += episode.steps();
             lengths.push(episode.steps());
         }

@@ -3,7 +3,6 @@
 
 use clap::Parser;
 use scorelife::cli::Cli;
-use scorelife::episode::Episode;
 use scorelife::params::Params;
 use std::time::Instant;
 
@@ -17,10 +16,7 @@ fn main() {
             seed,
             ..base.clone()
         };
-        let mut episode = Episode::new(params.model(), params.initial_state());
-        episode
-            .run(params.controller().as_mut(), usize::MAX)
-            .expect("episode");
+        let episode = params.run_episode(usize::MAX).expect("episode");
         lengths.push(episode.steps());
     }
     let ms = start.elapsed().as_secs_f64() * 1e3 / lengths.iter().sum::<usize>() as f64;

@@ -191,48 +191,6 @@ pub fn score_panel(
     }
 }
 
-/// x and theta (and, if asked, the velocities) against the step, with the limits.
-pub fn trajectory_panel(episode: &Episode, velocities: bool) -> Panel {
-    let states: Vec<State> = episode.states().copied().collect();
-    let column = |i: usize| -> Vec<[f64; 2]> {
-        states
-            .iter()
-            .enumerate()
-            .map(|(k, s)| [k as f64, s[i]])
-            .collect()
-    };
-    let last = (states.len().saturating_sub(1)).max(1) as f64;
-    let limit = |v: f64| vec![[0.0, v], [last, v]];
-    let mut series = vec![
-        Series::new("x", Role::Position, Kind::Line, column(0)),
-        Series::new("θ", Role::Angle, Kind::Line, column(2)),
-        Series::new("±2.4", Role::Limit, Kind::Line, limit(X_LIMIT)),
-        Series::new("", Role::Limit, Kind::Line, limit(-X_LIMIT)),
-        Series::new("±12°", Role::Limit, Kind::Line, limit(THETA_LIMIT)),
-        Series::new("", Role::Limit, Kind::Line, limit(-THETA_LIMIT)),
-    ];
-    if velocities {
-        series.insert(1, Series::new("ẋ", Role::Velocity, Kind::Line, column(1)));
-        series.insert(
-            3,
-            Series::new("θ̇", Role::AngularVelocity, Kind::Line, column(3)),
-        );
-    }
-    let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
-    Panel {
-        title: format!("trajectory · step {}", episode.steps()),
-        x: Axis {
-            label: "step".into(),
-            bounds: [0.0, last],
-        },
-        y: Axis {
-            label: "state".into(),
-            bounds: y,
-        },
-        series,
-    }
-}
-
 /// A vertical cursor at l across a panel's y range (the explorer's l cursor).
 pub fn cursor_series(panel: &Panel, l: f64) -> Series {
     let [lo, hi] = panel.y.bounds;

@@ -3,6 +3,7 @@
 use crate::cli::Cli;
 use crate::curve::Curve;
 use crate::episode::Episode;
+
 use crate::figure::Window;
 use crate::output::{self, Target};
 use crate::paper::{self, FigureName};
@@ -13,11 +14,7 @@ use crate::theme::Theme;
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
-    let mut episode = Episode::new(params.model(), params.initial_state());
-    let mut controller = params.controller();
-    episode
-        .run(controller.as_mut(), steps)
-        .map_err(|e| e.to_string())?;
+    let episode = params.run_episode(steps).map_err(|e| e.to_string())?;
     let curve = Curve::compute(params, &episode.state).map_err(|e| e.to_string())?;
     Ok((episode, curve))
 }

@@ -291,11 +291,7 @@ fn gammas(params: &Params) -> Sheet {
 }
 
 fn run(params: &Params, steps: usize) -> Result<Episode, String> {
-    let mut episode = Episode::new(params.model(), params.initial_state());
-    episode
-        .run(params.controller().as_mut(), steps)
-        .map_err(|e| e.to_string())?;
-    Ok(episode)
+    params.run_episode(steps).map_err(|e| e.to_string())
 }
 
 fn step_panel(title: String, y_label: &str, series: Vec<Series>, steps: usize) -> Panel {

@@ -3,7 +3,8 @@
 use crate::cartpole::{CartPole, State};
 use crate::control::{Approx, Controller, Exact, Optimizer};
 use crate::cost::{Cost, PAPER_Q};
-use crate::poly::MAX_DEGREE;
+use crate::episode::Episode;
+use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
 use crate::score::ScoreLife;
 use serde::{Deserialize, Serialize};
@@ -152,6 +153,18 @@ impl Params {
                 rng,
             )),
         }
+    }
+
+    /// A new episode from the initial state.
+    pub fn new_episode(&self) -> Episode {
+        Episode::new(self.model(), self.initial_state())
+    }
+
+    /// An episode run for `steps` steps (fewer if it ends) under a fresh controller.
+    pub fn run_episode(&self, steps: usize) -> Result<Episode, FitError> {
+        let mut episode = self.new_episode();
+        episode.run(self.controller().as_mut(), steps)?;
+        Ok(episode)
     }
 
     /// Every constraint on the parameters, the first violated one reported.

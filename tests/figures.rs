@@ -2,7 +2,6 @@
 //! two new views report what they claim (Theorem 2 holds; the spectrum decays like gamma^j).
 
 use assert_cmd::Command;
-use scorelife::episode::Episode;
 use scorelife::paper::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::params::Params;
 use scorelife::svg;
@@ -97,10 +96,7 @@ fn figure_defaults_are_the_papers() {
 #[test]
 fn theorem_2_view_coincides_with_the_direct_function() {
     let params = quick(FigureName::Selfsim);
-    let mut episode = Episode::new(params.model(), params.initial_state());
-    episode
-        .run(params.controller().as_mut(), 6)
-        .expect("episode");
+    let episode = params.run_episode(6).expect("episode");
     let sim = SelfSimilarity::compute(&params.model(), &episode, params.order).expect("N below H");
     assert_eq!(sim.steps, 6);
     assert_eq!(sim.rescaled.len(), 129);

@@ -3,7 +3,6 @@
 //! full 500 steps from at least 16 of the seeds 0..19 (issue 2).
 
 use scorelife::control::Optimizer;
-use scorelife::episode::Episode;
 use scorelife::params::{Params, Preset};
 
 fn lengths(base: &Params) -> Vec<usize> {
@@ -13,10 +12,7 @@ fn lengths(base: &Params) -> Vec<usize> {
                 seed,
                 ..base.clone()
             };
-            let mut episode = Episode::new(params.model(), params.initial_state());
-            episode
-                .run(params.controller().as_mut(), usize::MAX)
-                .expect("episode");
+            let episode = params.run_episode(usize::MAX).expect("episode");
             episode.steps()
         })
         .collect()

@@ -316,7 +316,7 @@ fn keymap_doc_is_current() {
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();
     assert!(
         doc.contains(&scorelife::tui::keymap::markdown()),
-        "docs/keys.md is out of date: regenerate it from keymap::markdown()"
+        "docs/keys.md is out of date: paste in the table of `cargo run --example keymap`"
     );
 }
 
@@ -348,12 +348,6 @@ fn event_loop_runs_on_a_test_backend() {
     assert!(app.quit);
     assert!(!app.help, "Esc closed the help first");
     assert!((app.params.gamma - 0.75).abs() < 1e-12);
-}
-
-#[test]
-#[ignore = "prints the keymap table for docs/keys.md"]
-fn print_keymap() {
-    print!("{}", scorelife::tui::keymap::markdown());
 }
 
 #[test]
