@@ -1221,6 +1221,19 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     spans.push(sep());
     spans.push(Span::styled("curve ", palette.muted()));
     spans.push(Span::raw(millis(app, app.curve_time)));
+    // on a narrow terminal the timings go whole rather than as a cut-off word; the
+    // decision itself is kept (and cut at the edge if it must be)
+    let width = |spans: &[Span]| spans.iter().map(Span::width).sum::<usize>();
+    let keep = spans
+        .iter()
+        .position(|s| s.content == "last ")
+        .unwrap_or(spans.len());
+    while width(&spans) > first.width as usize {
+        match spans.iter().rposition(|s| s.content == " · ") {
+            Some(i) if i > keep => spans.truncate(i),
+            _ => break,
+        }
+    }
     frame.render_widget(Paragraph::new(Line::from(spans)), first);
 
     let mut work = Vec::new();
