@@ -23,7 +23,7 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
 pub fn json(cli: &Cli, params: &Params, target: &str) -> Result<(), String> {
     let target = Target::parse("json", target, None)?;
     let (episode, curve) = run_episode(params, cli.steps)?;
-    let mut text = serde_json::to_string(&report::json(params, &episode, &curve))
+    let mut text = serde_json::to_string(&report::json(params, cli.steps, &episode, &curve))
         .map_err(|e| format!("--json: cannot encode: {e}"))?;
     text.push('\n');
     target.write("json", text.as_bytes())
@@ -81,7 +81,7 @@ pub fn export(cli: &Cli, params: &Params) -> Result<(), String> {
     )
     .map_err(|e| format!("--export {}: {e}", path.display()))?;
     if let Some(target) = json {
-        let mut text = serde_json::to_string(&report::json(params, &episode, &curve))
+        let mut text = serde_json::to_string(&report::json(params, cli.steps, &episode, &curve))
             .map_err(|e| format!("--json: cannot encode: {e}"))?;
         text.push('\n');
         target.write("json", text.as_bytes())?;

@@ -5,7 +5,11 @@ use crate::episode::Episode;
 use crate::params::Params;
 use serde_json::{Value, json};
 
-pub fn json(params: &Params, episode: &Episode, curve: &Curve) -> Value {
+/// The document for a curve computed after `steps` requested controller steps (`params`
+/// gains `steps`, so the document says how its `state` was reached).
+pub fn json(params: &Params, steps: usize, episode: &Episode, curve: &Curve) -> Value {
+    let mut params = json!(params);
+    params["steps"] = json!(steps);
     json!({
         "params": params,
         "state": curve.state,

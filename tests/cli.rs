@@ -51,9 +51,11 @@ fn json_has_every_section_of_design_section_3() {
         "replan",
         "state",
         "seed",
+        "steps",
     ] {
         assert!(doc["params"].get(flag).is_some(), "params lacks {flag}");
     }
+    assert_eq!(doc["params"]["steps"], 3);
     assert_eq!(doc["nodes"].as_array().unwrap().len(), 17);
     let levels = doc["faber"]["levels"].as_array().unwrap();
     assert_eq!(
