@@ -430,6 +430,27 @@ fn legend(series: &[Series], palette: &Palette) -> Line<'static> {
 }
 
 /// Datasets for a panel's series (the data is owned by `points`).
+/// Draws series on axes: each line reduced to what the area's columns can show, then plotted.
+fn plot_series(
+    frame: &mut Frame,
+    area: Rect,
+    series: &[Series],
+    x: &AxisSpec,
+    y: &AxisSpec,
+    app: &App,
+    palette: &Palette,
+) {
+    let data = points(series, x.bounds, area.width);
+    plot(
+        frame,
+        area,
+        datasets(series, &data, app, palette),
+        x,
+        y,
+        palette,
+    );
+}
+
 fn datasets<'a>(
     series: &'a [Series],
     points: &'a [Vec<(f64, f64)>],
@@ -536,15 +557,7 @@ fn score_chart(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         bounds: panel.y.bounds,
         ticks: ticks(panel.y.bounds, (chart_area.height as usize / 3).clamp(2, 8)),
     };
-    let data = points(&panel.series, panel.x.bounds, chart_area.width);
-    plot(
-        frame,
-        chart_area,
-        datasets(&panel.series, &data, app, palette),
-        &x,
-        &y,
-        palette,
-    );
+    plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
 
     // the cursor readout: l, its first digits as actions, S(l)
     let mut readout = vec![
@@ -606,15 +619,7 @@ fn panel_box(
         bounds: y_bounds,
         ticks: ticks(y_bounds, (chart_area.height as usize / 3).clamp(2, 8)),
     };
-    let data = points(&panel.series, x_bounds, chart_area.width);
-    plot(
-        frame,
-        chart_area,
-        datasets(&panel.series, &data, app, palette),
-        &x,
-        &y,
-        palette,
-    );
+    plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
     if let Some(readout) = readout.filter(|_| readout_rows > 0) {
         frame.render_widget(Paragraph::new(readout), readout_area);
     }
@@ -1024,15 +1029,7 @@ fn trajectory(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel
         bounds: y_bounds,
         ticks: ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
     };
-    let data = points(&series, x_bounds, inner.width);
-    plot(
-        frame,
-        inner,
-        datasets(&series, &data, app, palette),
-        &x,
-        &y,
-        palette,
-    );
+    plot_series(frame, inner, &series, &x, &y, app, palette);
 }
 
 /// Integer ticks (levels j) inside `bounds`, at a step of 1, 2, 5, 10...
@@ -1093,15 +1090,7 @@ fn spectrum(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         bounds: panel.y.bounds,
         ticks: ticks(panel.y.bounds, (chart_area.height as usize / 2).clamp(2, 5)),
     };
-    let data = points(&panel.series, panel.x.bounds, chart_area.width);
-    plot(
-        frame,
-        chart_area,
-        datasets(&panel.series, &data, app, palette),
-        &x,
-        &y,
-        palette,
-    );
+    plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
     // max |alpha_j| ~ 2^(-fitted j): the exponent with its sign (a growing spectrum is +)
     let fitted = if spectrum.fitted.is_finite() {
         format!("{:+.3}", -spectrum.fitted)
