@@ -3,7 +3,6 @@
 use crate::cli::Cli;
 use crate::curve::Curve;
 use crate::episode::Episode;
-
 use crate::figure::Window;
 use crate::output::{self, Target};
 use crate::paper::{self, FigureName};
@@ -23,10 +22,27 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
 pub fn json(cli: &Cli, params: &Params, target: &str) -> Result<(), String> {
     let target = Target::parse("json", target, None)?;
     let (episode, curve) = run_episode(params, cli.steps)?;
-    let mut text = serde_json::to_string(&report::json(params, cli.steps, &episode, &curve))
+    write_json(&target, cli, params, &episode, &curve)
+}
+
+fn write_json(
+    target: &Target,
+    cli: &Cli,
+    params: &Params,
+    episode: &Episode,
+    curve: &Curve,
+) -> Result<(), String> {
+    let mut text = serde_json::to_string(&report::json(params, cli.steps, episode, curve))
         .map_err(|e| format!("--json: cannot encode: {e}"))?;
     text.push('\n');
     target.write("json", text.as_bytes())
+}
+
+/// The `--export` path and theme, checked before any computation.
+fn export_target(cli: &Cli, path: &std::path::Path) -> Result<Theme, String> {
+    output::check_file("export", path, Some("svg"))?;
+    output::check_writable("export", path)?;
+    Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))
 }
 
 /// The theme an exported figure uses when `--theme` is not given: made for paper.
@@ -41,9 +57,7 @@ pub fn figure(cli: &Cli, params: &Params, name: FigureName) -> Result<(), String
             name.name()
         ));
     };
-    output::check_file("export", path, Some("svg"))?;
-    output::check_writable("export", path)?;
-    let theme = Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))?;
+    let theme = export_target(cli, path)?;
     let steps = if cli.steps == 0 {
         name.default_steps()
     } else {
@@ -61,14 +75,12 @@ pub fn export(cli: &Cli, params: &Params) -> Result<(), String> {
     let Some(path) = &cli.export else {
         return Ok(());
     };
-    output::check_file("export", path, Some("svg"))?;
-    output::check_writable("export", path)?;
+    let theme = export_target(cli, path)?;
     let json = cli
         .json
         .as_deref()
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
-    let theme = Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))?;
     let (episode, curve) = run_episode(params, cli.steps)?;
     let figure = svg::render(
         params,
@@ -81,10 +93,7 @@ pub fn export(cli: &Cli, params: &Params) -> Result<(), String> {
     )
     .map_err(|e| format!("--export {}: {e}", path.display()))?;
     if let Some(target) = json {
-        let mut text = serde_json::to_string(&report::json(params, cli.steps, &episode, &curve))
-            .map_err(|e| format!("--json: cannot encode: {e}"))?;
-        text.push('\n');
-        target.write("json", text.as_bytes())?;
+        write_json(&target, cli, params, &episode, &curve)?;
     }
     output::write_atomic("export", path, figure.as_bytes())
 }

@@ -333,31 +333,33 @@ fn episodes(params: &Params, steps: usize) -> Result<Sheet, String> {
             },
         ),
     ];
-    let mut panels = Vec::new();
-    let mut trajectories = Vec::new();
-    for (name, p) in &runs {
-        let episode = run(p, steps)?;
-        let reward: Vec<[f64; 2]> = (0..=episode.steps())
-            .map(|k| [k as f64, k as f64])
-            .collect();
-        panels.push((name, episode.steps(), reward));
-        let states: Vec<State> = episode.states().copied().collect();
-        trajectories.push((name, states));
-    }
-    let longest = panels.iter().map(|p| p.1).max().unwrap_or(1);
-    let mut sheet_panels: Vec<Panel> = vec![step_panel(
+    let episodes: Vec<(&str, Episode)> = runs
+        .iter()
+        .map(|(name, p)| Ok((*name, run(p, steps)?)))
+        .collect::<Result<_, String>>()?;
+    let longest = episodes.iter().map(|(_, e)| e.steps()).max().unwrap_or(1);
+    // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
+    let reward = episodes
+        .iter()
+        .zip([Role::Poly, Role::Faber])
+        .map(|((name, e), role)| {
+            let points = (0..=e.steps()).map(|k| [k as f64, k as f64]).collect();
+            Series::new(
+                format!("{name} ({} steps)", e.steps()),
+                role,
+                Kind::Line,
+                points,
+            )
+        })
+        .collect();
+    let mut sheet_panels = vec![step_panel(
         "cumulative reward".into(),
         "reward",
-        panels
-            .iter()
-            .zip([Role::Poly, Role::Faber])
-            .map(|((name, n, pts), role)| {
-                Series::new(format!("{name} ({n} steps)"), role, Kind::Line, pts.clone())
-            })
-            .collect(),
+        reward,
         longest,
     )];
-    for (name, states) in &trajectories {
+    for (name, episode) in &episodes {
+        let states: Vec<State> = episode.states().copied().collect();
         let col = |i: usize| {
             states
                 .iter()
@@ -372,7 +374,7 @@ fn episodes(params: &Params, steps: usize) -> Result<Sheet, String> {
                 Series::new("x", Role::Position, Kind::Line, col(0)),
                 Series::new("θ", Role::Angle, Kind::Line, col(2)),
             ],
-            states.len().saturating_sub(1),
+            episode.steps(),
         ));
     }
     let x0 = params.initial_state();
