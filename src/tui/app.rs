@@ -509,8 +509,8 @@ impl App {
                 elapsed,
             } if generation == current => match result {
                 Ok(pair) => {
-                    let (curve, display) = *pair;
-                    self.spectrum = Some(Spectrum::of(&curve.faber, params.gamma));
+                    let (curve, display, spectrum) = *pair;
+                    self.spectrum = Some(spectrum);
                     self.curve = Some((curve, *params));
                     self.display = Some(display);
                     self.curve_time = Some(elapsed);

@@ -11,7 +11,7 @@ use crate::curve::Curve;
 use crate::episode::Episode;
 use crate::faber::Faber;
 use crate::figure::envelope;
-use crate::paper::{self, FigureName, SelfSimilarity, Sheet};
+use crate::paper::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::params::Params;
 use crate::score::ScoreLife;
 use std::collections::VecDeque;
@@ -116,7 +116,9 @@ pub enum Outcome {
     Curve {
         generation: u64,
         params: Box<Params>,
-        result: Result<Box<(Curve, Curve)>, String>,
+        /// The curve, its screen copy and its coefficient spectrum (all made here, off
+        /// the UI thread: at high orders each is a pass over millions of values).
+        result: Result<Box<(Curve, Curve, Spectrum)>, String>,
         elapsed: Duration,
     },
     Fine {
@@ -274,7 +276,8 @@ pub fn run(job: Job) -> Outcome {
             let result = Curve::compute(&params, &state)
                 .map(|curve| {
                     let display = screen_copy(&curve);
-                    Box::new((curve, display))
+                    let spectrum = Spectrum::of(&curve.faber, params.gamma);
+                    Box::new((curve, display, spectrum))
                 })
                 .map_err(|e| e.to_string());
             Outcome::Curve {
