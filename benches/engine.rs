@@ -3,13 +3,13 @@
 //! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use scorelife::cartpole::CartPole;
-use scorelife::control::{Approx, Controller, Exact};
-use scorelife::cost::{Cost, PAPER_Q};
-use scorelife::faber::Faber;
-use scorelife::params::Preset;
-use scorelife::rng::{Stream, stream};
-use scorelife::score::ScoreLife;
+use scorelife::engine::control::{Approx, Controller, Exact};
+use scorelife::engine::cost::{Cost, PAPER_Q};
+use scorelife::engine::faber::Faber;
+use scorelife::engine::params::Preset;
+use scorelife::engine::rng::{Stream, stream};
+use scorelife::engine::score::ScoreLife;
+use scorelife::engine::systems::cartpole::CartPole;
 use std::hint::black_box;
 use std::time::Duration;
 

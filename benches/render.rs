@@ -6,8 +6,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use scorelife::params::Preset;
-use scorelife::theme::Theme;
+use scorelife::engine::params::Preset;
+use scorelife::present::theme::Theme;
 use scorelife::tui::{Action, App, Options, view};
 use std::hint::black_box;
 use std::time::{Duration, Instant};

@@ -2,10 +2,10 @@
 //! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does.
 
-use scorelife::output::write_atomic;
-use scorelife::paper::{self, FIGURES};
-use scorelife::svg;
-use scorelife::theme::Theme;
+use scorelife::analysis::{self, FIGURES};
+use scorelife::command::output::write_atomic;
+use scorelife::present::svg;
+use scorelife::present::theme::Theme;
 use std::path::Path;
 
 fn main() -> Result<(), String> {
@@ -13,7 +13,7 @@ fn main() -> Result<(), String> {
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let theme = Theme::builtin("light").ok_or("the light theme is built in")?;
     for (name, figure) in FIGURES {
-        let sheet = paper::build(figure, &figure.defaults(), figure.default_steps())?;
+        let sheet = analysis::build(figure, &figure.defaults(), figure.default_steps())?;
         let svg = svg::render_sheet(&sheet, &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_atomic("export", &path, svg.as_bytes())?;

@@ -2,8 +2,8 @@
 //!
 //! `cargo run --release --example paper_results` prints it as Markdown.
 
-use scorelife::control::Optimizer;
-use scorelife::params::{ControllerKind, Params, Preset};
+use scorelife::engine::control::Optimizer;
+use scorelife::engine::params::{ControllerKind, Params, Preset};
 use std::time::Instant;
 
 struct Row {

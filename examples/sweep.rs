@@ -2,8 +2,8 @@
 //! `cargo run --release --example sweep -- --preset exact-paper --optimizer global --gamma 0.9`.
 
 use clap::Parser;
-use scorelife::cli::Cli;
-use scorelife::params::Params;
+use scorelife::command::cli::Cli;
+use scorelife::engine::params::Params;
 use std::time::Instant;
 
 fn main() {

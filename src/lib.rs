@@ -1,29 +1,16 @@
-//! Score-life programming on gymnasium's cart-pole: the pure core (no terminal, no files).
+//! `scorelife`: the Score-life engine and everything around it.
 //!
-//! Every infinite action sequence is a life value l in [0, 1] whose digits are the actions;
-//! the Score-life function S(l, x) is the discounted cost of that sequence from x. Its
-//! minimum is the optimal cost-to-go and the digits of its argmin are the optimal actions.
+//! Layers, each depending only on those above it:
+//! - [`engine`]: the pure core (the `scorelife-engine` crate: mathematics and simulation,
+//!   no terminal, no files, no command line);
+//! - [`analysis`]: the paper's figures, Theorem 2 and the coefficient spectrum, as data;
+//! - [`present`]: what is drawn, for any medium (figure model, themes, SVG, number format);
+//! - [`command`]: the command line, the headless modes and the files they write;
+//! - [`tui`]: the interactive explorer.
 
-pub mod cartpole;
-pub mod control;
-pub mod cost;
-pub mod curve;
-pub mod episode;
-pub mod faber;
-pub mod figure;
-pub mod life;
-pub mod paper;
-pub mod params;
-pub mod poly;
-pub mod rng;
-pub mod score;
-pub mod system;
+pub use scorelife_engine as engine;
 
-// The application around the core: command line, outputs.
-pub mod cli;
-pub mod headless;
-pub mod output;
-pub mod report;
-pub mod svg;
-pub mod theme;
+pub mod analysis;
+pub mod command;
+pub mod present;
 pub mod tui;

@@ -2,9 +2,9 @@
 
 use clap::Parser;
 use clap::error::ErrorKind;
-use scorelife::cli::{Cli, one_line};
-use scorelife::headless;
-use scorelife::theme::Theme;
+use scorelife::command::cli::{Cli, one_line};
+use scorelife::command::headless;
+use scorelife::present::theme::Theme;
 use scorelife::tui;
 use std::process::ExitCode;
 

@@ -7,7 +7,7 @@
 
 use assert_cmd::Command;
 use resvg::{tiny_skia, usvg};
-use scorelife::theme::Theme;
+use scorelife::present::theme::Theme;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 

@@ -2,10 +2,10 @@
 //! two new views report what they claim (Theorem 2 holds; the spectrum decays like gamma^j).
 
 use assert_cmd::Command;
-use scorelife::paper::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
-use scorelife::params::Params;
-use scorelife::svg;
-use scorelife::theme::Theme;
+use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
+use scorelife::engine::params::Params;
+use scorelife::present::svg;
+use scorelife::present::theme::Theme;
 
 /// The figure's own defaults at a small order, so each test takes a moment.
 fn quick(name: FigureName) -> Params {
@@ -65,7 +65,7 @@ fn every_figure_renders_with_its_series() {
     for (name, wanted) in expected {
         let figure = FigureName::parse(name).expect("known figure");
         let steps = figure.default_steps().min(60);
-        let sheet = paper::build(figure, &quick(figure), steps).expect("figure builds");
+        let sheet = analysis::build(figure, &quick(figure), steps).expect("figure builds");
         let svg = svg::render_sheet(&sheet, &theme, 1000, 700).expect("renders");
         let all = texts(&svg).join("\n");
         for text in wanted {
@@ -88,9 +88,9 @@ fn figure_defaults_are_the_papers() {
     let origin = FigureName::Origin.defaults();
     assert_eq!((origin.gamma, origin.state), (0.5, Some([0.0; 4])));
     let poly = FigureName::Poly.defaults();
-    assert_eq!((poly.degree, poly.state), (5, Some(paper::FIG3_STATE)));
+    assert_eq!((poly.degree, poly.state), (5, Some(analysis::FIG3_STATE)));
     assert_eq!(FigureName::Quadratic.defaults().degree, 2);
-    assert_eq!(paper::FIG5_GAMMAS, [0.5, 0.6, 0.7, 0.8]);
+    assert_eq!(analysis::FIG5_GAMMAS, [0.5, 0.6, 0.7, 0.8]);
 }
 
 #[test]
@@ -119,7 +119,7 @@ fn theorem_2_view_coincides_with_the_direct_function() {
 #[test]
 fn spectrum_of_a_known_expansion() {
     // node values of 0.5^j-decaying hats: alpha_ij = 0.5^j exactly
-    let faber = scorelife::faber::Faber {
+    let faber = scorelife::engine::faber::Faber {
         a0: 0.0,
         a1: 0.0,
         levels: (0..8).map(|j| vec![0.5f64.powi(j); 1 << j]).collect(),

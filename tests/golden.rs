@@ -2,9 +2,9 @@
 //! (tests/golden/generate.py).
 
 use rand_core::Rng;
-use scorelife::cartpole::{CartPole, State};
-use scorelife::rng::SeedSequence;
-use scorelife::system::System;
+use scorelife::engine::rng::SeedSequence;
+use scorelife::engine::system::System;
+use scorelife::engine::systems::cartpole::{CartPole, State};
 use serde_json::Value;
 
 fn golden(name: &str) -> Value {
@@ -87,7 +87,7 @@ fn gymnasium_truncates_cartpole_v1_at_500_steps() {
     let data = golden("trajectories.json");
     assert_eq!(
         data["truncation_step"].as_u64(),
-        Some(scorelife::cartpole::MAX_EPISODE_STEPS as u64)
+        Some(scorelife::engine::systems::cartpole::MAX_EPISODE_STEPS as u64)
     );
 }
 

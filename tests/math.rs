@@ -1,17 +1,17 @@
 //! The numerical building blocks against independent references: the Faber–Schauder
 //! expansion, the polynomial fit and its minimum, life values, and thread-count determinism.
 
-use scorelife::cartpole::{CartPole, State};
-use scorelife::control::Diagnostics;
-use scorelife::cost::{Cost, PAPER_Q};
-use scorelife::curve::Curve;
-use scorelife::episode::Episode;
-use scorelife::faber::Faber;
-use scorelife::life::Life;
-use scorelife::params::{Params, Preset};
-use scorelife::poly::{FitError, MAX_DEGREE, Poly};
-use scorelife::rng::{Pcg64, numpy_pcg64, uniform, uniform01};
-use scorelife::score::ScoreLife;
+use scorelife::engine::control::Diagnostics;
+use scorelife::engine::cost::{Cost, PAPER_Q};
+use scorelife::engine::curve::Curve;
+use scorelife::engine::episode::Episode;
+use scorelife::engine::faber::Faber;
+use scorelife::engine::life::Life;
+use scorelife::engine::params::{Params, Preset};
+use scorelife::engine::poly::{FitError, MAX_DEGREE, Poly};
+use scorelife::engine::rng::{Pcg64, numpy_pcg64, uniform, uniform01};
+use scorelife::engine::score::ScoreLife;
+use scorelife::engine::systems::cartpole::{CartPole, State};
 
 // ---------------------------------------------------------------- helpers
 

@@ -2,8 +2,8 @@
 //! numbers, so their episode lengths are exact; the approximate controller must balance the
 //! full 500 steps from at least 16 of the seeds 0..19 (issue 2).
 
-use scorelife::control::Optimizer;
-use scorelife::params::{Params, Preset};
+use scorelife::engine::control::Optimizer;
+use scorelife::engine::params::{Params, Preset};
 
 fn lengths(base: &Params) -> Vec<usize> {
     (0..20)

@@ -1,12 +1,12 @@
-//! The paper's Theorems 1 and 2 for the Score-life function as DESIGN.md §1 defines it,
+//! The paper's Theorems 1 and 2 for the Score-life function as docs/design.md defines it,
 //! on random states, life values, discounts, horizons and both stage costs.
 
 use proptest::prelude::*;
-use scorelife::cartpole::State;
-use scorelife::cost::Cost;
-use scorelife::life::Life;
-use scorelife::rng::numpy_pcg64;
-use scorelife::score::ScoreLife;
+use scorelife::engine::cost::Cost;
+use scorelife::engine::life::Life;
+use scorelife::engine::rng::numpy_pcg64;
+use scorelife::engine::score::ScoreLife;
+use scorelife::engine::systems::cartpole::State;
 
 /// States in a box around upright; |theta| > 12 degrees (0.209) already terminates, so some
 /// of these start absorbed under the alive cost.

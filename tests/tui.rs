@@ -3,8 +3,8 @@
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use scorelife::params::{ControllerKind, Params, Preset};
-use scorelife::theme::Theme;
+use scorelife::engine::params::{ControllerKind, Params, Preset};
+use scorelife::present::theme::Theme;
 use scorelife::tui::{Action, App, Options, buffer_text, view};
 
 const OPTIONS: Options = Options {
@@ -96,7 +96,8 @@ fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
     );
     assert_ne!(curve.nodes, before.nodes);
     // the same curve the engine gives for those parameters
-    let expected = scorelife::curve::Curve::compute(&app.params, &app.episode.state).unwrap();
+    let expected =
+        scorelife::engine::curve::Curve::compute(&app.params, &app.episode.state).unwrap();
     assert_eq!(curve, expected);
     press(&mut app, &[Action::GammaUp]);
     assert!((app.params.gamma - 0.8).abs() < 1e-12);
@@ -147,7 +148,10 @@ fn selected_parameter_changes_with_plus_minus() {
     assert_eq!(app.selected, 10);
     press(&mut app, &[Action::Increase]);
     assert_eq!(app.params.seed, 1);
-    assert_eq!(app.episode.initial, scorelife::cartpole::CartPole::reset(1));
+    assert_eq!(
+        app.episode.initial,
+        scorelife::engine::systems::cartpole::CartPole::reset(1)
+    );
 }
 
 #[test]
@@ -170,7 +174,7 @@ fn steps_match_the_headless_episode() {
     let params = small(Preset::ApproxPaper);
     let mut app = app(params.clone());
     press(&mut app, &[Action::Step; 5]);
-    let (episode, _) = scorelife::headless::run_episode(&params, 5).unwrap();
+    let (episode, _) = scorelife::command::headless::run_episode(&params, 5).unwrap();
     assert_eq!(app.episode.trajectory, episode.trajectory);
 }
 
@@ -228,7 +232,7 @@ fn zoom_dives_into_finer_nodes() {
     let model = app.params.model();
     for node in fine.nodes.iter().step_by(16) {
         let k = (node[0] * 512.0).round() as u64;
-        let life = scorelife::life::Life::node(k, 9);
+        let life = scorelife::engine::life::Life::node(k, 9);
         assert_eq!(node[1], model.score(&life, &app.episode.state));
     }
     press(&mut app, &[Action::ZoomOut, Action::ZoomOut]);
@@ -365,7 +369,7 @@ fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
     // the same spectrum the paper's figure computes from this curve's coefficients
     assert_eq!(
         spectrum,
-        scorelife::paper::Spectrum::of(&curve.faber, params.gamma)
+        scorelife::analysis::Spectrum::of(&curve.faber, params.gamma)
     );
     assert_eq!(spectrum.levels.len(), 7);
     assert!((spectrum.holder - 1.0).abs() < 1e-12, "log2(1/0.5) = 1");
@@ -383,7 +387,7 @@ fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
 }
 
 /// Figures at a small order (the paper's parameters otherwise), episodes cut to 60 steps.
-fn quick_figure(name: scorelife::paper::FigureName) -> (Params, usize) {
+fn quick_figure(name: scorelife::analysis::FigureName) -> (Params, usize) {
     let params = Params {
         order: 6,
         replan: 6,
@@ -414,7 +418,7 @@ fn selfsim_view_follows_the_episode_and_theorem_2_holds() {
     assert!(sim.max_difference < 1e-12, "{}", sim.max_difference);
     assert_eq!(sim.direct.len(), 65);
     let expected =
-        scorelife::paper::SelfSimilarity::compute(&app.params.model(), &app.episode, 6).unwrap();
+        scorelife::analysis::SelfSimilarity::compute(&app.params.model(), &app.episode, 6).unwrap();
     assert_eq!(sim, expected);
     // the window starts at the life value of the actions taken
     assert!((0.0..1.0).contains(&sim.phi));
@@ -486,7 +490,7 @@ fn selfsim_screen() {
 
 #[test]
 fn figures_cycle_and_export() {
-    use scorelife::paper::{FIGURES, FigureName};
+    use scorelife::analysis::{FIGURES, FigureName};
     let mut app = app(small(Preset::ApproxPaper));
     app.figure_setup = quick_figure;
     press(&mut app, &[Action::NextFigure]);
@@ -495,7 +499,7 @@ fn figures_cycle_and_export() {
     let (params, steps) = quick_figure(FigureName::Origin);
     assert_eq!(
         sheet,
-        scorelife::paper::build(FigureName::Origin, &params, steps).unwrap()
+        scorelife::analysis::build(FigureName::Origin, &params, steps).unwrap()
     );
     insta::assert_snapshot!("figure_origin", screen(&app, 120, 40));
     // e exports the figure shown, as a sheet

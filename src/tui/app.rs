@@ -5,16 +5,16 @@
 use super::export;
 use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
-use crate::control::{Controller, Decision, Optimizer};
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::faber::Faber;
-use crate::figure::Window;
-use crate::life::Life;
-use crate::paper::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
-use crate::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
-use crate::poly::MAX_DEGREE;
-use crate::theme::{BUILTIN, Theme};
+use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::engine::control::{Controller, Decision, Optimizer};
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::faber::Faber;
+use crate::engine::life::Life;
+use crate::engine::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
+use crate::engine::poly::MAX_DEGREE;
+use crate::present::figure::Window;
+use crate::present::theme::{BUILTIN, Theme};
 use std::time::Duration;
 
 /// How the app presents itself, fixed at start.

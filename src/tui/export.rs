@@ -3,7 +3,7 @@
 //! self-similarity view, when shown, as a sheet (`scorelife::svg::render_sheet`).
 
 use super::app::{App, SelfSimView};
-use crate::paper::Sheet;
+use crate::analysis::Sheet;
 use std::path::PathBuf;
 
 /// The size of an exported view, in pixels.
@@ -17,7 +17,7 @@ pub fn export(app: &App) -> Result<String, String> {
         let Some(sheet) = app.shown_sheet() else {
             return Err(format!("export: figure {} is not built yet", name.name()));
         };
-        let svg = crate::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
+        let svg = crate::present::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
     }
@@ -36,14 +36,14 @@ pub fn export(app: &App) -> Result<String, String> {
             columns: 1,
             panels: vec![sim.panel()],
         };
-        let svg = crate::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
+        let svg = crate::present::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-selfsim-step{}", sim.steps), &svg);
     }
     let (Some(display), Some((_, params))) = (&app.display, &app.curve) else {
         return Err("export: no curve yet".into());
     };
-    let svg = crate::svg::render(
+    let svg = crate::present::svg::render(
         params,
         &app.episode,
         display,
@@ -59,7 +59,7 @@ pub fn export(app: &App) -> Result<String, String> {
 /// Writes `svg` to `<stem>.svg` (or `<stem>-2.svg`...) in the export directory.
 fn write(app: &App, stem: &str, svg: &str) -> Result<String, String> {
     let path = free_path(app, stem);
-    crate::output::write_atomic("export", &path, svg.as_bytes())?;
+    crate::command::output::write_atomic("export", &path, svg.as_bytes())?;
     Ok(format!("exported {}", path.display()))
 }
 

@@ -31,8 +31,8 @@
 use super::app::{App, Options};
 use super::terminal;
 use super::{buffer_text, view};
-use crate::params::Params;
-use crate::theme::Theme;
+use crate::engine::params::Params;
+use crate::present::theme::Theme;
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -245,8 +245,8 @@ pub fn replay(
 
 /// `--script FILE --snapshot FILE|-`: every path is checked and the script parsed before
 /// anything is replayed; the screen is written atomically (or to stdout).
-pub fn run(cli: &crate::cli::Cli, params: &Params) -> Result<(), String> {
-    use crate::output::{self, Target};
+pub fn run(cli: &crate::command::cli::Cli, params: &Params) -> Result<(), String> {
+    use crate::command::output::{self, Target};
     let Some(path) = &cli.script else {
         return Ok(());
     };

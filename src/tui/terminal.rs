@@ -5,8 +5,8 @@
 use super::app::{App, Options};
 use super::keymap::action_for;
 use super::view;
-use crate::params::Params;
-use crate::theme::Theme;
+use crate::engine::params::Params;
+use crate::present::theme::Theme;
 use crossterm::event::{self, Event};
 use ratatui::Terminal;
 use ratatui::backend::Backend;

@@ -4,10 +4,10 @@
 use super::app::{App, ChartMarker, PARAMS, actions, controller_name};
 use super::keymap::{KEYMAP, keys_label};
 use super::worker::Kind as Work;
-use crate::cartpole::{MAX_EPISODE_STEPS, X_LIMIT};
-use crate::control::Diagnostics;
-use crate::figure::{self, Kind, Panel, Role, Series};
-use crate::theme::{Ansi, Color as ThemeColor, Theme};
+use crate::engine::control::Diagnostics;
+use crate::engine::systems::cartpole::{MAX_EPISODE_STEPS, X_LIMIT};
+use crate::present::figure::{self, Kind, Panel, Role, Series};
+use crate::present::theme::{Ansi, Color as ThemeColor, Theme};
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -745,7 +745,7 @@ fn figure_view(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     let Some(name) = app.figure else {
         return;
     };
-    let index = crate::paper::FIGURES
+    let index = crate::analysis::FIGURES
         .iter()
         .position(|(_, f)| *f == name)
         .map_or(0, |i| i + 1);
@@ -753,7 +753,7 @@ fn figure_view(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
         format!(
             " figure {} ({index}/{}) · ",
             name.name(),
-            crate::paper::FIGURES.len()
+            crate::analysis::FIGURES.len()
         ),
         palette.highlight(),
     )];

@@ -5,15 +5,15 @@
 //! skipped, and the app drops any outcome whose generation is no longer current, so a
 //! stale result is never drawn.
 
-use crate::cartpole::State;
-use crate::control::{Controller, Decision};
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::faber::Faber;
-use crate::figure::envelope;
-use crate::paper::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
-use crate::params::Params;
-use crate::score::ScoreLife;
+use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::engine::control::{Controller, Decision};
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::faber::Faber;
+use crate::engine::params::Params;
+use crate::engine::score::ScoreLife;
+use crate::engine::systems::cartpole::State;
+use crate::present::figure::envelope;
 use std::collections::VecDeque;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
@@ -349,7 +349,7 @@ pub fn run(job: Job) -> Outcome {
             params,
             steps,
         } => {
-            let result = paper::build(name, &params, steps).map(Box::new);
+            let result = analysis::build(name, &params, steps).map(Box::new);
             Outcome::Figure {
                 generation,
                 name,

@@ -1,7 +1,7 @@
 //! Colour themes (`themes/*.toml`, serde). The built-in ones are compiled in; `--theme PATH`
 //! loads a user file. A malformed file is an error naming the file, the line and the key.
 
-use crate::figure::Role;
+use crate::present::figure::Role;
 use serde::{Deserialize, Deserializer};
 use std::path::Path;
 
@@ -123,9 +123,9 @@ pub struct Theme {
 
 /// The built-in themes, in the order `t` cycles through them.
 pub const BUILTIN: [(&str, &str); 3] = [
-    ("default", include_str!("../themes/default.toml")),
-    ("light", include_str!("../themes/light.toml")),
-    ("ansi", include_str!("../themes/ansi.toml")),
+    ("default", include_str!("../../themes/default.toml")),
+    ("light", include_str!("../../themes/light.toml")),
+    ("ansi", include_str!("../../themes/ansi.toml")),
 ];
 
 impl Theme {

@@ -1,11 +1,11 @@
 //! The Score-life curve of one state: what the explorer draws and `--json` writes.
 
-use crate::cartpole::State;
 use crate::faber::{Faber, Minimum};
 use crate::life::Life;
 use crate::params::Params;
 use crate::poly::{FitError, Poly};
 use crate::rng::{Stream, stream};
+use crate::systems::cartpole::State;
 use serde::Serialize;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -1,5 +1,5 @@
 //! The figure as SVG, drawn with plotters from the medium-independent panels of
-//! [`crate::figure`]: the Score-life chart, the trajectory and the cart-pole, under a
+//! [`crate::present::figure`]: the Score-life chart, the trajectory and the cart-pole, under a
 //! title that names every parameter.
 //!
 //! plotters is built without its `ttf` feature, so no font library is needed: text goes
@@ -7,13 +7,13 @@
 //! Every series is drawn in its theme role's colour and named in a legend above its chart,
 //! so the file can be read back series by series (tests/export.rs does).
 
-use crate::cartpole::X_LIMIT;
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::figure::{self, Kind, Panel, Role, Series, Window};
-use crate::paper::Sheet;
-use crate::params::{ControllerKind, Params};
-use crate::theme::{Color as ThemeColor, Theme};
+use crate::analysis::Sheet;
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::params::{ControllerKind, Params};
+use crate::engine::systems::cartpole::X_LIMIT;
+use crate::present::figure::{self, Kind, Panel, Role, Series, Window};
+use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -252,7 +252,7 @@ fn draw_figure(
 /// Every parameter of the figure, by flag name.
 fn parameter_items(params: &Params) -> Vec<String> {
     let cost = match params.cost_fn() {
-        crate::cost::Cost::Quadratic { q } => format!(
+        crate::engine::cost::Cost::Quadratic { q } => format!(
             "cost quadratic, q = ({})",
             q.iter().map(|v| number(*v)).collect::<Vec<_>>().join(", ")
         ),
@@ -263,8 +263,8 @@ fn parameter_items(params: &Params) -> Vec<String> {
         ControllerKind::Exact => format!(
             "controller exact ({} optimizer, replan {})",
             match params.optimizer {
-                crate::control::Optimizer::Global => "global",
-                crate::control::Optimizer::Paper => "paper",
+                crate::engine::control::Optimizer::Global => "global",
+                crate::engine::control::Optimizer::Paper => "paper",
             },
             params.replan
         ),

@@ -1,12 +1,12 @@
 //! Every parameter of a session, the paper's presets, and their validation.
 
-use crate::cartpole::{CartPole, State};
 use crate::control::{Approx, Controller, Exact, Optimizer};
 use crate::cost::{Cost, PAPER_Q};
 use crate::episode::Episode;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
 use crate::score::ScoreLife;
+use crate::systems::cartpole::{CartPole, State};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 

@@ -1,15 +1,15 @@
 //! The headless modes: compute once from the flags, write the result, exit.
 
-use crate::cli::Cli;
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::figure::Window;
-use crate::output::{self, Target};
-use crate::paper::{self, FigureName};
-use crate::params::Params;
-use crate::report;
-use crate::svg;
-use crate::theme::Theme;
+use crate::analysis::{self, FigureName};
+use crate::command::cli::Cli;
+use crate::command::output::{self, Target};
+use crate::command::report;
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::params::Params;
+use crate::present::figure::Window;
+use crate::present::svg;
+use crate::present::theme::Theme;
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
@@ -63,7 +63,7 @@ pub fn figure(cli: &Cli, params: &Params, name: FigureName) -> Result<(), String
     } else {
         cli.steps
     };
-    let sheet = paper::build(name, params, steps)?;
+    let sheet = analysis::build(name, params, steps)?;
     let svg = svg::render_sheet(&sheet, &theme, cli.width, cli.height)
         .map_err(|e| format!("--export {}: {e}", path.display()))?;
     output::write_atomic("export", path, svg.as_bytes())

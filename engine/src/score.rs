@@ -1,10 +1,10 @@
 //! The Score-life function S(l, x) = sum_{k<H} gamma^k g(x_k, u_k), one rollout per life value,
 //! and its batch evaluation over many life values on rayon.
 
-use crate::cartpole::{CartPole, State};
 use crate::cost::Cost;
 use crate::life::Life;
 use crate::system::System;
+use crate::systems::cartpole::{CartPole, State};
 use rayon::prelude::*;
 use std::borrow::Borrow;
 

@@ -1,15 +1,15 @@
 //! The paper's figures (and two views it does not have) as medium-independent sheets of
 //! panels: `--figure NAME --export FILE.svg` draws them, the explorer shows the live ones.
 
-use crate::cartpole::State;
-use crate::control::Optimizer;
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::faber::Faber;
-use crate::figure::{Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel};
-use crate::life::Life;
-use crate::params::{ControllerKind, CostKind, Params, Preset};
-use crate::score::ScoreLife;
+use crate::engine::control::Optimizer;
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::faber::Faber;
+use crate::engine::life::Life;
+use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
+use crate::engine::score::ScoreLife;
+use crate::engine::systems::cartpole::State;
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel};
 use serde::Serialize;
 
 /// A figure: panels in a grid of `columns`, under one title.

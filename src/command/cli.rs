@@ -1,12 +1,12 @@
-//! The command line (DESIGN.md section 3): flags, their parsing, and one-line errors.
+//! The command line: flags, their parsing, and one-line errors (the flags are listed in the README).
 
-use crate::cartpole::State;
-use crate::control::Optimizer;
-use crate::paper::FigureName;
-use crate::params::{
+use crate::analysis::FigureName;
+use crate::engine::control::Optimizer;
+use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
 };
-use crate::poly::MAX_DEGREE;
+use crate::engine::poly::MAX_DEGREE;
+use crate::engine::systems::cartpole::State;
 use clap::Parser;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use std::path::PathBuf;
@@ -282,7 +282,7 @@ fn parse_seed(text: &str) -> Result<u64, String> {
 }
 
 fn parse_size(text: &str) -> Result<u32, String> {
-    let range = crate::svg::SIZE_RANGE;
+    let range = crate::present::svg::SIZE_RANGE;
     in_range(
         text,
         *range.start(),

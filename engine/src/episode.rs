@@ -1,10 +1,10 @@
 //! One cart-pole episode under a controller: gymnasium's rules (terminate, truncate at 500).
 
-use crate::cartpole::{MAX_EPISODE_STEPS, State};
 use crate::control::{Controller, Decision};
 use crate::poly::FitError;
 use crate::score::ScoreLife;
 use crate::system::System;
+use crate::systems::cartpole::{MAX_EPISODE_STEPS, State};
 use serde::Serialize;
 
 /// One step taken: the state before it, the action, its stage cost, and whether it ended

@@ -1,11 +1,11 @@
 //! The paper's two controllers. Each decision carries its diagnostics for the screen.
 
-use crate::cartpole::State;
 use crate::faber::{Faber, Minimum};
 use crate::life::Life;
 use crate::poly::{FitError, Poly};
 use crate::rng::Pcg64;
 use crate::score::ScoreLife;
+use crate::systems::cartpole::State;
 use serde::Serialize;
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};

@@ -1,8 +1,8 @@
-//! The `--json` document (DESIGN.md section 3).
+//! The `--json` document (its schema is in docs/design.md).
 
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::params::Params;
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::params::Params;
 use serde_json::{Value, json};
 
 /// The document for a curve computed after `steps` requested controller steps (`params`

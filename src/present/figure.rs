@@ -1,10 +1,10 @@
 //! What is drawn, independent of the medium: the explorer (ratatui) and the SVG exporter
 //! (plotters) both render these panels, so the screen and the file show the same numbers.
 
-use crate::cartpole::{State, THETA_LIMIT, X_LIMIT};
-use crate::curve::Curve;
-use crate::episode::Episode;
-use crate::params::Params;
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::params::Params;
+use crate::engine::systems::cartpole::{State, THETA_LIMIT, X_LIMIT};
 use serde::Serialize;
 
 /// How a series is drawn.
@@ -284,10 +284,10 @@ pub struct CartPoleDrawing {
 
 pub const CART_WIDTH: f64 = 0.4;
 pub const CART_HEIGHT: f64 = 0.24;
-pub const POLE_LENGTH: f64 = 2.0 * crate::cartpole::HALF_LENGTH;
+pub const POLE_LENGTH: f64 = 2.0 * crate::engine::systems::cartpole::HALF_LENGTH;
 
 pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
-    use crate::system::System;
+    use crate::engine::system::System;
     let [x, _, theta, _] = *state;
     let pivot = [x, CART_HEIGHT];
     CartPoleDrawing {
@@ -301,7 +301,7 @@ pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
                 pivot[1] + POLE_LENGTH * theta.cos(),
             ],
         ],
-        terminated: crate::cartpole::CartPole.terminated(state),
+        terminated: crate::engine::systems::cartpole::CartPole.terminated(state),
     }
 }
 

@@ -1,0 +1,24 @@
+//! The pure core of Score-life programming: no terminal, no files, no command line.
+//!
+//! Every infinite action sequence is a life value l in [0, 1] whose digits are the actions;
+//! the Score-life function S(l, x) is the discounted cost of that sequence from x. Its
+//! minimum is the optimal cost-to-go and the digits of its argmin are the optimal actions.
+//! The decided mathematics is written down in `docs/design.md`.
+//!
+//! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `system` and
+//! `systems` (what is controlled), `cost` and `score` (S(l, x)), `faber` and `poly` (its two
+//! representations), `curve` (both at one state), `control` and `episode` (the controllers
+//! and what they do), `params` (a session's parameters and presets).
+
+pub mod control;
+pub mod cost;
+pub mod curve;
+pub mod episode;
+pub mod faber;
+pub mod life;
+pub mod params;
+pub mod poly;
+pub mod rng;
+pub mod score;
+pub mod system;
+pub mod systems;

@@ -1,0 +1,7 @@
+//! The command line and the headless modes: flags, JSON, SVG export, and the files they
+//! write.
+
+pub mod cli;
+pub mod headless;
+pub mod output;
+pub mod report;
