@@ -36,7 +36,9 @@ fn screen(app: &App, width: u16, height: u16) -> String {
 
 fn press(app: &mut App, actions: &[Action]) {
     for &action in actions {
-        app.update(action);
+        if let Some(command) = app.update(action) {
+            scorelife::tui::terminal::perform(app, command);
+        }
         app.wait_idle();
     }
 }

@@ -1,6 +1,10 @@
 //! The command line: flags, their parsing, and one-line errors (the flags are listed in the README).
 
 use crate::analysis::FigureName;
+use crate::command::mode::{
+    DEFAULT_SIZE, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode, ScriptOptions,
+    Size,
+};
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
@@ -89,7 +93,7 @@ pub struct Cli {
     pub snapshot: Option<String>,
     /// --script: the virtual terminal's size in cells, 20x10..=1000x500 [default: 120x40].
     #[arg(long, value_name = "WxH", value_parser = parse_terminal_size)]
-    pub size: Option<crate::tui::script::Size>,
+    pub size: Option<Size>,
 }
 
 impl Cli {
@@ -121,6 +125,93 @@ impl Cli {
         };
         params.validate()?;
         Ok(params)
+    }
+}
+
+impl Cli {
+    /// What this command line asks for, with the parameters validated and every flag that
+    /// needs another beside it checked (in this order, so the first problem is the one named).
+    pub fn mode(self) -> Result<Mode, String> {
+        let params = self.params().map_err(|e| e.to_string())?;
+        if let Some(script) = self.script {
+            if let Some(other) = [
+                self.figure.is_some().then_some("--figure"),
+                self.export.is_some().then_some("--export"),
+                self.json.is_some().then_some("--json"),
+            ]
+            .into_iter()
+            .flatten()
+            .next()
+            {
+                return Err(format!(
+                    "--script {}: cannot be combined with {other}",
+                    script.display()
+                ));
+            }
+            let Some(snapshot) = self.snapshot else {
+                return Err(format!(
+                    "--script {}: expected --snapshot FILE (or - for stdout) beside it",
+                    script.display()
+                ));
+            };
+            return Ok(Mode::Script(ScriptOptions {
+                params,
+                script,
+                snapshot,
+                size: self.size.unwrap_or(DEFAULT_SIZE),
+                steps: self.steps,
+                theme: self.theme,
+            }));
+        }
+        if let Some(flag) = [
+            self.snapshot.is_some().then_some("--snapshot"),
+            self.size.is_some().then_some("--size"),
+        ]
+        .into_iter()
+        .flatten()
+        .next()
+        {
+            return Err(format!("{flag}: expected --script FILE beside it"));
+        }
+        if let Some(name) = self.figure {
+            let Some(path) = self.export else {
+                return Err(format!(
+                    "--figure {}: expected --export FILE.svg beside it",
+                    name.name()
+                ));
+            };
+            return Ok(Mode::Figure(FigureOptions {
+                params,
+                name,
+                path,
+                steps: self.steps,
+                width: self.width,
+                height: self.height,
+                theme: self.theme,
+            }));
+        }
+        if let Some(path) = self.export {
+            return Ok(Mode::Export(ExportOptions {
+                params,
+                path,
+                json: self.json,
+                steps: self.steps,
+                width: self.width,
+                height: self.height,
+                theme: self.theme,
+            }));
+        }
+        if let Some(target) = self.json {
+            return Ok(Mode::Json(JsonOptions {
+                params,
+                target,
+                steps: self.steps,
+            }));
+        }
+        Ok(Mode::Explore(ExploreOptions {
+            params,
+            theme: self.theme,
+        }))
     }
 }
 
@@ -332,6 +423,6 @@ fn parse_state(text: &str) -> Result<State, String> {
     four(text, "four finite numbers x,xd,th,thd")
 }
 
-fn parse_terminal_size(text: &str) -> Result<crate::tui::script::Size, String> {
-    crate::tui::script::Size::parse(text)
+fn parse_terminal_size(text: &str) -> Result<Size, String> {
+    Size::parse(text)
 }

@@ -1,7 +1,7 @@
 //! The headless modes: compute once from the flags, write the result, exit.
 
-use crate::analysis::{self, FigureName};
-use crate::command::cli::Cli;
+use crate::analysis;
+use crate::command::mode::{ExportOptions, FigureOptions, JsonOptions};
 use crate::command::output::{self, Target};
 use crate::command::report;
 use crate::engine::curve::Curve;
@@ -19,30 +19,30 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
 }
 
 /// `--json`: every target is checked before the computation starts.
-pub fn json(cli: &Cli, params: &Params, target: &str) -> Result<(), String> {
-    let target = Target::parse("json", target, None)?;
-    let (episode, curve) = run_episode(params, cli.steps)?;
-    write_json(&target, cli, params, &episode, &curve)
+pub fn json(options: &JsonOptions) -> Result<(), String> {
+    let target = Target::parse("json", &options.target, None)?;
+    let (episode, curve) = run_episode(&options.params, options.steps)?;
+    write_json(&target, &options.params, options.steps, &episode, &curve)
 }
 
 fn write_json(
     target: &Target,
-    cli: &Cli,
     params: &Params,
+    steps: usize,
     episode: &Episode,
     curve: &Curve,
 ) -> Result<(), String> {
-    let mut text = serde_json::to_string(&report::json(params, cli.steps, episode, curve))
+    let mut text = serde_json::to_string(&report::json(params, steps, episode, curve))
         .map_err(|e| format!("--json: cannot encode: {e}"))?;
     text.push('\n');
     target.write("json", text.as_bytes())
 }
 
 /// The `--export` path and theme, checked before any computation.
-fn export_target(cli: &Cli, path: &std::path::Path) -> Result<Theme, String> {
+fn export_target(path: &std::path::Path, theme: Option<&str>) -> Result<Theme, String> {
     output::check_file("export", path, Some("svg"))?;
     output::check_writable("export", path)?;
-    Theme::load(cli.theme.as_deref().unwrap_or(EXPORT_THEME))
+    Theme::load(theme.unwrap_or(EXPORT_THEME))
 }
 
 /// The theme an exported figure uses when `--theme` is not given: made for paper.
@@ -50,50 +50,43 @@ pub const EXPORT_THEME: &str = "light";
 
 /// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG. `--steps` (when
 /// not given) takes the figure's own default.
-pub fn figure(cli: &Cli, params: &Params, name: FigureName) -> Result<(), String> {
-    let Some(path) = &cli.export else {
-        return Err(format!(
-            "--figure {}: expected --export FILE.svg beside it",
-            name.name()
-        ));
-    };
-    let theme = export_target(cli, path)?;
-    let steps = if cli.steps == 0 {
+pub fn figure(options: &FigureOptions) -> Result<(), String> {
+    let FigureOptions { name, path, .. } = options;
+    let theme = export_target(path, options.theme.as_deref())?;
+    let steps = if options.steps == 0 {
         name.default_steps()
     } else {
-        cli.steps
+        options.steps
     };
-    let sheet = analysis::build(name, params, steps)?;
-    let svg = svg::render_sheet(&sheet, &theme, cli.width, cli.height)
+    let sheet = analysis::build(*name, &options.params, steps)?;
+    let svg = svg::render_sheet(&sheet, &theme, options.width, options.height)
         .map_err(|e| format!("--export {}: {e}", path.display()))?;
     output::write_atomic("export", path, svg.as_bytes())
 }
 
 /// `--export` (and `--json` beside it): the path, the folder and the theme are checked
 /// before the computation starts; the figure is written atomically.
-pub fn export(cli: &Cli, params: &Params) -> Result<(), String> {
-    let Some(path) = &cli.export else {
-        return Ok(());
-    };
-    let theme = export_target(cli, path)?;
-    let json = cli
+pub fn export(options: &ExportOptions) -> Result<(), String> {
+    let ExportOptions { params, path, .. } = options;
+    let theme = export_target(path, options.theme.as_deref())?;
+    let json = options
         .json
         .as_deref()
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
-    let (episode, curve) = run_episode(params, cli.steps)?;
+    let (episode, curve) = run_episode(params, options.steps)?;
     let figure = svg::render(
         params,
         &episode,
         &curve,
         Window::default(),
         &theme,
-        cli.width,
-        cli.height,
+        options.width,
+        options.height,
     )
     .map_err(|e| format!("--export {}: {e}", path.display()))?;
     if let Some(target) = json {
-        write_json(&target, cli, params, &episode, &curve)?;
+        write_json(&target, params, options.steps, &episode, &curve)?;
     }
     output::write_atomic("export", path, figure.as_bytes())
 }

@@ -3,5 +3,6 @@
 
 pub mod cli;
 pub mod headless;
+pub mod mode;
 pub mod output;
 pub mod report;

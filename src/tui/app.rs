@@ -1,8 +1,9 @@
 //! The explorer's state and its one entry point for change, `App::update(Action)`.
 //! Heavy work goes to the worker; `poll` / `wait_idle` apply what comes back. Nothing here
-//! touches a terminal, so tests drive it key by key and render it on a TestBackend.
+//! touches a terminal or a file: what needs one comes back from `update` as a [`Command`]
+//! for the runner (the terminal loop, the script replay). So tests drive it key by key and
+//! render it on a TestBackend.
 
-use super::export;
 use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
@@ -25,6 +26,14 @@ pub struct Options {
     pub deterministic: bool,
     /// `NO_COLOR`: no colours at all.
     pub no_color: bool,
+}
+
+/// What an update asks of whoever runs the app (it changes only its own state itself).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Command {
+    /// `e`: write the view shown as SVG into the export directory (`tui::export`), then
+    /// [`App::report`] the outcome.
+    Export,
 }
 
 /// The rows of the parameters panel, in order; `up`/`down` select, `+`/`-` change.
@@ -603,8 +612,8 @@ impl App {
         }
     }
 
-    /// Keys in, state out.
-    pub fn update(&mut self, action: Action) {
+    /// Keys in, state out; what the runner must do besides, if anything.
+    pub fn update(&mut self, action: Action) -> Option<Command> {
         match action {
             Action::Quit => self.quit = true,
             Action::Help => self.help = !self.help,
@@ -662,10 +671,16 @@ impl App {
             }
             Action::SelfSimilarity => self.toggle_selfsim(),
             Action::NextFigure => self.next_figure(),
-            Action::Export => match export::export(self) {
-                Ok(message) => self.say(message),
-                Err(message) => self.complain(message),
-            },
+            Action::Export => return Some(Command::Export),
+        }
+        None
+    }
+
+    /// The outcome of a command, on the status line (an error as one).
+    pub fn report(&mut self, outcome: Result<String, String>) {
+        match outcome {
+            Ok(message) => self.say(message),
+            Err(message) => self.complain(message),
         }
     }
 

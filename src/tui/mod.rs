@@ -9,7 +9,7 @@ pub mod terminal;
 pub mod view;
 pub mod worker;
 
-pub use app::{App, Options};
+pub use app::{App, Command, Options};
 pub use keymap::{Action, KEYMAP, action_for};
 pub use terminal::run;
 

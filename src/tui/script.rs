@@ -31,65 +31,13 @@
 use super::app::{App, Options};
 use super::terminal;
 use super::{buffer_text, view};
+use crate::command::mode::{ScriptOptions, Size};
 use crate::engine::params::Params;
 use crate::present::theme::Theme;
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use std::path::Path;
-
-/// The virtual terminal's size when `--size` is not given.
-pub const DEFAULT_SIZE: Size = Size {
-    width: 120,
-    height: 40,
-};
-/// The sizes `--size` and `resize` accept (width, height).
-pub const MIN_SIZE: Size = Size {
-    width: 20,
-    height: 10,
-};
-pub const MAX_SIZE: Size = Size {
-    width: 1000,
-    height: 500,
-};
-
-/// A terminal size in cells.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Size {
-    pub width: u16,
-    pub height: u16,
-}
-
-impl std::fmt::Display for Size {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}x{}", self.width, self.height)
-    }
-}
-
-impl Size {
-    /// `WxH` (or `W×H`), each within [`MIN_SIZE`]..=[`MAX_SIZE`]; the error says what is allowed.
-    pub fn parse(text: &str) -> Result<Self, String> {
-        let allowed = || {
-            format!(
-                "expected WxH with W in {}..={} and H in {}..={} (e.g. {DEFAULT_SIZE})",
-                MIN_SIZE.width, MAX_SIZE.width, MIN_SIZE.height, MAX_SIZE.height
-            )
-        };
-        let text = text.trim();
-        let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(allowed)?;
-        let number = |t: &str| t.trim().parse::<u16>().map_err(|_| allowed());
-        let size = Size {
-            width: number(w)?,
-            height: number(h)?,
-        };
-        if !(MIN_SIZE.width..=MAX_SIZE.width).contains(&size.width)
-            || !(MIN_SIZE.height..=MAX_SIZE.height).contains(&size.height)
-        {
-            return Err(allowed());
-        }
-        Ok(size)
-    }
-}
 
 /// One command of a script.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -245,17 +193,10 @@ pub fn replay(
 
 /// `--script FILE --snapshot FILE|-`: every path is checked and the script parsed before
 /// anything is replayed; the screen is written atomically (or to stdout).
-pub fn run(cli: &crate::command::cli::Cli, params: &Params) -> Result<(), String> {
+pub fn run(options: &ScriptOptions) -> Result<(), String> {
     use crate::command::output::{self, Target};
-    let Some(path) = &cli.script else {
-        return Ok(());
-    };
+    let path = &options.script;
     let name = path.display().to_string();
-    let Some(snapshot) = &cli.snapshot else {
-        return Err(format!(
-            "--script {name}: expected --snapshot FILE (or - for stdout) beside it"
-        ));
-    };
     let text = if path.is_dir() {
         Err(format!("--script {name}: is a directory, expected a file"))
     } else {
@@ -265,18 +206,17 @@ pub fn run(cli: &crate::command::cli::Cli, params: &Params) -> Result<(), String
         })
     }?;
     let script = parse(&name, &text)?;
-    let target = Target::parse("snapshot", snapshot, None)?;
+    let target = Target::parse("snapshot", &options.snapshot, None)?;
     if let Target::File(file) = &target {
         output::check_writable("snapshot", file)?;
     }
-    let theme = Theme::load(cli.theme.as_deref().unwrap_or("default"))?;
-    let size = cli.size.unwrap_or(DEFAULT_SIZE);
+    let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
     let screen = replay(
         &script,
-        params.clone(),
+        options.params.clone(),
         theme,
-        size,
-        cli.steps,
+        options.size,
+        options.steps,
         Path::new("."),
     )?;
     target.write("snapshot", screen.as_bytes())
@@ -339,23 +279,5 @@ mod tests {
         );
         let error = parse("s.keys", "resize").unwrap_err();
         assert!(error.contains("expected resize WxH"), "{error}");
-    }
-
-    #[test]
-    fn sizes() {
-        assert_eq!(
-            Size::parse("120x40"),
-            Ok(Size {
-                width: 120,
-                height: 40
-            })
-        );
-        assert!(Size::parse("20x10").is_ok());
-        assert!(Size::parse("1000X500").is_ok());
-        for bad in [
-            "19x10", "20x9", "1001x40", "120", "x40", "120x", "-1x40", "axb",
-        ] {
-            assert!(Size::parse(bad).is_err(), "{bad}");
-        }
     }
 }

@@ -2,9 +2,9 @@
 //! (crossterm input polled with a tick, worker outcomes applied as they arrive). The
 //! backend and the event source are injected, so the loop also runs on a TestBackend.
 
-use super::app::{App, Options};
+use super::app::{App, Command, Options};
 use super::keymap::action_for;
-use super::view;
+use super::{export, view};
 use crate::engine::params::Params;
 use crate::present::theme::Theme;
 use crossterm::event::{self, Event};
@@ -65,13 +65,25 @@ pub fn handle(app: &mut App, event: &Event) -> bool {
                 true
             }
             Some(action) => {
-                app.update(action);
+                if let Some(command) = app.update(action) {
+                    perform(app, command);
+                }
                 true
             }
             None => false,
         },
         Event::Resize(..) => true,
         _ => false,
+    }
+}
+
+/// Does what an update asked for (the app itself touches no files).
+pub fn perform(app: &mut App, command: Command) {
+    match command {
+        Command::Export => {
+            let outcome = export::export(app);
+            app.report(outcome);
+        }
     }
 }
 

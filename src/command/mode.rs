@@ -1,0 +1,154 @@
+//! What one run of `scorelife-tui` does, as plain data. `main` turns the parsed flags into a
+//! [`Mode`] (`command::cli` is the only place that knows clap); everything below takes one of
+//! these option structs, so the headless modes, the script replay and the explorer can be
+//! driven without a command line.
+
+use crate::analysis::FigureName;
+use crate::engine::params::Params;
+use std::path::PathBuf;
+
+/// The five things the program can do.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    /// The interactive explorer (no headless flag given).
+    Explore(ExploreOptions),
+    /// `--script FILE --snapshot FILE|-`: a key script replayed on a virtual terminal.
+    Script(ScriptOptions),
+    /// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG.
+    Figure(FigureOptions),
+    /// `--export FILE.svg` (and `--json` beside it): the explorer's view as SVG.
+    Export(ExportOptions),
+    /// `--json FILE|-`: the curve's data as JSON.
+    Json(JsonOptions),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExploreOptions {
+    pub params: Params,
+    /// The theme's name or path as given (`default` when None).
+    pub theme: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScriptOptions {
+    pub params: Params,
+    /// The key script, as given.
+    pub script: PathBuf,
+    /// Where the final screen goes: a file, or `-` for stdout.
+    pub snapshot: String,
+    /// The virtual terminal's size.
+    pub size: Size,
+    /// Controller steps taken before the script starts.
+    pub steps: usize,
+    pub theme: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct FigureOptions {
+    pub params: Params,
+    pub name: FigureName,
+    /// The SVG file written.
+    pub path: PathBuf,
+    /// Episode steps as given (0: the figure's own default).
+    pub steps: usize,
+    pub width: u32,
+    pub height: u32,
+    pub theme: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportOptions {
+    pub params: Params,
+    /// The SVG file written.
+    pub path: PathBuf,
+    /// A JSON target written beside it (`-` for stdout).
+    pub json: Option<String>,
+    pub steps: usize,
+    pub width: u32,
+    pub height: u32,
+    pub theme: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct JsonOptions {
+    pub params: Params,
+    /// A file, or `-` for stdout.
+    pub target: String,
+    pub steps: usize,
+}
+
+/// A terminal size in cells (`--size`, and a script's `resize`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Size {
+    pub width: u16,
+    pub height: u16,
+}
+
+/// The virtual terminal's size when `--size` is not given.
+pub const DEFAULT_SIZE: Size = Size {
+    width: 120,
+    height: 40,
+};
+/// The sizes `--size` and `resize` accept (width, height).
+pub const MIN_SIZE: Size = Size {
+    width: 20,
+    height: 10,
+};
+pub const MAX_SIZE: Size = Size {
+    width: 1000,
+    height: 500,
+};
+
+impl std::fmt::Display for Size {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}x{}", self.width, self.height)
+    }
+}
+
+impl Size {
+    /// `WxH` (or `W×H`), each within [`MIN_SIZE`]..=[`MAX_SIZE`]; the error says what is allowed.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let allowed = || {
+            format!(
+                "expected WxH with W in {}..={} and H in {}..={} (e.g. {DEFAULT_SIZE})",
+                MIN_SIZE.width, MAX_SIZE.width, MIN_SIZE.height, MAX_SIZE.height
+            )
+        };
+        let text = text.trim();
+        let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(allowed)?;
+        let number = |t: &str| t.trim().parse::<u16>().map_err(|_| allowed());
+        let size = Size {
+            width: number(w)?,
+            height: number(h)?,
+        };
+        if !(MIN_SIZE.width..=MAX_SIZE.width).contains(&size.width)
+            || !(MIN_SIZE.height..=MAX_SIZE.height).contains(&size.height)
+        {
+            return Err(allowed());
+        }
+        Ok(size)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes() {
+        assert_eq!(
+            Size::parse("120x40"),
+            Ok(Size {
+                width: 120,
+                height: 40
+            })
+        );
+        assert!(Size::parse("20x10").is_ok());
+        assert!(Size::parse("1000X500").is_ok());
+        for bad in [
+            "19x10", "20x9", "1001x40", "120", "x40", "120x", "-1x40", "axb",
+        ] {
+            assert!(Size::parse(bad).is_err(), "{bad}");
+        }
+    }
+}
