@@ -3,7 +3,7 @@
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does.
 
 use scorelife::analysis::{self, FIGURES};
-use scorelife::command::output::write_atomic;
+use scorelife::command::output::write_file;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use std::path::Path;
@@ -16,7 +16,7 @@ fn main() -> Result<(), String> {
         let sheet = analysis::build(figure, &figure.defaults(), figure.default_steps())?;
         let svg = svg::render_sheet(&sheet, &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
-        write_atomic("export", &path, svg.as_bytes())?;
+        write_file("export", &path, svg.as_bytes())?;
         println!("{}", path.display());
     }
     Ok(())

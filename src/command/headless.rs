@@ -20,6 +20,7 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
 
 /// `--json`: every target is checked before the computation starts.
 pub fn json(options: &JsonOptions) -> Result<(), String> {
+    output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
     let (episode, curve) = run_episode(&options.params, options.steps)?;
     write_json(&target, &options.params, options.steps, &episode, &curve)
@@ -32,17 +33,17 @@ fn write_json(
     episode: &Episode,
     curve: &Curve,
 ) -> Result<(), String> {
-    let mut text = serde_json::to_string(&report::json(params, steps, episode, curve))
-        .map_err(|e| format!("--json: cannot encode: {e}"))?;
-    text.push('\n');
-    target.write("json", text.as_bytes())
+    target.write_with("json", |out| {
+        report::write_json(out, params, steps, episode, curve)
+    })
 }
 
-/// The `--export` path and theme, checked before any computation.
-fn export_target(path: &std::path::Path, theme: Option<&str>) -> Result<Theme, String> {
-    output::check_file("export", path, Some("svg"))?;
-    output::check_writable("export", path)?;
-    Theme::load(theme.unwrap_or(EXPORT_THEME))
+/// The `--export` target and theme, checked before any computation.
+fn export_target(path: &std::path::Path, theme: Option<&str>) -> Result<(Target, Theme), String> {
+    output::remove_temporaries_on_signal()?;
+    let target = Target::parse("export", path, Some("svg"))?;
+    let theme = Theme::load(theme.unwrap_or(EXPORT_THEME))?;
+    Ok((target, theme))
 }
 
 /// The theme an exported figure uses when `--theme` is not given: made for paper.
@@ -52,7 +53,7 @@ pub const EXPORT_THEME: &str = "light";
 /// not given) takes the figure's own default.
 pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let FigureOptions { name, path, .. } = options;
-    let theme = export_target(path, options.theme.as_deref())?;
+    let (target, theme) = export_target(path, options.theme.as_deref())?;
     let steps = if options.steps == 0 {
         name.default_steps()
     } else {
@@ -61,14 +62,14 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let sheet = analysis::build(*name, &options.params, steps)?;
     let svg = svg::render_sheet(&sheet, &theme, options.width, options.height)
         .map_err(|e| format!("--export {}: {e}", path.display()))?;
-    output::write_atomic("export", path, svg.as_bytes())
+    target.write("export", svg.as_bytes())
 }
 
 /// `--export` (and `--json` beside it): the path, the folder and the theme are checked
 /// before the computation starts; the figure is written atomically.
 pub fn export(options: &ExportOptions) -> Result<(), String> {
     let ExportOptions { params, path, .. } = options;
-    let theme = export_target(path, options.theme.as_deref())?;
+    let (target, theme) = export_target(path, options.theme.as_deref())?;
     let json = options
         .json
         .as_deref()
@@ -85,8 +86,8 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         options.height,
     )
     .map_err(|e| format!("--export {}: {e}", path.display()))?;
-    if let Some(target) = json {
-        write_json(&target, params, options.steps, &episode, &curve)?;
+    if let Some(json) = json {
+        write_json(&json, params, options.steps, &episode, &curve)?;
     }
-    output::write_atomic("export", path, figure.as_bytes())
+    target.write("export", figure.as_bytes())
 }

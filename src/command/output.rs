@@ -1,42 +1,144 @@
-//! Writing results: atomically to a file (a temporary sibling, then rename), or to stdout.
+//! The one way results leave the program (`--json`, `--export`, `--snapshot`, the `e` key):
+//!
+//! - a regular file (or a new path) is written through a temporary file in its folder and
+//!   renamed into place, so it appears whole or not at all; it gets the mode a plain create
+//!   gives (0666 less the umask), or keeps the mode (and, where allowed, the owner) of the
+//!   file it replaces;
+//! - a symlink is followed: its target is replaced, the link stays;
+//! - anything else that exists (a FIFO, a character device, a terminal) is opened and
+//!   written in place, never renamed over or removed;
+//! - `-` is stdout; a closed stdout is an error, a reader that went away (`| head`) a quiet
+//!   exit by SIGPIPE, as any Unix filter gives.
+//!
+//! Writers stream through a `&mut dyn Write`, so a large document is never held whole in
+//! memory. Temporary files are removed on every way out, a fatal signal included.
 
-use std::io::Write;
+use std::fs::{self, File, OpenOptions, Permissions};
+use std::io::{self, BufWriter, Write};
+use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// Where a headless result goes.
+/// Where a result goes.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Target {
     Stdout,
+    /// A path as the user gave it (symlinks are resolved when it is written).
     File(PathBuf),
 }
 
+/// How many symlinks are followed before giving up (the kernel's own limit).
+const MAX_LINKS: usize = 40;
+/// Temporary files start with this, so a stray one is recognisable.
+const TEMP_PREFIX: &str = ".scorelife-";
+const TEMP_SUFFIX: &str = ".tmp";
+
 impl Target {
-    /// `-` is stdout; anything else a file, checked now so a bad path fails before any work.
-    pub fn parse(flag: &str, text: &str, extension: Option<&str>) -> Result<Self, String> {
-        if text == "-" {
+    /// `-` is stdout; anything else a path, checked now (see [`check_path`]) so a bad one
+    /// fails before any work.
+    pub fn parse(
+        flag: &str,
+        text: impl AsRef<Path>,
+        extension: Option<&str>,
+    ) -> Result<Self, String> {
+        if text.as_ref() == Path::new("-") {
             return Ok(Self::Stdout);
         }
-        let path = PathBuf::from(text);
-        check_file(flag, &path, extension)?;
+        let path = text.as_ref().to_path_buf();
+        check_path(flag, &path, extension)?;
         Ok(Self::File(path))
     }
 
-    pub fn write(&self, flag: &str, bytes: &[u8]) -> Result<(), String> {
+    /// The path, for a file target.
+    pub fn path(&self) -> Option<&Path> {
         match self {
-            Target::Stdout => {
-                let mut out = std::io::stdout().lock();
-                out.write_all(bytes)
-                    .and_then(|()| out.flush())
-                    .map_err(|e| format!("--{flag} -: {e}"))
-            }
-            Target::File(path) => write_atomic(flag, path, bytes),
+            Target::Stdout => None,
+            Target::File(path) => Some(path),
         }
+    }
+
+    /// Streams the result through `write` (buffered) to the target.
+    pub fn write_with(
+        &self,
+        flag: &str,
+        write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+    ) -> Result<(), String> {
+        match self {
+            Target::Stdout => write_stdout(flag, write),
+            Target::File(path) => write_path(flag, path, write),
+        }
+    }
+
+    pub fn write(&self, flag: &str, bytes: &[u8]) -> Result<(), String> {
+        self.write_with(flag, |out| out.write_all(bytes))
     }
 }
 
-/// A path a file can be written to: not a directory, in an existing folder, right extension.
-pub fn check_file(flag: &str, path: &Path, extension: Option<&str>) -> Result<(), String> {
+/// `path` with every symlink along its last component followed; a dangling link gives the
+/// path it points to (a plain create would make that file).
+pub fn resolve(path: &Path) -> io::Result<PathBuf> {
+    let mut path = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        match fs::symlink_metadata(&path) {
+            Ok(meta) if meta.file_type().is_symlink() => {
+                let target = fs::read_link(&path)?;
+                path = folder_of(&path).join(target);
+            }
+            Ok(_) => return Ok(path),
+            Err(e) if absent(&e) => return Ok(path),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(io::Error::other("too many levels of symbolic links"))
+}
+
+/// Nothing is there (the folder check then says why, if the folder is the trouble).
+fn absent(error: &io::Error) -> bool {
+    matches!(
+        error.kind(),
+        io::ErrorKind::NotFound | io::ErrorKind::NotADirectory
+    )
+}
+
+/// What writing to a path will do.
+enum Place {
+    /// A regular file, or nothing yet: temporary file and rename.
+    Replace {
+        path: PathBuf,
+        old: Option<fs::Metadata>,
+    },
+    /// A FIFO, device or terminal: written in place.
+    InPlace(PathBuf),
+}
+
+fn place(flag: &str, path: &Path) -> Result<Place, String> {
     let shown = path.display();
+    let resolved = resolve(path).map_err(|e| format!("--{flag} {shown}: {e}"))?;
+    match fs::metadata(&resolved) {
+        Ok(meta) if meta.is_dir() => Err(format!(
+            "--{flag} {shown}: is a directory, expected a file path"
+        )),
+        Ok(meta) if meta.is_file() => Ok(Place::Replace {
+            path: resolved,
+            old: Some(meta),
+        }),
+        Ok(_) => Ok(Place::InPlace(resolved)),
+        Err(e) if absent(&e) => Ok(Place::Replace {
+            path: resolved,
+            old: None,
+        }),
+        Err(e) => Err(format!("--{flag} {shown}: {e}")),
+    }
+}
+
+/// A path a result can be written to, checked before any work: not a directory; for a
+/// regular file or a new one, the right extension and an existing folder that a file can
+/// be created in. A FIFO, device or terminal is taken as it is.
+pub fn check_path(flag: &str, path: &Path, extension: Option<&str>) -> Result<(), String> {
+    let shown = path.display();
+    let Place::Replace { path: resolved, .. } = place(flag, path)? else {
+        return Ok(());
+    };
     if let Some(ext) = extension
         && path
             .extension()
@@ -49,12 +151,7 @@ pub fn check_file(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
             "--{flag} {shown}: expected a file name ending in .{ext}"
         ));
     }
-    if path.is_dir() {
-        return Err(format!(
-            "--{flag} {shown}: is a directory, expected a file path"
-        ));
-    }
-    let folder = folder_of(path);
+    let folder = folder_of(&resolved);
     if folder.exists() && !folder.is_dir() {
         return Err(format!(
             "--{flag} {shown}: {} is not a folder",
@@ -67,25 +164,13 @@ pub fn check_file(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
             folder.display()
         ));
     }
-    Ok(())
-}
-
-/// Whether a file can be created in the path's folder, tried with a temporary file that
-/// is removed at once (so an unwritable place fails before any work).
-pub fn check_writable(flag: &str, path: &Path) -> Result<(), String> {
-    let folder = folder_of(path);
-    tempfile::Builder::new()
-        .prefix(".scorelife-")
-        .suffix(".tmp")
-        .tempfile_in(&folder)
-        .map(drop)
-        .map_err(|e| {
-            format!(
-                "--{flag} {}: cannot write in folder {}: {e}",
-                path.display(),
-                folder.display()
-            )
-        })
+    // a temporary file, removed at once: an unwritable folder fails now, not after the work
+    Temporary::create(&folder).map(drop).map_err(|e| {
+        format!(
+            "--{flag} {shown}: cannot write in folder {}: {e}",
+            folder.display()
+        )
+    })
 }
 
 fn folder_of(path: &Path) -> PathBuf {
@@ -95,19 +180,196 @@ fn folder_of(path: &Path) -> PathBuf {
     }
 }
 
-/// Writes through a temporary file in the same folder and renames it into place, so a
-/// failure leaves neither a partial file nor a clobbered old one.
-pub fn write_atomic(flag: &str, path: &Path, bytes: &[u8]) -> Result<(), String> {
+/// Writes `bytes` to `path` (see the module's rules).
+pub fn write_file(flag: &str, path: &Path, bytes: &[u8]) -> Result<(), String> {
+    write_path(flag, path, |out| out.write_all(bytes))
+}
+
+/// Streams a result to `path` (see the module's rules).
+pub fn write_path(
+    flag: &str,
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<(), String> {
     let shown = path.display();
-    let fail = |e: std::io::Error| format!("--{flag} {shown}: cannot write: {e}");
-    let mut temp = tempfile::Builder::new()
-        .prefix(".scorelife-")
-        .suffix(".tmp")
-        .tempfile_in(folder_of(path))
-        .map_err(fail)?;
-    temp.write_all(bytes)
-        .and_then(|()| temp.as_file().sync_all())
-        .map_err(fail)?;
-    temp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
+    let fail = |e: io::Error| format!("--{flag} {shown}: cannot write: {e}");
+    match place(flag, path)? {
+        Place::InPlace(resolved) => {
+            let file = OpenOptions::new()
+                .write(true)
+                .open(&resolved)
+                .map_err(fail)?;
+            let mut out = BufWriter::new(file);
+            write(&mut out).and_then(|()| out.flush()).map_err(fail)
+        }
+        Place::Replace {
+            path: resolved,
+            old,
+        } => {
+            let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
+            if let Some(old) = &old {
+                let file = temp.file();
+                file.set_permissions(Permissions::from_mode(old.mode() & 0o7777))
+                    .map_err(fail)?;
+                // as root the owner comes back too; otherwise it is the writer's, as it
+                // would be for any editor that saves by rename
+                let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
+            }
+            let mut out = BufWriter::new(temp.file());
+            write(&mut out)
+                .and_then(|()| out.flush())
+                .and_then(|()| temp.file().sync_all())
+                .map_err(fail)?;
+            drop(out);
+            temp.persist(&resolved).map_err(fail)
+        }
+    }
+}
+
+fn write_stdout(
+    flag: &str,
+    write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> Result<(), String> {
+    let fail = |e: io::Error| {
+        if e.kind() == io::ErrorKind::BrokenPipe {
+            exit_by_sigpipe();
+        }
+        format!("--{flag} -: cannot write to stdout: {e}")
+    };
+    if stdout_was_closed() {
+        return Err(format!("--{flag} -: stdout is closed"));
+    }
+    let mut out = BufWriter::new(io::stdout().lock());
+    write(&mut out).and_then(|()| out.flush()).map_err(fail)
+}
+
+/// Rust's runtime opens the null device read-write in place of a closed standard stream,
+/// so output would vanish silently; a shell's `> /dev/null` opens it write-only.
+fn stdout_was_closed() -> bool {
+    // SAFETY: fcntl and fstat only read the descriptor's flags and status.
+    unsafe {
+        let flags = libc::fcntl(libc::STDOUT_FILENO, libc::F_GETFL);
+        if flags < 0 {
+            return true;
+        }
+        let mut stat: libc::stat = std::mem::zeroed();
+        if libc::fstat(libc::STDOUT_FILENO, &mut stat) != 0 {
+            return true;
+        }
+        let null = fs::metadata("/dev/null").map(|m| m.rdev()).ok();
+        flags & libc::O_ACCMODE == libc::O_RDWR
+            && stat.st_mode & libc::S_IFMT == libc::S_IFCHR
+            && Some(stat.st_rdev) == null
+    }
+}
+
+/// The reader of stdout went away: end as a filter killed by SIGPIPE does, silently
+/// (Rust ignores SIGPIPE, so the write failed with EPIPE instead).
+fn exit_by_sigpipe() -> ! {
+    remove_temporaries();
+    // SAFETY: restoring the default action and raising the signal ends the process.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+        libc::raise(libc::SIGPIPE);
+    }
+    std::process::exit(141)
+}
+
+/// The temporary files alive now, so a fatal signal can remove them; a file is created and
+/// entered under the lock, so none escapes the list.
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn temporaries() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    TEMPORARIES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A temporary file in the target's folder, created with mode 0666 (the umask applies, as
+/// for a plain create), removed unless persisted.
+struct Temporary {
+    file: Option<tempfile::NamedTempFile>,
+    path: PathBuf,
+}
+
+impl Temporary {
+    fn create(folder: &Path) -> io::Result<Self> {
+        let mut live = temporaries();
+        let file = tempfile::Builder::new()
+            .prefix(TEMP_PREFIX)
+            .suffix(TEMP_SUFFIX)
+            .permissions(Permissions::from_mode(0o666))
+            .tempfile_in(folder)?;
+        let path = file.path().to_path_buf();
+        live.push(path.clone());
+        Ok(Self {
+            file: Some(file),
+            path,
+        })
+    }
+
+    fn file(&self) -> &File {
+        self.file
+            .as_ref()
+            .expect("present until persisted")
+            .as_file()
+    }
+
+    fn persist(mut self, target: &Path) -> io::Result<()> {
+        let mut live = temporaries();
+        let file = self.file.take().expect("present until persisted");
+        live.retain(|p| p != &self.path);
+        file.persist(target).map(drop).map_err(|e| e.error)
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if let Some(file) = self.file.take() {
+            let mut live = temporaries();
+            drop(file);
+            live.retain(|p| p != &self.path);
+        }
+    }
+}
+
+/// Removes every temporary file alive now (on a fatal signal or a forced exit).
+pub fn remove_temporaries() {
+    for path in temporaries().drain(..) {
+        let _ = fs::remove_file(path);
+    }
+}
+
+/// From now on SIGINT, SIGTERM and SIGHUP remove the temporary files before ending the
+/// process as the signal would (a signal the process was started ignoring stays ignored,
+/// so `nohup` still works). For the headless modes; the explorer handles signals itself.
+pub fn remove_temporaries_on_signal() -> Result<(), String> {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let wanted: Vec<i32> = [SIGINT, SIGTERM, SIGHUP]
+        .into_iter()
+        .filter(|&signal| !ignored(signal))
+        .collect();
+    let mut signals = signal_hook::iterator::Signals::new(&wanted)
+        .map_err(|e| format!("cannot watch signals: {e}"))?;
+    std::thread::Builder::new()
+        .name("scorelife-signals".into())
+        .spawn(move || {
+            if let Some(signal) = signals.forever().next() {
+                remove_temporaries();
+                let _ = signal_hook::low_level::emulate_default_handler(signal);
+                std::process::exit(128 + signal);
+            }
+        })
+        .map(drop)
+        .map_err(|e| format!("cannot watch signals: {e}"))
+}
+
+/// Whether `signal` is ignored (as `nohup` leaves SIGHUP).
+pub fn ignored(signal: i32) -> bool {
+    // SAFETY: sigaction with a null new action only reads the current one.
+    unsafe {
+        let mut old: libc::sigaction = std::mem::zeroed();
+        libc::sigaction(signal, std::ptr::null(), &mut old) == 0
+            && old.sa_sigaction == libc::SIG_IGN
+    }
 }

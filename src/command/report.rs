@@ -1,23 +1,64 @@
-//! The `--json` document (its schema is in docs/design.md).
+//! The `--json` document (its schema is in docs/design.md), streamed straight into the
+//! output: at order 24 the nodes and coefficients alone are hundreds of megabytes, so no
+//! `String` or `serde_json::Value` of the whole document is ever built.
 
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
+use serde::Serialize;
 use serde_json::{Value, json};
+use std::io::{self, Write};
 
-/// The document for a curve computed after `steps` requested controller steps (`params`
-/// gains `steps`, so the document says how its `state` was reached).
-pub fn json(params: &Params, steps: usize, episode: &Episode, curve: &Curve) -> Value {
+/// The document's top level. Keys are alphabetical, as a `serde_json::Value` map orders
+/// them, and so are the keys of every object inside: the small parts go through a `Value`,
+/// the large ones are written directly in the same order. The bytes are what the document
+/// was when it was built whole.
+#[derive(Serialize)]
+struct Document<'a> {
+    exact_min: Value,
+    faber: Faber<'a>,
+    nodes: &'a [[f64; 2]],
+    params: Value,
+    poly: Value,
+    samples: &'a [[f64; 2]],
+    state: Value,
+    trajectory: Value,
+}
+
+/// `faber`: {a0, a1, levels}.
+#[derive(Serialize)]
+struct Faber<'a> {
+    a0: f64,
+    a1: f64,
+    levels: &'a [Vec<f64>],
+}
+
+/// Writes the document for a curve computed after `steps` requested controller steps
+/// (`params` gains `steps`, so the document says how its `state` was reached), then a
+/// newline.
+pub fn write_json(
+    out: &mut dyn Write,
+    params: &Params,
+    steps: usize,
+    episode: &Episode,
+    curve: &Curve,
+) -> io::Result<()> {
     let mut params = json!(params);
     params["steps"] = json!(steps);
-    json!({
-        "params": params,
-        "state": curve.state,
-        "nodes": curve.nodes,
-        "faber": curve.faber,
-        "exact_min": curve.exact_min,
-        "poly": curve.poly,
-        "samples": curve.samples,
-        "trajectory": episode.trajectory,
-    })
+    let document = Document {
+        exact_min: json!(curve.exact_min),
+        faber: Faber {
+            a0: curve.faber.a0,
+            a1: curve.faber.a1,
+            levels: &curve.faber.levels,
+        },
+        nodes: &curve.nodes,
+        params,
+        poly: json!(curve.poly),
+        samples: &curve.samples,
+        state: json!(curve.state),
+        trajectory: json!(episode.trajectory),
+    };
+    serde_json::to_writer(&mut *out, &document).map_err(io::Error::from)?;
+    out.write_all(b"\n")
 }

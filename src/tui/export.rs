@@ -59,7 +59,7 @@ pub fn export(app: &App) -> Result<String, String> {
 /// Writes `svg` to `<stem>.svg` (or `<stem>-2.svg`...) in the export directory.
 fn write(app: &App, stem: &str, svg: &str) -> Result<String, String> {
     let path = free_path(app, stem);
-    crate::command::output::write_atomic("export", &path, svg.as_bytes())?;
+    crate::command::output::write_file("export", &path, svg.as_bytes())?;
     Ok(format!("exported {}", path.display()))
 }
 

@@ -195,6 +195,7 @@ pub fn replay(
 /// anything is replayed; the screen is written atomically (or to stdout).
 pub fn run(options: &ScriptOptions) -> Result<(), String> {
     use crate::command::output::{self, Target};
+    output::remove_temporaries_on_signal()?;
     let path = &options.script;
     let name = path.display().to_string();
     let text = if path.is_dir() {
@@ -207,9 +208,6 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     }?;
     let script = parse(&name, &text)?;
     let target = Target::parse("snapshot", &options.snapshot, None)?;
-    if let Target::File(file) = &target {
-        output::check_writable("snapshot", file)?;
-    }
     let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
     let screen = replay(
         &script,

@@ -1,0 +1,276 @@
+//! Where results go: regular files by temporary file and rename with the umask's mode (or
+//! the replaced file's), symlinks followed, FIFOs written in place, `-` for stdout, a broken
+//! or closed stdout. Everything happens inside temporary folders made here.
+
+use assert_cmd::cargo::cargo_bin;
+use std::ffi::CString;
+use std::fs;
+use std::io::Read;
+use std::os::unix::ffi::OsStrExt;
+use std::os::unix::fs::{FileTypeExt, PermissionsExt};
+use std::os::unix::process::ExitStatusExt;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn bin() -> Command {
+    Command::new(cargo_bin("scorelife-tui"))
+}
+
+/// The binary run by `sh` after `setup` (a umask, a redirection), with `args`.
+fn through_sh(setup: &str, args: &[&str]) -> Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!("{setup}; exec \"$0\" \"$@\""))
+        .arg(cargo_bin("scorelife-tui"))
+        .args(args)
+        .output()
+        .expect("run sh")
+}
+
+const SMALL: [&str; 4] = ["--order", "3", "--samples", "10"];
+
+fn small_json(path: &Path) -> Output {
+    bin()
+        .args(SMALL)
+        .arg("--json")
+        .arg(path)
+        .output()
+        .expect("run")
+}
+
+fn mode(path: &Path) -> u32 {
+    fs::metadata(path).unwrap().permissions().mode() & 0o7777
+}
+
+fn is_json(bytes: &[u8]) -> bool {
+    serde_json::from_slice::<serde_json::Value>(bytes).is_ok_and(|doc| doc["nodes"].is_array())
+}
+
+/// Names in `dir`, sorted (temporary files would show up here).
+fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+fn success(out: &Output) {
+    assert!(
+        out.status.success(),
+        "{:?}: {}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_new_file_gets_the_mode_a_plain_create_gives_under_the_umask() {
+    let dir = tempfile::tempdir().unwrap();
+    for (umask, expected) in [("027", 0o640), ("022", 0o644), ("077", 0o600)] {
+        let path = dir.path().join(format!("out-{umask}.json"));
+        let out = through_sh(
+            &format!("umask {umask}"),
+            &[
+                "--order",
+                "3",
+                "--samples",
+                "10",
+                "--json",
+                path.to_str().unwrap(),
+            ],
+        );
+        success(&out);
+        assert_eq!(mode(&path), expected, "umask {umask}");
+        assert!(is_json(&fs::read(&path).unwrap()));
+    }
+    assert_eq!(names(dir.path()).len(), 3, "{:?}", names(dir.path()));
+}
+
+#[test]
+fn a_replaced_file_keeps_its_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.json");
+    fs::write(&path, "old").unwrap();
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o604)).unwrap();
+    success(&small_json(&path));
+    assert_eq!(mode(&path), 0o604);
+    assert!(is_json(&fs::read(&path).unwrap()));
+    assert_eq!(names(dir.path()), ["out.json"]);
+}
+
+#[test]
+fn a_symlink_is_followed_and_stays_a_link() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("data");
+    fs::create_dir(&data).unwrap();
+    let target = data.join("real.json");
+    fs::write(&target, "old").unwrap();
+    fs::set_permissions(&target, fs::Permissions::from_mode(0o640)).unwrap();
+    // a relative link, resolved against its own folder, and a link to that link
+    let link = dir.path().join("link.json");
+    std::os::unix::fs::symlink("data/real.json", &link).unwrap();
+    let chain = dir.path().join("chain.json");
+    std::os::unix::fs::symlink(&link, &chain).unwrap();
+    for path in [&link, &chain] {
+        fs::write(&target, "old").unwrap();
+        success(&small_json(path));
+        assert!(
+            fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert!(
+            fs::symlink_metadata(&chain)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert!(is_json(&fs::read(&target).unwrap()));
+        assert_eq!(mode(&target), 0o640);
+    }
+    // a dangling link makes its target, as a plain create does
+    let dangling = dir.path().join("dangling.json");
+    std::os::unix::fs::symlink("data/new.json", &dangling).unwrap();
+    success(&small_json(&dangling));
+    assert!(
+        fs::symlink_metadata(&dangling)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(is_json(&fs::read(data.join("new.json")).unwrap()));
+    assert_eq!(names(&data), ["new.json", "real.json"]);
+}
+
+fn mkfifo(path: &Path) {
+    let name = CString::new(path.as_os_str().as_bytes()).unwrap();
+    // SAFETY: a valid NUL-terminated path and a mode.
+    let status = unsafe { libc::mkfifo(name.as_ptr(), 0o600) };
+    assert_eq!(status, 0, "mkfifo {}", path.display());
+}
+
+#[test]
+fn a_fifo_is_written_in_place_and_stays_a_fifo() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.json");
+    mkfifo(&fifo);
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            fs::File::open(&fifo)
+                .unwrap()
+                .read_to_end(&mut bytes)
+                .unwrap();
+            bytes
+        })
+    };
+    success(&small_json(&fifo));
+    let bytes = reader.join().unwrap();
+    assert!(is_json(&bytes), "{}", String::from_utf8_lossy(&bytes));
+    assert!(fs::metadata(&fifo).unwrap().file_type().is_fifo());
+    assert_eq!(names(dir.path()), ["pipe.json"]);
+}
+
+#[test]
+fn dash_is_stdout_for_json_export_and_snapshot() {
+    let out = bin().args(SMALL).args(["--json", "-"]).output().unwrap();
+    success(&out);
+    assert!(is_json(&out.stdout));
+
+    let out = bin().args(SMALL).args(["--export", "-"]).output().unwrap();
+    success(&out);
+    let svg = String::from_utf8(out.stdout).unwrap();
+    assert!(roxmltree::Document::parse(&svg).is_ok() && svg.contains("<svg"));
+
+    let dir = tempfile::tempdir().unwrap();
+    let script = dir.path().join("s.keys");
+    fs::write(&script, "space\n").unwrap();
+    let out = bin()
+        .args(SMALL)
+        .arg("--script")
+        .arg(&script)
+        .args(["--snapshot", "-", "--size", "60x20"])
+        .output()
+        .unwrap();
+    success(&out);
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 20);
+}
+
+#[test]
+fn a_closed_stdout_is_an_error_line_and_exit_2() {
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" \"$@\" >&-")
+        .arg(cargo_bin("scorelife-tui"))
+        .args(SMALL)
+        .args(["--json", "-"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{:?}", out.status);
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(stderr, "error: --json -: stdout is closed\n");
+}
+
+#[test]
+fn a_reader_that_goes_away_ends_the_program_quietly() {
+    // a document of megabytes, far more than a pipe holds
+    let mut child = bin()
+        .args(["--preset", "exact-paper", "--order", "16", "--horizon", "5"])
+        .args(["--json", "-"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut head = [0u8; 10];
+    stdout.read_exact(&mut head).unwrap();
+    assert_eq!(&head[..2], b"{\"");
+    drop(stdout);
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.signal(), Some(libc::SIGPIPE), "{:?}", out.status);
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "");
+}
+
+#[test]
+fn a_signal_during_a_large_write_leaves_no_temporary_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("big.json");
+    let mut child = bin()
+        .args(["--preset", "exact-paper", "--order", "20", "--horizon", "2"])
+        .arg("--json")
+        .arg(&path)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // the check before the work makes and removes an empty temporary file; the write's own
+    // one grows, and the signal comes while it does
+    let temporary = |dir: &Path| -> Option<PathBuf> {
+        fs::read_dir(dir).ok()?.find_map(|e| {
+            let e = e.ok()?;
+            let name = e.file_name().to_string_lossy().into_owned();
+            let size = e.metadata().ok()?.len();
+            (name.starts_with(".scorelife-") && size > 0).then(|| e.path())
+        })
+    };
+    let start = std::time::Instant::now();
+    let seen = loop {
+        if let Some(seen) = temporary(dir.path()) {
+            break Some(seen);
+        }
+        if child.try_wait().unwrap().is_some() || start.elapsed().as_secs() > 120 {
+            break None;
+        }
+        std::thread::yield_now();
+    };
+    // SAFETY: a signal to our own child.
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    let status = child.wait().unwrap();
+    let seen = seen.expect("the write's temporary file appeared");
+    assert_eq!(status.signal(), Some(libc::SIGTERM), "{status:?}");
+    assert!(!seen.exists(), "{} left behind", seen.display());
+    assert_eq!(names(dir.path()), Vec::<String>::new());
+}
