@@ -5,15 +5,17 @@ use crate::command::mode::{
     DEFAULT_SIZE, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode, ScriptOptions,
     Size,
 };
+use crate::command::output;
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
 };
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::systems::cartpole::State;
+use crate::present::theme::Theme;
 use clap::Parser;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Parser)]
 #[command(
@@ -133,6 +135,11 @@ impl Cli {
     /// needs another beside it checked (in this order, so the first problem is the one named).
     pub fn mode(self) -> Result<Mode, String> {
         let params = self.params().map_err(|e| e.to_string())?;
+        // every flag given is checked, whether or not the mode uses it
+        if let Some(theme) = &self.theme {
+            Theme::load(theme)?;
+        }
+        self.check_paths()?;
         if let Some(script) = self.script {
             if let Some(other) = [
                 self.figure.is_some().then_some("--figure"),
@@ -174,6 +181,12 @@ impl Cli {
             return Err(format!("{flag}: expected --script FILE beside it"));
         }
         if let Some(name) = self.figure {
+            if let Some(json) = self.json {
+                return Err(format!(
+                    "--json {json}: cannot be combined with --figure (a figure has no single \
+                     curve; write the curve with --export FILE.svg --json FILE)"
+                ));
+            }
             let Some(path) = self.export else {
                 return Err(format!(
                     "--figure {}: expected --export FILE.svg beside it",
@@ -212,6 +225,30 @@ impl Cli {
             params,
             theme: self.theme,
         }))
+    }
+}
+
+impl Cli {
+    /// No output overwrites an input (`--script`, a `--theme` file) or another output.
+    fn check_paths(&self) -> Result<(), String> {
+        let theme = self
+            .theme
+            .as_deref()
+            .filter(|name| Theme::builtin(name).is_none())
+            .map(Path::new);
+        let inputs = [("script", self.script.as_deref()), ("theme", theme)];
+        let outputs = [
+            ("snapshot", self.snapshot.as_deref().map(Path::new)),
+            ("json", self.json.as_deref().map(Path::new)),
+            ("export", self.export.as_deref()),
+        ];
+        let present = |list: &[(&'static str, Option<&Path>)]| -> Vec<(&'static str, PathBuf)> {
+            list.iter()
+                .filter_map(|(flag, path)| Some((*flag, (*path)?.to_path_buf())))
+                .filter(|(_, path)| path != Path::new("-"))
+                .collect()
+        };
+        output::check_distinct(&present(&inputs), &present(&outputs))
     }
 }
 

@@ -18,11 +18,67 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
     Ok((episode, curve))
 }
 
+/// Every number `--json` writes is finite: an overflow (a huge `--state` or `--q`) is an
+/// error naming the parameter, not a document of `null`s. (A figure draws what is finite
+/// and names the series it cannot show.)
+fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(), String> {
+    let points = curve.nodes.iter().chain(&curve.samples).flatten();
+    let steps = episode
+        .trajectory
+        .iter()
+        .flat_map(|t| t.state.iter().chain([&t.cost]));
+    let fit = curve.poly.coefficients.iter();
+    let levels = curve.faber.levels.iter().flatten();
+    if points
+        .chain(steps)
+        .chain(fit)
+        .chain(levels)
+        .all(|v| v.is_finite())
+    {
+        return Ok(());
+    }
+    let list = |values: &[f64]| {
+        let shown: Vec<String> = values.iter().map(|v| short(*v)).collect();
+        shown.join(",")
+    };
+    // the weights are at fault if unit weights give finite values from the same state
+    let unit = Params {
+        q: [1.0; 4],
+        ..params.clone()
+    };
+    let first = crate::engine::life::Life::node(0, params.order);
+    let state = params.initial_state();
+    let weights_at_fault = params.cost == crate::engine::params::CostKind::Quadratic
+        && unit.model().score(&first, &state).is_finite();
+    Err(if weights_at_fault {
+        format!(
+            "--q {}: the Score-life values overflow (are not finite); expected smaller weights",
+            list(&params.q)
+        )
+    } else {
+        format!(
+            "--state {}: the Score-life values overflow (are not finite); expected a state \
+             nearer the origin",
+            list(&state)
+        )
+    })
+}
+
+/// A number as a person would type it: 1e200, not two hundred digits.
+fn short(value: f64) -> String {
+    if value != 0.0 && !(1e-4..1e16).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 /// `--json`: every target is checked before the computation starts.
 pub fn json(options: &JsonOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
     let (episode, curve) = run_episode(&options.params, options.steps)?;
+    check_finite(&options.params, &episode, &curve)?;
     write_json(&target, &options.params, options.steps, &episode, &curve)
 }
 
@@ -76,6 +132,9 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
     let (episode, curve) = run_episode(params, options.steps)?;
+    if json.is_some() {
+        check_finite(params, &episode, &curve)?;
+    }
     let figure = svg::render(
         params,
         &episode,

@@ -173,6 +173,47 @@ pub fn check_path(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
     })
 }
 
+/// What a path names, to tell whether two paths are the same file: an existing file by its
+/// device and inode (so links and `..` do not hide it), a new one by its canonical folder
+/// and name. None for a stream (FIFO, device), which two flags may share.
+fn identity(path: &Path) -> Option<(u64, u64, PathBuf)> {
+    match fs::metadata(path) {
+        Ok(meta) if meta.is_file() => Some((meta.dev(), meta.ino(), PathBuf::new())),
+        Ok(_) => None,
+        Err(_) => {
+            let resolved = resolve(path).ok()?;
+            let folder = fs::canonicalize(folder_of(&resolved)).ok()?;
+            Some((0, 0, folder.join(resolved.file_name()?)))
+        }
+    }
+}
+
+/// Fails if an output is the same file as an input (`--snapshot s.keys` beside
+/// `--script s.keys`) or as an earlier output; flags without the leading `--`.
+pub fn check_distinct(
+    inputs: &[(&str, PathBuf)],
+    outputs: &[(&str, PathBuf)],
+) -> Result<(), String> {
+    for (i, (flag, path)) in outputs.iter().enumerate() {
+        let Some(id) = identity(path) else {
+            continue;
+        };
+        let clash = inputs
+            .iter()
+            .map(|(other, p)| (other, p, "reads"))
+            .chain(outputs[..i].iter().map(|(other, p)| (other, p, "writes")))
+            .find(|(_, p, _)| identity(p).as_ref() == Some(&id));
+        if let Some((other, other_path, verb)) = clash {
+            return Err(format!(
+                "--{flag} {}: is the file --{other} {verb} ({}); expected another path",
+                path.display(),
+                other_path.display()
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn folder_of(path: &Path) -> PathBuf {
     match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
