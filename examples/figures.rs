@@ -1,8 +1,10 @@
 //! Regenerates the README's figures: `cargo run --release --example figures` writes
 //! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
-//! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does.
+//! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does, and the two basin maps
+//! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each.
 
-use scorelife::analysis::{self, FIGURES};
+use scorelife::analysis::basin::{Basin, Grid, GridAxis, Var};
+use scorelife::analysis::{self, FIGURES, FigureName};
 use scorelife::command::output::write_file;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
@@ -15,6 +17,30 @@ fn main() -> Result<(), String> {
     for (name, figure) in FIGURES {
         let sheet = analysis::build(figure, &figure.defaults(), figure.default_steps())?;
         let svg = svg::render_sheet(&sheet, &theme, 1200, 900)?;
+        let path = folder.join(format!("{name}.svg"));
+        write_file("export", &path, svg.as_bytes())?;
+        println!("{}", path.display());
+    }
+    let x_theta = Grid {
+        x: GridAxis {
+            var: Var::X,
+            lo: -2.4,
+            hi: 2.4,
+            cells: 21,
+        },
+        y: GridAxis {
+            var: Var::Theta,
+            lo: -0.2,
+            hi: 0.2,
+            cells: 21,
+        },
+        base: [0.0; 4],
+    };
+    for (name, grid) in [("basin", Grid::default()), ("basin-x-theta", x_theta)] {
+        let params = FigureName::Basin.defaults();
+        let never = std::sync::atomic::AtomicBool::new(false);
+        let map = Basin::compute(&params, grid, 0, &|_, _| {}, &never)?;
+        let svg = svg::render_sheet(&map.sheet(), &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_file("export", &path, svg.as_bytes())?;
         println!("{}", path.display());

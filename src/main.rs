@@ -31,6 +31,7 @@ fn run() -> Result<(), String> {
     match cli.mode()? {
         Mode::Script(options) => tui::script::run(&options),
         Mode::Figure(options) => headless::figure(&options),
+        Mode::Basin(options) => headless::basin(&options),
         Mode::Export(options) => headless::export(&options),
         Mode::Json(options) => headless::json(&options),
         Mode::Explore(options) => {

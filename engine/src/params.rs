@@ -162,8 +162,21 @@ impl Params {
 
     /// An episode run for `steps` steps (fewer if it ends) under a fresh controller.
     pub fn run_episode(&self, steps: usize) -> Result<Episode, FitError> {
+        self.run_episode_observed(steps, |_| {})
+    }
+
+    /// [`Self::run_episode`], calling `on_step` with the steps taken after each one (for a
+    /// progress bar).
+    pub fn run_episode_observed(
+        &self,
+        steps: usize,
+        mut on_step: impl FnMut(usize),
+    ) -> Result<Episode, FitError> {
         let mut episode = self.new_episode();
-        episode.run(self.controller().as_mut(), steps)?;
+        let mut controller = self.controller();
+        while episode.steps() < steps && episode.step(controller.as_mut())?.is_some() {
+            on_step(episode.steps());
+        }
         Ok(episode)
     }
 

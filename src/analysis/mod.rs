@@ -1,6 +1,8 @@
 //! The paper's figures (and two views it does not have) as medium-independent sheets of
 //! panels: `--figure NAME --export FILE.svg` draws them, the explorer shows the live ones.
 
+pub mod basin;
+
 use crate::engine::control::Optimizer;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -39,6 +41,8 @@ pub enum FigureName {
     Selfsim,
     /// The largest |alpha_ij| per level against gamma^j.
     Spectrum,
+    /// Episode lengths over a grid of initial states, both controllers ([`basin`]).
+    Basin,
 }
 
 pub const FIGURES: [(&str, FigureName); 8] = [
@@ -52,6 +56,10 @@ pub const FIGURES: [(&str, FigureName); 8] = [
     ("spectrum", FigureName::Spectrum),
 ];
 
+/// `--figure basin`: not among [`FIGURES`] (the explorer's `F` cycle), as it needs a grid and
+/// takes seconds; the explorer has its own basin view.
+pub const BASIN: (&str, FigureName) = ("basin", FigureName::Basin);
+
 /// The state of the paper's Fig. 3.
 pub const FIG3_STATE: State = [-0.0039, -0.3902, 0.0058, 0.5853];
 /// The gammas of the paper's Fig. 5.
@@ -62,10 +70,11 @@ impl FigureName {
     pub fn parse(text: &str) -> Result<Self, String> {
         FIGURES
             .iter()
+            .chain([&BASIN])
             .find(|(n, _)| *n == text)
             .map(|(_, f)| *f)
             .ok_or_else(|| {
-                let names: Vec<&str> = FIGURES.iter().map(|(n, _)| *n).collect();
+                let names: Vec<&str> = FIGURES.iter().chain([&BASIN]).map(|(n, _)| *n).collect();
                 format!("expected one of {}", names.join(", "))
             })
     }
@@ -73,6 +82,7 @@ impl FigureName {
     pub fn name(self) -> &'static str {
         FIGURES
             .iter()
+            .chain([&BASIN])
             .find(|(_, f)| *f == self)
             .map(|(n, _)| *n)
             .unwrap_or("?")
@@ -93,7 +103,7 @@ impl FigureName {
                 degree: 5,
                 ..exact
             },
-            FigureName::Episodes => Preset::ApproxPaper.params(),
+            FigureName::Episodes | FigureName::Basin => Preset::ApproxPaper.params(),
             FigureName::Quadratic => Preset::ApproxPaper.params(),
             FigureName::Selfsim => Params {
                 optimizer: Optimizer::Global,
@@ -105,7 +115,7 @@ impl FigureName {
     /// `--steps` when not given: the episode figures need steps to show anything.
     pub fn default_steps(self) -> usize {
         match self {
-            FigureName::Episodes => 500,
+            FigureName::Episodes | FigureName::Basin => 500,
             FigureName::Selfsim => 8,
             _ => 0,
         }
@@ -154,6 +164,7 @@ fn panel(title: String, y_label: &str, series: Vec<Series>) -> Panel {
             bounds: y,
         },
         series,
+        heatmap: None,
     }
 }
 
@@ -294,6 +305,17 @@ fn run(params: &Params, steps: usize) -> Result<Episode, String> {
     params.run_episode(steps).map_err(|e| e.to_string())
 }
 
+/// The exact run beside an approximate one (the `episodes` and `basin` figures): the
+/// exact-paper preset from the same seed and state.
+pub fn exact_counterpart(params: &Params) -> Params {
+    Params {
+        controller: ControllerKind::Exact,
+        seed: params.seed,
+        state: params.state,
+        ..Preset::ExactPaper.params()
+    }
+}
+
 fn step_panel(title: String, y_label: &str, series: Vec<Series>, steps: usize) -> Panel {
     let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
     Panel {
@@ -307,36 +329,25 @@ fn step_panel(title: String, y_label: &str, series: Vec<Series>, steps: usize) -
             bounds: y,
         },
         series,
+        heatmap: None,
     }
 }
 
 /// Figs. 4 and 6: both controllers from the same initial state.
-fn episodes(params: &Params, steps: usize) -> Result<Sheet, String> {
-    let exact_params = Params {
-        controller: ControllerKind::Exact,
-        ..Preset::ExactPaper.params()
-    };
-    let runs = [
-        (
-            "approximate",
-            Params {
-                controller: ControllerKind::Approx,
-                ..params.clone()
-            },
-        ),
-        (
-            "exact",
-            Params {
-                seed: params.seed,
-                state: params.state,
-                ..exact_params
-            },
-        ),
-    ];
-    let episodes: Vec<(&str, Episode)> = runs
-        .iter()
-        .map(|(name, p)| Ok((*name, run(p, steps)?)))
-        .collect::<Result<_, String>>()?;
+fn episodes(params: &Params, steps: usize, progress: basin::Progress) -> Result<Sheet, String> {
+    let [approx, exact] = basin::controllers(params);
+    let runs = [("approximate", approx.1), ("exact", exact.1)];
+    let mut taken = [0; 2];
+    let mut episodes: Vec<(&str, Episode)> = Vec::new();
+    for (i, (name, p)) in runs.iter().enumerate() {
+        let episode = p
+            .run_episode_observed(steps, |k| {
+                taken[i] = k;
+                progress(taken[0] + taken[1], 2 * steps);
+            })
+            .map_err(|e| e.to_string())?;
+        episodes.push((*name, episode));
+    }
     let longest = episodes.iter().map(|(_, e)| e.steps()).max().unwrap_or(1);
     // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
     let reward = episodes
@@ -603,6 +614,7 @@ impl Spectrum {
                 bounds: y,
             },
             series,
+            heatmap: None,
         }
     }
 }
@@ -624,14 +636,33 @@ fn spectrum(params: &Params) -> Sheet {
 
 /// The sheet of a figure for these parameters (`steps` only matters for the episode views).
 pub fn build(name: FigureName, params: &Params, steps: usize) -> Result<Sheet, String> {
+    build_with(name, params, steps, &|_, _| {})
+}
+
+/// [`build`], reporting (done, total) of the long figures (`episodes`: steps; `basin`, on
+/// its default grid: cells) as they go.
+pub fn build_with(
+    name: FigureName,
+    params: &Params,
+    steps: usize,
+    progress: basin::Progress,
+) -> Result<Sheet, String> {
     match name {
         FigureName::Origin => Ok(origin(params)),
         FigureName::Faber => Ok(faber(params)),
         FigureName::Poly => fit(params, "polynomial approximation"),
         FigureName::Gammas => Ok(gammas(params)),
-        FigureName::Episodes => episodes(params, steps),
+        FigureName::Episodes => episodes(params, steps, progress),
         FigureName::Quadratic => fit(params, "quadratic approximation"),
         FigureName::Selfsim => selfsim(params, steps),
         FigureName::Spectrum => Ok(spectrum(params)),
+        FigureName::Basin => {
+            let grid = basin::Grid {
+                base: basin::Grid::base_of(params),
+                ..basin::Grid::default()
+            };
+            let never = std::sync::atomic::AtomicBool::new(false);
+            Ok(basin::Basin::compute(params, grid, steps, progress, &never)?.sheet())
+        }
     }
 }

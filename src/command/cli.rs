@@ -1,9 +1,10 @@
 //! The command line: flags, their parsing, and one-line errors (the flags are listed in the README).
 
 use crate::analysis::FigureName;
+use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis, Var};
 use crate::command::mode::{
-    DEFAULT_SIZE, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode, ScriptOptions,
-    Size,
+    BasinOptions, DEFAULT_SIZE, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode,
+    ScriptOptions, Size,
 };
 use crate::command::output;
 use crate::engine::control::Optimizer;
@@ -78,6 +79,16 @@ pub struct Cli {
     /// (selfsim, spectrum), with its parameters as defaults; with --export, written as SVG.
     #[arg(long, value_name = "NAME", value_parser = parse_figure)]
     pub figure: Option<FigureName>,
+    /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)
+    /// [default: theta:-0.2:0.2].
+    #[arg(long = "basin-x", value_name = "VAR:LO:HI", value_parser = parse_basin_axis, allow_hyphen_values = true)]
+    pub basin_x: Option<(Var, f64, f64)>,
+    /// --figure basin: the grid's y axis, VAR:LO:HI [default: theta_dot:-2:2].
+    #[arg(long = "basin-y", value_name = "VAR:LO:HI", value_parser = parse_basin_axis, allow_hyphen_values = true)]
+    pub basin_y: Option<(Var, f64, f64)>,
+    /// --figure basin: cells along x and y, each 2..=200 [default: 21x21].
+    #[arg(long, value_name = "WxH", value_parser = parse_cells, allow_hyphen_values = true)]
+    pub cells: Option<(usize, usize)>,
     /// Headless: write the data as JSON ("-" for stdout) and exit.
     #[arg(long, value_name = "FILE|-")]
     pub json: Option<String>,
@@ -140,6 +151,8 @@ impl Cli {
             Theme::load(theme)?;
         }
         self.check_paths()?;
+        // the basin flags need --figure basin, in every mode
+        let grid = self.basin_grid(&params)?;
         if let Some(script) = self.script {
             if let Some(other) = [
                 self.figure.is_some().then_some("--figure"),
@@ -179,6 +192,23 @@ impl Cli {
         .next()
         {
             return Err(format!("{flag}: expected --script FILE beside it"));
+        }
+        if self.figure == Some(FigureName::Basin) {
+            if self.export.is_none() && self.json.is_none() {
+                return Err(
+                    "--figure basin: expected --export FILE.svg or --json FILE beside it".into(),
+                );
+            }
+            return Ok(Mode::Basin(BasinOptions {
+                grid,
+                params,
+                export: self.export,
+                json: self.json,
+                steps: self.steps,
+                width: self.width,
+                height: self.height,
+                theme: self.theme,
+            }));
         }
         if let Some(name) = self.figure {
             if let Some(json) = self.json {
@@ -249,6 +279,63 @@ impl Cli {
                 .collect()
         };
         output::check_distinct(&present(&inputs), &present(&outputs))
+    }
+
+    /// The `--basin-x`/`--basin-y`/`--cells` flags given, by name and value, in that order.
+    fn basin_flags(&self) -> Vec<String> {
+        let axis = |flag: &str, a: Option<(Var, f64, f64)>| {
+            a.map(|(v, lo, hi)| format!("--{flag} {}:{lo}:{hi}", v.name()))
+        };
+        [
+            axis("basin-x", self.basin_x),
+            axis("basin-y", self.basin_y),
+            self.cells.map(|(w, h)| format!("--cells {w}x{h}")),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
+    }
+
+    /// The basin grid of `--figure basin`: the flags on top of the default grid, around
+    /// the given `--state` (zeros if none). The flags without `--figure basin` are an error.
+    pub fn basin_grid(&self, params: &Params) -> Result<Grid, String> {
+        if self.figure != Some(FigureName::Basin) {
+            return match self.basin_flags().first() {
+                Some(flag) => Err(format!("{flag}: expected --figure basin beside it")),
+                None => Ok(Grid::default()),
+            };
+        }
+        let mut grid = Grid {
+            base: Grid::base_of(params),
+            ..Grid::default()
+        };
+        if let Some((var, lo, hi)) = self.basin_x {
+            grid.x = GridAxis {
+                var,
+                lo,
+                hi,
+                ..grid.x
+            };
+        }
+        if let Some((var, lo, hi)) = self.basin_y {
+            grid.y = GridAxis {
+                var,
+                lo,
+                hi,
+                ..grid.y
+            };
+        }
+        if let Some((w, h)) = self.cells {
+            grid.x.cells = w;
+            grid.y.cells = h;
+        }
+        if grid.x.var == grid.y.var {
+            return Err(format!(
+                "--basin-y {}: expected another variable than --basin-x's",
+                grid.y.var.name()
+            ));
+        }
+        Ok(grid)
     }
 }
 
@@ -462,4 +549,29 @@ fn parse_state(text: &str) -> Result<State, String> {
 
 fn parse_terminal_size(text: &str) -> Result<Size, String> {
     Size::parse(text)
+}
+
+fn parse_basin_axis(text: &str) -> Result<(Var, f64, f64), String> {
+    GridAxis::parse_range(text)
+}
+
+fn parse_cells(text: &str) -> Result<(usize, usize), String> {
+    let allowed = || {
+        format!(
+            "expected WxH, each an integer in {}..={}",
+            CELLS_RANGE.start(),
+            CELLS_RANGE.end()
+        )
+    };
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(allowed)?;
+    let side = |t: &str| {
+        t.trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|n| CELLS_RANGE.contains(n))
+    };
+    match (side(w), side(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(allowed()),
+    }
 }

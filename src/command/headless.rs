@@ -1,8 +1,10 @@
 //! The headless modes: compute once from the flags, write the result, exit.
 
 use crate::analysis;
-use crate::command::mode::{ExportOptions, FigureOptions, JsonOptions};
+use crate::analysis::basin::Basin;
+use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptions};
 use crate::command::output::{self, Target};
+use crate::command::progress::Progress;
 use crate::command::report;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -10,10 +12,15 @@ use crate::engine::params::Params;
 use crate::present::figure::Window;
 use crate::present::svg;
 use crate::present::theme::Theme;
+use std::sync::atomic::AtomicBool;
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
-    let episode = params.run_episode(steps).map_err(|e| e.to_string())?;
+    let progress = Progress::new("steps");
+    let episode = params
+        .run_episode_observed(steps, |k| progress.update(k, steps))
+        .map_err(|e| e.to_string())?;
+    progress.finish();
     let curve = Curve::compute(params, &episode.state).map_err(|e| e.to_string())?;
     Ok((episode, curve))
 }
@@ -115,10 +122,56 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
     } else {
         options.steps
     };
-    let sheet = analysis::build(*name, &options.params, steps)?;
+    let progress = Progress::new("steps");
+    let sheet = analysis::build_with(*name, &options.params, steps, &|done, total| {
+        progress.update(done, total)
+    })?;
+    progress.finish();
     let svg = svg::render_sheet(&sheet, &theme, options.width, options.height)
         .map_err(|e| format!("--export {}: {e}", path.display()))?;
     target.write("export", svg.as_bytes())
+}
+
+/// `--figure basin`: the maps over the grid, as SVG (`--export`) and/or JSON (`--json`);
+/// every target and the theme are checked before the computation.
+pub fn basin(options: &BasinOptions) -> Result<(), String> {
+    let export = options
+        .export
+        .as_deref()
+        .map(|path| export_target(path, options.theme.as_deref()))
+        .transpose()?;
+    let json = options
+        .json
+        .as_deref()
+        .map(|t| Target::parse("json", t, None))
+        .transpose()?;
+    output::remove_temporaries_on_signal()?;
+    let progress = Progress::new("cells");
+    let map = Basin::compute(
+        &options.params,
+        options.grid,
+        options.steps,
+        &|done, total| progress.update(done, total),
+        &AtomicBool::new(false),
+    )?;
+    progress.finish();
+    let svg = match (&options.export, &export) {
+        (Some(path), Some((_, theme))) => Some(
+            svg::render_sheet(&map.sheet(), theme, options.width, options.height)
+                .map_err(|e| format!("--export {}: {e}", path.display()))?,
+        ),
+        _ => None,
+    };
+    if let Some(target) = json {
+        let mut text = serde_json::to_string(&map.json())
+            .map_err(|e| format!("--json: cannot encode: {e}"))?;
+        text.push('\n');
+        target.write("json", text.as_bytes())?;
+    }
+    if let (Some((target, _)), Some(svg)) = (export, svg) {
+        target.write("export", svg.as_bytes())?;
+    }
+    Ok(())
 }
 
 /// `--export` (and `--json` beside it): the path, the folder and the theme are checked

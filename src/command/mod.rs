@@ -5,4 +5,5 @@ pub mod cli;
 pub mod headless;
 pub mod mode;
 pub mod output;
+pub mod progress;
 pub mod report;

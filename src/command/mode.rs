@@ -4,10 +4,11 @@
 //! driven without a command line.
 
 use crate::analysis::FigureName;
+use crate::analysis::basin::Grid;
 use crate::engine::params::Params;
 use std::path::PathBuf;
 
-/// The five things the program can do.
+/// The six things the program can do.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Mode {
     /// The interactive explorer (no headless flag given).
@@ -16,6 +17,8 @@ pub enum Mode {
     Script(ScriptOptions),
     /// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG.
     Figure(FigureOptions),
+    /// `--figure basin --export FILE.svg and/or --json FILE|-`: the basin maps.
+    Basin(BasinOptions),
     /// `--export FILE.svg` (and `--json` beside it): the explorer's view as SVG.
     Export(ExportOptions),
     /// `--json FILE|-`: the curve's data as JSON.
@@ -50,6 +53,22 @@ pub struct FigureOptions {
     /// The SVG file written.
     pub path: PathBuf,
     /// Episode steps as given (0: the figure's own default).
+    pub steps: usize,
+    pub width: u32,
+    pub height: u32,
+    pub theme: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinOptions {
+    /// The approximate controller's parameters (the exact one follows the `episodes` rules).
+    pub params: Params,
+    pub grid: Grid,
+    /// The SVG file written, if any.
+    pub export: Option<PathBuf>,
+    /// The JSON target written, if any (`-` for stdout).
+    pub json: Option<String>,
+    /// The longest episode as given (0: gymnasium's 500).
     pub steps: usize,
     pub width: u32,
     pub height: u32,

@@ -56,6 +56,73 @@ pub struct Panel {
     pub x: Axis,
     pub y: Axis,
     pub series: Vec<Series>,
+    /// Coloured cells under the series (the basin maps); `None` for plain charts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub heatmap: Option<Heatmap>,
+}
+
+/// A grid of values drawn as coloured cells centred on `x` × `y`, with a colour bar over
+/// `range` (values outside it take the end colours).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Heatmap {
+    /// Cell centres along x, increasing.
+    pub x: Vec<f64>,
+    /// Cell centres along y, increasing.
+    pub y: Vec<f64>,
+    /// One row per y, one value per x; `None` where nothing is known yet.
+    pub values: Vec<Vec<Option<f64>>>,
+    pub range: [f64; 2],
+    /// What the colour bar measures.
+    pub label: String,
+}
+
+impl Heatmap {
+    /// Where a value falls on the colour scale, 0 at `range[0]` and 1 at `range[1]`.
+    pub fn position(&self, value: f64) -> f64 {
+        let [lo, hi] = self.range;
+        if hi > lo {
+            ((value - lo) / (hi - lo)).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    /// The edges of cell `i` of `centres`: halfway to each neighbour (a lone centre gets a
+    /// unit of room).
+    pub fn cell_edges(centres: &[f64], i: usize) -> [f64; 2] {
+        let half = |a: usize, b: usize| (centres[b] - centres[a]) / 2.0;
+        let n = centres.len();
+        if n < 2 {
+            return [centres[i] - 0.5, centres[i] + 0.5];
+        }
+        let left = if i == 0 { half(0, 1) } else { half(i - 1, i) };
+        let right = if i + 1 == n {
+            half(n - 2, n - 1)
+        } else {
+            half(i, i + 1)
+        };
+        [centres[i] - left, centres[i] + right]
+    }
+
+    /// The outer edges of the cells along x.
+    pub fn x_edges(&self) -> [f64; 2] {
+        outer_edges(&self.x)
+    }
+
+    /// The outer edges of the cells along y.
+    pub fn y_edges(&self) -> [f64; 2] {
+        outer_edges(&self.y)
+    }
+}
+
+fn outer_edges(centres: &[f64]) -> [f64; 2] {
+    match centres.len() {
+        0 => [0.0, 1.0],
+        n => [
+            Heatmap::cell_edges(centres, 0)[0],
+            Heatmap::cell_edges(centres, n - 1)[1],
+        ],
+    }
 }
 
 impl Series {
@@ -160,6 +227,7 @@ pub fn score_panel(
             label: "S(l, x)".into(),
             bounds: y,
         },
+        heatmap: None,
         series: vec![
             Series::new("samples", Role::Samples, Kind::Scatter, samples),
             Series::new("Faber–Schauder", Role::Faber, Kind::Line, line),
@@ -239,6 +307,7 @@ pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
                 bounds: y,
             },
             series,
+            heatmap: None,
         }
     };
     [

@@ -12,7 +12,7 @@ use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::systems::cartpole::X_LIMIT;
-use crate::present::figure::{self, Kind, Panel, Role, Series, Window};
+use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Window};
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -391,15 +391,26 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
     let header = (legend_bottom + gap).min(h as i32 / 2);
 
     let tick = 12.5;
-    let mut chart = ChartBuilder::on(&area.margin(header, style.tx(6.0), 0, style.tx(18.0)))
-        .x_label_area_size(style.tx(46.0))
+    let x_label_area = style.tx(46.0);
+    let plot = area.margin(header, style.tx(6.0), 0, style.tx(18.0));
+    // a heatmap keeps a strip on the right for its colour bar
+    let (plot, bar) = match &panel.heatmap {
+        Some(heatmap) => {
+            let (w, _) = plot.dim_in_pixel();
+            let bar_width = style.tx(96.0).min(w as i32 / 3) as u32;
+            let (plot, bar) = plot.split_horizontally(w.saturating_sub(bar_width));
+            (plot, Some((bar, heatmap)))
+        }
+        None => (plot, None),
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .x_label_area_size(x_label_area)
         .y_label_area_size(style.tx(if wide { 74.0 } else { 68.0 }))
         .build_cartesian_2d(range(panel.x.bounds), range(panel.y.bounds))?;
     let x_fmt = tick_format(panel.x.bounds);
     let y_fmt = tick_format(panel.y.bounds);
-    chart
-        .configure_mesh()
-        .x_desc(panel.x.label.as_str())
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(panel.x.label.as_str())
         .y_desc(panel.y.label.as_str())
         .x_labels(if wide { 11 } else { 6 })
         .y_labels(if wide { 8 } else { 6 })
@@ -410,8 +421,16 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         .axis_style(ShapeStyle::from(style.muted()).stroke_width(1))
         .bold_line_style(ShapeStyle::from(style.grid()).stroke_width(1))
         .light_line_style(TRANSPARENT)
-        .set_all_tick_mark_size(style.tx(5.0))
-        .draw()?;
+        .set_all_tick_mark_size(style.tx(5.0));
+    if bar.is_some() {
+        // grid lines would cut through the cells
+        mesh.disable_mesh();
+    }
+    mesh.draw()?;
+    if let Some((bar, heatmap)) = bar {
+        draw_cells(&mut chart, style, heatmap)?;
+        draw_colour_bar(&bar, style, heatmap, x_label_area)?;
+    }
 
     for (index, series) in panel.series.iter().enumerate() {
         if series.points.is_empty() {
@@ -475,6 +494,52 @@ fn shade(style: &Style, panel: &Panel, index: usize) -> RGBColor {
         mix(color.1, background.1),
         mix(color.2, background.2),
     )
+}
+
+/// A heatmap's cells, each filled with its value's colour (unknown cells are left empty).
+fn draw_cells(chart: &mut Chart, style: &Style, heatmap: &Heatmap) -> DrawResult {
+    let cells = heatmap.values.iter().enumerate().flat_map(|(r, row)| {
+        row.iter().enumerate().filter_map(move |(c, v)| {
+            let v = (*v)?;
+            let [x0, x1] = Heatmap::cell_edges(&heatmap.x, c);
+            let [y0, y1] = Heatmap::cell_edges(&heatmap.y, r);
+            let color = style.rgb(style.theme.heat(heatmap.position(v)));
+            Some(Rectangle::new([(x0, y0), (x1, y1)], color.filled()))
+        })
+    });
+    chart.draw_series(cells)?;
+    Ok(())
+}
+
+/// The colour scale as a vertical bar beside the map, its range ticked on the right.
+fn draw_colour_bar(area: &Area, style: &Style, heatmap: &Heatmap, x_label_area: i32) -> DrawResult {
+    let [lo, hi] = heatmap.range;
+    let span = range([lo, hi]);
+    let mut bar = ChartBuilder::on(&area.margin(0, 0, style.tx(14.0), 0))
+        .x_label_area_size(x_label_area)
+        .right_y_label_area_size(style.tx(60.0))
+        .build_cartesian_2d(0.0..1.0, span.clone())?;
+    let fmt = tick_format([span.start, span.end]);
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(heatmap.label.as_str())
+        .y_labels(6)
+        .y_label_formatter(&fmt)
+        .label_style(style.font(12.5, style.muted()))
+        .axis_desc_style(style.font(14.0, style.fg()))
+        .axis_style(ShapeStyle::from(style.muted()).stroke_width(1))
+        .set_all_tick_mark_size(style.tx(5.0))
+        .draw()?;
+    let steps = 64;
+    let height = (span.end - span.start) / steps as f64;
+    bar.draw_series((0..steps).map(|i| {
+        let y0 = span.start + i as f64 * height;
+        let t = (i as f64 + 0.5) / steps as f64;
+        let color = style.rgb(style.theme.heat(t));
+        Rectangle::new([(0.0, y0), (1.0, y0 + height)], color.filled())
+    }))?;
+    Ok(())
 }
 
 type Chart<'a, 'b> = ChartContext<

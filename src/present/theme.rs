@@ -119,6 +119,34 @@ pub struct Theme {
     pub cart: Color,
     pub pole: Color,
     pub track: Color,
+    /// The colour scale of heatmaps (the basin maps), from the lowest value to the highest:
+    /// two or more stops. Optional in a theme file (viridis when absent).
+    #[serde(default = "viridis", deserialize_with = "scale")]
+    pub heat: Vec<Color>,
+}
+
+/// Five stops of matplotlib's viridis: dark to light, readable in grey and by most colour
+/// blind viewers.
+pub fn viridis() -> Vec<Color> {
+    [
+        (0x44, 0x01, 0x54),
+        (0x3b, 0x52, 0x8b),
+        (0x21, 0x91, 0x8c),
+        (0x5e, 0xc9, 0x62),
+        (0xfd, 0xe7, 0x25),
+    ]
+    .map(|(r, g, b)| Color::Rgb(r, g, b))
+    .to_vec()
+}
+
+fn scale<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<Color>, D::Error> {
+    let stops = Vec::<Color>::deserialize(deserializer)?;
+    if stops.len() < 2 {
+        return Err(serde::de::Error::custom(
+            "expected a list of two or more colours, lowest value first",
+        ));
+    }
+    Ok(stops)
 }
 
 /// The built-in themes, in the order `t` cycles through them.
@@ -145,6 +173,29 @@ impl Theme {
             Role::Limit => self.limit,
             Role::Reference => self.reference,
         }
+    }
+
+    /// The heat scale at `t` in [0, 1]: interpolated between RGB stops; with ANSI names (a
+    /// 16-colour terminal) the nearest stop.
+    pub fn heat(&self, t: f64) -> Color {
+        let stops = &self.heat;
+        let t = if t.is_finite() {
+            t.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let Some(last) = stops.len().checked_sub(1) else {
+            return self.foreground;
+        };
+        let at = t * last as f64;
+        if stops.iter().any(|c| matches!(c, Color::Ansi(_))) {
+            return stops[(at.round() as usize).min(last)];
+        }
+        let i = (at.floor() as usize).min(last.saturating_sub(1));
+        let w = at - i as f64;
+        let (a, b) = (stops[i].rgb(), stops[(i + 1).min(last)].rgb());
+        let mix = |x: u8, y: u8| (x as f64 * (1.0 - w) + y as f64 * w).round() as u8;
+        Color::Rgb(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
     }
 
     /// A built-in theme by name.

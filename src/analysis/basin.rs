@@ -1,0 +1,469 @@
+//! Basins of attraction: a grid of initial states, each cell the length of one episode from
+//! it, for the approximate and the exact controller side by side. The paper claims the
+//! approximate method wins "for a wide range of initial conditions"; this is the map that
+//! tests it.
+//!
+//! A cell is exactly the episode `--state <cell> --seed S --steps K` runs (the same fresh
+//! controller and random streams), so any cell can be checked on its own.
+
+use crate::analysis::{Sheet, exact_counterpart};
+use crate::engine::params::{ControllerKind, Params};
+use crate::engine::systems::cartpole::{MAX_EPISODE_STEPS, State};
+use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series};
+use rayon::prelude::*;
+use serde::Serialize;
+use serde_json::{Value, json};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+/// A state coordinate a grid axis can vary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Var {
+    X,
+    XDot,
+    Theta,
+    ThetaDot,
+}
+
+pub const VARS: [Var; 4] = [Var::X, Var::XDot, Var::Theta, Var::ThetaDot];
+
+impl Var {
+    /// Its name on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Var::X => "x",
+            Var::XDot => "x_dot",
+            Var::Theta => "theta",
+            Var::ThetaDot => "theta_dot",
+        }
+    }
+
+    /// Its index in a state (x, x_dot, theta, theta_dot).
+    pub fn index(self) -> usize {
+        match self {
+            Var::X => 0,
+            Var::XDot => 1,
+            Var::Theta => 2,
+            Var::ThetaDot => 3,
+        }
+    }
+
+    /// An axis label with the unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Var::X => "x (m)",
+            Var::XDot => "ẋ (m/s)",
+            Var::Theta => "θ (rad)",
+            Var::ThetaDot => "θ̇ (rad/s)",
+        }
+    }
+
+    pub fn parse(text: &str) -> Option<Self> {
+        VARS.into_iter().find(|v| v.name() == text)
+    }
+}
+
+/// The cells a grid side may have.
+pub const CELLS_RANGE: std::ops::RangeInclusive<usize> = 2..=200;
+/// gymnasium's reset box: every coordinate uniform in [-0.05, 0.05).
+pub const RESET_BOX: f64 = 0.05;
+
+/// One side of the grid: `cells` values of `var` from `lo` to `hi`, both included.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridAxis {
+    pub var: Var,
+    pub lo: f64,
+    pub hi: f64,
+    pub cells: usize,
+}
+
+impl GridAxis {
+    /// `lo + (hi - lo) * i / (n - 1)`, i = 0..n-1.
+    pub fn values(&self) -> Vec<f64> {
+        let n = self.cells.max(2);
+        (0..n)
+            .map(|i| self.lo + (self.hi - self.lo) * i as f64 / (n - 1) as f64)
+            .collect()
+    }
+
+    /// What `--basin-x`/`--basin-y` accept, for error messages.
+    pub const ALLOWED: &'static str =
+        "VAR:LO:HI with VAR one of x, x_dot, theta, theta_dot and finite numbers LO < HI";
+
+    /// `VAR:LO:HI` (the cell count comes from `--cells`).
+    pub fn parse_range(text: &str) -> Result<(Var, f64, f64), String> {
+        let allowed = || format!("expected {}", Self::ALLOWED);
+        let parts: Vec<&str> = text.split(':').collect();
+        let [var, lo, hi] = parts[..] else {
+            return Err(allowed());
+        };
+        let var = Var::parse(var.trim()).ok_or_else(allowed)?;
+        let number = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        match (number(lo), number(hi)) {
+            (Some(lo), Some(hi)) if lo < hi => Ok((var, lo, hi)),
+            _ => Err(allowed()),
+        }
+    }
+}
+
+/// A grid of initial states: two coordinates vary, the other two are the base state's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    pub x: GridAxis,
+    pub y: GridAxis,
+    pub base: State,
+}
+
+impl Default for Grid {
+    /// θ from -0.2 to 0.2 rad against θ̇ from -2 to 2 rad/s, 21 × 21, from the origin.
+    fn default() -> Self {
+        Self {
+            x: GridAxis {
+                var: Var::Theta,
+                lo: -0.2,
+                hi: 0.2,
+                cells: 21,
+            },
+            y: GridAxis {
+                var: Var::ThetaDot,
+                lo: -2.0,
+                hi: 2.0,
+                cells: 21,
+            },
+            base: [0.0; 4],
+        }
+    }
+}
+
+impl Grid {
+    /// The base state for a session: the given `--state`, or zeros (not the seed's reset
+    /// state, so a map does not move when only the seed changes).
+    pub fn base_of(params: &Params) -> State {
+        params.state.unwrap_or([0.0; 4])
+    }
+
+    pub fn cells(&self) -> usize {
+        self.x.cells * self.y.cells
+    }
+
+    /// The initial state of the cell in column `col` (x value) and row `row` (y value).
+    pub fn state(&self, col: usize, row: usize) -> State {
+        let mut state = self.base;
+        state[self.x.var.index()] = self.x.values()[col];
+        state[self.y.var.index()] = self.y.values()[row];
+        state
+    }
+
+    /// Every cell's state, row by row (y outer, x inner).
+    pub fn states(&self) -> Vec<State> {
+        let (xs, ys) = (self.x.values(), self.y.values());
+        ys.iter()
+            .flat_map(|&y| {
+                xs.iter().map(move |&x| {
+                    let mut state = self.base;
+                    state[self.x.var.index()] = x;
+                    state[self.y.var.index()] = y;
+                    state
+                })
+            })
+            .collect()
+    }
+
+    /// Row and column of the cell nearest `state`, if it lies within the grid (half a cell
+    /// around its outer values).
+    pub fn cell_of(&self, state: &State) -> Option<(usize, usize)> {
+        let nearest = |axis: &GridAxis, v: f64| {
+            let step = (axis.hi - axis.lo) / (axis.cells - 1) as f64;
+            let i = ((v - axis.lo) / step).round();
+            (i >= 0.0 && i < axis.cells as f64).then_some(i as usize)
+        };
+        let col = nearest(&self.x, state[self.x.var.index()])?;
+        let row = nearest(&self.y, state[self.y.var.index()])?;
+        Some((row, col))
+    }
+}
+
+/// The two controllers of the map: the approximate one with the flags given, the exact one
+/// by the `episodes` figure's rules.
+pub fn controllers(params: &Params) -> [(&'static str, Params); 2] {
+    [
+        (
+            "approx",
+            Params {
+                controller: ControllerKind::Approx,
+                ..params.clone()
+            },
+        ),
+        ("exact", exact_counterpart(params)),
+    ]
+}
+
+/// The episode length from `state`: `steps` steps at most (and gymnasium's 500).
+pub fn cell(params: &Params, state: State, steps: usize) -> Result<usize, String> {
+    let params = Params {
+        state: Some(state),
+        ..params.clone()
+    };
+    let episode = params.run_episode(steps).map_err(|e| e.to_string())?;
+    Ok(episode.steps())
+}
+
+/// Called from any thread with (cells done, cells in all).
+pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
+
+/// Set to stop a computation between cells (its result is then an error).
+pub type Cancel<'a> = &'a AtomicBool;
+
+pub const CANCELLED: &str = "cancelled";
+
+/// Episode lengths of `params` at each of `states`, in parallel, in the order given (so
+/// any thread count gives the same vector).
+pub fn lengths(
+    params: &Params,
+    states: &[State],
+    steps: usize,
+    progress: Progress,
+    cancel: Cancel,
+) -> Result<Vec<usize>, String> {
+    let jobs: Vec<(&Params, State)> = states.iter().map(|s| (params, *s)).collect();
+    run_cells(&jobs, steps, progress, cancel)
+}
+
+/// One episode per job on rayon, results in job order.
+fn run_cells(
+    jobs: &[(&Params, State)],
+    steps: usize,
+    progress: Progress,
+    cancel: Cancel,
+) -> Result<Vec<usize>, String> {
+    let done = AtomicUsize::new(0);
+    jobs.par_iter()
+        .map(|(params, state)| {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(CANCELLED.to_string());
+            }
+            let length = cell(params, *state, steps)?;
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
+            Ok(length)
+        })
+        .collect()
+}
+
+/// One controller's map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Map {
+    /// `approx` or `exact`.
+    pub name: &'static str,
+    pub params: Params,
+    /// One row per y value, one entry per x value.
+    pub lengths: Vec<Vec<usize>>,
+}
+
+impl Map {
+    /// How many cells last the whole `steps`.
+    pub fn reaching(&self, steps: usize) -> usize {
+        self.lengths
+            .iter()
+            .flatten()
+            .filter(|&&l| l >= steps)
+            .count()
+    }
+
+    pub fn fraction(&self, steps: usize) -> f64 {
+        let cells = self.lengths.iter().map(Vec::len).sum::<usize>();
+        self.reaching(steps) as f64 / cells.max(1) as f64
+    }
+}
+
+/// Both controllers' maps over one grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Basin {
+    pub grid: Grid,
+    /// The longest episode (`--steps`, at most gymnasium's 500).
+    pub steps: usize,
+    pub maps: Vec<Map>,
+}
+
+impl Basin {
+    /// Both maps; `steps` of 0 means gymnasium's 500. All cells of both controllers share one
+    /// parallel pass, so the two cores stay busy to the end.
+    pub fn compute(
+        params: &Params,
+        grid: Grid,
+        steps: usize,
+        progress: Progress,
+        cancel: Cancel,
+    ) -> Result<Self, String> {
+        let steps = episode_steps(steps);
+        let states = grid.states();
+        let runs = controllers(params);
+        let jobs: Vec<(&Params, State)> = runs
+            .iter()
+            .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
+            .collect();
+        let all = run_cells(&jobs, steps, progress, cancel)?;
+        let maps = runs
+            .into_iter()
+            .zip(all.chunks(states.len()))
+            .map(|((name, params), lengths)| Map {
+                name,
+                params,
+                lengths: lengths
+                    .chunks(grid.x.cells)
+                    .map(<[usize]>::to_vec)
+                    .collect(),
+            })
+            .collect();
+        Ok(Self { grid, steps, maps })
+    }
+
+    /// The `--json` document (its schema is in the README).
+    pub fn json(&self) -> Value {
+        let axis = |a: &GridAxis| json!({"var": a.var.name(), "lo": a.lo, "hi": a.hi, "values": a.values()});
+        let controllers: Vec<Value> = self
+            .maps
+            .iter()
+            .map(|m| {
+                let mut params = json!(m.params);
+                params["steps"] = json!(self.steps);
+                json!({"name": m.name, "params": params, "lengths": m.lengths})
+            })
+            .collect();
+        json!({
+            "figure": "basin",
+            "axes": [axis(&self.grid.x), axis(&self.grid.y)],
+            "base_state": self.grid.base,
+            "controllers": controllers,
+        })
+    }
+
+    /// The figure: one heatmap per controller, side by side.
+    pub fn sheet(&self) -> Sheet {
+        let g = &self.grid;
+        let base = g.base;
+        let fixed: Vec<String> = VARS
+            .into_iter()
+            .filter(|v| *v != g.x.var && *v != g.y.var)
+            .map(|v| format!("{} = {}", v.name(), base[v.index()]))
+            .collect();
+        let approx = &self.maps[0].params;
+        Sheet {
+            title: format!(
+                "Basins: episode length from each initial state (at most {}) · {} × {} cells · {} · seed {} · approx: γ {}, H {}, degree {}, {} samples · exact: exact-paper",
+                self.steps,
+                g.x.cells,
+                g.y.cells,
+                fixed.join(", "),
+                approx.seed,
+                approx.gamma,
+                approx.horizon,
+                approx.degree,
+                approx.samples,
+            ),
+            columns: self.maps.len(),
+            panels: self
+                .maps
+                .iter()
+                .map(|m| map_panel(g, m, self.steps, None))
+                .collect(),
+        }
+    }
+}
+
+/// `--steps` 0 (not given) is gymnasium's 500; more is capped at 500 by the time limit.
+pub fn episode_steps(steps: usize) -> usize {
+    if steps == 0 {
+        MAX_EPISODE_STEPS
+    } else {
+        steps.min(MAX_EPISODE_STEPS)
+    }
+}
+
+fn controller_title(name: &str) -> &'static str {
+    if name == "approx" {
+        "approximate controller"
+    } else {
+        "exact controller"
+    }
+}
+
+/// One controller's heatmap panel. `lengths` rows may be missing or short (the explorer
+/// fills them in as they finish); `marker` is a state to mark (the explorer's current one).
+pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<State>) -> Panel {
+    let (xs, ys) = (grid.x.values(), grid.y.values());
+    let values: Vec<Vec<Option<f64>>> = (0..ys.len())
+        .map(|r| {
+            (0..xs.len())
+                .map(|c| {
+                    map.lengths
+                        .get(r)
+                        .and_then(|row| row.get(c))
+                        .map(|&l| l as f64)
+                })
+                .collect()
+        })
+        .collect();
+    let computed = values.iter().flatten().flatten().count();
+    let reaching = map.reaching(steps);
+    let title = if computed == grid.cells() {
+        format!(
+            "{}: {reaching}/{} cells reach {steps} ({:.1}%)",
+            controller_title(map.name),
+            grid.cells(),
+            100.0 * reaching as f64 / grid.cells() as f64
+        )
+    } else {
+        format!(
+            "{}: {computed}/{} cells done, {reaching} reach {steps}",
+            controller_title(map.name),
+            grid.cells()
+        )
+    };
+    let heatmap = Heatmap {
+        x: xs,
+        y: ys,
+        values,
+        range: [1.0, steps as f64],
+        label: "episode length (steps)".into(),
+    };
+    let [xb, yb] = [heatmap.x_edges(), heatmap.y_edges()];
+    let mut series = reset_box(xb, yb);
+    if let Some(state) = marker {
+        let point = [state[grid.x.var.index()], state[grid.y.var.index()]];
+        series.push(Series::new(
+            "current state",
+            Role::Cursor,
+            Kind::Marker,
+            vec![point],
+        ));
+    }
+    Panel {
+        title,
+        x: Axis {
+            label: grid.x.var.label().into(),
+            bounds: xb,
+        },
+        y: Axis {
+            label: grid.y.var.label().into(),
+            bounds: yb,
+        },
+        series,
+        heatmap: Some(heatmap),
+    }
+}
+
+/// gymnasium's reset box (±0.05 in both coordinates) as a closed line, clipped to the map.
+fn reset_box(xb: [f64; 2], yb: [f64; 2]) -> Vec<Series> {
+    let clip = |v: f64, [lo, hi]: [f64; 2]| v.clamp(lo, hi);
+    let [x0, x1] = [-RESET_BOX, RESET_BOX].map(|v| clip(v, xb));
+    let [y0, y1] = [-RESET_BOX, RESET_BOX].map(|v| clip(v, yb));
+    if x0 >= x1 || y0 >= y1 {
+        return Vec::new();
+    }
+    vec![Series::new(
+        "gymnasium's reset box (±0.05)",
+        Role::Reference,
+        Kind::Line,
+        vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]],
+    )]
+}
