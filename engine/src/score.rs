@@ -7,9 +7,40 @@ use crate::system::System;
 use crate::systems::cartpole::{CartPole, State};
 use rayon::prelude::*;
 use std::borrow::Borrow;
+use std::cell::RefCell;
+use std::panic::{self, AssertUnwindSafe};
+use std::sync::Arc;
 
 /// Rollouts interleaved per batch job.
 const LANES: usize = 4;
+
+/// Asks whether work started on this thread should stop (see [`cancellable`]).
+type Stop = Arc<dyn Fn() -> bool + Send + Sync>;
+
+thread_local! {
+    static STOP: RefCell<Option<Stop>> = const { RefCell::new(None) };
+}
+
+/// What a cancelled batch unwinds with, up to [`cancellable`].
+struct Cancelled;
+
+/// Runs `work` so that every batch it starts on this thread checks `stop` between its
+/// rayon chunks (a few rollouts each) and gives up once `stop` says so; `work` then ends at
+/// once with None, and nothing it computed is returned. Without a `stop` (the normal path)
+/// a batch checks nothing.
+pub fn cancellable<T>(
+    stop: impl Fn() -> bool + Send + Sync + 'static,
+    work: impl FnOnce() -> T,
+) -> Option<T> {
+    let previous = STOP.replace(Some(Arc::new(stop)));
+    let result = panic::catch_unwind(AssertUnwindSafe(work));
+    STOP.set(previous);
+    match result {
+        Ok(value) => Some(value),
+        Err(payload) if payload.is::<Cancelled>() => None,
+        Err(payload) => panic::resume_unwind(payload),
+    }
+}
 
 /// Everything S depends on besides (l, x).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -132,17 +163,27 @@ impl ScoreLife {
         L: Borrow<Life>,
         F: Fn(usize) -> (L, State) + Sync,
     {
-        (0..count.div_ceil(LANES))
+        let stop = STOP.with_borrow(Clone::clone);
+        let stopped = || stop.as_ref().is_some_and(|stop| stop());
+        let values = (0..count.div_ceil(LANES))
             .into_par_iter()
             .with_min_len(2)
             .flat_map_iter(|chunk| {
+                let mut out = Vec::with_capacity(LANES);
+                if stopped() {
+                    return out;
+                }
                 let range = chunk * LANES..((chunk + 1) * LANES).min(count);
                 let (lives, states): (Vec<L>, Vec<State>) = range.map(&job).unzip();
-                let mut out = Vec::with_capacity(LANES);
                 self.score_lanes(&lives, &states, &mut out);
                 out
             })
-            .collect()
+            .collect();
+        if stopped() {
+            // resume_unwind: no panic message, straight back to `cancellable`
+            panic::resume_unwind(Box::new(Cancelled));
+        }
+        values
     }
 
     /// S at many life values from one state.
@@ -197,5 +238,34 @@ impl ScoreLife {
             x = next;
         }
         (life.prefix_value(n), psi, x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cost::Cost;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn a_cancelled_batch_returns_nothing_and_an_uncancelled_one_the_same_values() {
+        let model = ScoreLife::new(Cost::Alive, 0.8, 50);
+        let state = [0.0, 0.0, 0.01, 0.0];
+        let plain = model.node_values(&state, 8);
+        assert_eq!(
+            cancellable(|| false, || model.node_values(&state, 8)),
+            Some(plain)
+        );
+        // asked to stop after a few chunks: the batch gives up, nothing comes back
+        let checks = Arc::new(AtomicUsize::new(0));
+        let counted = Arc::clone(&checks);
+        let stopped = cancellable(
+            move || counted.fetch_add(1, Ordering::Relaxed) >= 3,
+            || model.node_values(&state, 12),
+        );
+        assert_eq!(stopped, None);
+        // a real panic is still a panic
+        let caught = std::panic::catch_unwind(|| cancellable(|| false, || panic!("boom")));
+        assert!(caught.is_err());
     }
 }

@@ -363,12 +363,14 @@ impl App {
         let s = slot(kind);
         self.generations[s] += 1;
         self.pending[s] += 1;
+        self.worker.set_current(kind, self.generations[s]);
         self.worker.send(job(self.generations[s]));
     }
 
     /// Invalidates work of a kind in flight, without asking for new work.
     fn supersede(&mut self, kind: Kind) {
         self.generations[slot(kind)] += 1;
+        self.worker.set_current(kind, self.generations[slot(kind)]);
     }
 
     fn request_curve(&mut self) {

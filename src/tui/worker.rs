@@ -1,9 +1,11 @@
 //! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
 //! decisions, Theorem 2's self-similarity, the paper's figures. One std::thread takes jobs
 //! from a channel and sends outcomes back; every job carries the generation of its kind at
-//! the time it was asked for. Waiting jobs of a kind that a newer job supersedes are
-//! skipped, and the app drops any outcome whose generation is no longer current, so a
-//! stale result is never drawn.
+//! the time it was asked for. The app tells the worker each kind's current generation:
+//! waiting jobs that are no longer current are skipped, and a running one stops between
+//! chunks of its rollouts (`score::cancellable`), so a superseded order-24 curve gives way
+//! in a fraction of a second. The app also drops any outcome whose generation is no longer
+//! current, so a stale result is never drawn.
 
 use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::engine::control::{Controller, Decision};
@@ -11,10 +13,12 @@ use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
-use crate::engine::score::ScoreLife;
+use crate::engine::score::{self, ScoreLife};
 use crate::engine::systems::cartpole::State;
 use crate::present::figure::envelope;
 use std::collections::VecDeque;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -48,6 +52,21 @@ pub enum Kind {
     Decide,
     SelfSim,
     Figure,
+}
+
+/// How many kinds of work there are.
+const KINDS: usize = 5;
+
+impl Kind {
+    fn index(self) -> usize {
+        match self {
+            Kind::Curve => 0,
+            Kind::Fine => 1,
+            Kind::Decide => 2,
+            Kind::SelfSim => 3,
+            Kind::Figure => 4,
+        }
+    }
 }
 
 pub enum Job {
@@ -152,7 +171,7 @@ pub enum Outcome {
         result: Result<Box<Sheet>, String>,
         elapsed: Duration,
     },
-    /// A job superseded before it started: nothing was computed.
+    /// A job superseded before it started or stopped part-way: nothing of it comes back.
     Skipped { kind: Kind, generation: u64 },
 }
 
@@ -169,13 +188,33 @@ impl Outcome {
     }
 }
 
-/// The worker thread and its two channels. Dropping it closes the job channel; the thread
-/// finishes its current job and ends.
+/// The worker thread and its two channels. Dropping it stops the current job and ends
+/// the thread, without waiting past a moment for it (the program is ending).
 pub struct Worker {
     jobs: Option<Sender<Job>>,
     outcomes: Receiver<Outcome>,
     thread: Option<JoinHandle<()>>,
+    shared: Arc<Shared>,
 }
+
+/// What the app and the worker thread both see.
+#[derive(Default)]
+struct Shared {
+    /// The current generation of each kind: other work of that kind is stale.
+    current: [AtomicU64; KINDS],
+    /// Set when the worker is dropped: everything stops.
+    closing: AtomicBool,
+}
+
+impl Shared {
+    fn stale(&self, kind: Kind, generation: u64) -> bool {
+        self.closing.load(Ordering::Relaxed)
+            || self.current[kind.index()].load(Ordering::Relaxed) != generation
+    }
+}
+
+/// How long dropping the worker waits for its thread to end.
+const CLOSING_WAIT: Duration = Duration::from_millis(500);
 
 impl Default for Worker {
     fn default() -> Self {
@@ -187,15 +226,26 @@ impl Worker {
     pub fn spawn() -> Self {
         let (job_tx, job_rx) = mpsc::channel::<Job>();
         let (out_tx, out_rx) = mpsc::channel::<Outcome>();
-        let thread = std::thread::Builder::new()
-            .name("scorelife-worker".into())
-            .spawn(move || serve(&job_rx, &out_tx))
-            .expect("cannot start the worker thread");
+        let shared = Arc::new(Shared::default());
+        let thread = {
+            let shared = Arc::clone(&shared);
+            std::thread::Builder::new()
+                .name("scorelife-worker".into())
+                .spawn(move || serve(&job_rx, &out_tx, &shared))
+                .expect("cannot start the worker thread")
+        };
         Self {
             jobs: Some(job_tx),
             outcomes: out_rx,
             thread: Some(thread),
+            shared,
         }
+    }
+
+    /// From now on `generation` is the current one of `kind`: other work of that kind
+    /// is skipped, or stopped between chunks if it is running.
+    pub fn set_current(&self, kind: Kind, generation: u64) {
+        self.shared.current[kind.index()].store(generation, Ordering::Relaxed);
     }
 
     pub fn send(&self, job: Job) {
@@ -227,14 +277,23 @@ impl Worker {
 
 impl Drop for Worker {
     fn drop(&mut self) {
+        self.shared.closing.store(true, Ordering::Relaxed);
         self.jobs.take();
         if let Some(thread) = self.thread.take() {
-            let _ = thread.join();
+            // the job stops at its next chunk; a part that does not check (a sequential
+            // step of a figure) is not waited for: the thread ends with the process
+            let start = Instant::now();
+            while !thread.is_finished() && start.elapsed() < CLOSING_WAIT {
+                std::thread::sleep(Duration::from_millis(2));
+            }
+            if thread.is_finished() {
+                let _ = thread.join();
+            }
         }
     }
 }
 
-fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>) {
+fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>) {
     let mut queue: VecDeque<Job> = VecDeque::new();
     loop {
         if queue.is_empty() {
@@ -248,17 +307,17 @@ fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>) {
         let Some(job) = queue.pop_front() else {
             continue;
         };
-        if queue.iter().any(|later| later.kind() == job.kind()) {
-            let skipped = Outcome::Skipped {
-                kind: job.kind(),
-                generation: job.generation(),
-            };
-            if outcomes.send(skipped).is_err() {
-                return;
-            }
-            continue;
-        }
-        if outcomes.send(run(job)).is_err() {
+        let (kind, generation) = (job.kind(), job.generation());
+        let skipped = Outcome::Skipped { kind, generation };
+        let superseded = queue.iter().any(|later| later.kind() == kind);
+        let outcome = if superseded || shared.stale(kind, generation) {
+            skipped
+        } else {
+            let watched = Arc::clone(shared);
+            score::cancellable(move || watched.stale(kind, generation), || run(job))
+                .unwrap_or(skipped)
+        };
+        if outcomes.send(outcome).is_err() {
             return;
         }
     }

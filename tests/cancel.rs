@@ -1,0 +1,78 @@
+//! Heavy work that is superseded stops: a new curve does not wait for an old order-22 one,
+//! and quitting does not wait for an order-24 one.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use scorelife::engine::params::{Params, Preset};
+use scorelife::present::theme::Theme;
+use scorelife::tui::{Action, App, Options, terminal, view};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+/// One heavy test at a time: they share rayon's threads.
+static HEAVY: Mutex<()> = Mutex::new(());
+
+fn heavy_app(preset: Preset, order: u32) -> App {
+    let mut params: Params = preset.params();
+    params.order = order;
+    let options = Options {
+        deterministic: true,
+        no_color: false,
+    };
+    App::new(params, Theme::builtin("default").unwrap(), options)
+}
+
+fn curve_order(app: &App) -> Option<u32> {
+    app.curve.as_ref().map(|(_, params)| params.order)
+}
+
+#[test]
+fn a_superseded_order_22_curve_gives_way_at_once() {
+    let _heavy = HEAVY.lock().unwrap_or_else(|e| e.into_inner());
+    // order 22 at horizon 200: hundreds of millions of steps, many seconds of work
+    let mut app = heavy_app(Preset::ApproxPaper, 22);
+    let mut screen = Terminal::new(TestBackend::new(100, 30)).unwrap();
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(app.busy(), "the order-22 curve is computing");
+    // n twelve times: order 10, each press superseding the one before
+    let start = Instant::now();
+    for _ in 0..12 {
+        let key = crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Char('n'));
+        terminal::handle(&mut app, &crossterm::event::Event::Key(key));
+    }
+    assert_eq!(app.params.order, 10);
+    // the explorer's loop, on a test backend: take in outcomes, draw
+    while curve_order(&app) != Some(10) && start.elapsed() < Duration::from_secs(60) {
+        app.poll();
+        screen.draw(|frame| view::render(&app, frame)).unwrap();
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let elapsed = start.elapsed();
+    assert_eq!(curve_order(&app), Some(10), "the order-10 curve is shown");
+    assert!(!app.busy(), "nothing else is computing");
+    assert!(
+        elapsed < Duration::from_millis(500),
+        "the order-22 curve gave way after {elapsed:?}"
+    );
+    // the cancelled curve was never shown, and nothing of it arrives later
+    std::thread::sleep(Duration::from_millis(100));
+    app.poll();
+    assert_eq!(curve_order(&app), Some(10));
+}
+
+#[test]
+fn quitting_does_not_wait_for_an_order_24_curve() {
+    let _heavy = HEAVY.lock().unwrap_or_else(|e| e.into_inner());
+    let mut app = heavy_app(Preset::ExactPaper, 24);
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(app.busy(), "the order-24 curve is computing");
+    let start = Instant::now();
+    app.update(Action::Quit);
+    assert!(app.quit);
+    drop(app);
+    let elapsed = start.elapsed();
+    assert!(
+        elapsed < Duration::from_secs(1),
+        "quitting took {elapsed:?}"
+    );
+}
