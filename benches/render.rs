@@ -52,12 +52,12 @@ fn key_during_work(c: &mut Criterion) {
     let keep_busy = |app: &mut App| {
         if !app.busy() {
             // alternate between two heavy orders so each press asks for new work
-            let action = if app.params.order >= 20 {
+            let action = if app.params().order >= 20 {
                 Action::OrderDown
             } else {
                 Action::OrderUp
             };
-            while app.params.order < 19 {
+            while app.params().order < 19 {
                 app.update(Action::OrderUp);
             }
             app.update(action);

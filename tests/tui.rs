@@ -63,19 +63,19 @@ fn approx_after_steps() {
         &mut app,
         &[Action::Step, Action::Step, Action::Step, Action::Step],
     );
-    assert_eq!(app.episode.steps(), 4);
+    assert_eq!(app.episode().steps(), 4);
     insta::assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
 fn exact_after_steps() {
     let mut app = app(small(Preset::ExactPaper));
-    assert_eq!(app.params.controller, ControllerKind::Exact);
+    assert_eq!(app.params().controller, ControllerKind::Exact);
     press(
         &mut app,
         &[Action::Step, Action::Step, Action::Step, Action::Step],
     );
-    assert_eq!(app.episode.steps(), 4);
+    assert_eq!(app.episode().steps(), 4);
     insta::assert_snapshot!(screen(&app, 120, 40));
 }
 
@@ -88,10 +88,10 @@ fn tiny_terminal() {
 #[test]
 fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
     let mut app = app(small(Preset::ApproxPaper));
-    let before = app.curve.clone().unwrap().0;
+    let before = app.latest().curve.clone().unwrap().0;
     press(&mut app, &[Action::GammaDown]);
-    assert!((app.params.gamma - 0.75).abs() < 1e-12);
-    let (curve, used) = app.curve.clone().unwrap();
+    assert!((app.params().gamma - 0.75).abs() < 1e-12);
+    let (curve, used) = app.latest().curve.clone().unwrap();
     assert!(
         (used.gamma - 0.75).abs() < 1e-12,
         "curve computed with the new gamma"
@@ -99,10 +99,10 @@ fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
     assert_ne!(curve.nodes, before.nodes);
     // the same curve the engine gives for those parameters
     let expected =
-        scorelife::engine::curve::Curve::compute(&app.params, &app.episode.state).unwrap();
+        scorelife::engine::curve::Curve::compute(app.params(), &app.episode().state).unwrap();
     assert_eq!(curve, expected);
     press(&mut app, &[Action::GammaUp]);
-    assert!((app.params.gamma - 0.8).abs() < 1e-12);
+    assert!((app.params().gamma - 0.8).abs() < 1e-12);
 }
 
 #[test]
@@ -112,15 +112,15 @@ fn degree_order_horizon_keys() {
         &mut app,
         &[Action::DegreeUp, Action::OrderDown, Action::HorizonUp],
     );
-    assert_eq!(app.params.degree, 3);
-    assert_eq!(app.params.order, 6);
-    assert_eq!(app.params.horizon, 70);
-    let (curve, used) = app.curve.as_ref().unwrap();
+    assert_eq!(app.params().degree, 3);
+    assert_eq!(app.params().order, 6);
+    assert_eq!(app.params().horizon, 70);
+    let (curve, used) = app.latest().curve.as_ref().unwrap();
     assert_eq!(curve.poly.degree, 3);
     assert_eq!(curve.nodes.len(), 65);
     assert_eq!(used.horizon, 70);
     // replan follows a smaller order down
-    assert!(app.params.replan <= 6);
+    assert!(app.params().replan <= 6);
 }
 
 #[test]
@@ -129,9 +129,9 @@ fn limits_are_refused_with_a_reason() {
     params.gamma = 0.05;
     let mut app = app(params);
     press(&mut app, &[Action::GammaDown]);
-    assert!((app.params.gamma - 0.05).abs() < 1e-12);
-    assert!(app.status_is_error);
-    assert!(app.status.contains("gamma"), "{}", app.status);
+    assert!((app.params().gamma - 0.05).abs() < 1e-12);
+    assert!(app.status().is_error);
+    assert!(app.status().text.contains("gamma"), "{}", app.status().text);
 }
 
 #[test]
@@ -142,16 +142,16 @@ fn selected_parameter_changes_with_plus_minus() {
         &mut app,
         &[Action::SelectNext, Action::SelectNext, Action::Increase],
     );
-    assert!((app.params.gamma - 0.85).abs() < 1e-12);
+    assert!((app.params().gamma - 0.85).abs() < 1e-12);
     press(
         &mut app,
         &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev],
     );
-    assert_eq!(app.selected, 10);
+    assert_eq!(app.selected(), 10);
     press(&mut app, &[Action::Increase]);
-    assert_eq!(app.params.seed, 1);
+    assert_eq!(app.params().seed, 1);
     assert_eq!(
-        app.episode.initial,
+        app.episode().initial,
         scorelife::engine::systems::cartpole::CartPole::reset(1)
     );
 }
@@ -160,15 +160,15 @@ fn selected_parameter_changes_with_plus_minus() {
 fn controller_switch_and_reset() {
     let mut app = app(small(Preset::ApproxPaper));
     press(&mut app, &[Action::Step, Action::Step]);
-    assert_eq!(app.episode.steps(), 2);
+    assert_eq!(app.episode().steps(), 2);
     press(&mut app, &[Action::SwitchController]);
-    assert_eq!(app.params.controller, ControllerKind::Exact);
+    assert_eq!(app.params().controller, ControllerKind::Exact);
     // the episode goes on under the new controller
     press(&mut app, &[Action::Step]);
-    assert_eq!(app.episode.steps(), 3);
+    assert_eq!(app.episode().steps(), 3);
     press(&mut app, &[Action::Reset]);
-    assert_eq!(app.episode.steps(), 0);
-    assert_eq!(app.episode.state, app.params.initial_state());
+    assert_eq!(app.episode().steps(), 0);
+    assert_eq!(app.episode().state, app.params().initial_state());
 }
 
 #[test]
@@ -177,7 +177,7 @@ fn steps_match_the_headless_episode() {
     let mut app = app(params.clone());
     press(&mut app, &[Action::Step; 5]);
     let (episode, _) = scorelife::command::headless::run_episode(&params, 5).unwrap();
-    assert_eq!(app.episode.trajectory, episode.trajectory);
+    assert_eq!(app.episode().trajectory, episode.trajectory);
 }
 
 #[test]
@@ -185,18 +185,18 @@ fn run_pause_steps_on_ticks() {
     let mut app = app(small(Preset::ApproxPaper));
     // `r` takes the first step at once, each tick the next one
     press(&mut app, &[Action::RunPause]);
-    assert!(app.running);
-    assert_eq!(app.episode.steps(), 1);
+    assert!(app.is_running());
+    assert_eq!(app.episode().steps(), 1);
     for _ in 0..3 {
         app.tick();
         app.wait_idle();
     }
-    assert_eq!(app.episode.steps(), 4);
+    assert_eq!(app.episode().steps(), 4);
     press(&mut app, &[Action::RunPause]);
-    assert!(!app.running);
+    assert!(!app.is_running());
     app.tick();
     app.wait_idle();
-    assert_eq!(app.episode.steps(), 4);
+    assert_eq!(app.episode().steps(), 4);
 }
 
 #[test]
@@ -211,36 +211,36 @@ fn a_superseded_result_is_dropped() {
     app.update(Action::GammaDown);
     app.update(Action::GammaDown);
     app.wait_idle();
-    let (_, used) = app.curve.as_ref().unwrap();
+    let (_, used) = app.latest().curve.as_ref().unwrap();
     assert!((used.gamma - 0.65).abs() < 1e-12);
     // a step asked for, then a reset: the step never lands
     app.update(Action::Step);
     app.update(Action::Reset);
     app.wait_idle();
-    assert_eq!(app.episode.steps(), 0);
+    assert_eq!(app.episode().steps(), 0);
 }
 
 #[test]
 fn zoom_dives_into_finer_nodes() {
     let mut app = app(small(Preset::ApproxPaper));
     press(&mut app, &[Action::ZoomIn, Action::ZoomIn]);
-    assert_eq!(app.zoom, 2);
-    assert!((app.window.hi - app.window.lo - 0.25).abs() < 1e-15);
-    assert!(app.window.contains(app.cursor));
-    let fine = app.fine.as_ref().unwrap();
+    assert_eq!(app.lens().zoom, 2);
+    assert!((app.lens().window.hi - app.lens().window.lo - 0.25).abs() < 1e-15);
+    assert!(app.lens().window.contains(app.lens().cursor));
+    let fine = app.latest().fine.as_ref().unwrap();
     assert_eq!(fine.order, 9);
     // 2^7 intervals inside a window a quarter wide, at level 9
     assert_eq!(fine.nodes.len(), 129);
-    let model = app.params.model();
+    let model = app.params().model();
     for node in fine.nodes.iter().step_by(16) {
         let k = (node[0] * 512.0).round() as u64;
         let life = scorelife::engine::life::Life::node(k, 9);
-        assert_eq!(node[1], model.score(&life, &app.episode.state));
+        assert_eq!(node[1], model.score(&life, &app.episode().state));
     }
     press(&mut app, &[Action::ZoomOut, Action::ZoomOut]);
-    assert_eq!(app.zoom, 0);
-    assert!(app.fine.is_none());
-    assert_eq!((app.window.lo, app.window.hi), (0.0, 1.0));
+    assert_eq!(app.lens().zoom, 0);
+    assert!(app.latest().fine.is_none());
+    assert_eq!((app.lens().window.lo, app.lens().window.hi), (0.0, 1.0));
 }
 
 #[test]
@@ -256,14 +256,14 @@ fn cursor_shows_l_digits_and_value() {
     let mut app = app(small(Preset::ApproxPaper));
     // 0.5 + 16/64 = 0.75: digits 1, 1, 0, 0...
     press(&mut app, &[Action::CursorRight; 16]);
-    assert_eq!(app.cursor, 0.75);
+    assert_eq!(app.lens().cursor, 0.75);
     assert_eq!(
         scorelife::tui::app::actions(&app.cursor_digits()[..4]),
         "RRLL"
     );
     let (value, order) = app.cursor_value().unwrap();
     assert_eq!(order, 7);
-    let (curve, _) = app.curve.as_ref().unwrap();
+    let (curve, _) = app.latest().curve.as_ref().unwrap();
     // 0.75 is node 96 of 128
     assert_eq!(value, curve.nodes[96][1]);
 }
@@ -275,13 +275,13 @@ fn themes_markers_help_quit() {
     press(&mut app, &[Action::NextTheme]);
     assert_eq!(app.theme().name, "light");
     press(&mut app, &[Action::NextMarker]);
-    assert_eq!(app.marker.name(), "dot");
+    assert_eq!(app.marker().name(), "dot");
     press(&mut app, &[Action::Help, Action::Help]);
-    assert!(!app.help);
+    assert!(!app.help_shown());
     let dir = tempfile::tempdir().unwrap();
-    app.export_dir = dir.path().to_path_buf();
+    app.set_export_dir(dir.path().to_path_buf());
     press(&mut app, &[Action::Export, Action::Export]);
-    assert!(!app.status_is_error, "{}", app.status);
+    assert!(!app.status().is_error, "{}", app.status().text);
     let svg = std::fs::read_to_string(dir.path().join("scorelife-step0.svg")).unwrap();
     assert!(svg.starts_with("<svg") || svg.contains("<svg"));
     assert!(
@@ -289,7 +289,7 @@ fn themes_markers_help_quit() {
         "never overwrites"
     );
     press(&mut app, &[Action::Quit]);
-    assert!(app.quit);
+    assert!(app.has_quit());
 }
 
 #[test]
@@ -351,9 +351,9 @@ fn event_loop_runs_on_a_test_backend() {
         key('q'),
     ]);
     event_loop(&mut terminal, &mut app, &mut events).unwrap();
-    assert!(app.quit);
-    assert!(!app.help, "Esc closed the help first");
-    assert!((app.params.gamma - 0.75).abs() < 1e-12);
+    assert!(app.has_quit());
+    assert!(!app.help_shown(), "Esc closed the help first");
+    assert!((app.params().gamma - 0.75).abs() < 1e-12);
 }
 
 #[test]
@@ -366,8 +366,12 @@ fn smallest_layout_with_help() {
 #[test]
 fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
     let mut app = app(small(Preset::ExactPaper));
-    let (curve, params) = app.curve.clone().unwrap();
-    let spectrum = app.spectrum.clone().expect("spectrum with the curve");
+    let (curve, params) = app.latest().curve.clone().unwrap();
+    let spectrum = app
+        .latest()
+        .spectrum
+        .clone()
+        .expect("spectrum with the curve");
     // the same spectrum the paper's figure computes from this curve's coefficients
     assert_eq!(
         spectrum,
@@ -375,14 +379,14 @@ fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
     );
     assert_eq!(spectrum.levels.len(), 7);
     assert!((spectrum.holder - 1.0).abs() < 1e-12, "log2(1/0.5) = 1");
-    assert!(app.show_spectrum, "shown by default");
+    assert!(app.spectrum_shown(), "shown by default");
     assert!(screen(&app, 120, 40).contains("spectrum ━ log₁₀max|α_ij|"));
     press(&mut app, &[Action::ToggleSpectrum]);
-    assert!(!app.show_spectrum);
+    assert!(!app.spectrum_shown());
     assert!(!screen(&app, 120, 40).contains("spectrum ━"));
     // a new curve brings its own spectrum
     press(&mut app, &[Action::ToggleSpectrum, Action::GammaUp]);
-    let spectrum = app.spectrum.as_ref().unwrap();
+    let spectrum = app.latest().spectrum.as_ref().unwrap();
     assert!((spectrum.holder - (1.0f64 / 0.55).log2()).abs() < 1e-12);
     // too narrow for it: not drawn, the trajectories keep the bottom row
     assert!(!screen(&app, 90, 30).contains("spectrum ━"));
@@ -406,34 +410,35 @@ fn selfsim_view_follows_the_episode_and_theorem_2_holds() {
     params.replan = 6;
     let mut app = app(params);
     press(&mut app, &[Action::SelfSimilarity]);
-    assert!(app.selfsim_view);
+    assert!(app.screen().selfsim_open());
     // N = 0: nothing to compare yet, and the screen says so
-    let view = app.selfsim.clone().expect("a result for N = 0");
+    let view = app.latest().selfsim.clone().expect("a result for N = 0");
     assert_eq!(view.steps, 0);
     assert!(view.result.is_none());
     assert!(screen(&app, 120, 40).contains("N = 0: no step taken yet"));
     press(&mut app, &[Action::Step, Action::Step, Action::Step]);
-    let view = app.selfsim.clone().unwrap();
+    let view = app.latest().selfsim.clone().unwrap();
     assert_eq!(view.steps, 3);
     let sim = view.result.expect("0 < N < H");
     assert_eq!(sim.steps, 3);
     assert!(sim.max_difference < 1e-12, "{}", sim.max_difference);
     assert_eq!(sim.direct.len(), 65);
     let expected =
-        scorelife::analysis::SelfSimilarity::compute(&app.params.model(), &app.episode, 6).unwrap();
+        scorelife::analysis::SelfSimilarity::compute(&app.params().model(), app.episode(), 6)
+            .unwrap();
     assert_eq!(sim, expected);
     // the window starts at the life value of the actions taken
     assert!((0.0..1.0).contains(&sim.phi));
     // e exports the view shown: the two series as a sheet
     let dir = tempfile::tempdir().unwrap();
-    app.export_dir = dir.path().to_path_buf();
+    app.set_export_dir(dir.path().to_path_buf());
     press(&mut app, &[Action::Export]);
-    assert!(!app.status_is_error, "{}", app.status);
+    assert!(!app.status().is_error, "{}", app.status().text);
     let svg = std::fs::read_to_string(dir.path().join("scorelife-selfsim-step3.svg")).unwrap();
     assert!(svg.contains("S(l, x_N) directly"));
     press(&mut app, &[Action::SelfSimilarity]);
-    assert!(!app.selfsim_view);
-    assert!(app.selfsim.is_none());
+    assert!(!app.screen().selfsim_open());
+    assert!(app.latest().selfsim.is_none());
 }
 
 #[test]
@@ -451,8 +456,8 @@ fn selfsim_results_of_earlier_steps_are_dropped() {
         }
     }
     app.wait_idle();
-    assert_eq!(app.episode.steps(), 4);
-    assert_eq!(app.selfsim.as_ref().unwrap().steps, 4);
+    assert_eq!(app.episode().steps(), 4);
+    assert_eq!(app.latest().selfsim.as_ref().unwrap().steps, 4);
 }
 
 #[test]
@@ -466,7 +471,7 @@ fn selfsim_at_the_horizon_says_so() {
         &mut app,
         &[Action::SelfSimilarity, Action::Step, Action::Step],
     );
-    let view = app.selfsim.clone().unwrap();
+    let view = app.latest().selfsim.clone().unwrap();
     assert_eq!((view.steps, view.horizon), (2, 2));
     assert!(view.result.is_none());
     assert!(screen(&app, 120, 40).contains("N = 2 ≥ H = 2: no horizon left"));
@@ -494,9 +499,9 @@ fn selfsim_screen() {
 fn figures_cycle_and_export() {
     use scorelife::analysis::{FIGURES, FigureName};
     let mut app = app(small(Preset::ApproxPaper));
-    app.figure_setup = quick_figure;
+    app.set_figure_setup(quick_figure);
     press(&mut app, &[Action::NextFigure]);
-    assert_eq!(app.figure, Some(FigureName::Origin));
+    assert_eq!(app.screen().figure(), Some(FigureName::Origin));
     let sheet = app.shown_sheet().expect("origin built").clone();
     let (params, steps) = quick_figure(FigureName::Origin);
     assert_eq!(
@@ -506,21 +511,21 @@ fn figures_cycle_and_export() {
     insta::assert_snapshot!("figure_origin", screen(&app, 120, 40));
     // e exports the figure shown, as a sheet
     let dir = tempfile::tempdir().unwrap();
-    app.export_dir = dir.path().to_path_buf();
+    app.set_export_dir(dir.path().to_path_buf());
     press(&mut app, &[Action::Export]);
-    assert!(!app.status_is_error, "{}", app.status);
+    assert!(!app.status().is_error, "{}", app.status().text);
     let svg = std::fs::read_to_string(dir.path().join("scorelife-figure-origin.svg")).unwrap();
     assert!(svg.contains("f(x, 0) (push left)"));
     // each F the next figure; past the last, the live chart again
     for (_, name) in &FIGURES[1..] {
         press(&mut app, &[Action::NextFigure]);
-        assert_eq!(app.figure, Some(*name));
+        assert_eq!(app.screen().figure(), Some(*name));
         assert!(app.shown_sheet().is_some(), "{} built", name.name());
-        assert!(!app.status_is_error, "{}", app.status);
+        assert!(!app.status().is_error, "{}", app.status().text);
     }
     press(&mut app, &[Action::NextFigure]);
-    assert_eq!(app.figure, None);
-    assert!(app.sheet.is_none());
+    assert_eq!(app.screen().figure(), None);
+    assert!(app.latest().sheet.is_none());
     assert!(screen(&app, 120, 40).contains("Score-life S(l, x)"));
 }
 
@@ -531,20 +536,20 @@ fn esc_closes_a_figure_then_the_selfsim_view_then_quits() {
     let esc = Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE));
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     let mut app = app(small(Preset::ApproxPaper));
-    app.figure_setup = quick_figure;
+    app.set_figure_setup(quick_figure);
     handle(&mut app, &key('s'));
     handle(&mut app, &key('F'));
     app.wait_idle();
-    assert!(app.selfsim_view);
-    assert!(app.figure.is_some());
+    assert!(app.screen().selfsim_open());
+    assert!(app.screen().figure().is_some());
     handle(&mut app, &esc);
-    assert!(app.figure.is_none() && !app.quit);
+    assert!(app.screen().figure().is_none() && !app.has_quit());
     handle(&mut app, &esc);
-    assert!(!app.selfsim_view && !app.quit);
+    assert!(!app.screen().selfsim_open() && !app.has_quit());
     handle(&mut app, &esc);
-    assert!(app.quit);
+    assert!(app.has_quit());
     // f toggles the spectrum, s and F their views
     let mut app2 = self::app(small(Preset::ApproxPaper));
     handle(&mut app2, &key('f'));
-    assert!(!app2.show_spectrum);
+    assert!(!app2.spectrum_shown());
 }

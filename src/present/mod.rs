@@ -1,6 +1,7 @@
 //! Presentation for any medium: the figure model both the terminal and SVG draw, themes,
-//! and the SVG renderer.
+//! the SVG renderer, and how numbers are written.
 
 pub mod figure;
+pub mod format;
 pub mod svg;
 pub mod theme;

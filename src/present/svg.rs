@@ -13,6 +13,7 @@ use crate::engine::episode::Episode;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::systems::cartpole::X_LIMIT;
 use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Window};
+use crate::present::format;
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -304,25 +305,9 @@ fn wrap(items: &[String], size: f64, width: i32) -> Vec<String> {
     lines
 }
 
-/// A number in at most 4 significant digits, without trailing zeros.
+/// A number in at most 4 significant digits, without trailing zeros (the figures' style).
 fn number(v: f64) -> String {
-    if !v.is_finite() {
-        return "–".into();
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    if v.abs() >= 1e5 || v.abs() < 1e-3 {
-        return format!("{v:.3e}");
-    }
-    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
-    let text = format!("{v:.digits$}");
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        text
-    };
-    if text == "-0" { "0".into() } else { text }
+    format::number(v, 4, format::FIGURE)
 }
 
 /// Tick labels: short numbers, and a zero that rounding left as 1e-17 shown as 0.

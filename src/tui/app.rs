@@ -16,6 +16,7 @@ use crate::engine::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PR
 use crate::engine::poly::MAX_DEGREE;
 use crate::present::figure::Window;
 use crate::present::theme::{BUILTIN, Theme};
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// How the app presents itself, fixed at start.
@@ -187,57 +188,139 @@ pub const CURSOR_STEPS: f64 = 64.0;
 /// How many digits of the cursor's l the screen spells as actions, at most.
 pub const MAX_SHOWN_DIGITS: usize = 24;
 
-pub struct App {
-    pub params: Params,
-    pub episode: Episode,
-    /// None while the worker holds it for a decision.
-    controller: Option<Box<dyn Controller>>,
-    /// The latest curve and the parameters it was computed with.
+/// What fills the chart area. A figure is shown over one of the live views, and Esc (or
+/// `F` past the last figure) returns to that view.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Screen {
+    /// The Score-life chart of the current state.
+    #[default]
+    Chart,
+    /// Theorem 2 at the current step (`s`).
+    SelfSim,
+    /// One of the paper's figures (`F`), over the live view `over`.
+    Figure { name: FigureName, over: Live },
+}
+
+/// The views that follow the episode; a figure is opened over one of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Live {
+    Chart,
+    SelfSim,
+}
+
+impl Screen {
+    /// Whether the self-similarity view is open, shown or under a figure (its result is
+    /// kept current either way).
+    pub fn selfsim_open(self) -> bool {
+        self.live() == Live::SelfSim
+    }
+
+    /// The figure shown, if any.
+    pub fn figure(self) -> Option<FigureName> {
+        match self {
+            Screen::Figure { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+
+    /// The live view shown, or under the figure.
+    pub fn live(self) -> Live {
+        match self {
+            Screen::Chart => Live::Chart,
+            Screen::SelfSim => Live::SelfSim,
+            Screen::Figure { over, .. } => over,
+        }
+    }
+
+    fn of(live: Live) -> Self {
+        match live {
+            Live::Chart => Screen::Chart,
+            Live::SelfSim => Screen::SelfSim,
+        }
+    }
+}
+
+/// The latest result of each kind of work (a superseded request's outcome never lands here).
+#[derive(Default)]
+pub struct Latest {
+    /// The curve and the parameters it was computed with.
     pub curve: Option<(Curve, Params)>,
     /// The same curve for the screen: nodes reduced to their envelope, no coefficients.
     pub display: Option<Curve>,
     pub curve_time: Option<Duration>,
+    /// The coefficient spectrum of the curve (computed with it on the worker).
+    pub spectrum: Option<Spectrum>,
+    /// The finer nodes of the zoomed window (None at zoom 0).
+    pub fine: Option<Fine>,
+    pub fine_time: Option<Duration>,
+    /// Theorem 2 at the current step, while its view is open.
+    pub selfsim: Option<SelfSimView>,
+    /// The latest figure built: its name and its sheet, or why it could not be built.
+    pub sheet: Option<(FigureName, Result<Sheet, String>)>,
+}
+
+/// The part of [0, 1] the chart shows, and the cursor in it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lens {
     /// Zoom depth: the window is 2^-zoom wide.
     pub zoom: u32,
     pub window: Window,
-    pub fine: Option<Fine>,
-    pub fine_time: Option<Duration>,
-    /// The coefficient spectrum of the latest curve (computed from its Faber coefficients
-    /// when it arrives: one pass over them).
-    pub spectrum: Option<Spectrum>,
-    /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
-    /// enough for it).
-    pub show_spectrum: bool,
-    /// Whether the self-similarity view (`s`) replaces the Score-life chart.
-    pub selfsim_view: bool,
-    /// The latest Theorem 2 result while the view is on.
-    pub selfsim: Option<SelfSimView>,
-    /// The paper figure shown in place of the chart (`F` cycles, Esc returns).
-    pub figure: Option<FigureName>,
-    /// The latest figure built: its name and its sheet, or why it could not be built.
-    pub sheet: Option<(FigureName, Result<Sheet, String>)>,
-    /// How figures are built: the paper's parameters by default (tests use small orders).
-    pub figure_setup: FigureSetup,
     pub cursor: f64,
-    /// Index into PARAMS.
-    pub selected: usize,
-    pub themes: Vec<Theme>,
-    pub theme_index: usize,
-    pub marker: ChartMarker,
-    pub help: bool,
-    pub running: bool,
-    pub quit: bool,
-    /// The last message for the user (a change made, an error).
-    pub status: String,
-    pub status_is_error: bool,
-    pub options: Options,
-    /// Ticks so far (the spinner's phase).
-    pub ticks: u64,
-    /// Where `e` writes its SVG files (the current directory by default).
-    pub export_dir: std::path::PathBuf,
+}
+
+/// The last message for the user (a change made, an error).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Status {
+    pub text: String,
+    pub is_error: bool,
+}
+
+/// How the app looks: the themes `t` cycles through and the chart marker `m` picks.
+struct Looks {
+    themes: Vec<Theme>,
+    theme_index: usize,
+    marker: ChartMarker,
+}
+
+/// Fixed at start: how the app presents itself, where `e` writes, how figures are built.
+struct Setup {
+    options: Options,
+    export_dir: PathBuf,
+    figure_setup: FigureSetup,
+}
+
+/// The work in flight: one generation counter and one count of pending jobs per kind.
+struct Work {
     generations: [u64; SLOTS],
     pending: [usize; SLOTS],
     worker: Worker,
+}
+
+/// The explorer's whole state: read through its accessors, changed only by `update`, the
+/// clock (`tick`) and the worker's outcomes (`poll`, `wait_idle`).
+pub struct App {
+    params: Params,
+    episode: Episode,
+    /// None while the worker holds it for a decision.
+    controller: Option<Box<dyn Controller>>,
+    latest: Latest,
+    lens: Lens,
+    screen: Screen,
+    help: bool,
+    /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
+    /// enough for it).
+    show_spectrum: bool,
+    /// Index into PARAMS.
+    selected: usize,
+    looks: Looks,
+    status: Status,
+    /// Continuous stepping (`r`).
+    running: bool,
+    quit: bool,
+    /// Ticks so far (the spinner's phase).
+    ticks: u64,
+    setup: Setup,
+    work: Work,
 }
 
 /// One generation counter per kind of work.
@@ -288,43 +371,118 @@ impl App {
             params,
             episode,
             controller,
-            curve: None,
-            display: None,
-            curve_time: None,
-            zoom: 0,
-            window: Window::default(),
-            fine: None,
-            fine_time: None,
-            spectrum: None,
-            show_spectrum: true,
-            selfsim_view: false,
-            selfsim: None,
-            figure: None,
-            sheet: None,
-            figure_setup: paper_setup,
-            cursor: 0.5,
-            selected: 0,
-            themes,
-            theme_index,
-            marker: ChartMarker::default(),
+            latest: Latest::default(),
+            lens: Lens {
+                zoom: 0,
+                window: Window::default(),
+                cursor: 0.5,
+            },
+            screen: Screen::Chart,
             help: false,
+            show_spectrum: true,
+            selected: 0,
+            looks: Looks {
+                themes,
+                theme_index,
+                marker: ChartMarker::default(),
+            },
+            status: Status {
+                text: "? for help".into(),
+                is_error: false,
+            },
             running: false,
             quit: false,
-            status: "? for help".into(),
-            status_is_error: false,
-            options,
             ticks: 0,
-            export_dir: std::path::PathBuf::from("."),
-            generations: [0; SLOTS],
-            pending: [0; SLOTS],
-            worker: Worker::spawn(),
+            setup: Setup {
+                options,
+                export_dir: PathBuf::from("."),
+                figure_setup: paper_setup,
+            },
+            work: Work {
+                generations: [0; SLOTS],
+                pending: [0; SLOTS],
+                worker: Worker::spawn(),
+            },
         };
         app.request_curve();
         app
     }
 
     pub fn theme(&self) -> &Theme {
-        &self.themes[self.theme_index]
+        &self.looks.themes[self.looks.theme_index]
+    }
+
+    pub fn marker(&self) -> ChartMarker {
+        self.looks.marker
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    pub fn episode(&self) -> &Episode {
+        &self.episode
+    }
+
+    pub fn latest(&self) -> &Latest {
+        &self.latest
+    }
+
+    pub fn lens(&self) -> &Lens {
+        &self.lens
+    }
+
+    pub fn screen(&self) -> Screen {
+        self.screen
+    }
+
+    pub fn help_shown(&self) -> bool {
+        self.help
+    }
+
+    pub fn spectrum_shown(&self) -> bool {
+        self.show_spectrum
+    }
+
+    /// The selected row of the parameters panel (an index into PARAMS).
+    pub fn selected(&self) -> usize {
+        self.selected
+    }
+
+    pub fn status(&self) -> &Status {
+        &self.status
+    }
+
+    pub fn is_running(&self) -> bool {
+        self.running
+    }
+
+    pub fn has_quit(&self) -> bool {
+        self.quit
+    }
+
+    /// The clock's ticks so far (the spinner's phase).
+    pub fn ticks(&self) -> u64 {
+        self.ticks
+    }
+
+    pub fn options(&self) -> Options {
+        self.setup.options
+    }
+
+    /// Where `e` writes its SVG files (the current directory unless set).
+    pub fn export_dir(&self) -> &Path {
+        &self.setup.export_dir
+    }
+
+    pub fn set_export_dir(&mut self, dir: impl Into<PathBuf>) {
+        self.setup.export_dir = dir.into();
+    }
+
+    /// How figures are built from now on (the paper's parameters unless set; tests use
+    /// small orders).
+    pub fn set_figure_setup(&mut self, setup: FigureSetup) {
+        self.setup.figure_setup = setup;
     }
 
     pub fn selected_param(&self) -> Param {
@@ -340,37 +498,43 @@ impl App {
     pub fn busy_with(&self, kind: Kind) -> bool {
         match kind {
             Kind::Decide => self.controller.is_none(),
-            _ => self.pending[slot(kind)] > 0,
+            _ => self.work.pending[slot(kind)] > 0,
         }
     }
 
     /// Whether any work is in flight (stale work included).
     pub fn busy(&self) -> bool {
-        self.pending.iter().any(|&n| n > 0)
+        self.work.pending.iter().any(|&n| n > 0)
     }
 
     fn say(&mut self, text: impl Into<String>) {
-        self.status = text.into();
-        self.status_is_error = false;
+        self.status = Status {
+            text: text.into(),
+            is_error: false,
+        };
     }
 
     fn complain(&mut self, text: impl Into<String>) {
-        self.status = text.into();
-        self.status_is_error = true;
+        self.status = Status {
+            text: text.into(),
+            is_error: true,
+        };
     }
 
     fn send(&mut self, kind: Kind, job: impl FnOnce(u64) -> Job) {
         let s = slot(kind);
-        self.generations[s] += 1;
-        self.pending[s] += 1;
-        self.worker.set_current(kind, self.generations[s]);
-        self.worker.send(job(self.generations[s]));
+        self.work.generations[s] += 1;
+        self.work.pending[s] += 1;
+        self.work.worker.set_current(kind, self.work.generations[s]);
+        self.work.worker.send(job(self.work.generations[s]));
     }
 
     /// Invalidates work of a kind in flight, without asking for new work.
     fn supersede(&mut self, kind: Kind) {
-        self.generations[slot(kind)] += 1;
-        self.worker.set_current(kind, self.generations[slot(kind)]);
+        self.work.generations[slot(kind)] += 1;
+        self.work
+            .worker
+            .set_current(kind, self.work.generations[slot(kind)]);
     }
 
     fn request_curve(&mut self) {
@@ -388,7 +552,7 @@ impl App {
     /// Theorem 2 at the current step, while its view is on (every new curve asks for it:
     /// a step, a reset, a changed parameter).
     fn request_selfsim(&mut self) {
-        if !self.selfsim_view {
+        if !self.screen.selfsim_open() {
             return;
         }
         let model = Box::new(self.params.model());
@@ -403,7 +567,7 @@ impl App {
     }
 
     fn request_figure(&mut self, name: FigureName) {
-        let (params, steps) = (self.figure_setup)(name);
+        let (params, steps) = (self.setup.figure_setup)(name);
         let params = Box::new(params);
         self.send(Kind::Figure, |generation| Job::Figure {
             generation,
@@ -415,19 +579,19 @@ impl App {
 
     /// The level whose nodes fill the window: as many nodes in it as the order gives [0, 1].
     pub fn fine_order(&self) -> u32 {
-        (self.params.order + self.zoom).min(MAX_FINE_ORDER)
+        (self.params.order + self.lens.zoom).min(MAX_FINE_ORDER)
     }
 
     fn request_fine(&mut self) {
-        if self.zoom == 0 {
-            self.fine = None;
+        if self.lens.zoom == 0 {
+            self.latest.fine = None;
             self.supersede(Kind::Fine);
             return;
         }
         let order = self.fine_order();
         let scale = f64::from(order).exp2();
-        let first = (self.window.lo * scale).ceil() as u64;
-        let last = (self.window.hi * scale).floor() as u64;
+        let first = (self.lens.window.lo * scale).ceil() as u64;
+        let last = (self.lens.window.hi * scale).floor() as u64;
         let params = Box::new(self.params.clone());
         let state = self.episode.state;
         self.send(Kind::Fine, |generation| Job::Fine {
@@ -468,7 +632,7 @@ impl App {
     pub fn poll(&mut self) -> bool {
         let mut changed = false;
         loop {
-            match self.worker.try_recv() {
+            match self.work.worker.try_recv() {
                 Ok(Some(outcome)) => {
                     self.apply(outcome);
                     changed = true;
@@ -477,7 +641,7 @@ impl App {
                 Err(e) => {
                     // nothing more will come back: say so once instead of spinning forever
                     if self.busy() {
-                        self.pending = [0; SLOTS];
+                        self.work.pending = [0; SLOTS];
                         self.running = false;
                         self.complain(e);
                         return true;
@@ -492,14 +656,14 @@ impl App {
     /// Continuous stepping only asks for a step on `tick`, so this always returns.
     pub fn wait_idle(&mut self) {
         while self.busy() {
-            match self.worker.recv_timeout(Duration::from_secs(600)) {
+            match self.work.worker.recv_timeout(Duration::from_secs(600)) {
                 Ok(Some(outcome)) => self.apply(outcome),
                 Ok(None) => {
                     self.complain("the worker did not answer within 10 minutes");
                     return;
                 }
                 Err(e) => {
-                    self.pending = [0; SLOTS];
+                    self.work.pending = [0; SLOTS];
                     self.complain(e);
                     return;
                 }
@@ -509,8 +673,8 @@ impl App {
 
     fn apply(&mut self, outcome: Outcome) {
         let s = slot(outcome.kind());
-        self.pending[s] = self.pending[s].saturating_sub(1);
-        let current = self.generations[s];
+        self.work.pending[s] = self.work.pending[s].saturating_sub(1);
+        let current = self.work.generations[s];
         match outcome {
             Outcome::Skipped { .. } => {}
             Outcome::Curve {
@@ -521,10 +685,10 @@ impl App {
             } if generation == current => match result {
                 Ok(pair) => {
                     let (curve, display, spectrum) = *pair;
-                    self.spectrum = Some(spectrum);
-                    self.curve = Some((curve, *params));
-                    self.display = Some(display);
-                    self.curve_time = Some(elapsed);
+                    self.latest.spectrum = Some(spectrum);
+                    self.latest.curve = Some((curve, *params));
+                    self.latest.display = Some(display);
+                    self.latest.curve_time = Some(elapsed);
                 }
                 Err(e) => self.complain(format!("curve: {e}")),
             },
@@ -535,12 +699,12 @@ impl App {
                 display,
                 elapsed,
             } if generation == current => {
-                self.fine = Some(Fine {
+                self.latest.fine = Some(Fine {
                     order,
                     nodes,
                     display,
                 });
-                self.fine_time = Some(elapsed);
+                self.latest.fine_time = Some(elapsed);
             }
             Outcome::Decision {
                 generation,
@@ -579,7 +743,7 @@ impl App {
                 result,
                 elapsed,
             } if generation == current => {
-                self.selfsim = Some(SelfSimView {
+                self.latest.selfsim = Some(SelfSimView {
                     steps,
                     horizon,
                     result: result.map(|r| *r),
@@ -595,7 +759,7 @@ impl App {
                 if let Err(e) = &result {
                     self.complain(format!("figure {}: {e}", name.name()));
                 }
-                self.sheet = Some((name, result.map(|s| *s)));
+                self.latest.sheet = Some((name, result.map(|s| *s)));
             }
             // an older generation: superseded, dropped (a stale controller with it)
             _ => {}
@@ -618,6 +782,7 @@ impl App {
     pub fn update(&mut self, action: Action) -> Option<Command> {
         match action {
             Action::Quit => self.quit = true,
+            Action::Back => self.back(),
             Action::Help => self.help = !self.help,
             Action::Step => self.step(),
             Action::RunPause => {
@@ -655,13 +820,13 @@ impl App {
             Action::ZoomOut => self.zoom_out(),
             Action::NextPreset => self.adjust(Param::Preset, 1),
             Action::NextTheme => {
-                self.theme_index = (self.theme_index + 1) % self.themes.len();
+                self.looks.theme_index = (self.looks.theme_index + 1) % self.looks.themes.len();
                 let name = self.theme().name.clone();
                 self.say(format!("theme {name}"));
             }
             Action::NextMarker => {
-                self.marker = self.marker.next();
-                self.say(format!("marker {}", self.marker.name()));
+                self.looks.marker = self.looks.marker.next();
+                self.say(format!("marker {}", self.looks.marker.name()));
             }
             Action::ToggleSpectrum => {
                 self.show_spectrum = !self.show_spectrum;
@@ -686,24 +851,36 @@ impl App {
         }
     }
 
-    /// Esc: closes the help, else the figure, else the self-similarity view; quits when
-    /// none is open.
-    pub fn escape(&mut self) {
+    /// Whether something is open to go back from (the help, a figure, the self-similarity
+    /// view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
+    pub fn can_go_back(&self) -> bool {
+        self.help || self.screen != Screen::Chart
+    }
+
+    /// Closes the help, else the figure, else the self-similarity view.
+    fn back(&mut self) {
         if self.help {
             self.help = false;
-        } else if self.figure.is_some() {
-            self.close_figure();
-        } else if self.selfsim_view {
-            self.toggle_selfsim();
-        } else {
-            self.quit = true;
+            return;
+        }
+        match self.screen {
+            Screen::Figure { .. } => self.close_figure(),
+            Screen::SelfSim => self.toggle_selfsim(),
+            Screen::Chart => {}
         }
     }
 
     fn toggle_selfsim(&mut self) {
-        self.selfsim_view = !self.selfsim_view;
-        self.selfsim = None;
-        if self.selfsim_view {
+        let live = match self.screen.live() {
+            Live::Chart => Live::SelfSim,
+            Live::SelfSim => Live::Chart,
+        };
+        self.screen = match self.screen {
+            Screen::Figure { name, .. } => Screen::Figure { name, over: live },
+            _ => Screen::of(live),
+        };
+        self.latest.selfsim = None;
+        if self.screen.selfsim_open() {
             self.request_selfsim();
             self.say("self-similarity (Theorem 2): S(·, x_N) against x_0's window · s closes");
         } else {
@@ -714,7 +891,7 @@ impl App {
 
     /// `F`: the next paper figure, or the live chart again after the last one.
     fn next_figure(&mut self) {
-        let next = match self.figure {
+        let next = match self.screen.figure() {
             None => Some(0),
             Some(name) => FIGURES
                 .iter()
@@ -725,7 +902,10 @@ impl App {
         match next {
             Some(i) => {
                 let (text, name) = FIGURES[i];
-                self.figure = Some(name);
+                self.screen = Screen::Figure {
+                    name,
+                    over: self.screen.live(),
+                };
                 self.request_figure(name);
                 self.say(format!(
                     "figure {text} ({}/{}) with the paper's parameters · F next · Esc back · e exports it",
@@ -740,16 +920,16 @@ impl App {
     }
 
     fn close_figure(&mut self) {
-        self.figure = None;
-        self.sheet = None;
+        self.screen = Screen::of(self.screen.live());
+        self.latest.sheet = None;
         self.supersede(Kind::Figure);
         self.say("back to the live chart");
     }
 
     /// The sheet of the figure shown, once it has been built.
     pub fn shown_sheet(&self) -> Option<&Sheet> {
-        match (&self.figure, &self.sheet) {
-            (Some(name), Some((built, Ok(sheet)))) if name == built => Some(sheet),
+        match (self.screen.figure(), &self.latest.sheet) {
+            (Some(name), Some((built, Ok(sheet)))) if name == *built => Some(sheet),
             _ => None,
         }
     }
@@ -885,59 +1065,63 @@ impl App {
     }
 
     fn move_cursor(&mut self, dir: f64) {
-        let width = self.window.hi - self.window.lo;
+        let width = self.lens.window.hi - self.lens.window.lo;
         let step = width / CURSOR_STEPS;
         // snap to the window's grid so the shown l stays a short dyadic number
-        let k = ((self.cursor - self.window.lo) / step).round() + dir;
-        self.cursor = (self.window.lo + k * step).clamp(self.window.lo, self.window.hi);
+        let k = ((self.lens.cursor - self.lens.window.lo) / step).round() + dir;
+        self.lens.cursor =
+            (self.lens.window.lo + k * step).clamp(self.lens.window.lo, self.lens.window.hi);
     }
 
     fn zoom_in(&mut self) {
-        if self.params.order + self.zoom >= MAX_FINE_ORDER {
+        if self.params.order + self.lens.zoom >= MAX_FINE_ORDER {
             self.complain(format!("zoom: at the deepest level ({MAX_FINE_ORDER})"));
             return;
         }
-        self.zoom += 1;
+        self.lens.zoom += 1;
         self.set_window();
         self.request_fine();
         self.say(format!(
             "zoom ×{} · level {} nodes",
-            1u64 << self.zoom,
+            1u64 << self.lens.zoom,
             self.fine_order()
         ));
     }
 
     fn zoom_out(&mut self) {
-        if self.zoom == 0 {
+        if self.lens.zoom == 0 {
             self.complain("zoom: already the whole of [0, 1]");
             return;
         }
-        self.zoom -= 1;
+        self.lens.zoom -= 1;
         self.set_window();
         self.request_fine();
-        self.say(if self.zoom == 0 {
+        self.say(if self.lens.zoom == 0 {
             "zoom: all of [0, 1]".to_string()
         } else {
-            format!("zoom ×{}", 1u64 << self.zoom)
+            format!("zoom ×{}", 1u64 << self.lens.zoom)
         });
     }
 
     /// The window 2^-zoom wide around the cursor, kept inside [0, 1] and on the grid of its
     /// own width / 2 (so its ends are short dyadic numbers).
     fn set_window(&mut self) {
-        let width = (-f64::from(self.zoom)).exp2();
+        let width = (-f64::from(self.lens.zoom)).exp2();
         let grid = width / 2.0;
-        let lo = ((self.cursor - width / 2.0) / grid).round() * grid;
+        let lo = ((self.lens.cursor - width / 2.0) / grid).round() * grid;
         let lo = lo.clamp(0.0, 1.0 - width);
-        self.window = Window { lo, hi: lo + width };
-        self.cursor = self.cursor.clamp(self.window.lo, self.window.hi);
+        self.lens.window = Window { lo, hi: lo + width };
+        self.lens.cursor = self
+            .lens
+            .cursor
+            .clamp(self.lens.window.lo, self.lens.window.hi);
     }
 
     /// S at the cursor from the finest expansion at hand: the zoomed window's nodes
     /// (linear between them: the finer expansion) or else the curve's own. With its order.
     pub fn cursor_value(&self) -> Option<(f64, u32)> {
-        let l = self.cursor;
-        if let Some(fine) = &self.fine
+        let l = self.lens.cursor;
+        if let Some(fine) = &self.latest.fine
             && let (Some(first), Some(last)) = (fine.nodes.first(), fine.nodes.last())
             && (first[0]..=last[0]).contains(&l)
         {
@@ -951,19 +1135,19 @@ impl App {
             };
             return Some((value, fine.order));
         }
-        let (curve, params) = self.curve.as_ref()?;
+        let (curve, params) = self.latest.curve.as_ref()?;
         Some((curve.faber.eval(l), params.order))
     }
 
     /// The first digits of the cursor's l (as many as the finest level shown has).
     pub fn cursor_digits(&self) -> Vec<u8> {
-        let n = (self.params.order + self.zoom) as usize;
-        Life::from_f64(self.cursor, n.min(MAX_SHOWN_DIGITS)).prefix(n.min(MAX_SHOWN_DIGITS))
+        let n = (self.params.order + self.lens.zoom) as usize;
+        Life::from_f64(self.lens.cursor, n.min(MAX_SHOWN_DIGITS)).prefix(n.min(MAX_SHOWN_DIGITS))
     }
 
     /// The curve's expansion, if one has arrived.
     pub fn faber(&self) -> Option<&Faber> {
-        self.curve.as_ref().map(|(c, _)| &c.faber)
+        self.latest.curve.as_ref().map(|(c, _)| &c.faber)
     }
 }
 

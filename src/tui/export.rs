@@ -2,7 +2,7 @@
 //! the same curve, episode, window and theme the screen shows; a paper figure or the
 //! self-similarity view, when shown, as a sheet (`scorelife::svg::render_sheet`).
 
-use super::app::{App, SelfSimView};
+use super::app::{App, Screen, SelfSimView};
 use crate::analysis::Sheet;
 use std::path::PathBuf;
 
@@ -13,7 +13,8 @@ pub const HEIGHT: u32 = 1000;
 /// Writes `scorelife-step<N>.svg` (or `-2`, `-3`... so nothing is overwritten) into the
 /// app's export directory; the message for the status line: Ok on success, Err on failure.
 pub fn export(app: &App) -> Result<String, String> {
-    if let Some(name) = app.figure {
+    let screen = app.screen();
+    if let Some(name) = screen.figure() {
         let Some(sheet) = app.shown_sheet() else {
             return Err(format!("export: figure {} is not built yet", name.name()));
         };
@@ -21,10 +22,10 @@ pub fn export(app: &App) -> Result<String, String> {
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
     }
-    if app.selfsim_view {
+    if screen == Screen::SelfSim {
         let Some(SelfSimView {
             result: Some(sim), ..
-        }) = &app.selfsim
+        }) = &app.latest().selfsim
         else {
             return Err("export: no self-similarity result at this step".into());
         };
@@ -40,20 +41,25 @@ pub fn export(app: &App) -> Result<String, String> {
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-selfsim-step{}", sim.steps), &svg);
     }
-    let (Some(display), Some((_, params))) = (&app.display, &app.curve) else {
+    let latest = app.latest();
+    let (Some(display), Some((_, params))) = (&latest.display, &latest.curve) else {
         return Err("export: no curve yet".into());
     };
     let svg = crate::present::svg::render(
         params,
-        &app.episode,
+        app.episode(),
         display,
-        app.window,
+        app.lens().window,
         app.theme(),
         WIDTH,
         HEIGHT,
     )
     .map_err(|e| format!("export: {e}"))?;
-    write(app, &format!("scorelife-step{}", app.episode.steps()), &svg)
+    write(
+        app,
+        &format!("scorelife-step{}", app.episode().steps()),
+        &svg,
+    )
 }
 
 /// Writes `svg` to `<stem>.svg` (or `<stem>-2.svg`...) in the export directory.
@@ -64,10 +70,10 @@ fn write(app: &App, stem: &str, svg: &str) -> Result<String, String> {
 }
 
 fn free_path(app: &App, stem: &str) -> PathBuf {
-    let mut path = app.export_dir.join(format!("{stem}.svg"));
+    let mut path = app.export_dir().join(format!("{stem}.svg"));
     let mut n = 2;
     while path.exists() {
-        path = app.export_dir.join(format!("{stem}-{n}.svg"));
+        path = app.export_dir().join(format!("{stem}-{n}.svg"));
         n += 1;
     }
     path

@@ -1,6 +1,6 @@
-//! The default keymap: ONE table of (keys, action, description). The event handler looks
-//! keys up in it and the help overlay (and docs/keys.md) are generated from it, so what the
-//! screen says is what the keys do.
+//! The default keymap: ONE table of (keys, action, description, scope). The event handler
+//! looks keys up in it and the help overlay (and docs/keys.md) are generated from it, so what
+//! the screen says is what the keys do.
 
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
@@ -8,6 +8,8 @@ use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Action {
     Quit,
+    /// Close what is open over the live chart (the help, a figure, the self-similarity view).
+    Back,
     Help,
     Step,
     RunPause,
@@ -87,12 +89,23 @@ impl Key {
     }
 }
 
+/// Where a binding holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scope {
+    /// Everywhere (the help overlay lists these rows).
+    Always,
+    /// Only while something is open over the live chart (the help, a figure, the
+    /// self-similarity view); there these rows are looked up before the others.
+    Open,
+}
+
 /// One row of the keymap.
 #[derive(Debug, Clone, Copy)]
 pub struct Binding {
     pub keys: &'static [Key],
     pub action: Action,
     pub description: &'static str,
+    pub scope: Scope,
 }
 
 const fn bind(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
@@ -100,6 +113,14 @@ const fn bind(keys: &'static [Key], action: Action, description: &'static str) -
         keys,
         action,
         description,
+        scope: Scope::Always,
+    }
+}
+
+const fn bind_open(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
+    Binding {
+        scope: Scope::Open,
+        ..bind(keys, action, description)
     }
 }
 
@@ -108,6 +129,11 @@ use Key::{Char, Ctrl};
 /// The default keymap, in the order the help lists it.
 pub const KEYMAP: &[Binding] = &[
     bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
+    bind_open(
+        &[Key::Esc],
+        Action::Back,
+        "back, while the help, a figure or the self-similarity view is open",
+    ),
     bind(&[Char('?')], Action::Help, "show / hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
     bind(&[Char('r')], Action::RunPause, "run / pause stepping"),
@@ -175,15 +201,28 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];
 
-/// The action of a key press (releases and repeats of other kinds are ignored).
+/// The action of a key press on the live chart with nothing open over it (releases are
+/// ignored).
 pub fn action_for(event: &KeyEvent) -> Option<Action> {
+    action_in(event, false)
+}
+
+/// The action of a key press; `open`: something is open over the live chart, so the rows
+/// of [`Scope::Open`] come first.
+pub fn action_in(event: &KeyEvent, open: bool) -> Option<Action> {
     if event.kind == KeyEventKind::Release {
         return None;
     }
-    KEYMAP
-        .iter()
-        .find(|b| b.keys.iter().any(|k| k.matches(event)))
-        .map(|b| b.action)
+    let matching = |b: &&Binding| b.keys.iter().any(|k| k.matches(event));
+    let open_rows = KEYMAP.iter().filter(|b| open && b.scope == Scope::Open);
+    let rows = KEYMAP.iter().filter(|b| b.scope == Scope::Always);
+    open_rows.chain(rows).find(matching).map(|b| b.action)
+}
+
+/// The rows the help overlay lists: those that hold everywhere (its footer says what Esc
+/// does while it is open).
+pub fn help_rows() -> Vec<&'static Binding> {
+    KEYMAP.iter().filter(|b| b.scope == Scope::Always).collect()
 }
 
 /// The keys of a binding as one label, e.g. "q Esc Ctrl-C".
@@ -269,5 +308,18 @@ mod tests {
             Some(Action::Increase)
         );
         assert_eq!(action_for(&press(KeyCode::Char('x'), none)), None);
+    }
+
+    #[test]
+    fn esc_goes_back_while_something_is_open() {
+        let esc = press(KeyCode::Esc, KeyModifiers::NONE);
+        assert_eq!(action_in(&esc, true), Some(Action::Back));
+        assert_eq!(action_in(&esc, false), Some(Action::Quit));
+        // q and Ctrl-C quit wherever they are pressed
+        let q = press(KeyCode::Char('q'), KeyModifiers::NONE);
+        assert_eq!(action_in(&q, true), Some(Action::Quit));
+        let ctrl_c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        assert_eq!(action_in(&ctrl_c, true), Some(Action::Quit));
+        assert!(help_rows().iter().all(|b| b.action != Action::Back));
     }
 }

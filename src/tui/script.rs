@@ -149,10 +149,10 @@ pub fn replay(
         no_color: false,
     };
     let mut app = App::new(params, theme, options);
-    app.export_dir = export_dir.to_path_buf();
+    app.set_export_dir(export_dir);
     app.wait_idle();
     for _ in 0..steps {
-        if app.episode.done() {
+        if app.episode().done() {
             break;
         }
         app.update(super::Action::Step);
@@ -181,7 +181,7 @@ pub fn replay(
                 terminal::handle(&mut app, &Event::Resize(size.width, size.height));
             }
         }
-        if app.quit {
+        if app.has_quit() {
             break;
         }
         draw(&mut terminal, &app)?;

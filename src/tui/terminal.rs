@@ -3,7 +3,7 @@
 //! backend and the event source are injected, so the loop also runs on a TestBackend.
 
 use super::app::{App, Command, Options};
-use super::keymap::action_for;
+use super::keymap::action_in;
 use super::{export, view};
 use crate::engine::params::Params;
 use crate::present::theme::Theme;
@@ -58,12 +58,8 @@ pub fn run(params: Params, theme: Theme) -> Result<(), String> {
 /// Handles one event; true if the screen must be redrawn.
 pub fn handle(app: &mut App, event: &Event) -> bool {
     match event {
-        Event::Key(key) => match action_for(key) {
-            // Esc closes the help, a figure, the self-similarity view before it quits
-            Some(super::Action::Quit) if key.code == crossterm::event::KeyCode::Esc => {
-                app.escape();
-                true
-            }
+        // Esc goes back from the help, a figure, the self-similarity view before it quits
+        Event::Key(key) => match action_in(key, app.can_go_back()) {
             Some(action) => {
                 if let Some(command) = app.update(action) {
                     perform(app, command);
@@ -102,7 +98,7 @@ pub fn event_loop<B: Backend>(
                 .map_err(|e| format!("terminal: {e}"))?;
             dirty = false;
         }
-        if app.quit {
+        if app.has_quit() {
             return Ok(());
         }
         let until_tick = TICK.saturating_sub(last_tick.elapsed());
@@ -123,7 +119,7 @@ pub fn event_loop<B: Backend>(
             last_tick = Instant::now();
             app.tick();
             // the spinner turns while work is in flight
-            dirty |= app.busy() || app.running;
+            dirty |= app.busy() || app.is_running();
         }
     }
 }

@@ -1,0 +1,85 @@
+//! The cart-pole as it stands, drawn to scale on a canvas.
+
+use super::num;
+use super::palette::{Palette, color};
+use super::plot::marker;
+use crate::engine::systems::cartpole::X_LIMIT;
+use crate::present::figure;
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
+
+pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let state = app.episode().state;
+    let drawing = figure::cartpole_drawing(&state);
+    let mut title = vec![
+        Span::styled(" cart-pole ", palette.highlight()),
+        Span::styled(
+            format!(
+                "x {} · θ {}° ",
+                num(state[0], 3),
+                num(state[2].to_degrees(), 3)
+            ),
+            palette.muted(),
+        ),
+    ];
+    if drawing.terminated {
+        title.push(Span::styled("terminated ", palette.error()));
+    }
+    let block = palette.block(Line::from(title));
+    let inner = block.inner(area);
+    let [lo, hi] = drawing.track;
+    // keep metres square on screen (a cell is about twice as tall as wide) when there is room
+    let span = hi - lo;
+    let height = (2.0 * span * f64::from(inner.height) / f64::from(inner.width.max(1))).max(1.45);
+    let theme = app.theme();
+    let (track, limit, cart, pole) = (
+        palette.paint(theme.track),
+        palette.paint(theme.limit),
+        palette.paint(theme.cart),
+        palette.paint(theme.pole),
+    );
+    let y_lo = -0.15;
+    let rows = f64::from(inner.height.max(1)) * 4.0;
+    let canvas = Canvas::default()
+        .block(block)
+        .background_color(if palette.no_color {
+            Color::Reset
+        } else {
+            color(theme.background)
+        })
+        .marker(marker(app))
+        .x_bounds([lo, hi])
+        .y_bounds([y_lo, y_lo + height])
+        .paint(move |ctx| {
+            ctx.draw(&CanvasLine::new(lo, 0.0, hi, 0.0, track));
+            for x in drawing.limits {
+                ctx.draw(&CanvasLine::new(x, 0.0, x, 0.6, limit));
+            }
+            let [cx, cy, w, h] = drawing.cart;
+            // a filled cart: one line per sub-row of the canvas
+            let dy = height / rows;
+            let mut y = cy;
+            while y <= cy + h {
+                ctx.draw(&CanvasLine::new(cx, y, cx + w, y, cart));
+                y += dy;
+            }
+            ctx.layer();
+            let [[px, py], [tx, ty]] = drawing.pole;
+            ctx.draw(&CanvasLine::new(px, py, tx, ty, pole));
+            ctx.print(
+                -X_LIMIT,
+                0.75,
+                Span::styled(format!("-{X_LIMIT}"), Style::new().fg(limit)),
+            );
+            ctx.print(
+                X_LIMIT - 0.3,
+                0.75,
+                Span::styled(format!("{X_LIMIT}"), Style::new().fg(limit)),
+            );
+        });
+    frame.render_widget(canvas, area);
+}

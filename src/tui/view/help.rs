@@ -1,0 +1,67 @@
+//! The help overlay (`?`), generated from the keymap.
+
+use super::palette::Palette;
+use crate::tui::keymap::{Binding, help_rows, keys_label};
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph};
+
+pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
+    // one column when it fits, else two; each column as wide as its own rows need
+    let rows = help_rows();
+    let columns = if rows.len() as u16 + 4 <= area.height {
+        1
+    } else {
+        2
+    };
+    let per_column = rows.len().div_ceil(columns);
+    let chunks: Vec<&[&Binding]> = rows.chunks(per_column).collect();
+    let widths: Vec<(usize, usize)> = chunks
+        .iter()
+        .map(|chunk| {
+            let keys = chunk.iter().map(|b| keys_label(b).chars().count()).max();
+            let text = chunk.iter().map(|b| b.description.chars().count()).max();
+            (keys.unwrap_or(0), text.unwrap_or(0))
+        })
+        .collect();
+    // key, 2 spaces, description; 3 spaces between columns; 1 of padding each side
+    let total: usize = widths.iter().map(|(k, d)| k + 2 + d).sum::<usize>() + 3 * (columns - 1);
+    let width = (total + 4).min(area.width as usize) as u16;
+    let margin = u16::from(per_column as u16 + 4 <= area.height);
+    let height = (per_column as u16 + 2 + 2 * margin).min(area.height);
+    let popup = area.centered(Constraint::Length(width), Constraint::Length(height));
+    frame.render_widget(Clear, popup);
+    let block = palette
+        .block(Line::styled(" keys ", palette.highlight()))
+        .title_bottom(Line::styled(" ? or Esc closes ", palette.muted()).right_aligned())
+        .style(palette.base());
+    let inner = block
+        .inner(popup)
+        .inner(ratatui::layout::Margin::new(1, margin));
+    frame.render_widget(block, popup);
+    let constraints: Vec<Constraint> = widths
+        .iter()
+        .enumerate()
+        .map(|(i, (k, d))| {
+            Constraint::Length((k + 2 + d + if i + 1 < columns { 3 } else { 0 }) as u16)
+        })
+        .collect();
+    let areas = inner.layout_vec(&Layout::horizontal(constraints));
+    for ((chunk, &(key_width, _)), column) in chunks.iter().zip(&widths).zip(areas) {
+        let rows: Vec<Line> = chunk
+            .iter()
+            .map(|b| {
+                Line::from(vec![
+                    Span::styled(
+                        format!("{:>key_width$}", keys_label(b)),
+                        palette.highlight(),
+                    ),
+                    Span::raw("  "),
+                    Span::raw(b.description),
+                ])
+            })
+            .collect();
+        frame.render_widget(Paragraph::new(rows), column);
+    }
+}

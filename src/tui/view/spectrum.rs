@@ -1,0 +1,89 @@
+//! The coefficient spectrum panel (`f`).
+
+use super::axes::{AxisSpec, integer_ticks, readable, ticks};
+use super::palette::Palette;
+use super::plot::plot_series;
+use super::spinner;
+use crate::present::figure::Role;
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::{Alignment, Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+/// The coefficient spectrum of the current curve: log10 of the largest |alpha_ij| per level
+/// j against j, beside gamma^j scaled to level 0; the Hölder exponent and the fitted decay.
+pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let (Some(spectrum), Some((_, params))) = (&app.latest().spectrum, &app.latest().curve) else {
+        let block = palette.block(Line::styled(" spectrum ", palette.highlight()));
+        let inner = block.inner(area);
+        frame.render_widget(block, area);
+        frame.render_widget(
+            Paragraph::new(format!("{} waiting for the curve…", spinner(app)))
+                .style(palette.muted())
+                .alignment(Alignment::Center),
+            inner.centered_vertically(Constraint::Length(1)),
+        );
+        return;
+    };
+    let gamma = params.gamma;
+    let mut panel = spectrum.panel(gamma);
+    let title = vec![
+        Span::styled(" spectrum ", palette.highlight()),
+        Span::styled("━ ", palette.role(Role::Faber)),
+        Span::styled("log₁₀max|α_ij| ", palette.muted()),
+        Span::styled("━ ", palette.role(Role::Reference)),
+        Span::styled("γ^j ", palette.muted()),
+    ];
+    let block = palette.block(Line::from(title));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let [chart_area, readout_area] = inner.layout(&Layout::vertical([
+        Constraint::Min(3),
+        Constraint::Length(1),
+    ]));
+    panel.y.bounds = readable(panel.y.bounds);
+    let x = AxisSpec {
+        bounds: panel.x.bounds,
+        ticks: integer_ticks(panel.x.bounds, (chart_area.width as usize / 5).clamp(2, 12)),
+    };
+    let y = AxisSpec {
+        bounds: panel.y.bounds,
+        ticks: ticks(panel.y.bounds, (chart_area.height as usize / 2).clamp(2, 5)),
+    };
+    plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
+    // max |alpha_j| ~ 2^(-fitted j): the exponent with its sign (a growing spectrum is +)
+    let fitted = if spectrum.fitted.is_finite() {
+        format!("{:+.3}", -spectrum.fitted)
+    } else {
+        "?".into()
+    };
+    let muted = palette.muted();
+    let long = readout_area.width >= 46;
+    let mut readout = if gamma > 0.5 {
+        vec![
+            Span::styled(
+                if long {
+                    "Hölder log₂(1/γ) "
+                } else {
+                    "Hölder "
+                },
+                muted,
+            ),
+            Span::raw(format!("{:.3}", spectrum.holder)),
+        ]
+    } else {
+        vec![Span::styled("γ ≤ ½: Lipschitz", muted)]
+    };
+    readout.push(Span::styled(
+        if long {
+            " · fitted decay 2^"
+        } else {
+            " · fit 2^"
+        },
+        muted,
+    ));
+    readout.push(Span::raw(fitted));
+    readout.push(Span::styled("j", muted));
+    frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
+}

@@ -1,0 +1,148 @@
+//! The two status lines: the episode and the last decision, then work in flight and the last message.
+
+use super::palette::Palette;
+use super::{num, spinner};
+use crate::engine::control::Diagnostics;
+use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
+use crate::tui::app::{App, actions, controller_name};
+use crate::tui::worker::Kind as Work;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
+
+pub(super) fn millis(app: &App, d: Option<std::time::Duration>) -> String {
+    match d {
+        _ if app.options().deterministic => "-- ms".into(),
+        Some(d) => format!("{:.1} ms", d.as_secs_f64() * 1e3),
+        None => "-".into(),
+    }
+}
+
+pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    let [first, second] = area.layout(&Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ]));
+    let episode = app.episode();
+    let sep = || Span::styled(" · ", palette.muted());
+    let (state, state_style) = if episode.terminated {
+        ("terminated", palette.error())
+    } else if episode.truncated() {
+        ("truncated", palette.highlight())
+    } else if app.is_running() {
+        ("running", palette.fg(app.theme().exact_min))
+    } else {
+        ("paused", palette.muted())
+    };
+    let mut spans = vec![
+        Span::styled("step ", palette.muted()),
+        Span::raw(format!("{}/{MAX_EPISODE_STEPS}", episode.steps())),
+        sep(),
+        Span::styled("reward ", palette.muted()),
+        Span::raw(num(episode.reward(), 6)),
+        sep(),
+        Span::styled(state, state_style),
+        sep(),
+        Span::styled(controller_name(app.params().controller), palette.muted()),
+    ];
+    if let Some(decision) = app.last_decision() {
+        spans.push(sep());
+        spans.push(Span::styled("last ", palette.muted()));
+        spans.push(Span::styled(
+            actions(&[decision.action]),
+            palette.highlight(),
+        ));
+        match &decision.diagnostics {
+            Diagnostics::Approx { q } => {
+                for (a, v) in q.iter().enumerate() {
+                    spans.push(Span::styled(
+                        format!("  Q({}) ", actions(&[a as u8])),
+                        palette.muted(),
+                    ));
+                    spans.push(Span::raw(num(*v, 5)));
+                }
+            }
+            Diagnostics::Exact {
+                min,
+                planned,
+                replanned,
+            } => {
+                spans.push(Span::styled("  l* ", palette.muted()));
+                spans.push(Span::raw(num(min.l, 5)));
+                spans.push(Span::styled(" J* ", palette.muted()));
+                spans.push(Span::raw(num(min.value, 5)));
+                spans.push(Span::styled(" plan ", palette.muted()));
+                spans.push(Span::raw(actions(planned)));
+                if *replanned {
+                    spans.push(Span::styled(" (new)", palette.muted()));
+                }
+            }
+        }
+        spans.push(sep());
+        spans.push(Span::styled("decision ", palette.muted()));
+        spans.push(Span::raw(millis(app, Some(decision.elapsed))));
+    }
+    spans.push(sep());
+    spans.push(Span::styled("curve ", palette.muted()));
+    spans.push(Span::raw(millis(app, app.latest().curve_time)));
+    // on a narrow terminal the timings go whole rather than as a cut-off word; the
+    // decision itself is kept (and cut at the edge if it must be)
+    let width = |spans: &[Span]| spans.iter().map(Span::width).sum::<usize>();
+    let keep = spans
+        .iter()
+        .position(|s| s.content == "last ")
+        .unwrap_or(spans.len());
+    while width(&spans) > first.width as usize {
+        match spans.iter().rposition(|s| s.content == " · ") {
+            Some(i) if i > keep => spans.truncate(i),
+            _ => break,
+        }
+    }
+    frame.render_widget(Paragraph::new(Line::from(spans)), first);
+
+    let mut work = Vec::new();
+    if app.busy_with(Work::Decide) {
+        work.push("decision");
+    }
+    if app.busy_with(Work::Curve) {
+        work.push("curve");
+    }
+    if app.busy_with(Work::Fine) {
+        work.push("zoom nodes");
+    }
+    if app.busy_with(Work::SelfSim) {
+        work.push("self-similarity");
+    }
+    if app.busy_with(Work::Figure) {
+        work.push("figure");
+    }
+    let mut message = Vec::new();
+    if !work.is_empty() {
+        message.push(Span::styled(
+            format!("{} computing {} ", spinner(app), work.join(", ")),
+            palette.highlight(),
+        ));
+    }
+    message.push(Span::styled(
+        app.status().text.clone(),
+        if app.status().is_error {
+            palette.error()
+        } else {
+            Style::new()
+        },
+    ));
+    let hint = Line::from(vec![
+        Span::styled("?", palette.highlight()),
+        Span::styled(" help  ", palette.muted()),
+        Span::styled("q", palette.highlight()),
+        Span::styled(" quit ", palette.muted()),
+    ]);
+    let [left, right] = second.layout(&Layout::horizontal([
+        Constraint::Min(1),
+        Constraint::Length(hint.width() as u16),
+    ]));
+    frame.render_widget(Paragraph::new(Line::from(message)), left);
+    frame.render_widget(Paragraph::new(hint), right);
+}

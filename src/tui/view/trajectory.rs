@@ -1,0 +1,42 @@
+//! A trajectory panel: x or θ over the steps so far, with its limits.
+
+use super::axes::{AxisSpec, readable, ticks};
+use super::palette::Palette;
+use super::plot::plot_series;
+use crate::present::figure::{Panel, Role};
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+
+pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, panel: &Panel) {
+    let mut title = vec![Span::raw(" ")];
+    for s in panel.series.iter().rev().filter(|s| !s.name.is_empty()) {
+        title.push(Span::styled(format!("━ {} ", s.name), palette.role(s.role)));
+    }
+    title.push(Span::styled(
+        format!("· step {} ", app.episode().steps()),
+        palette.muted(),
+    ));
+    let block = palette.block(Line::from(title));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let x_bounds = [0.0, panel.x.bounds[1].max(10.0)];
+    // limit lines run across the whole x range
+    let mut series = panel.series.clone();
+    for s in series.iter_mut().filter(|s| s.role == Role::Limit) {
+        if let Some(p) = s.points.last_mut() {
+            p[0] = x_bounds[1];
+        }
+    }
+    let x = AxisSpec {
+        bounds: x_bounds,
+        ticks: ticks(x_bounds, (inner.width as usize / 10).clamp(2, 11)),
+    };
+    let y_bounds = readable(panel.y.bounds);
+    let y = AxisSpec {
+        bounds: y_bounds,
+        ticks: ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
+    };
+    plot_series(frame, inner, &series, &x, &y, app, palette);
+}
