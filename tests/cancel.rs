@@ -23,7 +23,7 @@ fn heavy_app(preset: Preset, order: u32) -> App {
 }
 
 fn curve_order(app: &App) -> Option<u32> {
-    app.curve.as_ref().map(|(_, params)| params.order)
+    app.latest().curve.as_ref().map(|(_, params)| params.order)
 }
 
 #[test]
@@ -40,7 +40,7 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
         let key = crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Char('n'));
         terminal::handle(&mut app, &crossterm::event::Event::Key(key));
     }
-    assert_eq!(app.params.order, 10);
+    assert_eq!(app.params().order, 10);
     // the explorer's loop, on a test backend: take in outcomes, draw
     while curve_order(&app) != Some(10) && start.elapsed() < Duration::from_secs(60) {
         app.poll();
@@ -68,7 +68,7 @@ fn quitting_does_not_wait_for_an_order_24_curve() {
     assert!(app.busy(), "the order-24 curve is computing");
     let start = Instant::now();
     app.update(Action::Quit);
-    assert!(app.quit);
+    assert!(app.has_quit());
     drop(app);
     let elapsed = start.elapsed();
     assert!(
