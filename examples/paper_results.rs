@@ -1,7 +1,9 @@
 //! The README's results table: episode length per seed (0..19) for the paper's settings.
 //!
-//! `cargo run --release --example paper_results` prints it as Markdown.
+//! `cargo run --release --example paper_results` prints it as Markdown. A row's 20 episodes run
+//! in parallel; each is deterministic, so only the timing column depends on the machine.
 
+use rayon::prelude::*;
 use scorelife::engine::control::Optimizer;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
 use std::time::Instant;
@@ -105,18 +107,18 @@ fn main() {
     );
     println!("|---|{}---|---|", "---|".repeat(seeds.len()));
     for row in rows() {
-        let mut lengths = Vec::new();
-        let mut decisions = 0usize;
         let start = Instant::now();
-        for &seed in &seeds {
-            let params = Params {
-                seed,
-                ..row.params.clone()
-            };
-            let episode = params.run_episode(usize::MAX).expect("episode");
-            decisions += episode.steps();
-            lengths.push(episode.steps());
-        }
+        let lengths: Vec<usize> = seeds
+            .par_iter()
+            .map(|&seed| {
+                let params = Params {
+                    seed,
+                    ..row.params.clone()
+                };
+                params.run_episode(usize::MAX).expect("episode").steps()
+            })
+            .collect();
+        let decisions: usize = lengths.iter().sum();
         let ms = start.elapsed().as_secs_f64() * 1e3 / decisions as f64;
         let full = lengths.iter().filter(|&&n| n == 500).count();
         println!(

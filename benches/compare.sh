@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Issue 10's comparison: the engine now against the engine at a base commit (8b93954 by default),
+# both built in release beside each other and run on the same flags in one run.
+#
+#   benches/compare.sh            # best of 5 runs per binary and workload
+#   RUNS=9 benches/compare.sh     # more runs (a busy machine needs them)
+#   BASE=<commit> benches/compare.sh
+#
+# The base is built once in a temporary git worktree, into its own target folder, and its
+# binary is cached under target/compare/<commit>/, so reruns only build the current tree.
+# Each workload writes `--json`; the old and new documents must be byte-identical (the
+# "same bits" check: node values, samples, fits and trajectories all in it). Runs of the two
+# binaries alternate, so a load change on the machine hits both; each time is the best of RUNS.
+# The script exits 1 if any document differs.
+set -euo pipefail
+
+runs=${RUNS:-5}
+root=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
+base=$(git -C "$root" rev-parse --verify "${BASE:-8b93954}^{commit}")
+cache="$root/target/compare/$base"
+old="$cache/scorelife-tui"
+new="$root/target/release/scorelife-tui"
+
+# name | flags (each workload writes --json FILE after these)
+workloads=(
+    "500-step approx-paper episode, seed 0|--preset approx-paper --seed 0 --steps 500"
+    "exact-paper, optimizer global, seed 1, --steps 300|--preset exact-paper --optimizer global --seed 1 --steps 300"
+    "order-14 nodes, horizon 200, origin, quadratic|--preset exact-paper --order 14 --horizon 200 --state 0,0,0,0"
+)
+
+if [[ ! -x "$old" ]]; then
+    echo "building ${base:0:7} (once; cached in ${cache#"$root"/})" >&2
+    mkdir -p "$cache"
+    tree=$(mktemp -d)
+    git -C "$root" worktree add --quiet --detach "$tree/src" "$base"
+    trap 'git -C "$root" worktree remove --force "$tree/src"; rm -rf "$tree"' EXIT
+    cargo build --quiet --release --locked --bin scorelife-tui \
+        --manifest-path "$tree/src/Cargo.toml" --target-dir "$cache/target"
+    cp "$cache/target/release/scorelife-tui" "$old.tmp"
+    mv "$old.tmp" "$old"
+    git -C "$root" worktree remove --force "$tree/src"
+    rm -rf "$tree"
+    trap - EXIT
+fi
+echo "building the current tree" >&2
+cargo build --quiet --release --bin scorelife-tui --manifest-path "$root/Cargo.toml"
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+# Seconds of one run of binary $1 writing $2 with flags $3...
+run_once() {
+    local bin=$1 json=$2
+    shift 2
+    local start end
+    start=$(date +%s.%N)
+    "$bin" "$@" --json "$json"
+    end=$(date +%s.%N)
+    awk -v s="$start" -v e="$end" 'BEGIN { printf "%.4f", e - s }'
+}
+
+min() { awk -v a="$1" -v b="$2" 'BEGIN { print (b == "" || a < b) ? a : b }'; }
+
+status=0
+table="| work | flags | ${base:0:7} (s) | now (s) | speedup | JSON |"$'\n'"|---|---|---|---|---|---|"
+for workload in "${workloads[@]}"; do
+    name=${workload%%|*}
+    read -r -a flags <<<"${workload#*|}"
+    best_old="" best_new=""
+    for ((i = 0; i < runs; i++)); do
+        best_old=$(min "$(run_once "$old" "$out/old.json" "${flags[@]}")" "$best_old")
+        best_new=$(min "$(run_once "$new" "$out/new.json" "${flags[@]}")" "$best_new")
+        if ! cmp -s "$out/old.json" "$out/new.json"; then
+            same="**differs**"
+            status=1
+            break
+        fi
+        same="identical"
+    done
+    speedup=$(awk -v o="$best_old" -v n="$best_new" 'BEGIN { printf "%.2f×", o / n }')
+    table+=$'\n'"| $name | \`${flags[*]}\` | $best_old | $best_new | $speedup | $same |"
+    echo "$name: $best_old s -> $best_new s ($speedup), JSON $same" >&2
+done
+
+model=$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)
+echo
+echo "Best of $runs runs each, alternating; $(nproc) cores, ${model:-unknown CPU}."
+echo
+echo "$table"
+exit "$status"
