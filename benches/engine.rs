@@ -79,7 +79,7 @@ fn faber_eval(c: &mut Criterion) {
     let values: Vec<f64> = (0..=(1u32 << 20))
         .map(|k| (f64::from(k) * 0.618).sin())
         .collect();
-    let faber = Faber::from_nodes(&values);
+    let faber = Faber::from_nodes(2, &values);
     let points: Vec<f64> = (0..1000)
         .map(|i| (f64::from(i) * 0.7548776662).fract())
         .collect();

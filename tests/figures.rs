@@ -120,6 +120,7 @@ fn theorem_2_view_coincides_with_the_direct_function() {
 fn spectrum_of_a_known_expansion() {
     // node values of 0.5^j-decaying hats: alpha_ij = 0.5^j exactly
     let faber = scorelife::engine::faber::Faber {
+        base: 2,
         a0: 0.0,
         a1: 0.0,
         levels: (0..8).map(|j| vec![0.5f64.powi(j); 1 << j]).collect(),

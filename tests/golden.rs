@@ -4,7 +4,7 @@
 use rand_core::Rng;
 use scorelife::engine::rng::SeedSequence;
 use scorelife::engine::system::System;
-use scorelife::engine::systems::cartpole::{CartPole, State};
+use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
 use serde_json::Value;
 
 fn golden(name: &str) -> Value {
@@ -47,7 +47,7 @@ fn trajectories_match_gymnasium_for_500_steps() {
         assert_eq!(actions.len(), 500, "{name}");
         for (k, ((a, want), term)) in actions.iter().zip(states).zip(terminated).enumerate() {
             let action = a.as_u64().expect("action") as u8;
-            x = CartPole.step(&x, action);
+            x = CartPole::default().step(&x, action);
             let want = state(want);
             for (got, want) in x.iter().zip(&want) {
                 let tolerance = 1e-12 * want.abs().max(1.0);
@@ -57,7 +57,7 @@ fn trajectories_match_gymnasium_for_500_steps() {
                 );
             }
             assert_eq!(
-                CartPole.terminated(&x),
+                CartPole::default().terminated(&x),
                 term.as_bool().expect("bool"),
                 "{name} step {k}"
             );
@@ -76,10 +76,61 @@ fn physics_is_bit_exact_not_just_close() {
             .iter()
             .zip(case["states"].as_array().unwrap())
         {
-            x = CartPole.step(&x, a.as_u64().unwrap() as u8);
+            x = CartPole::default().step(&x, a.as_u64().unwrap() as u8);
             assert_eq!(x.map(f64::to_bits), state(want).map(f64::to_bits));
         }
     }
+}
+
+/// Any force set, against gymnasium's own CartPole-v1 pushing with force_mag = |u| and
+/// action u > 0: every state of 500 steps equal to the bit, termination included.
+#[test]
+fn mary_force_sets_match_gymnasium_bit_for_bit() {
+    let data = golden("mary_trajectories.json");
+    let cases = data["trajectories"].as_array().expect("trajectories");
+    let mut sets = Vec::new();
+    for case in cases {
+        let name = case["name"].as_str().unwrap_or("?");
+        let forces: Vec<f64> = serde_json::from_value(case["forces"].clone()).expect("forces");
+        let system = CartPole::new(Forces::new(&forces).expect("a valid force set"));
+        assert_eq!(usize::from(system.actions()), forces.len());
+        if !sets.contains(&forces) {
+            sets.push(forces.clone());
+        }
+        let mut x = state(&case["initial"]);
+        let actions = case["actions"].as_array().expect("actions");
+        assert_eq!(actions.len(), 500, "{name}");
+        let mut used = vec![false; forces.len()];
+        for (k, ((a, want), term)) in actions
+            .iter()
+            .zip(case["states"].as_array().expect("states"))
+            .zip(case["terminated"].as_array().expect("terminated"))
+            .enumerate()
+        {
+            let digit = a.as_u64().expect("digit") as u8;
+            used[usize::from(digit)] = true;
+            x = system.step(&x, digit);
+            assert_eq!(
+                x.map(f64::to_bits),
+                state(want).map(f64::to_bits),
+                "{name} step {k}: {x:?} != {want:?}"
+            );
+            assert_eq!(
+                system.terminated(&x),
+                term.as_bool().expect("bool"),
+                "{name} step {k}"
+            );
+        }
+        assert!(
+            used.iter().filter(|&&u| u).count() >= 2,
+            "{name} uses one force"
+        );
+    }
+    assert_eq!(
+        sets,
+        [vec![-10.0, -5.0, 5.0, 10.0], vec![-10.0, 0.0, 10.0]],
+        "the paper's four forces and three with a zero push"
+    );
 }
 
 #[test]

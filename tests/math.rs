@@ -99,7 +99,7 @@ fn faber_reproduces_every_node_value() {
         for state in states() {
             for order in [1u32, 4, 8, 10] {
                 let values = model.node_values(&state, order);
-                let faber = Faber::from_nodes(&values);
+                let faber = Faber::from_nodes(2, &values);
                 assert_eq!(faber.order(), order as usize);
                 let scale = max_abs(&values);
                 let n = values.len() - 1;
@@ -122,7 +122,7 @@ fn faber_is_linear_between_adjacent_nodes() {
         for state in states() {
             let order = 8u32;
             let values = model.node_values(&state, order);
-            let faber = Faber::from_nodes(&values);
+            let faber = Faber::from_nodes(2, &values);
             let scale = max_abs(&values);
             let width = pow2(-(order as i32));
             for k in 0..values.len() - 1 {
@@ -147,7 +147,7 @@ fn faber_eval_equals_the_literal_sum_of_all_hats() {
         for state in states() {
             for order in [1u32, 3, 7, 10] {
                 let values = model.node_values(&state, order);
-                let faber = Faber::from_nodes(&values);
+                let faber = Faber::from_nodes(2, &values);
                 let mass = faber.a0.abs()
                     + faber.a1.abs()
                     + faber.levels.iter().flatten().map(|a| a.abs()).sum::<f64>();
@@ -161,7 +161,7 @@ fn faber_eval_equals_the_literal_sum_of_all_hats() {
                     let mut reference = faber.a0 + faber.a1 * l;
                     for (j, level) in faber.levels.iter().enumerate() {
                         for (i, &alpha) in level.iter().enumerate() {
-                            reference += alpha * Faber::hat(i, j, l);
+                            reference += alpha * Faber::hat(2, i, j, l);
                         }
                     }
                     let got = faber.eval(l);
@@ -182,9 +182,9 @@ fn faber_hats_are_unit_tents_on_their_support() {
         let width = pow2(-(j as i32));
         for i in 0..1usize << j {
             let (left, right) = (i as f64 * width, (i + 1) as f64 * width);
-            assert_eq!(Faber::hat(i, j, (left + right) / 2.0), 1.0);
-            assert_eq!(Faber::hat(i, j, left), 0.0);
-            assert_eq!(Faber::hat(i, j, right), 0.0);
+            assert_eq!(Faber::hat(2, i, j, (left + right) / 2.0), 1.0);
+            assert_eq!(Faber::hat(2, i, j, left), 0.0);
+            assert_eq!(Faber::hat(2, i, j, right), 0.0);
             for _ in 0..20 {
                 let l = uniform01(&mut r);
                 let expected = if l <= left || l >= right {
@@ -193,7 +193,7 @@ fn faber_hats_are_unit_tents_on_their_support() {
                     1.0 - (2.0 * (l - left) / width - 1.0).abs()
                 };
                 assert!(
-                    close(Faber::hat(i, j, l), expected, 1e-12 * (j as f64).exp2()),
+                    close(Faber::hat(2, i, j, l), expected, 1e-12 * (j as f64).exp2()),
                     "hat {i},{j} at {l}"
                 );
             }
@@ -208,7 +208,7 @@ fn faber_derivative_is_the_right_slope_of_the_interpolant() {
         for state in states() {
             for order in [1u32, 5, 9] {
                 let values = model.node_values(&state, order);
-                let faber = Faber::from_nodes(&values);
+                let faber = Faber::from_nodes(2, &values);
                 let n = values.len() - 1;
                 let intervals = n as f64;
                 let mass =
@@ -250,7 +250,7 @@ fn faber_expansions_converge_to_the_finest_one() {
     for model in models() {
         for state in states() {
             let fine_values = model.node_values(&state, FINE);
-            let fine = Faber::from_nodes(&fine_values);
+            let fine = Faber::from_nodes(2, &fine_values);
             let grid: Vec<f64> = (0..=1usize << 16).map(|k| k as f64 * pow2(-16)).collect();
             let fine_on_grid: Vec<f64> = grid.iter().map(|&l| fine.eval(l)).collect();
             let scale = max_abs(&fine_values);
@@ -266,7 +266,7 @@ fn faber_expansions_converge_to_the_finest_one() {
                         "order {order} node {k}"
                     );
                 }
-                let coarse = Faber::from_nodes(&values);
+                let coarse = Faber::from_nodes(2, &values);
                 let distance: Vec<f64> = grid
                     .iter()
                     .zip(&fine_on_grid)
@@ -312,7 +312,7 @@ fn faber_global_min_is_the_minimum_over_a_dense_grid() {
         for state in states() {
             for order in [2u32, 6, 10] {
                 let values = model.node_values(&state, order);
-                let faber = Faber::from_nodes(&values);
+                let faber = Faber::from_nodes(2, &values);
                 let (k, min) = Faber::global_min(&values);
                 let n = values.len() - 1;
                 assert_eq!(min.value.to_bits(), values[k].to_bits());
@@ -349,7 +349,7 @@ fn faber_paper_min_is_in_range_deterministic_and_consistent() {
     for model in models() {
         for state in states() {
             let values = model.node_values(&state, 10);
-            let faber = Faber::from_nodes(&values);
+            let faber = Faber::from_nodes(2, &values);
             for seed in 0..40 {
                 let a = faber.paper_min(&mut rng(seed));
                 let b = faber.paper_min(&mut rng(seed));
@@ -363,7 +363,7 @@ fn faber_paper_min_is_in_range_deterministic_and_consistent() {
         }
     }
     // a steep slope into l = 1 is clamped below 1
-    let faber = Faber::from_nodes(&[0.0, -50.0, -100.0]);
+    let faber = Faber::from_nodes(2, &[0.0, -50.0, -100.0]);
     for seed in 0..20 {
         let m = faber.paper_min(&mut rng(seed));
         assert!(m.l < 1.0 && m.l >= 0.0);
@@ -558,11 +558,11 @@ fn poly_fit_errors() {
 #[test]
 fn life_nodes_have_the_digits_of_k() {
     for order in [0u32, 1, 5, 12, 24] {
-        let nodes = Life::nodes(order);
+        let nodes = Life::nodes(2, order);
         assert_eq!(nodes.len(), (1usize << order) + 1);
         let step = ((1u64 << order) / 64).max(1);
         for k in (0..1u64 << order).step_by(step as usize) {
-            let node = Life::node(k, order);
+            let node = Life::node(2, k, order);
             assert_eq!(node, nodes[k as usize]);
             for i in 0..order {
                 assert_eq!(
@@ -576,7 +576,7 @@ fn life_nodes_have_the_digits_of_k() {
             }
             assert_eq!(node.value(), k as f64 * pow2(-(order as i32)));
         }
-        let one = Life::node(1 << order, order);
+        let one = Life::node(2, 1 << order, order);
         assert_eq!(&one, nodes.last().unwrap());
         assert!((0..1000).all(|i| one.digit(i) == 1));
         assert_eq!(one.value(), 1.0);
@@ -589,7 +589,7 @@ fn life_value_is_correctly_rounded() {
     let mut r = rng(31);
     let check = |digits: Vec<u8>, tail: u8| {
         let want = exact_value(&digits, tail);
-        let life = Life::new(digits.clone(), tail);
+        let life = Life::new(2, &digits, tail);
         let got = life.value();
         assert_eq!(
             got.to_bits(),
@@ -601,7 +601,7 @@ fn life_value_is_correctly_rounded() {
     // random lives of every interesting length
     for horizon in [1, 2, 10, 52, 53, 54, 55, 63, 64, 65, 66, 100, 200, 500] {
         for _ in 0..200 {
-            let life = Life::random(horizon, &mut r);
+            let life = Life::random(2, horizon, &mut r);
             let digits = life.prefix(horizon);
             assert!((horizon..horizon + 100).all(|k| life.digit(k) == 0));
             assert_eq!(
@@ -658,21 +658,21 @@ fn life_from_f64_round_trips_dyadic_values() {
         for _ in 0..200 {
             let k = r_below(&mut r, 1u64 << order);
             let l = k as f64 * pow2(-(order as i32));
-            let life = Life::from_f64(l, order as usize);
-            assert_eq!(life, Life::node(k, order), "{k}/2^{order}");
+            let life = Life::from_f64(2, l, order as usize);
+            assert_eq!(life, Life::node(2, k, order), "{k}/2^{order}");
             assert_eq!(life.value(), l);
             // more digits than needed only add zeros
-            assert_eq!(Life::from_f64(l, order as usize + 20).value(), l);
+            assert_eq!(Life::from_f64(2, l, order as usize + 20).value(), l);
         }
     }
     for _ in 0..1000 {
         let l = uniform01(&mut r);
-        assert_eq!(Life::from_f64(l, 53).value(), l);
+        assert_eq!(Life::from_f64(2, l, 53).value(), l);
     }
-    assert_eq!(Life::from_f64(1.0, 10), Life::node(1 << 10, 10));
-    assert_eq!(Life::from_f64(1.0, 10).value(), 1.0);
-    assert_eq!(Life::from_f64(0.0, 10), Life::node(0, 10));
-    assert_eq!(Life::from_f64(0.75, 1).prefix(3), vec![1, 0, 0]);
+    assert_eq!(Life::from_f64(2, 1.0, 10), Life::node(2, 1 << 10, 10));
+    assert_eq!(Life::from_f64(2, 1.0, 10).value(), 1.0);
+    assert_eq!(Life::from_f64(2, 0.0, 10), Life::node(2, 0, 10));
+    assert_eq!(Life::from_f64(2, 0.75, 1).prefix(3), vec![1, 0, 0]);
 }
 
 fn r_below(r: &mut Pcg64, n: u64) -> u64 {
@@ -686,7 +686,7 @@ fn life_shifted_drops_the_first_digits() {
         let length = r_below(&mut r, 150) as usize;
         let tail = u8::from(uniform01(&mut r) < 0.5);
         let digits = random_digits(length, &mut r);
-        let life = Life::new(digits.clone(), tail);
+        let life = Life::new(2, &digits, tail);
         for n in [0, 1, 2, 17, length / 2, length, length + 1, length + 40] {
             let shifted = life.shifted(n);
             for k in 0..length + 60 {
@@ -746,7 +746,7 @@ fn curve_bits(curve: &Curve) -> Vec<u64> {
 fn scores_and_curves_do_not_depend_on_the_thread_count() {
     let (one, four) = (pool(1), pool(4));
     let mut r = rng(41);
-    let lives: Vec<Life> = (0..300).map(|_| Life::random(200, &mut r)).collect();
+    let lives: Vec<Life> = (0..300).map(|_| Life::random(2, 200, &mut r)).collect();
     for model in models() {
         for state in states() {
             let run = |p: &rayon::ThreadPool| {
@@ -762,7 +762,7 @@ fn scores_and_curves_do_not_depend_on_the_thread_count() {
             // and both equal the plain sequential rollouts
             let sequential: Vec<f64> = lives.iter().map(|l| model.score(l, &state)).collect();
             assert_eq!(a.1, bits(&sequential));
-            let nodes: Vec<f64> = Life::nodes(10)
+            let nodes: Vec<f64> = Life::nodes(2, 10)
                 .iter()
                 .map(|l| model.score(l, &state))
                 .collect();
@@ -833,11 +833,11 @@ fn faber_sup_norm_distance_shrinks_for_a_continuous_function() {
         let n = 1u32 << order;
         (0..=n).map(|k| f(f64::from(k) / f64::from(n))).collect()
     };
-    let fine = Faber::from_nodes(&nodes(14));
+    let fine = Faber::from_nodes(2, &nodes(14));
     let grid: Vec<f64> = (0..=20_000).map(|i| f64::from(i) / 20_000.0).collect();
     let distances: Vec<f64> = (1..=12)
         .map(|order| {
-            let coarse = Faber::from_nodes(&nodes(order));
+            let coarse = Faber::from_nodes(2, &nodes(order));
             grid.iter()
                 .map(|&l| (coarse.eval(l) - fine.eval(l)).abs())
                 .fold(0.0, f64::max)

@@ -1,12 +1,15 @@
 //! The paper's Theorems 1 and 2 for the Score-life function as docs/design.md defines it,
-//! on random states, life values, discounts, horizons and both stage costs.
+//! on random states, life values, discounts, horizons, both stage costs and action sets of
+//! M = 2, 3 and 4 cart forces.
+
+mod common;
 
 use proptest::prelude::*;
 use scorelife::engine::cost::Cost;
 use scorelife::engine::life::Life;
 use scorelife::engine::rng::numpy_pcg64;
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::State;
+use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
 
 /// States in a box around upright; |theta| > 12 degrees (0.209) already terminates, so some
 /// of these start absorbed under the alive cost.
@@ -22,20 +25,39 @@ fn cost() -> impl Strategy<Value = Cost> {
     ]
 }
 
-/// A life value: explicit random digits with a random tail (so horizons past the digits
-/// read the tail), or `Life::random` from a seed.
-fn life() -> impl Strategy<Value = Life> {
+/// The action sets: gymnasium's two forces, three with a zero push, the paper's four.
+fn system(m: u8) -> CartPole {
+    let forces: &[f64] = match m {
+        2 => &[-10.0, 10.0],
+        3 => &[-10.0, 0.0, 10.0],
+        _ => &[-10.0, -5.0, 5.0, 10.0],
+    };
+    CartPole::new(Forces::new(forces).expect("forces"))
+}
+
+/// A life value of base M: explicit random digits with a random tail (so horizons past the
+/// digits read the tail), or `Life::random` from a seed.
+fn life(m: u8) -> impl Strategy<Value = Life> {
     prop_oneof![
-        (prop::collection::vec(0u8..2, 0..=300), 0u8..2)
-            .prop_map(|(digits, tail)| Life::new(digits, tail)),
-        (any::<u64>(), 1usize..=300)
-            .prop_map(|(seed, horizon)| Life::random(horizon, &mut numpy_pcg64(seed, &[]))),
+        (prop::collection::vec(0..m, 0..=300), 0..m)
+            .prop_map(move |(digits, tail)| Life::new(m, &digits, tail)),
+        (any::<u64>(), 1usize..=300).prop_map(move |(seed, horizon)| Life::random(
+            m,
+            horizon,
+            &mut numpy_pcg64(seed, &[])
+        )),
     ]
 }
 
-fn model() -> impl Strategy<Value = ScoreLife> {
-    (cost(), 0.05..0.99f64, 2usize..=300)
-        .prop_map(|(cost, gamma, horizon)| ScoreLife::new(cost, gamma, horizon))
+/// M in {2, 3, 4}, a model of that many actions and a life value of base M.
+fn model_and_life() -> impl Strategy<Value = (ScoreLife, Life)> {
+    (2u8..=4).prop_flat_map(|m| {
+        (cost(), 0.05..0.99f64, 2usize..=300, life(m)).prop_map(
+            move |(cost, gamma, horizon, life)| {
+                (ScoreLife::of(system(m), cost, gamma, horizon), life)
+            },
+        )
+    })
 }
 
 /// |a - b| within 1e-9 of `scale` (the sum of the magnitudes of the terms).
@@ -43,27 +65,12 @@ fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-9 * scale + 1e-300
 }
 
-/// The real number of the first n digits, correctly rounded, computed independently of
-/// `Life`: the 53 leading significant bits rounded to nearest (ties to even).
-fn exact_prefix_value(digits: &[u8]) -> f64 {
-    let Some(z) = digits.iter().position(|&d| d == 1) else {
-        return 0.0;
-    };
-    let bit = |i: usize| u64::from(digits.get(i).copied().unwrap_or(0));
-    let mut m = (0..53).fold(0u64, |m, i| (m << 1) | bit(z + i));
-    let sticky = digits.iter().skip(z + 54).any(|&d| d == 1);
-    if bit(z + 53) == 1 && (sticky || m & 1 == 1) {
-        m += 1;
-    }
-    m as f64 * f64::from_bits(((1023 - 53 - z) as u64) << 52)
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1000))]
 
-    /// Theorem 1: S_H(l, x) = g(x, u_0) + gamma S_{H-1}({2 l}, f(x, u_0)), u_0 = digit 0.
+    /// Theorem 1: S_H(l, x) = g(x, u_0) + gamma S_{H-1}({M l}, f(x, u_0)), u_0 = digit 0.
     #[test]
-    fn theorem_1_one_step_recursion(model in model(), life in life(), x in state()) {
+    fn theorem_1_one_step_recursion((model, life) in model_and_life(), x in state()) {
         let lhs = model.score(&life, &x);
         if model.absorbed(&x) {
             // a terminated state under the alive cost contributes nothing
@@ -85,14 +92,20 @@ proptest! {
         }
     }
 
-    /// Theorem 2: S_H(l, x_0) = psi_N + gamma^N S_{H-N}({2^N l}, x_N) for N < H, with
+    /// Theorem 2: S_H(l, x_0) = psi_N + gamma^N S_{H-N}({M^N l}, x_N) for N < H, with
     /// (phi_N, psi_N, x_N) = prefix(l, x_0, N).
     #[test]
-    fn theorem_2_n_step_decomposition(model in model(), life in life(), x0 in state(), fraction in 0.0..1.0f64) {
+    fn theorem_2_n_step_decomposition((model, life) in model_and_life(), x0 in state(), fraction in 0.0..1.0f64) {
         let n = ((fraction * model.horizon as f64) as usize).min(model.horizon - 1);
         let (phi, psi, xn) = model.prefix(&life, &x0, n);
         prop_assert_eq!(phi.to_bits(), life.prefix_value(n).to_bits());
-        prop_assert_eq!(phi.to_bits(), exact_prefix_value(&life.prefix(n)).to_bits());
+        prop_assert_eq!(phi.to_bits(), common::exact_value(model.actions(), &life.prefix(n), 0).to_bits());
+        // phi_N is the left end of the window [phi_N, phi_N + M^-N] that holds l
+        let width = f64::from(model.actions()).powi(-(n as i32));
+        // (rounding is monotone, so phi_N <= l holds exactly; the upper end may be off by one
+        // unit in the last place of phi_N when the window is narrower than that)
+        prop_assert!(phi <= life.value());
+        prop_assert!(life.value() <= phi + width * (1.0 + 1e-13) + f64::EPSILON * phi);
 
         // psi_N and x_N are the first N steps of the rollout (fewer if it is absorbed)
         let steps = model.rollout(&life, &x0, n);
@@ -118,31 +131,35 @@ proptest! {
         );
     }
 
-    /// Theorem 2 inverted: S_{H-N}(l', x_N) = (S_H(phi_N + l' / 2^N, x_0) - psi_N) / gamma^N,
-    /// where phi_N + l' / 2^N is the life of l's first N digits followed by the digits of l'.
+    /// Theorem 2 inverted: S_{H-N}(l', x_N) = (S_H(phi_N + l' / M^N, x_0) - psi_N) / gamma^N,
+    /// where phi_N + l' / M^N is the life of l's first N digits followed by the digits of l'.
     #[test]
     fn theorem_2_inverse_form(
-        model in model(),
-        life in life(),
-        tail_digits in prop::collection::vec(0u8..2, 0..=300),
-        tail in 0u8..2,
+        (model, life) in model_and_life(),
+        later_digits in prop::collection::vec(0u8..16, 0..=300),
+        later_tail in 0u8..16,
         x0 in state(),
         fraction in 0.0..1.0f64,
     ) {
+        let m = model.actions();
+        let tail_digits: Vec<u8> = later_digits.iter().map(|d| d % m).collect();
+        let tail = later_tail % m;
         // keep gamma^N >= 1e-6 so that dividing by it leaves digits to compare
         let cap = (1e-6f64.ln() / model.gamma.ln()).floor() as usize;
         let n = ((fraction * model.horizon as f64) as usize).min(model.horizon - 1).min(cap);
-        let later = Life::new(tail_digits.clone(), tail);
+        let later = Life::new(m, &tail_digits, tail);
         let (phi, psi, xn) = model.prefix(&life, &x0, n);
 
         let mut digits = life.prefix(n);
         digits.extend(&tail_digits);
-        let joined = Life::new(digits, tail);
+        let joined = Life::new(m, &digits, tail);
         prop_assert_eq!(joined.prefix(n), life.prefix(n));
         prop_assert_eq!(joined.shifted(n), later.clone());
-        // its value is phi_N + l' 2^-N, up to the roundings of the three numbers
-        let sum = phi + later.value() * (-(n as f64)).exp2();
-        prop_assert!((joined.value() - sum).abs() <= 4.0 * f64::EPSILON * joined.value().max(f64::MIN_POSITIVE));
+        // its value is phi_N + l' M^-N, up to the roundings of the numbers
+        let sum = phi + later.value() * f64::from(m).powi(-(n as i32));
+        // (M^-N is exact for M = 2 and 4, a few units in the last place off for M = 3)
+        let ulps = if m.is_power_of_two() { 4.0 } else { 16.0 };
+        prop_assert!((joined.value() - sum).abs() <= ulps * f64::EPSILON * joined.value().max(f64::MIN_POSITIVE));
         // the joined life takes the same first N steps
         let (phi_joined, psi_joined, xn_joined) = model.prefix(&joined, &x0, n);
         prop_assert_eq!(phi_joined.to_bits(), phi.to_bits());
@@ -172,7 +189,7 @@ fn theorems_on_a_fixed_example() {
         0.9,
         150,
     );
-    let life = Life::random(150, &mut numpy_pcg64(5, &[]));
+    let life = Life::random(2, 150, &mut numpy_pcg64(5, &[]));
     let x0 = [0.01, -0.02, 0.03, 0.04];
     let total = model.score(&life, &x0);
     for n in [0, 1, 10, 75, 149] {

@@ -234,7 +234,7 @@ fn zoom_dives_into_finer_nodes() {
     let model = app.params().model();
     for node in fine.nodes.iter().step_by(16) {
         let k = (node[0] * 512.0).round() as u64;
-        let life = scorelife::engine::life::Life::node(k, 9);
+        let life = scorelife::engine::life::Life::node(2, k, 9);
         assert_eq!(node[1], model.score(&life, &app.episode().state));
     }
     press(&mut app, &[Action::ZoomOut, Action::ZoomOut]);

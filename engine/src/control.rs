@@ -5,7 +5,8 @@ use crate::life::Life;
 use crate::poly::{FitError, Poly};
 use crate::rng::Pcg64;
 use crate::score::ScoreLife;
-use crate::systems::cartpole::State;
+use crate::system::System;
+use crate::systems::cartpole::CartPole;
 use serde::Serialize;
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
@@ -24,7 +25,7 @@ pub enum Optimizer {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "kebab-case", tag = "kind")]
 pub enum Diagnostics {
-    /// Q(a) = g(x, a) + gamma min S_poly(., f(x, a)) for each action.
+    /// Q(a) = g(x, a) + gamma min S_poly(., f(x, a)) for each of the M actions.
     Approx { q: Vec<f64> },
     /// The plan the action was taken from: l*, its value, the digits still to execute
     /// (this action first) and whether it was made at this step.
@@ -44,32 +45,33 @@ pub struct Decision {
     pub elapsed: Duration,
 }
 
-pub trait Controller: Send {
-    /// The action to take in `state`.
-    fn decide(&mut self, state: &State) -> Result<Decision, FitError>;
+pub trait Controller<S: System = CartPole>: Send {
+    /// The action (a digit in 0..M) to take in `state`.
+    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError>;
 }
 
 /// The approximate controller (paper eq. 30): a one-step lookahead on polynomial fits.
-pub struct Approx {
-    pub model: ScoreLife,
+pub struct Approx<S: System = CartPole> {
+    pub model: ScoreLife<S>,
     pub degree: usize,
     pub samples: usize,
     pub rng: Pcg64,
 }
 
-impl Approx {
+impl<S: System> Approx<S> {
     /// min over [0, 1] of the fitted S_poly at each state (0 for absorbed states), with the
     /// random life values drawn in state order so the numbers never depend on threads.
-    pub fn cost_to_go(&mut self, states: &[State]) -> Result<Vec<f64>, FitError> {
+    pub fn cost_to_go(&mut self, states: &[S::State]) -> Result<Vec<f64>, FitError> {
+        let m = self.model.actions();
         let lives: Vec<Vec<Life>> = states
             .iter()
             .map(|_| {
                 (0..self.samples)
-                    .map(|_| Life::random(self.model.horizon, &mut self.rng))
+                    .map(|_| Life::random(m, self.model.horizon, &mut self.rng))
                     .collect()
             })
             .collect();
-        let jobs: Vec<(&Life, State)> = lives
+        let jobs: Vec<(&Life, S::State)> = lives
             .iter()
             .zip(states)
             .filter(|(_, x)| !self.model.absorbed(x))
@@ -92,11 +94,13 @@ impl Approx {
     }
 }
 
-impl Controller for Approx {
-    fn decide(&mut self, state: &State) -> Result<Decision, FitError> {
+impl<S: System> Controller<S> for Approx<S> {
+    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
         let start = Instant::now();
-        let steps: Vec<(f64, State)> = (0..2).map(|a| self.model.step(state, a)).collect();
-        let next: Vec<State> = steps.iter().map(|(_, x)| *x).collect();
+        let steps: Vec<(f64, S::State)> = (0..self.model.actions())
+            .map(|a| self.model.step(state, a))
+            .collect();
+        let next: Vec<S::State> = steps.iter().map(|(_, x)| *x).collect();
         let to_go = self.cost_to_go(&next)?;
         let q: Vec<f64> = steps
             .iter()
@@ -113,8 +117,8 @@ impl Controller for Approx {
 }
 
 /// The exact controller: minimise the order-n expansion, execute the first `replan` digits.
-pub struct Exact {
-    pub model: ScoreLife,
+pub struct Exact<S: System = CartPole> {
+    pub model: ScoreLife<S>,
     pub order: u32,
     pub replan: usize,
     pub optimizer: Optimizer,
@@ -123,9 +127,9 @@ pub struct Exact {
     last: Minimum,
 }
 
-impl Exact {
+impl<S: System> Exact<S> {
     pub fn new(
-        model: ScoreLife,
+        model: ScoreLife<S>,
         order: u32,
         replan: usize,
         optimizer: Optimizer,
@@ -143,23 +147,27 @@ impl Exact {
     }
 
     /// l* at `state` and the digits it encodes.
-    pub fn plan(&mut self, state: &State) -> (Minimum, Vec<u8>) {
+    pub fn plan(&mut self, state: &S::State) -> (Minimum, Vec<u8>) {
+        let m = self.model.actions();
         let values = self.model.node_values(state, self.order);
         match self.optimizer {
             Optimizer::Global => {
                 let (k, min) = Faber::global_min(&values);
-                (min, Life::node(k as u64, self.order).prefix(self.replan))
+                (min, Life::node(m, k as u64, self.order).prefix(self.replan))
             }
             Optimizer::Paper => {
-                let min = Faber::from_nodes(&values).paper_min(&mut self.rng);
-                (min, Life::from_f64(min.l, self.replan).prefix(self.replan))
+                let min = Faber::from_nodes(m, &values).paper_min(&mut self.rng);
+                (
+                    min,
+                    Life::from_f64(m, min.l, self.replan).prefix(self.replan),
+                )
             }
         }
     }
 }
 
-impl Controller for Exact {
-    fn decide(&mut self, state: &State) -> Result<Decision, FitError> {
+impl<S: System> Controller<S> for Exact<S> {
+    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
         let start = Instant::now();
         let replanned = self.plan.is_empty();
         if replanned {

@@ -16,15 +16,15 @@ pub enum Cost {
 pub const PAPER_Q: [f64; 4] = [2.0, 1.0, 8.0, 1.0];
 
 impl Cost {
-    /// g for the step that lands in `next`.
+    /// g for the step that lands in `next` (the weights apply to its coordinates in order,
+    /// summed left to right).
     #[inline]
-    pub fn stage(&self, next: &[f64; 4]) -> f64 {
+    pub fn stage(&self, next: &[f64]) -> f64 {
         match self {
             Cost::Quadratic { q } => {
-                q[0] * next[0] * next[0]
-                    + q[1] * next[1] * next[1]
-                    + q[2] * next[2] * next[2]
-                    + q[3] * next[3] * next[3]
+                let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
+                let first = terms.next().unwrap_or(0.0);
+                terms.fold(first, |sum, term| sum + term)
             }
             Cost::Alive => -1.0,
         }

@@ -12,7 +12,7 @@ use serde::Serialize;
 pub struct Curve {
     /// The state the curve belongs to.
     pub state: State,
-    /// [l, S(l, x)] at the 2^order + 1 nodes.
+    /// [l, S(l, x)] at the M^order + 1 nodes.
     pub nodes: Vec<[f64; 2]>,
     pub faber: Faber,
     /// The minimum of the expansion (the smallest node).
@@ -36,9 +36,10 @@ impl Curve {
             .collect();
         let (_, exact_min) = Faber::global_min(&values);
 
+        let m = params.base();
         let mut rng = stream(params.seed, Stream::Curve);
         let lives: Vec<Life> = (0..params.samples)
-            .map(|_| Life::random(params.horizon, &mut rng))
+            .map(|_| Life::random(m, params.horizon, &mut rng))
             .collect();
         let ls: Vec<f64> = lives.iter().map(Life::value).collect();
         let ys = model.scores(&lives, state);
@@ -48,7 +49,7 @@ impl Curve {
         Ok(Self {
             state: *state,
             nodes,
-            faber: Faber::from_nodes(&values),
+            faber: Faber::from_nodes(m, &values),
             exact_min,
             poly,
             samples,

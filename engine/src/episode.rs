@@ -1,35 +1,37 @@
-//! One cart-pole episode under a controller: gymnasium's rules (terminate, truncate at 500).
+//! One episode under a controller: gymnasium's rules (terminate, or truncate at the
+//! system's step limit, 500 for the cart-pole).
 
 use crate::control::{Controller, Decision};
 use crate::poly::FitError;
 use crate::score::ScoreLife;
 use crate::system::System;
-use crate::systems::cartpole::{MAX_EPISODE_STEPS, State};
+use crate::systems::cartpole::{CartPole, State};
 use serde::Serialize;
 
 /// One step taken: the state before it, the action, its stage cost, and whether it ended
 /// the episode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Transition {
+pub struct Transition<X = State> {
     pub step: usize,
-    pub state: State,
+    pub state: X,
+    /// The digit: an index into the system's actions.
     pub action: u8,
     pub cost: f64,
     pub terminated: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
-pub struct Episode {
-    pub model: ScoreLife,
-    pub initial: State,
-    pub state: State,
-    pub trajectory: Vec<Transition>,
+pub struct Episode<S: System = CartPole> {
+    pub model: ScoreLife<S>,
+    pub initial: S::State,
+    pub state: S::State,
+    pub trajectory: Vec<Transition<S::State>>,
     pub decisions: Vec<Decision>,
     pub terminated: bool,
 }
 
-impl Episode {
-    pub fn new(model: ScoreLife, initial: State) -> Self {
+impl<S: System> Episode<S> {
+    pub fn new(model: ScoreLife<S>, initial: S::State) -> Self {
         Self {
             model,
             initial,
@@ -44,9 +46,10 @@ impl Episode {
         self.trajectory.len()
     }
 
-    /// gymnasium's TimeLimit: the episode stops after 500 steps without terminating.
+    /// gymnasium's TimeLimit: the episode stops after the system's step limit (500 for
+    /// the cart-pole) without terminating.
     pub fn truncated(&self) -> bool {
-        !self.terminated && self.steps() >= MAX_EPISODE_STEPS
+        !self.terminated && self.steps() >= self.model.system.max_episode_steps()
     }
 
     pub fn done(&self) -> bool {
@@ -59,7 +62,7 @@ impl Episode {
     }
 
     /// Every state visited so far, the initial one first and the current one last.
-    pub fn states(&self) -> impl Iterator<Item = &State> {
+    pub fn states(&self) -> impl Iterator<Item = &S::State> {
         self.trajectory
             .iter()
             .map(|t| &t.state)
@@ -67,7 +70,10 @@ impl Episode {
     }
 
     /// Takes the action the controller decides; nothing once the episode is done.
-    pub fn step(&mut self, controller: &mut dyn Controller) -> Result<Option<&Decision>, FitError> {
+    pub fn step(
+        &mut self,
+        controller: &mut dyn Controller<S>,
+    ) -> Result<Option<&Decision>, FitError> {
         if self.done() {
             return Ok(None);
         }
@@ -92,7 +98,11 @@ impl Episode {
     }
 
     /// Steps until done or `limit` steps have been taken in all.
-    pub fn run(&mut self, controller: &mut dyn Controller, limit: usize) -> Result<(), FitError> {
+    pub fn run(
+        &mut self,
+        controller: &mut dyn Controller<S>,
+        limit: usize,
+    ) -> Result<(), FitError> {
         while self.steps() < limit && self.step(controller)?.is_some() {}
         Ok(())
     }

@@ -1,19 +1,25 @@
-//! The Faber–Schauder expansion of order n of a function known at the 2^n + 1 binary nodes.
+//! The Faber–Schauder expansion of order n of a function known at the M^n + 1 nodes k / M^n.
 //!
 //! The truncated expansion is exactly the piecewise-linear interpolant of the node values,
-//! so it is evaluated level by level (one non-zero hat per level, O(n) per point) and its
-//! global minimum sits at a node.
+//! written in a hierarchical hat basis: level j adds the (M - 1) M^j nodes of the grid
+//! M^-(j+1) that are not on the grid M^-j, each with a hat of height 1 and half-width
+//! M^-(j+1). It is evaluated level by level (at most two non-zero hats a level, O(n) per
+//! point) and its global minimum sits at a node. For M = 2 these are the paper's e_ij.
 
 use crate::rng::{Pcg64, uniform01};
 use serde::Serialize;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Faber {
+    /// M: the grid of level j is M^-(j+1) (not written: `params.actions` says it).
+    #[serde(skip)]
+    pub base: u8,
     /// alpha_0 = S(0).
     pub a0: f64,
     /// alpha_1 = S(1) - S(0).
     pub a1: f64,
-    /// levels[j][i] = alpha_ij, j = 0..order-1, i = 0..2^j-1.
+    /// levels[j]: the (M - 1) M^j coefficients of level j, left to right; the one of the
+    /// node (i M + r) / M^(j+1) (r = 1..M-1) is at i (M - 1) + r - 1.
     pub levels: Vec<Vec<f64>>,
 }
 
@@ -31,37 +37,66 @@ pub const PAPER_MAX_ITERATIONS: usize = 6000;
 /// The largest f64 below 1: l is kept in [0, 1).
 const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
 
-/// Which hat of level j covers l, and where l sits in it (t in [0, 1)).
-#[inline]
-fn hat_index(l: f64, j: usize) -> (usize, f64) {
-    let scaled = l * (j as f64).exp2();
-    let width = 1usize << j;
-    let i = (scaled.floor().max(0.0) as usize).min(width - 1);
-    (i, scaled - i as f64)
+/// Where l sits at one level: the parent interval i (of width M^-j), the local coordinate
+/// u = M (l M^j - i) in [0, M] and the fine cell r0 = floor(u) clamped to 0..M-1. The hats
+/// that can be non-zero there are those of the nodes r0 and r0 + 1 (when in 1..M-1).
+#[derive(Debug, Clone, Copy)]
+struct Place {
+    parent: usize,
+    u: f64,
+    cell: usize,
+}
+
+/// Places l on every level, coarse to fine (the scale M^j kept as an exact integer).
+fn places(l: f64, base: u8, order: usize) -> impl Iterator<Item = Place> {
+    let m = usize::from(base);
+    let mf = f64::from(base);
+    let mut width = 1usize;
+    (0..order).map(move |_| {
+        let scaled = l * width as f64;
+        let parent = (scaled.floor().max(0.0) as usize).min(width - 1);
+        let u = mf * (scaled - parent as f64);
+        let cell = (u.floor().max(0.0) as usize).min(m - 1);
+        width *= m;
+        Place { parent, u, cell }
+    })
 }
 
 impl Faber {
-    /// Coefficients from the node values S(k / 2^order), k = 0..=2^order.
-    pub fn from_nodes(values: &[f64]) -> Self {
+    /// Coefficients from the node values S(k / M^order), k = 0..=M^order.
+    pub fn from_nodes(base: u8, values: &[f64]) -> Self {
+        let m = usize::from(base);
         let intervals = values.len().saturating_sub(1);
+        let mut order = 0;
+        let mut count = 1usize;
+        while count < intervals {
+            count *= m;
+            order += 1;
+        }
         assert!(
-            intervals.is_power_of_two(),
-            "{} node values is not 2^n + 1",
+            intervals > 0 && count == intervals,
+            "{} node values is not {base}^n + 1",
             values.len()
         );
-        let order = intervals.trailing_zeros() as usize;
+        let mf = base as f64;
         let levels = (0..order)
             .map(|j| {
-                let stride = intervals >> j;
-                (0..1usize << j)
-                    .map(|i| {
+                // node indices: a parent interval spans `stride` nodes, a fine cell `step`
+                let stride = intervals / m.pow(j as u32);
+                let step = stride / m;
+                (0..m.pow(j as u32))
+                    .flat_map(|i| {
                         let (left, right) = (values[i * stride], values[(i + 1) * stride]);
-                        values[i * stride + stride / 2] - (left + right) / 2.0
+                        (1..m).map(move |r| {
+                            let between = (left * (m - r) as f64 + right * r as f64) / mf;
+                            values[i * stride + r * step] - between
+                        })
                     })
                     .collect()
             })
             .collect();
         Self {
+            base,
             a0: values[0],
             a1: values[intervals] - values[0],
             levels,
@@ -72,25 +107,40 @@ impl Faber {
         self.levels.len()
     }
 
-    /// The hat e_ij(l) = 2^j(|l - i/2^j| + |l - (i+1)/2^j| - |2l - (2i+1)/2^j|), written out
-    /// as the paper defines it.
-    pub fn hat(i: usize, j: usize, l: f64) -> f64 {
-        let scale = (j as f64).exp2();
-        let (left, right, mid) = (
-            i as f64 / scale,
-            (i + 1) as f64 / scale,
-            (2 * i + 1) as f64 / scale,
+    /// The hat of coefficient `index` of level j (node c, half-width h = M^-(j+1)) in the
+    /// paper's form (|l - (c - h)| + |l - (c + h)| - |2l - 2c|) / 2h; for M = 2 this is
+    /// e_ij(l) = 2^j (|l - i/2^j| + |l - (i+1)/2^j| - |2l - (2i+1)/2^j|).
+    pub fn hat(base: u8, index: usize, j: usize, l: f64) -> f64 {
+        let m = usize::from(base);
+        let node = index / (m - 1) * m + index % (m - 1) + 1;
+        let fine = (m as f64).powi(j as i32 + 1);
+        let (left, right, twice) = (
+            (node - 1) as f64 / fine,
+            (node + 1) as f64 / fine,
+            (2 * node) as f64 / fine,
         );
-        scale * ((l - left).abs() + (l - right).abs() - (2.0 * l - mid).abs())
+        fine / 2.0 * ((l - left).abs() + (l - right).abs() - (2.0 * l - twice).abs())
+    }
+
+    /// The hats of level j that can be non-zero at a place: (coefficient index, r).
+    #[inline]
+    fn near(&self, place: Place) -> impl Iterator<Item = (usize, usize)> {
+        let m = usize::from(self.base);
+        let base_index = place.parent * (m - 1);
+        [place.cell, place.cell + 1]
+            .into_iter()
+            .filter(move |&r| (1..m).contains(&r))
+            .map(move |r| (base_index + r - 1, r))
     }
 
     /// The expansion at l in [0, 1], in O(order).
     pub fn eval(&self, l: f64) -> f64 {
         let mut value = self.a0 + self.a1 * l;
-        for (j, level) in self.levels.iter().enumerate() {
-            let (i, t) = hat_index(l, j);
-            let tent = 1.0 - (2.0 * t - 1.0).abs();
-            value += level[i] * tent;
+        for (level, place) in self.levels.iter().zip(places(l, self.base, self.order())) {
+            for (index, r) in self.near(place) {
+                let tent = 1.0 - (place.u - r as f64).abs();
+                value += level[index] * tent;
+            }
         }
         value
     }
@@ -98,10 +148,12 @@ impl Faber {
     /// dS/dl by the paper's rule d|al - b|/dl = a at the kink: the slope just right of l.
     pub fn derivative(&self, l: f64) -> f64 {
         let mut slope = self.a1;
-        for (j, level) in self.levels.iter().enumerate() {
-            let (i, t) = hat_index(l, j);
-            let rise = (j as f64 + 1.0).exp2();
-            slope += level[i] * if t < 0.5 { rise } else { -rise };
+        let mut rise = f64::from(self.base);
+        for (level, place) in self.levels.iter().zip(places(l, self.base, self.order())) {
+            for (index, r) in self.near(place) {
+                slope += level[index] * if place.u < r as f64 { rise } else { -rise };
+            }
+            rise *= f64::from(self.base);
         }
         slope
     }

@@ -6,7 +6,7 @@ use crate::episode::Episode;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
 use crate::score::ScoreLife;
-use crate::systems::cartpole::{CartPole, State};
+use crate::systems::cartpole::{CartPole, Forces, State};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -34,12 +34,20 @@ pub enum ControllerKind {
 pub const PRESETS: [Preset; 2] = [Preset::ApproxPaper, Preset::ExactPaper];
 pub const GAMMA_RANGE: &str = "a number in (0, 1)";
 pub const MAX_ORDER: u32 = 24;
+/// An expansion has at most 2^24 + 1 nodes, whatever M: M^order <= 2^24.
+pub const MAX_NODES_LOG2: u32 = 24;
+/// The presets' expansions have at most 2^10 + 1 nodes.
+pub const PRESET_NODES_LOG2: u32 = 10;
+/// The presets' replanning interval, when the order allows it.
+pub const PRESET_REPLAN: usize = 10;
 pub const MAX_HORIZON: usize = 100_000;
 
 /// One session's parameters; serialised by flag name into `--json`'s `params`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
     pub preset: Preset,
+    /// The action set: the cart forces in newtons, in digit order.
+    pub actions: Forces,
     pub cost: CostKind,
     pub q: [f64; 4],
     pub gamma: f64,
@@ -86,16 +94,17 @@ impl Preset {
     pub fn params(self) -> Params {
         let approx = Params {
             preset: self,
+            actions: Forces::GYMNASIUM,
             cost: CostKind::Alive,
             q: PAPER_Q,
             gamma: 0.8,
             horizon: 200,
-            order: 10,
+            order: PRESET_NODES_LOG2,
             degree: 2,
             samples: 200,
             controller: ControllerKind::Approx,
             optimizer: Optimizer::Global,
-            replan: 10,
+            replan: PRESET_REPLAN,
             state: None,
             seed: 0,
         };
@@ -119,7 +128,44 @@ impl Default for Params {
     }
 }
 
+/// The largest order n with M^n <= 2^log2_nodes (at least 1).
+pub fn largest_order(actions: u8, log2_nodes: u32) -> u32 {
+    let limit = 1u64 << log2_nodes;
+    let mut order = 1;
+    while u64::from(actions).pow(order + 1) <= limit {
+        order += 1;
+    }
+    order
+}
+
 impl Params {
+    /// These parameters with another action set, the order and replanning interval set as
+    /// a preset would for it: the largest n with M^n <= 2^10 (10, 6, 5 for M = 2, 3, 4),
+    /// replanning every min(10, n) steps.
+    pub fn with_actions(&self, actions: Forces) -> Params {
+        let order = largest_order(actions.len(), PRESET_NODES_LOG2);
+        Params {
+            actions,
+            order,
+            replan: PRESET_REPLAN.min(order as usize),
+            ..self.clone()
+        }
+    }
+
+    /// M: the number of actions.
+    pub fn base(&self) -> u8 {
+        self.actions.len()
+    }
+
+    /// The largest order the action set allows (M^order <= 2^24).
+    pub fn max_order(&self) -> u32 {
+        largest_order(self.base(), MAX_NODES_LOG2)
+    }
+
+    pub fn system(&self) -> CartPole {
+        CartPole::new(self.actions)
+    }
+
     pub fn cost_fn(&self) -> Cost {
         match self.cost {
             CostKind::Quadratic => Cost::Quadratic { q: self.q },
@@ -128,7 +174,7 @@ impl Params {
     }
 
     pub fn model(&self) -> ScoreLife {
-        ScoreLife::new(self.cost_fn(), self.gamma, self.horizon)
+        ScoreLife::of(self.system(), self.cost_fn(), self.gamma, self.horizon)
     }
 
     pub fn initial_state(&self) -> State {
@@ -185,12 +231,18 @@ impl Params {
         if !(self.gamma > 0.0 && self.gamma < 1.0) {
             return Err(ParamError::new("gamma", self.gamma, GAMMA_RANGE));
         }
-        if !(1..=MAX_ORDER).contains(&self.order) {
-            return Err(ParamError::new(
-                "order",
-                self.order,
-                format!("an integer in 1..={MAX_ORDER}"),
-            ));
+        let max_order = self.max_order();
+        if !(1..=max_order).contains(&self.order) {
+            let allowed = if self.base() == 2 {
+                format!("an integer in 1..={MAX_ORDER}")
+            } else {
+                format!(
+                    "an integer in 1..={max_order} ({}^order <= 2^{MAX_NODES_LOG2} nodes for {} actions)",
+                    self.base(),
+                    self.base()
+                )
+            };
+            return Err(ParamError::new("order", self.order, allowed));
         }
         if !(1..=MAX_HORIZON).contains(&self.horizon) {
             return Err(ParamError::new(

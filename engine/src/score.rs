@@ -4,7 +4,7 @@
 use crate::cost::Cost;
 use crate::life::Life;
 use crate::system::System;
-use crate::systems::cartpole::{CartPole, State};
+use crate::systems::cartpole::CartPole;
 use rayon::prelude::*;
 use std::borrow::Borrow;
 use std::cell::RefCell;
@@ -42,10 +42,11 @@ pub fn cancellable<T>(
     }
 }
 
-/// Everything S depends on besides (l, x).
+/// Everything S depends on besides (l, x): the system (its actions are the digits of l),
+/// the stage cost, the discount and the horizon.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScoreLife {
-    pub system: CartPole,
+pub struct ScoreLife<S: System = CartPole> {
+    pub system: S,
     pub cost: Cost,
     pub gamma: f64,
     pub horizon: usize,
@@ -53,21 +54,34 @@ pub struct ScoreLife {
 
 /// What one step of a rollout did.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Step {
-    pub state: State,
+pub struct Step<X> {
+    pub state: X,
     pub action: u8,
     pub cost: f64,
-    pub next: State,
+    pub next: X,
 }
 
-impl ScoreLife {
+impl ScoreLife<CartPole> {
+    /// S for gymnasium's cart-pole (forces -10 N and +10 N).
     pub fn new(cost: Cost, gamma: f64, horizon: usize) -> Self {
+        Self::of(CartPole::default(), cost, gamma, horizon)
+    }
+}
+
+impl<S: System> ScoreLife<S> {
+    pub fn of(system: S, cost: Cost, gamma: f64, horizon: usize) -> Self {
         Self {
-            system: CartPole,
+            system,
             cost,
             gamma,
             horizon,
         }
+    }
+
+    /// M: the number of actions, the base of the life values.
+    #[inline]
+    pub fn actions(&self) -> u8 {
+        self.system.actions()
     }
 
     /// The same function with a shorter horizon (Theorem 2 lines horizons up as H - N).
@@ -77,19 +91,19 @@ impl ScoreLife {
 
     /// g(x, u) and f(x, u): one step of the system with its stage cost.
     #[inline]
-    pub fn step(&self, state: &State, action: u8) -> (f64, State) {
+    pub fn step(&self, state: &S::State, action: u8) -> (f64, S::State) {
         let next = self.system.step(state, action);
-        (self.cost.stage(&next), next)
+        (self.cost.stage(next.as_ref()), next)
     }
 
     /// Whether the rollout from `state` contributes nothing more.
     #[inline]
-    pub fn absorbed(&self, state: &State) -> bool {
+    pub fn absorbed(&self, state: &S::State) -> bool {
         self.cost.stops_at_termination() && self.system.terminated(state)
     }
 
     /// S(l, x).
-    pub fn score(&self, life: &Life, state: &State) -> f64 {
+    pub fn score(&self, life: &Life, state: &S::State) -> f64 {
         let mut x = *state;
         let mut total = 0.0;
         let mut discount = 1.0;
@@ -106,7 +120,7 @@ impl ScoreLife {
     }
 
     /// The first `n` steps of the rollout of l from x (fewer if it is absorbed first).
-    pub fn rollout(&self, life: &Life, state: &State, n: usize) -> Vec<Step> {
+    pub fn rollout(&self, life: &Life, state: &S::State, n: usize) -> Vec<Step<S::State>> {
         let mut x = *state;
         let mut steps = Vec::with_capacity(n);
         for k in 0..n.min(self.horizon) {
@@ -129,8 +143,8 @@ impl ScoreLife {
     /// S for `LANES` rollouts advanced in lockstep: one rollout is a chain of dependent
     /// divisions and trigonometry, so interleaving independent ones keeps the CPU busy.
     /// Each lane does exactly the arithmetic of [`ScoreLife::score`], so results are equal.
-    fn score_lanes<L: Borrow<Life>>(&self, lives: &[L], states: &[State], out: &mut Vec<f64>) {
-        let mut x = [[0.0; 4]; LANES];
+    fn score_lanes<L: Borrow<Life>>(&self, lives: &[L], states: &[S::State], out: &mut Vec<f64>) {
+        let mut x = [states[0]; LANES];
         let mut total = [0.0; LANES];
         let mut live = [false; LANES];
         let n = lives.len();
@@ -161,7 +175,7 @@ impl ScoreLife {
     pub fn batch<L, F>(&self, count: usize, job: F) -> Vec<f64>
     where
         L: Borrow<Life>,
-        F: Fn(usize) -> (L, State) + Sync,
+        F: Fn(usize) -> (L, S::State) + Sync,
     {
         let stop = STOP.with_borrow(Clone::clone);
         let stopped = || stop.as_ref().is_some_and(|stop| stop());
@@ -174,7 +188,7 @@ impl ScoreLife {
                     return out;
                 }
                 let range = chunk * LANES..((chunk + 1) * LANES).min(count);
-                let (lives, states): (Vec<L>, Vec<State>) = range.map(&job).unzip();
+                let (lives, states): (Vec<L>, Vec<S::State>) = range.map(&job).unzip();
                 self.score_lanes(&lives, &states, &mut out);
                 out
             })
@@ -187,44 +201,46 @@ impl ScoreLife {
     }
 
     /// S at many life values from one state.
-    pub fn scores(&self, lives: &[Life], state: &State) -> Vec<f64> {
+    pub fn scores(&self, lives: &[Life], state: &S::State) -> Vec<f64> {
         self.batch(lives.len(), |i| (&lives[i], *state))
     }
 
     /// S at many (life, state) pairs.
-    pub fn scores_at(&self, jobs: &[(&Life, State)]) -> Vec<f64> {
+    pub fn scores_at(&self, jobs: &[(&Life, S::State)]) -> Vec<f64> {
         self.batch(jobs.len(), |i| (jobs[i].0, jobs[i].1))
     }
 
-    /// S at the 2^order + 1 binary nodes k / 2^order.
-    pub fn node_values(&self, state: &State, order: u32) -> Vec<f64> {
-        self.batch((1usize << order) + 1, |k| {
-            (Life::node(k as u64, order), *state)
+    /// S at the M^order + 1 nodes k / M^order.
+    pub fn node_values(&self, state: &S::State, order: u32) -> Vec<f64> {
+        let m = self.actions();
+        self.batch(u64::from(m).pow(order) as usize + 1, |k| {
+            (Life::node(m, k as u64, order), *state)
         })
     }
 
-    /// S at the nodes k / 2^order for k in `first..=last` (a zoomed window), as [l, S].
+    /// S at the nodes k / M^order for k in `first..=last` (a zoomed window), as [l, S].
     pub fn node_values_between(
         &self,
-        state: &State,
+        state: &S::State,
         order: u32,
         first: u64,
         last: u64,
     ) -> Vec<[f64; 2]> {
-        let scale = (-(order as f64)).exp2();
+        let m = self.actions();
+        let intervals = u64::from(m).pow(order) as f64;
         let values = self.batch((last - first) as usize + 1, |i| {
-            (Life::node(first + i as u64, order), *state)
+            (Life::node(m, first + i as u64, order), *state)
         });
         values
             .iter()
             .enumerate()
-            .map(|(i, &v)| [(first + i as u64) as f64 * scale, v])
+            .map(|(i, &v)| [(first + i as u64) as f64 / intervals, v])
             .collect()
     }
 
     /// Theorem 2's (φ_N, ψ_N, x_N) for the first N digits of l from x_0: the life value of
     /// those digits, their discounted cost, and the state they lead to.
-    pub fn prefix(&self, life: &Life, state: &State, n: usize) -> (f64, f64, State) {
+    pub fn prefix(&self, life: &Life, state: &S::State, n: usize) -> (f64, f64, S::State) {
         let mut x = *state;
         let mut psi = 0.0;
         let mut discount = 1.0;

@@ -423,16 +423,18 @@ impl SelfSimilarity {
             return None;
         }
         let actions: Vec<u8> = episode.trajectory.iter().map(|t| t.action).collect();
-        let (phi, psi, x_n) = model.prefix(&Life::new(actions.clone(), 0), &episode.initial, n);
-        let count = (1usize << order) + 1;
+        let m = model.actions();
+        let (phi, psi, x_n) = model.prefix(&Life::new(m, &actions, 0), &episode.initial, n);
+        let count = u64::from(m).pow(order) as usize + 1;
         let within = |k: usize| {
             Life::new(
-                [
+                m,
+                &[
                     actions.clone(),
-                    Life::node(k as u64, order).prefix(order as usize),
+                    Life::node(m, k as u64, order).prefix(order as usize),
                 ]
                 .concat(),
-                if k == count - 1 { 1 } else { 0 },
+                if k == count - 1 { m - 1 } else { 0 },
             )
         };
         let scale = model.gamma.powi(n as i32);
@@ -621,7 +623,7 @@ impl Spectrum {
 
 fn spectrum(params: &Params) -> Sheet {
     let x = params.initial_state();
-    let faber = Faber::from_nodes(&params.model().node_values(&x, params.order));
+    let faber = Faber::from_nodes(params.base(), &params.model().node_values(&x, params.order));
     Sheet {
         title: format!(
             "Faber–Schauder coefficient spectrum · x = {} · {} · γ {}",

@@ -120,6 +120,7 @@ impl Cli {
         };
         let params = Params {
             preset: base.preset,
+            actions: base.actions,
             cost: self.cost.unwrap_or(base.cost),
             q: self.q.unwrap_or(base.q),
             gamma: self.gamma.unwrap_or(base.gamma),

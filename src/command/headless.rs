@@ -53,7 +53,7 @@ fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(),
         q: [1.0; 4],
         ..params.clone()
     };
-    let first = crate::engine::life::Life::node(0, params.order);
+    let first = crate::engine::life::Life::node(params.base(), 0, params.order);
     let state = params.initial_state();
     let weights_at_fault = params.cost == crate::engine::params::CostKind::Quadratic
         && unit.model().score(&first, &state).is_finite();

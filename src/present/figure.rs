@@ -370,7 +370,7 @@ pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
                 pivot[1] + POLE_LENGTH * theta.cos(),
             ],
         ],
-        terminated: crate::engine::systems::cartpole::CartPole.terminated(state),
+        terminated: crate::engine::systems::cartpole::CartPole::default().terminated(state),
     }
 }
 

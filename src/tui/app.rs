@@ -1142,7 +1142,12 @@ impl App {
     /// The first digits of the cursor's l (as many as the finest level shown has).
     pub fn cursor_digits(&self) -> Vec<u8> {
         let n = (self.params.order + self.lens.zoom) as usize;
-        Life::from_f64(self.lens.cursor, n.min(MAX_SHOWN_DIGITS)).prefix(n.min(MAX_SHOWN_DIGITS))
+        Life::from_f64(
+            self.params.base(),
+            self.lens.cursor,
+            n.min(MAX_SHOWN_DIGITS),
+        )
+        .prefix(n.min(MAX_SHOWN_DIGITS))
     }
 
     /// The curve's expansion, if one has arrived.

@@ -34,6 +34,7 @@ fn screen_copy(curve: &Curve) -> Curve {
         state: curve.state,
         nodes: envelope(&curve.nodes, [0.0, 1.0], DISPLAY_COLUMNS),
         faber: Faber {
+            base: curve.faber.base,
             a0: curve.faber.a0,
             a1: curve.faber.a1,
             levels: Vec::new(),

@@ -43,6 +43,25 @@ It writes, into the directory containing this script (tests/golden/):
       truncated (truncation_terminated is `terminated` on that same step;
       if the episode terminated without truncation, truncation_step is null).
 
+  mary_trajectories.json
+      {"gymnasium": str, "numpy": str,
+       "trajectories": [
+          {"name": str,
+           "forces": [M floats],               # the action set U; digit i pushes with forces[i]
+           "seed_or_state": int | [4 floats],
+           "policy": "random" | "balance",
+           "action_seed": int | null,          # np.random.default_rng(action_seed)
+           "initial": [4 floats],
+           "actions": [500 digits 0..M-1],
+           "states": [[4 floats] * 500],       # env.unwrapped.state after each step
+           "terminated": [500 bools]}, ...]}
+      gymnasium's own CartPole-v1 pushing with any force u: before each step
+      env.unwrapped.force_mag = abs(u) and the action is int(u > 0), so its force is
+      `force_mag if action == 1 else -force_mag` (a zero force is -0.0).
+      "random" digits: np.random.default_rng(2000 + case_index).integers(0, M, 500).
+      "balance" digits: the index of the force closest to 100 * (theta + 0.5 * theta_dot)
+      (the first on a tie), from the float64 state before the step.
+
   pcg64_streams.json
       {"numpy": str,
        "streams": [
@@ -218,6 +237,79 @@ def gen_trajectories():
     )
 
 
+# ---------------------------------------------------------------- M-ary force sets
+MARY_FORCE_SETS = [[-10.0, -5.0, 5.0, 10.0], [-10.0, 0.0, 10.0]]
+
+
+def balance_digit(state, forces):
+    target = 100.0 * (float(state[2]) + 0.5 * float(state[3]))
+    gaps = [abs(u - target) for u in forces]
+    return gaps.index(min(gaps))
+
+
+def run_mary_case(index, name, forces, seed=None, state=None, policy="random"):
+    env = make_env()
+    u = env.unwrapped
+    env.reset(seed=seed if seed is not None else 0)
+    if state is not None:
+        u.state = np.array(state, dtype=np.float64)
+    initial = f4(u.state)
+    m = len(forces)
+    if policy == "random":
+        action_seed = 2000 + index
+        rng = np.random.default_rng(action_seed)
+        planned = [int(d) for d in rng.integers(0, m, size=N_STEPS)]
+    else:
+        action_seed = None
+        planned = None
+
+    digits, states, terminated = [], [], []
+    for t in range(N_STEPS):
+        d = planned[t] if planned is not None else balance_digit(u.state, forces)
+        force = forces[d]
+        u.force_mag = abs(force)
+        _obs, _r, term, trunc, _info = u.step(int(force > 0))
+        assert trunc is False
+        digits.append(d)
+        states.append(f4(u.state))
+        terminated.append(bool(term))
+    env.close()
+    return {
+        "name": name,
+        "forces": forces,
+        "seed_or_state": seed if seed is not None else [float(v) for v in state],
+        "policy": policy,
+        "action_seed": action_seed,
+        "initial": initial,
+        "actions": digits,
+        "states": states,
+        "terminated": terminated,
+    }
+
+
+def gen_mary_trajectories():
+    cases = []
+    for forces in MARY_FORCE_SETS:
+        label = "U" + "_".join(f"{u:g}" for u in forces)
+        cases += [
+            dict(name=f"{label}_seed0_random", forces=forces, seed=0),
+            dict(name=f"{label}_seed3_random", forces=forces, seed=3),
+            dict(name=f"{label}_zero_state_random", forces=forces, state=[0.0, 0.0, 0.0, 0.0]),
+            dict(name=f"{label}_still_tilted_random", forces=forces, state=[0.0, 0.0, -0.01, 0.0]),
+            dict(name=f"{label}_seed0_balance", forces=forces, seed=0, policy="balance"),
+            dict(name=f"{label}_handset_state_balance", forces=forces,
+                 state=[-0.0039, -0.3902, 0.0058, 0.5853], policy="balance"),
+        ]
+    trajs = [run_mary_case(i, **c) for i, c in enumerate(cases)]
+    for t in trajs:
+        first = t["terminated"].index(True) + 1 if True in t["terminated"] else None
+        print(f"  {t['name']}: first terminated at step {first}")
+    dump(
+        "mary_trajectories.json",
+        {"gymnasium": gymnasium.__version__, "numpy": np.__version__, "trajectories": trajs},
+    )
+
+
 # ---------------------------------------------------------------- PCG64 streams
 def gen_pcg64():
     seeds = [0, 1, 2, 7, 42, 123456789, 2**32 + 5, 2**63 + 11]
@@ -244,6 +336,7 @@ def main():
     gymnasium.logger.min_level = 40  # silence "step after terminated" warnings
     gen_reset_states()
     gen_trajectories()
+    gen_mary_trajectories()
     gen_pcg64()
 
 
