@@ -385,6 +385,11 @@ pub fn remove_temporaries() {
 /// process as the signal would (a signal the process was started ignoring stays ignored,
 /// so `nohup` still works). For the headless modes; the explorer handles signals itself.
 pub fn remove_temporaries_on_signal() -> Result<(), String> {
+    static WATCHING: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    WATCHING.get_or_init(watch_signals).clone()
+}
+
+fn watch_signals() -> Result<(), String> {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
     let wanted: Vec<i32> = [SIGINT, SIGTERM, SIGHUP]
         .into_iter()

@@ -1,15 +1,20 @@
-//! The terminal around the app: setup and restore on every exit path, and the event loop
-//! (crossterm input polled with a tick, worker outcomes applied as they arrive). The
-//! backend and the event source are injected, so the loop also runs on a TestBackend.
+//! The terminal around the app: setup and restore on every exit path (signals included),
+//! suspend and resume (Ctrl-Z, `fg`), and the event loop (crossterm input polled with a
+//! tick, worker outcomes applied as they arrive). The backend and the event source are
+//! injected, so the loop also runs on a TestBackend.
 
 use super::app::{App, Command, Options};
 use super::keymap::action_in;
 use super::{export, view};
 use crate::engine::params::Params;
 use crate::present::theme::Theme;
-use crossterm::event::{self, Event};
+use crossterm::event::{self, Event, KeyCode, KeyEvent, KeyModifiers};
+use crossterm::terminal::EnterAlternateScreen;
 use ratatui::Terminal;
 use ratatui::backend::Backend;
+use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGTSTP};
+use signal_hook::iterator::Signals;
+use std::io::Write;
 use std::time::{Duration, Instant};
 
 /// The clock of continuous stepping and of the spinner.
@@ -21,35 +26,117 @@ const BUSY_POLL: Duration = Duration::from_millis(8);
 pub trait Events {
     /// The next event within `timeout`, or None.
     fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String>;
-}
 
-/// crossterm's event queue.
-pub struct Crossterm;
-
-impl Events for Crossterm {
-    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String> {
-        if event::poll(timeout).map_err(|e| format!("terminal: {e}"))? {
-            event::read()
-                .map(Some)
-                .map_err(|e| format!("terminal: {e}"))
-        } else {
-            Ok(None)
-        }
+    /// Whether the whole screen must be drawn anew (after a suspend: what ratatui drew
+    /// last is no longer there).
+    fn take_redraw(&mut self) -> bool {
+        false
     }
 }
 
+/// crossterm's event queue, and the signals that concern the terminal: SIGTERM, SIGHUP,
+/// SIGINT and SIGQUIT restore it and end the process as the signal would; SIGTSTP (and
+/// Ctrl-Z, which raw mode delivers as a key) restores it and stops; SIGCONT takes it back.
+pub struct Crossterm {
+    signals: Signals,
+    redraw: bool,
+}
+
+impl Crossterm {
+    pub fn new() -> Result<Self, String> {
+        // a signal the process was started ignoring (nohup's SIGHUP) stays ignored
+        let watched: Vec<i32> = [SIGTERM, SIGHUP, SIGINT, SIGQUIT, SIGTSTP, SIGCONT]
+            .into_iter()
+            .filter(|&signal| !crate::command::output::ignored(signal))
+            .collect();
+        let signals = Signals::new(&watched).map_err(|e| format!("cannot watch signals: {e}"))?;
+        Ok(Self {
+            signals,
+            redraw: false,
+        })
+    }
+
+    fn take_signals(&mut self) {
+        let arrived: Vec<i32> = self.signals.pending().collect();
+        for signal in arrived {
+            match signal {
+                SIGTSTP => self.suspend(),
+                SIGCONT => {
+                    take_back();
+                    self.redraw = true;
+                }
+                fatal => {
+                    give_back();
+                    let _ = signal_hook::low_level::emulate_default_handler(fatal);
+                    std::process::exit(128 + fatal);
+                }
+            }
+        }
+    }
+
+    /// SIGTSTP: the shell's screen back, the process stopped; on `fg`, the explorer back.
+    fn suspend(&mut self) {
+        give_back();
+        let _ = signal_hook::low_level::emulate_default_handler(SIGTSTP);
+        take_back();
+        self.redraw = true;
+    }
+}
+
+impl Events for Crossterm {
+    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String> {
+        self.take_signals();
+        if !event::poll(timeout).map_err(|e| format!("terminal: {e}"))? {
+            return Ok(None);
+        }
+        let event = event::read().map_err(|e| format!("terminal: {e}"))?;
+        if event == Event::Key(KeyEvent::new(KeyCode::Char('z'), KeyModifiers::CONTROL)) {
+            // what the terminal does with Ctrl-Z outside raw mode: SIGTSTP to the whole
+            // foreground job (a shell script around the explorer stops too); ours arrives
+            // as a signal and suspends in `take_signals`. The screen goes back first, so
+            // it is the shell's before the shell says the job stopped.
+            give_back();
+            // SAFETY: kill(0, ...) only sends a signal to our own process group.
+            unsafe { libc::kill(0, SIGTSTP) };
+            return Ok(None);
+        }
+        Ok(Some(event))
+    }
+
+    fn take_redraw(&mut self) -> bool {
+        std::mem::take(&mut self.redraw)
+    }
+}
+
+/// The terminal as the shell had it: raw mode off, the main screen, the cursor shown.
+fn give_back() {
+    ratatui::restore();
+    let mut out = std::io::stdout();
+    let _ = crossterm::execute!(out, crossterm::cursor::Show);
+    let _ = out.flush();
+}
+
+/// The explorer's terminal again: raw mode, the alternate screen, no cursor.
+fn take_back() {
+    let _ = crossterm::terminal::enable_raw_mode();
+    let mut out = std::io::stdout();
+    let _ = crossterm::execute!(out, EnterAlternateScreen, crossterm::cursor::Hide);
+}
+
 /// Opens the explorer full screen until the user quits. The terminal is restored on every
-/// way out: quit, an error, a panic (ratatui's hook restores it before the message), and
-/// Ctrl-C (raw mode delivers it as a key, which quits).
+/// way out: quit, an error, a panic (ratatui's hook restores it before the message),
+/// Ctrl-C (raw mode delivers it as a key, which quits), and the signals [`Crossterm`]
+/// watches.
 pub fn run(params: Params, theme: Theme) -> Result<(), String> {
     let options = Options {
         deterministic: false,
         no_color: Theme::no_color_requested(),
     };
+    let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
     let result = {
         let mut app = App::new(params, theme, options);
-        event_loop(&mut terminal, &mut app, &mut Crossterm)
+        event_loop(&mut terminal, &mut app, &mut events)
     };
     ratatui::restore();
     result
@@ -92,6 +179,10 @@ pub fn event_loop<B: Backend>(
     let mut dirty = true;
     let mut last_tick = Instant::now();
     loop {
+        if events.take_redraw() {
+            terminal.clear().map_err(|e| format!("terminal: {e}"))?;
+            dirty = true;
+        }
         if dirty {
             terminal
                 .draw(|frame| view::render(app, frame))
