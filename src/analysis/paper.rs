@@ -1,0 +1,239 @@
+//! The figures of the paper: Fig. 1 (a function and its two neighbours, Theorem 1), Fig. 2
+//! (the Faber–Schauder partial sums), Figs. 3 and 7 (polynomial fits), Fig. 5 (several γ),
+//! Figs. 4 and 6 (both controllers' episodes).
+
+use super::{Sheet, basin, cost_label, fmt_state, node_line, panel};
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::faber::Faber;
+use crate::engine::params::Params;
+use crate::engine::systems::cartpole::State;
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel};
+
+/// The state of the paper's Fig. 3.
+pub const FIG3_STATE: State = [-0.0039, -0.3902, 0.0058, 0.5853];
+/// The gammas of the paper's Fig. 5.
+pub const FIG5_GAMMAS: [f64; 4] = [0.5, 0.6, 0.7, 0.8];
+/// The state of Figs. 1, 2 and 5.
+pub(super) const ORIGIN: State = [0.0; 4];
+
+fn function_panel(params: &Params, state: &State, title: &str) -> Panel {
+    let values = params.model().node_values(state, params.order);
+    let min = Faber::global_min(&values).1;
+    panel(
+        format!("{title}  x = {}", fmt_state(state)),
+        "S(l, x)",
+        vec![
+            node_line("S(l, x)", Role::Faber, &values),
+            Series::new(
+                "min",
+                Role::ExactMin,
+                Kind::Marker,
+                vec![[min.l, min.value]],
+            ),
+        ],
+    )
+}
+
+/// Fig. 1: S(., x) and, by Theorem 1, its two halves: S(., f(x, 0)) and S(., f(x, 1)).
+pub(super) fn origin(params: &Params) -> Sheet {
+    let x = params.initial_state();
+    let model = params.model();
+    let neighbours = [0u8, 1].map(|a| model.step(&x, a).1);
+    Sheet {
+        title: format!(
+            "Score-life function and its neighbours · {} · γ {} · H {}",
+            cost_label(params),
+            params.gamma,
+            params.horizon
+        ),
+        columns: 2,
+        panels: vec![
+            function_panel(params, &x, "S(l, x)"),
+            function_panel(
+                &Params {
+                    horizon: params.horizon.max(2) - 1,
+                    ..params.clone()
+                },
+                &neighbours[0],
+                "f(x, 0) (push left)",
+            ),
+            function_panel(
+                &Params {
+                    horizon: params.horizon.max(2) - 1,
+                    ..params.clone()
+                },
+                &neighbours[1],
+                "f(x, 1) (push right)",
+            ),
+        ],
+    }
+}
+
+/// Fig. 2: partial sums of the Faber–Schauder series, converging on the fractal.
+pub(super) fn faber(params: &Params) -> Sheet {
+    let x = params.initial_state();
+    let values = params.model().node_values(&x, params.order);
+    let stride = |level: u32| 1usize << (params.order - level);
+    let mut series: Vec<Series> = [1, 2, 4, 6]
+        .into_iter()
+        .filter(|&level| level < params.order)
+        .map(|level| {
+            let coarse: Vec<f64> = values.iter().step_by(stride(level)).copied().collect();
+            node_line(&format!("order {level}"), Role::Reference, &coarse)
+        })
+        .collect();
+    series.push(node_line(
+        &format!("order {}", params.order),
+        Role::Faber,
+        &values,
+    ));
+    Sheet {
+        title: format!(
+            "Faber–Schauder reconstruction · x = {} · {} · γ {}",
+            fmt_state(&x),
+            cost_label(params),
+            params.gamma
+        ),
+        columns: 1,
+        panels: vec![panel(
+            "partial sums of the series".into(),
+            "S(l, x)",
+            series,
+        )],
+    }
+}
+
+/// Figs. 3 and 7: the polynomial fit against the fractal.
+pub(super) fn fit(params: &Params, what: &str) -> Result<Sheet, String> {
+    let x = params.initial_state();
+    let curve = Curve::compute(params, &x).map_err(|e| e.to_string())?;
+    let mut panel = score_panel(params, &curve, Window::default(), None);
+    panel.title = format!("{what} of degree {} against the fractal", params.degree);
+    Ok(Sheet {
+        title: format!(
+            "x = {} · {} · γ {} · H {} · {} samples",
+            fmt_state(&x),
+            cost_label(params),
+            params.gamma,
+            params.horizon,
+            params.samples
+        ),
+        columns: 1,
+        panels: vec![panel],
+    })
+}
+
+/// Fig. 5: the origin's function for several gammas.
+pub(super) fn gammas(params: &Params) -> Sheet {
+    let x = params.initial_state();
+    Sheet {
+        title: format!(
+            "Score-life function for several γ · x = {} · {} · H {}",
+            fmt_state(&x),
+            cost_label(params),
+            params.horizon
+        ),
+        columns: 2,
+        panels: FIG5_GAMMAS
+            .iter()
+            .map(|&gamma| {
+                let p = Params {
+                    gamma,
+                    ..params.clone()
+                };
+                let mut panel = function_panel(&p, &x, "");
+                panel.title = format!("γ = {gamma}");
+                panel
+            })
+            .collect(),
+    }
+}
+
+fn step_panel(title: String, y_label: &str, series: Vec<Series>, steps: usize) -> Panel {
+    let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
+    Panel {
+        title,
+        x: Axis {
+            label: "step".into(),
+            bounds: [0.0, steps.max(1) as f64],
+        },
+        y: Axis {
+            label: y_label.into(),
+            bounds: y,
+        },
+        series,
+        heatmap: None,
+    }
+}
+
+/// Figs. 4 and 6: both controllers from the same initial state.
+pub(super) fn episodes(
+    params: &Params,
+    steps: usize,
+    progress: basin::Progress,
+) -> Result<Sheet, String> {
+    let [approx, exact] = basin::controllers(params);
+    let runs = [("approximate", approx.1), ("exact", exact.1)];
+    let mut taken = [0; 2];
+    let mut episodes: Vec<(&str, Episode)> = Vec::new();
+    for (i, (name, p)) in runs.iter().enumerate() {
+        let episode = p
+            .run_episode_observed(steps, |k| {
+                taken[i] = k;
+                progress(taken[0] + taken[1], 2 * steps);
+            })
+            .map_err(|e| e.to_string())?;
+        episodes.push((*name, episode));
+    }
+    let longest = episodes.iter().map(|(_, e)| e.steps()).max().unwrap_or(1);
+    // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
+    let reward = episodes
+        .iter()
+        .zip([Role::Poly, Role::Faber])
+        .map(|((name, e), role)| {
+            let points = (0..=e.steps()).map(|k| [k as f64, k as f64]).collect();
+            Series::new(
+                format!("{name} ({} steps)", e.steps()),
+                role,
+                Kind::Line,
+                points,
+            )
+        })
+        .collect();
+    let mut sheet_panels = vec![step_panel(
+        "cumulative reward".into(),
+        "reward",
+        reward,
+        longest,
+    )];
+    for (name, episode) in &episodes {
+        let states: Vec<State> = episode.states().copied().collect();
+        let col = |i: usize| {
+            states
+                .iter()
+                .enumerate()
+                .map(|(k, s)| [k as f64, s[i]])
+                .collect::<Vec<_>>()
+        };
+        sheet_panels.push(step_panel(
+            format!("{name} controller: x and θ"),
+            "state",
+            vec![
+                Series::new("x", Role::Position, Kind::Line, col(0)),
+                Series::new("θ", Role::Angle, Kind::Line, col(2)),
+            ],
+            episode.steps(),
+        ));
+    }
+    let x0 = params.initial_state();
+    Ok(Sheet {
+        title: format!(
+            "Both controllers from x0 = {} (seed {})",
+            fmt_state(&x0),
+            params.seed
+        ),
+        columns: 3,
+        panels: sheet_panels,
+    })
+}

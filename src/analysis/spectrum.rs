@@ -1,0 +1,116 @@
+//! The coefficient spectrum: how fast the Faber–Schauder coefficients shrink with the
+//! level, against the γ^j decay the theory predicts.
+
+use super::{Sheet, cost_label, fmt_state};
+use crate::engine::faber::Faber;
+use crate::engine::params::Params;
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
+use serde::Serialize;
+
+/// The coefficient spectrum of one expansion: per level j, max_i |alpha_ij|.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectrum {
+    pub levels: Vec<f64>,
+    /// gamma^j, scaled to meet the measured spectrum at level 0.
+    pub predicted: Vec<f64>,
+    /// log2(1/gamma): the Hölder exponent a gamma^j decay implies (meaningful for gamma > 1/2).
+    pub holder: f64,
+    /// The decay exponent fitted to the measured levels: max|alpha_j| ~ 2^(-fitted j).
+    pub fitted: f64,
+}
+
+impl Spectrum {
+    pub fn of(faber: &Faber, gamma: f64) -> Self {
+        let levels: Vec<f64> = faber
+            .levels
+            .iter()
+            .map(|l| l.iter().fold(0.0f64, |m, a| m.max(a.abs())))
+            .collect();
+        let first = levels.first().copied().unwrap_or(1.0);
+        let predicted = (0..levels.len())
+            .map(|j| first * gamma.powi(j as i32))
+            .collect();
+        let points: Vec<(f64, f64)> = levels
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| **v > 0.0)
+            .map(|(j, v)| (j as f64, v.log2()))
+            .collect();
+        let n = points.len() as f64;
+        let (mx, my) = points
+            .iter()
+            .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+        let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+            (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+        });
+        let fitted = if sxx > 0.0 { -sxy / sxx } else { f64::NAN };
+        Self {
+            levels,
+            predicted,
+            holder: (1.0 / gamma).log2(),
+            fitted,
+        }
+    }
+
+    pub fn panel(&self, gamma: f64) -> Panel {
+        let log = |v: &[f64]| -> Vec<[f64; 2]> {
+            v.iter()
+                .enumerate()
+                .filter(|(_, y)| **y > 0.0)
+                .map(|(j, y)| [j as f64, y.log10()])
+                .collect()
+        };
+        let series = vec![
+            Series::new(
+                "max |α_ij| at level j",
+                Role::Faber,
+                Kind::Line,
+                log(&self.levels),
+            ),
+            Series::new(
+                format!("γ^j (γ = {gamma})"),
+                Role::Reference,
+                Kind::Line,
+                log(&self.predicted),
+            ),
+        ];
+        let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
+        let holder = if gamma > 0.5 {
+            format!("Hölder exponent log2(1/γ) = {:.3}", self.holder)
+        } else {
+            "γ ≤ 1/2: Lipschitz-like decay".into()
+        };
+        Panel {
+            title: format!(
+                "coefficient spectrum · {holder} · fitted decay 2^(-{:.3} j)",
+                self.fitted
+            ),
+            x: Axis {
+                label: "level j".into(),
+                bounds: [0.0, self.levels.len().saturating_sub(1).max(1) as f64],
+            },
+            y: Axis {
+                label: "log10 max |α_ij|".into(),
+                bounds: y,
+            },
+            series,
+            heatmap: None,
+        }
+    }
+}
+
+/// The `spectrum` figure: the spectrum of the initial state's function.
+pub(super) fn sheet(params: &Params) -> Sheet {
+    let x = params.initial_state();
+    let faber = Faber::from_nodes(params.base(), &params.model().node_values(&x, params.order));
+    Sheet {
+        title: format!(
+            "Faber–Schauder coefficient spectrum · x = {} · {} · γ {}",
+            fmt_state(&x),
+            cost_label(params),
+            params.gamma
+        ),
+        columns: 1,
+        panels: vec![Spectrum::of(&faber, params.gamma).panel(params.gamma)],
+    }
+}
