@@ -5,7 +5,7 @@
 
 use clap::Parser;
 use scorelife::analysis::basin::Basin;
-use scorelife::command::cli::Cli;
+use scorelife::command::cli::{Cli, flag_error};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -14,7 +14,7 @@ fn main() -> Result<(), String> {
         .chain(["--figure".into(), "basin".into()])
         .chain(std::env::args().skip(1));
     let cli = Cli::try_parse_from(args).map_err(|e| e.to_string())?;
-    let params = cli.params().map_err(|e| e.to_string())?;
+    let params = cli.params().map_err(|e| flag_error(&e))?;
     let grid = cli.basin_grid(&params)?;
     let start = Instant::now();
     let map = Basin::compute(

@@ -4,13 +4,15 @@
 
 use clap::Parser;
 use rayon::prelude::*;
-use scorelife::command::cli::Cli;
+use scorelife::command::cli::{Cli, flag_error};
 use scorelife::engine::params::Params;
 use std::time::Instant;
 
 fn main() {
     let cli = Cli::parse();
-    let base = cli.params().unwrap_or_else(|e| panic!("{e}"));
+    let base = cli
+        .params()
+        .unwrap_or_else(|e| panic!("{}", flag_error(&e)));
     let start = Instant::now();
     let lengths: Vec<usize> = (0..20u64)
         .into_par_iter()

@@ -226,6 +226,44 @@ fn bad_input_is_one_clear_line_and_exit_status_2() {
     }
 }
 
+/// The engine's errors name the parameter and what it allows, in no front end's syntax; the
+/// command line puts its flag in front (the messages above).
+#[test]
+fn parameter_errors_name_the_parameter_and_the_command_line_adds_the_flag() {
+    use scorelife::command::cli::flag_error;
+    use scorelife::engine::params::{ParamError, Params};
+    let error = Params {
+        order: 4,
+        replan: 5,
+        ..Params::default()
+    }
+    .validate()
+    .unwrap_err();
+    assert_eq!(
+        error,
+        ParamError::Replan {
+            replan: 5,
+            order: 4
+        }
+    );
+    assert_eq!(
+        error.to_string(),
+        "replan 5: expected an integer in 1..=4 (at most the order)"
+    );
+    assert_eq!(
+        flag_error(&error),
+        "--replan 5: expected an integer in 1..=4 (at most the order)"
+    );
+    let error = Params {
+        gamma: 1.0,
+        ..Params::default()
+    }
+    .validate()
+    .unwrap_err();
+    assert_eq!((error.parameter(), error.value()), ("gamma", "1".into()));
+    assert!(!error.to_string().contains("--"), "{error}");
+}
+
 #[test]
 fn a_failed_json_write_leaves_no_file_and_keeps_an_old_one() {
     let dir = tempfile::tempdir().unwrap();

@@ -529,8 +529,8 @@ fn preset_orders_follow_the_number_of_actions() {
         ..four.clone()
     };
     let error = too_fine.validate().expect_err("4^13 > 2^24");
-    assert_eq!(error.flag, "order");
-    assert_eq!(error.value, "13");
+    assert_eq!(error.parameter(), "order");
+    assert_eq!(error.value(), "13");
     assert!(error.to_string().contains("1..=12"), "{error}");
     assert!(Params { order: 12, ..four }.validate().is_ok());
     // two actions keep today's parameters exactly

@@ -63,22 +63,96 @@ pub struct Params {
     pub seed: u64,
 }
 
-/// A parameter outside what it allows: which flag, its value, what is allowed.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("--{flag} {value}: expected {allowed}")]
-pub struct ParamError {
-    pub flag: &'static str,
-    pub value: String,
-    pub allowed: String,
+/// A parameter outside what it allows. Each variant names the parameter (as [`Params`]
+/// names its field) and carries the bad value; [`ParamError::allowed`] says what is allowed.
+/// Displayed as `NAME VALUE: expected ALLOWED`; front ends phrase it their own way (the
+/// command line puts its flag in front).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    Gamma(f64),
+    /// An order outside 1..=max, the largest with actions^order <= 2^MAX_NODES_LOG2 nodes.
+    Order {
+        order: u32,
+        max: u32,
+        actions: u8,
+    },
+    Horizon(usize),
+    Degree(usize),
+    /// Samples no more than the degree.
+    Samples {
+        samples: usize,
+        degree: usize,
+    },
+    /// A replan outside 1..=order.
+    Replan {
+        replan: usize,
+        order: u32,
+    },
+    /// A weight of `q` that is negative or not finite.
+    Q(f64),
+    /// A coordinate of the initial state that is not finite.
+    State(f64),
 }
 
 impl ParamError {
-    pub fn new(flag: &'static str, value: impl fmt::Display, allowed: impl Into<String>) -> Self {
-        Self {
-            flag,
-            value: value.to_string(),
-            allowed: allowed.into(),
+    /// The parameter's name (its field in [`Params`]).
+    pub fn parameter(&self) -> &'static str {
+        match self {
+            ParamError::Gamma(_) => "gamma",
+            ParamError::Order { .. } => "order",
+            ParamError::Horizon(_) => "horizon",
+            ParamError::Degree(_) => "degree",
+            ParamError::Samples { .. } => "samples",
+            ParamError::Replan { .. } => "replan",
+            ParamError::Q(_) => "q",
+            ParamError::State(_) => "state",
         }
+    }
+
+    /// The bad value, as written.
+    pub fn value(&self) -> String {
+        match self {
+            ParamError::Gamma(v) | ParamError::Q(v) | ParamError::State(v) => v.to_string(),
+            ParamError::Order { order, .. } => order.to_string(),
+            ParamError::Horizon(v) | ParamError::Degree(v) => v.to_string(),
+            ParamError::Samples { samples, .. } => samples.to_string(),
+            ParamError::Replan { replan, .. } => replan.to_string(),
+        }
+    }
+
+    /// What the parameter allows.
+    pub fn allowed(&self) -> String {
+        match self {
+            ParamError::Gamma(_) => GAMMA_RANGE.into(),
+            ParamError::Order {
+                max, actions: 2, ..
+            } => format!("an integer in 1..={max}"),
+            ParamError::Order { max, actions, .. } => format!(
+                "an integer in 1..={max} ({actions}^order <= 2^{MAX_NODES_LOG2} nodes for {actions} actions)"
+            ),
+            ParamError::Horizon(_) => format!("an integer in 1..={MAX_HORIZON}"),
+            ParamError::Degree(_) => format!("an integer in 0..={MAX_DEGREE}"),
+            ParamError::Samples { degree, .. } => {
+                format!("more samples than the degree ({degree}), so the fit is determined")
+            }
+            ParamError::Replan { order, .. } => {
+                format!("an integer in 1..={order} (at most the order)")
+            }
+            ParamError::Q(_) => "four finite non-negative weights a,b,c,d".into(),
+            ParamError::State(_) => "four finite numbers x,xd,th,thd".into(),
+        }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} {}: expected {}",
+            self.parameter(),
+            self.value(),
+            self.allowed()
+        )
     }
 }
 
@@ -229,67 +303,41 @@ impl Params {
     /// Every constraint on the parameters, the first violated one reported.
     pub fn validate(&self) -> Result<(), ParamError> {
         if !(self.gamma > 0.0 && self.gamma < 1.0) {
-            return Err(ParamError::new("gamma", self.gamma, GAMMA_RANGE));
+            return Err(ParamError::Gamma(self.gamma));
         }
         let max_order = self.max_order();
         if !(1..=max_order).contains(&self.order) {
-            let allowed = if self.base() == 2 {
-                format!("an integer in 1..={MAX_ORDER}")
-            } else {
-                format!(
-                    "an integer in 1..={max_order} ({}^order <= 2^{MAX_NODES_LOG2} nodes for {} actions)",
-                    self.base(),
-                    self.base()
-                )
-            };
-            return Err(ParamError::new("order", self.order, allowed));
+            return Err(ParamError::Order {
+                order: self.order,
+                max: max_order,
+                actions: self.base(),
+            });
         }
         if !(1..=MAX_HORIZON).contains(&self.horizon) {
-            return Err(ParamError::new(
-                "horizon",
-                self.horizon,
-                format!("an integer in 1..={MAX_HORIZON}"),
-            ));
+            return Err(ParamError::Horizon(self.horizon));
         }
         if self.degree > MAX_DEGREE {
-            return Err(ParamError::new(
-                "degree",
-                self.degree,
-                format!("an integer in 0..={MAX_DEGREE}"),
-            ));
+            return Err(ParamError::Degree(self.degree));
         }
         if self.samples <= self.degree {
-            return Err(ParamError::new(
-                "samples",
-                self.samples,
-                format!(
-                    "more samples than the degree ({}), so the fit is determined",
-                    self.degree
-                ),
-            ));
+            return Err(ParamError::Samples {
+                samples: self.samples,
+                degree: self.degree,
+            });
         }
         if !(1..=self.order as usize).contains(&self.replan) {
-            return Err(ParamError::new(
-                "replan",
-                self.replan,
-                format!("an integer in 1..={} (at most the order)", self.order),
-            ));
+            return Err(ParamError::Replan {
+                replan: self.replan,
+                order: self.order,
+            });
         }
-        if let Some(bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
-            return Err(ParamError::new(
-                "q",
-                bad,
-                "four finite non-negative weights a,b,c,d",
-            ));
+        if let Some(&bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
+            return Err(ParamError::Q(bad));
         }
         if let Some(state) = self.state
-            && let Some(bad) = state.iter().find(|v| !v.is_finite())
+            && let Some(&bad) = state.iter().find(|v| !v.is_finite())
         {
-            return Err(ParamError::new(
-                "state",
-                bad,
-                "four finite numbers x,xd,th,thd",
-            ));
+            return Err(ParamError::State(bad));
         }
         Ok(())
     }

@@ -146,7 +146,7 @@ impl Cli {
     /// What this command line asks for, with the parameters validated and every flag that
     /// needs another beside it checked (in this order, so the first problem is the one named).
     pub fn mode(self) -> Result<Mode, String> {
-        let params = self.params().map_err(|e| e.to_string())?;
+        let params = self.params().map_err(|e| flag_error(&e))?;
         // every flag given is checked, whether or not the mode uses it
         if let Some(theme) = &self.theme {
             Theme::load(theme)?;
@@ -338,6 +338,17 @@ impl Cli {
         }
         Ok(grid)
     }
+}
+
+/// A parameter error as the command line reports it: the flag (every parameter's flag bears
+/// its name), the value and what is allowed.
+pub fn flag_error(error: &ParamError) -> String {
+    format!(
+        "--{} {}: expected {}",
+        error.parameter(),
+        error.value(),
+        error.allowed()
+    )
 }
 
 /// clap's error as one line: the flag, the value and what is allowed.

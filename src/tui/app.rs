@@ -7,6 +7,7 @@
 use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::command::cli::flag_error;
 use crate::engine::control::{Controller, Decision, Optimizer};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -1039,7 +1040,8 @@ impl App {
             }
         };
         if let Err(e) = next.validate() {
-            self.complain(format!("{} not changed: {e}", param.name()));
+            // named as its flag, as the command line would say it
+            self.complain(format!("{} not changed: {}", param.name(), flag_error(&e)));
             return;
         }
         if next == self.params {
