@@ -80,10 +80,18 @@ fn short(value: f64) -> String {
     }
 }
 
+/// Work of minutes or gigabytes says so on stderr before it starts.
+fn say_if_heavy(params: &Params, steps: usize) {
+    if let Some(note) = crate::command::guard::note(params, steps) {
+        eprintln!("{note}");
+    }
+}
+
 /// `--json`: every target is checked before the computation starts.
 pub fn json(options: &JsonOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
+    say_if_heavy(&options.params, options.steps);
     let (episode, curve) = run_episode(&options.params, options.steps)?;
     check_finite(&options.params, &episode, &curve)?;
     write_json(&target, &options.params, options.steps, &episode, &curve)
@@ -184,6 +192,7 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         .as_deref()
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
+    say_if_heavy(params, options.steps);
     let (episode, curve) = run_episode(params, options.steps)?;
     if json.is_some() {
         check_finite(params, &episode, &curve)?;

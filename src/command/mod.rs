@@ -2,6 +2,7 @@
 //! write.
 
 pub mod cli;
+pub mod guard;
 pub mod headless;
 pub mod mode;
 pub mod output;

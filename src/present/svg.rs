@@ -440,7 +440,14 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
             }
             Kind::Line => {
                 let stroke = ShapeStyle::from(color).stroke_width(line_width(series, style));
-                chart.draw_series(LineSeries::new(points, stroke))?;
+                // no more points than the pixels can show (an order-24 curve has 16 million):
+                // per pixel column its first, lowest, highest and last, as on the screen
+                let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
+                let thinned = figure::envelope(&series.points, panel.x.bounds, columns);
+                chart.draw_series(LineSeries::new(
+                    thinned.iter().map(|p| (p[0], p[1])),
+                    stroke,
+                ))?;
             }
             Kind::Scatter => {
                 let radius = style.tx(2.6) as u32;

@@ -57,6 +57,8 @@ impl Color {
         let text = text.trim();
         if let Some(hex) = text.strip_prefix('#')
             && hex.len() == 6
+            // from_str_radix takes a leading sign: "#+fffff" is no colour
+            && hex.bytes().all(|b| b.is_ascii_hexdigit())
             && let Ok(value) = u32::from_str_radix(hex, 16)
         {
             return Ok(Color::Rgb(
@@ -227,6 +229,10 @@ impl Theme {
         toml::from_str(text).map_err(|e: toml::de::Error| {
             let message = e.message().to_string();
             match e.span() {
+                // a missing key has no line of its own: the span is the whole table
+                Some(span) if message.starts_with("missing field") && span.start == 0 => {
+                    format!("theme {file}: {message}")
+                }
                 Some(span) => {
                     let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
                     let source = text.lines().nth(line - 1).unwrap_or_default();

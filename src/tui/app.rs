@@ -539,6 +539,21 @@ impl App {
     }
 
     fn request_curve(&mut self) {
+        let estimate = crate::command::guard::Estimate::curve(&self.params);
+        if estimate.is_heavy() {
+            // said before it starts, after what was just changed ("order 24")
+            let before = match &self.status {
+                Status {
+                    text,
+                    is_error: false,
+                } if !text.is_empty() => format!("{text}: "),
+                _ => String::new(),
+            };
+            self.say(format!(
+                "{before}this curve needs {}; any change stops it",
+                estimate.describe()
+            ));
+        }
         let params = Box::new(self.params.clone());
         let state = self.episode.state;
         self.send(Kind::Curve, |generation| Job::Curve {

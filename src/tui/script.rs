@@ -111,10 +111,23 @@ fn command(text: &str) -> Result<Command, String> {
     key(text).map(Command::Key).ok_or_else(|| EXPECTED.into())
 }
 
+/// The longest bad line an error shows whole.
+const SHOWN_CHARS: usize = 60;
+
+/// A bad line as an error shows it: the first [`SHOWN_CHARS`] characters and "…".
+fn shortened(line: &str) -> String {
+    match line.char_indices().nth(SHOWN_CHARS) {
+        Some((at, _)) => format!("{}…", &line[..at]),
+        None => line.to_string(),
+    }
+}
+
 /// Parses a script; `name` (the file as given) starts the error:
 /// `--script NAME: line N: "TEXT": expected ...`.
 pub fn parse(name: &str, text: &str) -> Result<Script, String> {
     let mut script = Script::default();
+    // an editor's byte-order mark is not a command
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (i, raw) in text.lines().enumerate() {
         let number = i + 1;
         let line = raw.trim();
@@ -126,8 +139,12 @@ pub fn parse(name: &str, text: &str) -> Result<Script, String> {
             Some(at) => line[..at].trim_end(),
             None => line,
         };
-        let command = command(line)
-            .map_err(|reason| format!("--script {name}: line {number}: {line:?}: {reason}"))?;
+        let command = command(line).map_err(|reason| {
+            format!(
+                "--script {name}: line {number}: {:?}: {reason}",
+                shortened(line)
+            )
+        })?;
         script.commands.push((number, command));
     }
     Ok(script)

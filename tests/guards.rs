@@ -1,0 +1,153 @@
+//! Resource guards and small robustness items: heavy work says so before it starts (on
+//! stderr, and on the explorer's status line), SVG exports hold no more points than their
+//! pixels show, theme and script errors point at the right place.
+
+use assert_cmd::Command;
+use scorelife::engine::params::Preset;
+use scorelife::present::theme::{Color, Theme};
+use scorelife::tui::script;
+use scorelife::tui::{Action, App, Options};
+
+fn bin() -> Command {
+    Command::cargo_bin("scorelife-tui").expect("binary")
+}
+
+#[test]
+fn heavy_headless_work_says_so_before_it_starts() {
+    // half a day of work: the note comes first, and the bad folder stops it before any
+    let out = bin()
+        .args(["--order", "24", "--horizon", "100000"])
+        .args(["--json", "/proc/scorelife.json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("cannot write in folder /proc"), "{stderr}");
+
+    // the note itself, before days of work (stopped after a moment; nothing is written)
+    let dir = tempfile::tempdir().unwrap();
+    let out = bin()
+        .args([
+            "--preset",
+            "exact-paper",
+            "--order",
+            "22",
+            "--horizon",
+            "100000",
+        ])
+        .arg("--json")
+        .arg(dir.path().join("out.json"))
+        .timeout(std::time::Duration::from_secs(3))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        stderr.starts_with("note: this run needs about 4.2e11 rollout steps (about "),
+        "{stderr}"
+    );
+    assert!(std::fs::read_dir(dir.path()).unwrap().next().is_none());
+
+    // light work is quiet
+    let out = bin()
+        .args(["--order", "3", "--samples", "10", "--json", "-"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert_eq!(String::from_utf8(out.stderr).unwrap(), "");
+}
+
+#[test]
+fn heavy_explorer_work_is_named_on_the_status_line() {
+    let mut params = Preset::ExactPaper.params();
+    params.order = 19;
+    params.horizon = 100_000;
+    let options = Options {
+        deterministic: true,
+        no_color: false,
+    };
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), options);
+    app.update(Action::OrderUp);
+    let status = &app.status().text;
+    assert!(
+        status.starts_with("order 20")
+            && status.contains(": this curve needs about 1.0e11 rollout steps (about "),
+        "{status}"
+    );
+    // the app is dropped here: the curve stops, nothing waits for it
+}
+
+#[test]
+fn an_exported_order_16_curve_is_thinned_to_its_pixels() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("f.svg");
+    bin()
+        .args([
+            "--preset",
+            "exact-paper",
+            "--order",
+            "16",
+            "--horizon",
+            "20",
+        ])
+        .args(["--width", "800", "--height", "600", "--export"])
+        .arg(&path)
+        .assert()
+        .success();
+    let svg = std::fs::read_to_string(&path).unwrap();
+    // 65537 nodes; the plot is under 800 pixels wide: at most 4 points a column
+    let longest = svg
+        .split("<polyline")
+        .skip(1)
+        .map(|line| {
+            let points = line.split("points=\"").nth(1).unwrap_or_default();
+            points
+                .split('"')
+                .next()
+                .unwrap_or_default()
+                .split(' ')
+                .count()
+        })
+        .max()
+        .unwrap_or(0);
+    assert!(
+        (800..=4 * 800).contains(&longest),
+        "longest line has {longest} points"
+    );
+    assert!(svg.len() < 2_000_000, "{} bytes", svg.len());
+}
+
+#[test]
+fn a_colour_is_six_hex_digits() {
+    assert!(Color::parse("#ffffff").is_ok());
+    for bad in ["#+fffff", "#-fffff", "#fffff", "#fffffff", "# fffff"] {
+        assert!(Color::parse(bad).is_err(), "{bad}");
+    }
+}
+
+#[test]
+fn a_missing_theme_key_is_named_without_a_wrong_line() {
+    let full = std::fs::read_to_string("themes/default.toml").unwrap();
+    let text: String = full
+        .lines()
+        .filter(|line| !line.starts_with("cursor ="))
+        .map(|line| format!("{line}\n"))
+        .collect();
+    let error = Theme::parse("t.toml", &text).unwrap_err();
+    assert!(error.contains("missing field `cursor`"), "{error}");
+    assert!(!error.contains("line 1"), "{error}");
+}
+
+#[test]
+fn a_script_may_start_with_a_byte_order_mark() {
+    let parsed = script::parse("s.keys", "\u{feff}space\nwait\n").unwrap();
+    assert_eq!(parsed.commands.len(), 2);
+}
+
+#[test]
+fn a_long_bad_script_line_is_cut_in_the_error() {
+    let line = "x".repeat(10_000_000);
+    let error = script::parse("s.keys", &line).unwrap_err();
+    assert!(error.len() < 400, "{} bytes", error.len());
+    assert!(error.contains("line 1") && error.contains('…'), "{error}");
+}
