@@ -22,8 +22,9 @@ fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("json")
 }
 
+/// The schema of docs/design.md §10.
 #[test]
-fn json_has_every_section_of_design_section_3() {
+fn json_has_every_section_of_the_documented_schema() {
     let doc = json(&["--order", "4", "--samples", "20", "--steps", "3"]);
     for key in [
         "params",

@@ -1,4 +1,4 @@
-//! The paper's Theorems 1 and 2 for the Score-life function as docs/design.md defines it,
+//! The paper's Theorems 1 and 2 for the Score-life function as docs/design.md §3 defines it,
 //! on random states, life values, discounts, horizons, both stage costs and action sets of
 //! M = 2, 3 and 4 cart forces.
 

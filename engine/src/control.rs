@@ -1,4 +1,6 @@
 //! The paper's two controllers. Each decision carries its diagnostics for the screen.
+//!
+//! Both controllers as decided: docs/design.md §6.
 
 use crate::faber::{Faber, Minimum};
 use crate::life::Life;

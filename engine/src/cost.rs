@@ -1,4 +1,6 @@
 //! Stage costs g(x_k, u_k); both depend on the action through x_{k+1} = f(x_k, u_k).
+//!
+//! The two costs as decided: docs/design.md §2.
 
 use serde::{Deserialize, Serialize};
 

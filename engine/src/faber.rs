@@ -5,6 +5,8 @@
 //! M^-(j+1) that are not on the grid M^-j, each with a hat of height 1 and half-width
 //! M^-(j+1). It is evaluated level by level (at most two non-zero hats a level, O(n) per
 //! point) and its global minimum sits at a node. For M = 2 these are the paper's e_ij.
+//!
+//! The coefficients, the O(order) evaluation and both optimizers: docs/design.md §4 and §5.
 
 use crate::rng::{Pcg64, uniform01};
 use serde::Serialize;

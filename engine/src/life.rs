@@ -5,6 +5,8 @@
 //! prefix is packed into 64-bit words, most significant digit first, 1 bit a digit for
 //! M = 2, 2 bits for M = 3 and 4, 4 bits up to M = 16; the packing is private, so it can
 //! change without touching any caller.
+//!
+//! What a life value is, and how its digits are drawn: docs/design.md §1 and §11.
 
 use crate::rng::Pcg64;
 use num_bigint::BigUint;

@@ -2,6 +2,8 @@
 //!
 //! The fit is solved in the Legendre basis on t = 2l - 1 (well conditioned up to degree 12;
 //! the monomials on [0, 1] are not) with nalgebra's SVD, then also reported in the power basis.
+//!
+//! The fit and its minimum as decided: docs/design.md §7.
 
 use crate::faber::Minimum;
 use nalgebra::{DMatrix, DVector};

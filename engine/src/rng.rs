@@ -5,6 +5,8 @@
 //! is what makes `--seed s` mean the same state here as there. The generator core is
 //! `rand_pcg::Pcg64` (XSL-RR 128/64, the same permutation and seeding as numpy's);
 //! only numpy's seed hashing (`SeedSequence`) is written out here.
+//!
+//! Which stream each purpose draws from: docs/design.md §8.
 
 use rand_core::Rng;
 pub use rand_pcg::Pcg64;

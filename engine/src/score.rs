@@ -1,5 +1,7 @@
 //! The Score-life function S(l, x) = sum_{k<H} gamma^k g(x_k, u_k), one rollout per life value,
 //! and its batch evaluation over many life values on rayon.
+//!
+//! The definition and Theorems 1 and 2: docs/design.md §3.
 
 use crate::cost::Cost;
 use crate::life::Life;

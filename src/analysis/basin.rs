@@ -5,6 +5,8 @@
 //!
 //! A cell is exactly the episode `--state <cell> --seed S --steps K` runs (the same fresh
 //! controller and random streams), so any cell can be checked on its own.
+//!
+//! What a basin map is, and its JSON: docs/design.md §13.
 
 use crate::analysis::{Sheet, exact_counterpart};
 use crate::engine::params::{ControllerKind, Params};

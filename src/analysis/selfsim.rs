@@ -1,5 +1,7 @@
 //! Theorem 2 (self-similarity): after N steps, S(., x_N) is the window [φ_N, φ_N + 2^-N]
 //! of S(., x_0), shifted by ψ_N and scaled by γ^N.
+//!
+//! The theorem as stated for this program: docs/design.md §3.
 
 use super::{Sheet, cost_label, fmt_state, node_line, panel};
 use crate::engine::episode::Episode;

@@ -1,5 +1,7 @@
 //! The coefficient spectrum: how fast the Faber–Schauder coefficients shrink with the
 //! level, against the γ^j decay the theory predicts.
+//!
+//! The expansion and its coefficients: docs/design.md §4.
 
 use super::{Sheet, cost_label, fmt_state};
 use crate::engine::faber::Faber;

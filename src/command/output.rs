@@ -12,6 +12,8 @@
 //!
 //! Writers stream through a `&mut dyn Write`, so a large document is never held whole in
 //! memory. Temporary files are removed on every way out, a fatal signal included.
+//!
+//! docs/design.md §12 sums these rules up.
 
 use std::fs::{self, File, OpenOptions, Permissions};
 use std::io::{self, BufWriter, Write};

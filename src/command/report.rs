@@ -1,4 +1,4 @@
-//! The `--json` document (its schema is in docs/design.md), streamed straight into the
+//! The `--json` document (its schema is docs/design.md §10), streamed straight into the
 //! output: at order 24 the nodes and coefficients alone are hundreds of megabytes, so no
 //! `String` or `serde_json::Value` of the whole document is ever built.
 

@@ -1,5 +1,7 @@
 //! gymnasium's CartPole-v1, operation for operation, so that every f64 agrees bit for bit;
 //! its action set is a list of cart forces (gymnasium's own is -10 N, +10 N).
+//!
+//! The constants and rules: docs/design.md §9.
 
 use crate::life::MAX_BASE;
 use crate::rng::{numpy_pcg64, uniform};
