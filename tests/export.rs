@@ -106,6 +106,17 @@ fn filled(doc: &roxmltree::Document, tag: &str, color: &str) -> usize {
         .count()
 }
 
+/// The document positions of the hollow circles stroked in a colour.
+fn rings(doc: &roxmltree::Document, color: &str) -> Vec<usize> {
+    doc.descendants()
+        .enumerate()
+        .filter(|(_, n)| {
+            n.has_tag_name("circle") && attr_is(n, "stroke", color) && attr_is(n, "fill", "none")
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
 fn fontdb() -> usvg::fontdb::Database {
     let mut db = usvg::fontdb::Database::new();
     for file in ["DejaVuSans.ttf", "DejaVuSans-Bold.ttf"] {
@@ -193,11 +204,27 @@ fn figure_has_every_series_legend_and_the_parameters_in_its_title() {
         poly.contains(&201),
         "polynomial drawn at 201 points: {poly:?}"
     );
-    let samples = filled(&doc, "circle", &hex(theme.samples.rgb()));
+    // the samples are rings (hollow, so the line over them stays visible), drawn before
+    // the line they lie on
+    let samples = rings(&doc, &hex(theme.samples.rgb()));
     assert!(
-        samples >= 80,
-        "80 Monte-Carlo samples, got {samples} circles"
+        samples.len() >= 80,
+        "80 Monte-Carlo samples, got {} rings",
+        samples.len()
     );
+    let line = doc
+        .descendants()
+        .position(|n| {
+            n.has_tag_name("polyline")
+                && attr_is(&n, "stroke", &hex(theme.faber.rgb()))
+                && n.attribute("points")
+                    .unwrap_or_default()
+                    .split_whitespace()
+                    .count()
+                    == 65
+        })
+        .expect("the Faber–Schauder line");
+    assert!(samples.iter().all(|&i| i < line), "samples under the line");
     assert!(
         filled(&doc, "circle", &hex(theme.exact_min.rgb())) >= 1,
         "exact min marker"

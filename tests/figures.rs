@@ -1,11 +1,15 @@
-//! Every figure of `--figure NAME`: it builds, renders to valid SVG with its series, and the
-//! two new views report what they claim (Theorem 2 holds; the spectrum decays like gamma^j).
+//! Every figure of `--figure NAME`: it builds, renders to valid SVG with its series, can be
+//! printed (series told apart by hue and dash, points under lines, dark ticks, readable
+//! text at small sizes), and the two new views report what they claim (Theorem 2 holds;
+//! the spectrum decays like gamma^j).
 
 use assert_cmd::Command;
+use resvg::usvg;
 use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::engine::params::Params;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
+use std::collections::HashSet;
 
 /// The figure's own defaults at a small order, so each test takes a moment.
 fn quick(name: FigureName) -> Params {
@@ -50,9 +54,12 @@ fn every_figure_renders_with_its_series() {
         (
             "episodes",
             &[
-                "cumulative reward",
-                "approximate controller: x and θ",
-                "exact controller: x and θ",
+                "approximate controller: cumulative reward",
+                "exact controller: cumulative reward",
+                "approximate controller: cart position x",
+                "exact controller: pole angle θ",
+                "x (m)",
+                "θ (°)",
             ],
         ),
         ("quadratic", &["Faber–Schauder", "poly deg 2", "samples"]),
@@ -172,4 +179,258 @@ fn figure_flag_needs_export_and_a_known_name() {
         texts(&svg).join(" ").contains("γ^j (γ = 0.8)"),
         "the override reached the figure"
     );
+}
+
+fn light() -> Theme {
+    Theme::builtin("light").expect("light theme")
+}
+
+fn sheet_svg(name: FigureName, width: u32, height: u32) -> String {
+    let steps = name.default_steps().min(60);
+    let sheet = analysis::build(name, &quick(name), steps).expect("figure builds");
+    svg::render_sheet(&sheet, &light(), width, height).expect("renders")
+}
+
+/// (stroke, dash array) of the polylines with more than `min_points` points: the drawn
+/// series, not their two-point legend swatches.
+fn lines(doc: &roxmltree::Document, min_points: usize) -> Vec<(String, Option<String>)> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .filter(|n| {
+            n.attribute("points")
+                .unwrap_or_default()
+                .split_whitespace()
+                .count()
+                > min_points
+        })
+        .map(|n| {
+            (
+                n.attribute("stroke").unwrap_or_default().to_lowercase(),
+                n.attribute("stroke-dasharray").map(str::to_string),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn partial_sums_differ_in_hue_and_dash() {
+    let svg = sheet_svg(FigureName::Faber, 1200, 900);
+    let doc = roxmltree::Document::parse(&svg).expect("xml");
+    // orders 1, 2, 4, 6 and 7: 3, 5, 17, 65 and 129 points
+    let lines = lines(&doc, 2);
+    assert_eq!(lines.len(), 5, "{lines:?}");
+    let hues: HashSet<&String> = lines.iter().map(|(c, _)| c).collect();
+    assert_eq!(hues.len(), 5, "one hue per partial sum: {lines:?}");
+    let dashes: HashSet<&Option<String>> = lines.iter().map(|(_, d)| d).collect();
+    assert_eq!(dashes.len(), 5, "one dash per partial sum: {lines:?}");
+    // the full expansion (the last, finest line) is solid, the partial sums dashed
+    assert_eq!(lines[4].1, None);
+    assert!(lines[..4].iter().all(|(_, d)| d.is_some()));
+    // and the legend shows the same dashes
+    let swatches: HashSet<Option<String>> = doc
+        .descendants()
+        .filter(|n| {
+            n.has_tag_name("polyline")
+                && n.attribute("points")
+                    .unwrap_or_default()
+                    .split_whitespace()
+                    .count()
+                    == 2
+        })
+        .map(|n| n.attribute("stroke-dasharray").map(str::to_string))
+        .collect();
+    for (_, dash) in &lines {
+        assert!(swatches.contains(dash), "legend swatch for {dash:?}");
+    }
+}
+
+#[test]
+fn rescaled_points_are_rings_under_the_line() {
+    let svg = sheet_svg(FigureName::Selfsim, 1200, 900);
+    let doc = roxmltree::Document::parse(&svg).expect("xml");
+    let (r, g, b) = light().reference.rgb();
+    let reference = format!("#{r:02x}{g:02x}{b:02x}");
+    let nodes: Vec<roxmltree::Node> = doc.descendants().collect();
+    let rings: Vec<usize> = (0..nodes.len())
+        .filter(|&i| {
+            let n = nodes[i];
+            n.has_tag_name("circle")
+                && n.attribute("stroke")
+                    .is_some_and(|c| c.eq_ignore_ascii_case(&reference))
+        })
+        .collect();
+    assert!(rings.len() >= 129, "one ring per node: {}", rings.len());
+    assert!(
+        rings
+            .iter()
+            .all(|&i| nodes[i].attribute("fill") == Some("none")),
+        "hollow"
+    );
+    // the direct function's line (129 points) comes after them, so it is drawn over them
+    let line = (0..nodes.len())
+        .rev()
+        .find(|&i| {
+            nodes[i].has_tag_name("polyline")
+                && nodes[i]
+                    .attribute("points")
+                    .unwrap_or_default()
+                    .split_whitespace()
+                    .count()
+                    == 129
+        })
+        .expect("the direct line");
+    assert!(rings.iter().all(|&i| i < line), "rings under the line");
+}
+
+/// The relative luminance of a `#rrggbb` colour.
+fn luminance(hex: &str) -> f64 {
+    let v = u32::from_str_radix(hex.trim_start_matches('#'), 16).expect("hex colour");
+    let [r, g, b] = [16, 8, 0].map(|s| f64::from((v >> s) & 0xff) / 255.0);
+    0.2126 * r + 0.7152 * g + 0.0722 * b
+}
+
+#[test]
+fn tick_labels_are_dark_enough_to_print() {
+    let theme = light();
+    let (r, g, b) = theme.muted.rgb();
+    let muted = luminance(&format!("#{r:02x}{g:02x}{b:02x}"));
+    let svg = sheet_svg(FigureName::Poly, 1200, 900);
+    let doc = roxmltree::Document::parse(&svg).expect("xml");
+    let ticks: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter(|n| n.text().is_some_and(|t| t.trim().parse::<f64>().is_ok()))
+        .collect();
+    assert!(ticks.len() >= 10, "{} tick labels", ticks.len());
+    for tick in ticks {
+        let fill = tick.attribute("fill").expect("a fill");
+        assert!(
+            luminance(fill) < muted * 0.6,
+            "tick {:?} in {fill}, not much darker than the muted colour",
+            tick.text()
+        );
+    }
+}
+
+fn fontdb() -> usvg::fontdb::Database {
+    let mut db = usvg::fontdb::Database::new();
+    for file in ["DejaVuSans.ttf", "DejaVuSans-Bold.ttf"] {
+        let path = std::path::Path::new("/usr/share/fonts/truetype/dejavu").join(file);
+        if let Ok(data) = std::fs::read(path) {
+            db.load_font_data(data);
+        }
+    }
+    db.set_sans_serif_family("DejaVu Sans");
+    db
+}
+
+/// Every text of a rendered SVG with its inked bounds (x0, y0, x1, y1).
+fn text_boxes(svg: &str) -> Vec<(String, [f32; 4])> {
+    let options = usvg::Options {
+        fontdb: std::sync::Arc::new(fontdb()),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &options).expect("usvg parses");
+    let mut out = Vec::new();
+    fn walk(group: &usvg::Group, out: &mut Vec<(String, [f32; 4])>) {
+        for node in group.children() {
+            match node {
+                usvg::Node::Group(g) => walk(g, out),
+                usvg::Node::Text(t) => {
+                    let text: String = t.chunks().iter().map(|c| c.text()).collect();
+                    // the glyphs' bounds, through the text's own transform (rotation)
+                    let local = t.flattened().bounding_box();
+                    let b = local.transform(t.abs_transform()).unwrap_or(local);
+                    out.push((text, [b.left(), b.top(), b.right(), b.bottom()]));
+                }
+                _ => {}
+            }
+        }
+    }
+    walk(tree.root(), &mut out);
+    out
+}
+
+#[test]
+fn small_figures_keep_readable_text_that_does_not_collide() {
+    if fontdb().is_empty() {
+        // no fonts to measure text with (the DejaVu package is missing)
+        return;
+    }
+    let (width, height) = (500, 350);
+    for (name, figure) in FIGURES {
+        let svg = sheet_svg(figure, width, height);
+        let doc = roxmltree::Document::parse(&svg).expect("xml");
+        for text in doc.descendants().filter(|n| n.has_tag_name("text")) {
+            let size: f64 = text
+                .attribute("font-size")
+                .and_then(|v| v.parse().ok())
+                .expect("a font size");
+            assert!(size >= 9.5, "{name}: {:?} at {size} px", text.text());
+        }
+        let boxes = text_boxes(&svg);
+        assert!(!boxes.is_empty());
+        for (text, [x0, y0, x1, y1]) in &boxes {
+            assert!(
+                *x0 >= 0.0 && *y0 >= 0.0 && *x1 <= width as f32 && *y1 <= height as f32,
+                "{name}: {text:?} leaves the figure: {:?}",
+                [x0, y0, x1, y1]
+            );
+        }
+        for (i, (a, p)) in boxes.iter().enumerate() {
+            for (b, q) in &boxes[i + 1..] {
+                let overlap = p[0] < q[2] - 0.5
+                    && q[0] < p[2] - 0.5
+                    && p[1] < q[3] - 0.5
+                    && q[1] < p[3] - 0.5;
+                assert!(!overlap, "{name}: {a:?} {p:?} runs into {b:?} {q:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn every_figure_is_titled_by_its_name() {
+    for (name, figure) in FIGURES {
+        let steps = figure.default_steps().min(60);
+        let sheet = analysis::build(figure, &quick(figure), steps).expect("builds");
+        assert!(
+            sheet.title.starts_with(&format!("{name} (")),
+            "{name}: {}",
+            sheet.title
+        );
+        if sheet.title.contains("x = (") || sheet.title.contains("x_0 = (") {
+            assert!(sheet.title.contains("θ rad"), "{name}: the state's units");
+        }
+    }
+}
+
+#[test]
+fn each_episode_has_its_own_step_axis_and_theta_is_in_degrees() {
+    let sheet =
+        analysis::build(FigureName::Episodes, &quick(FigureName::Episodes), 60).expect("builds");
+    assert_eq!(sheet.panels.len(), 6);
+    let steps = |column: usize| sheet.panels[column].x.bounds[1];
+    // the exact run ends (θ leaves ±12°) long before the approximate one's 60 steps
+    assert_eq!(steps(0), 60.0);
+    assert!(steps(1) < 30.0, "{}", steps(1));
+    for row in 0..3 {
+        for column in 0..2 {
+            let panel = &sheet.panels[2 * row + column];
+            assert_eq!(panel.x.bounds[1], steps(column), "{}", panel.title);
+            assert!(panel.x.label.contains("0.02 s"), "{}", panel.x.label);
+        }
+    }
+    let theta = &sheet.panels[5];
+    assert_eq!(theta.y.label, "θ (°)");
+    let limit = theta.series[0].points[0][1];
+    assert!((limit - 12.0).abs() < 1e-9, "limit at {limit}°");
+    let last = theta
+        .series
+        .last()
+        .expect("θ")
+        .points
+        .last()
+        .expect("a point")[1];
+    assert!(last.abs() > 12.0, "the exact run ends past ±12°: {last}");
 }

@@ -351,8 +351,11 @@ impl Basin {
         let approx = &self.maps[0].params;
         Sheet {
             title: format!(
-                "Basins: episode length from each initial state (at most {}) · {} × {} cells · {} · seed {} · approx: γ {}, H {}, degree {}, {} samples · exact: exact-paper",
-                self.steps,
+                "{} · {} × {} cells · {} · seed {} · approx: γ {}, H {}, degree {}, {} samples · exact: exact-paper",
+                super::FigureName::Basin.heading(&format!(
+                    "episode length from each initial state (at most {})",
+                    self.steps
+                )),
                 g.x.cells,
                 g.y.cells,
                 fixed.join(", "),

@@ -111,6 +111,25 @@ impl FigureName {
         }
     }
 
+    /// Where the figure comes from: the paper's number, or beyond it.
+    pub fn source(self) -> &'static str {
+        match self {
+            FigureName::Origin => "Fig. 1",
+            FigureName::Faber => "Fig. 2",
+            FigureName::Poly => "Fig. 3",
+            FigureName::Gammas => "Fig. 5",
+            FigureName::Episodes => "Figs. 4 and 6",
+            FigureName::Quadratic => "Fig. 7",
+            FigureName::Selfsim | FigureName::Spectrum | FigureName::Basin => "beyond the paper",
+        }
+    }
+
+    /// The head of a sheet's title: the name, where it comes from, what it shows (the
+    /// parameters follow, each after a " · ").
+    fn heading(self, what: &str) -> String {
+        format!("{} ({}): {what}", self.name(), self.source())
+    }
+
     /// `--steps` when not given: the episode figures need steps to show anything.
     pub fn default_steps(self) -> usize {
         match self {
@@ -148,10 +167,10 @@ pub fn build_with(
     match name {
         FigureName::Origin => Ok(paper::origin(params)),
         FigureName::Faber => Ok(paper::faber(params)),
-        FigureName::Poly => paper::fit(params, "polynomial approximation"),
+        FigureName::Poly => paper::fit(name, params, "polynomial approximation"),
         FigureName::Gammas => Ok(paper::gammas(params)),
         FigureName::Episodes => paper::episodes(params, steps, progress),
-        FigureName::Quadratic => paper::fit(params, "quadratic approximation"),
+        FigureName::Quadratic => paper::fit(name, params, "quadratic approximation"),
         FigureName::Selfsim => selfsim::sheet(params, steps),
         FigureName::Spectrum => Ok(spectrum::sheet(params)),
         FigureName::Basin => {
@@ -167,9 +186,13 @@ pub fn build_with(
 
 // ---- pieces the sheets share ----------------------------------------------------------
 
+/// A state as the mathematics has it (radians); [`STATE_UNITS`] says so in each title.
 fn fmt_state(x: &State) -> String {
-    format!("[{:.4}, {:.4}, {:.4}, {:.4}]", x[0], x[1], x[2], x[3])
+    format!("({:.4}, {:.4}, {:.4}, {:.4})", x[0], x[1], x[2], x[3])
 }
+
+/// The units of a state vector, for the titles that show one.
+const STATE_UNITS: &str = "state (x m, ẋ m/s, θ rad, θ̇ rad/s)";
 
 fn cost_label(params: &Params) -> String {
     match params.cost {

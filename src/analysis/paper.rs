@@ -2,13 +2,16 @@
 //! (the Faber–Schauder partial sums), Figs. 3 and 7 (polynomial fits), Fig. 5 (several γ),
 //! Figs. 4 and 6 (both controllers' episodes).
 
-use super::{Sheet, basin, cost_label, fmt_state, node_line, panel};
+use super::{FigureName, STATE_UNITS, Sheet, basin, cost_label, fmt_state, node_line, panel};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
 use crate::engine::systems::cartpole::State;
-use crate::present::figure::{Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel};
+use crate::present::figure::{
+    Axis, Kind, Panel, Role, STEP_LABEL, Series, Window, padded_bounds, score_panel,
+    trajectory_panels,
+};
 
 /// The state of the paper's Fig. 3.
 pub const FIG3_STATE: State = [-0.0039, -0.3902, 0.0058, 0.5853];
@@ -21,7 +24,7 @@ fn function_panel(params: &Params, state: &State, title: &str) -> Panel {
     let values = params.model().node_values(state, params.order);
     let min = Faber::global_min(&values).1;
     panel(
-        format!("{title}  x = {}", fmt_state(state)),
+        format!("{title} at x = {}", fmt_state(state)),
         "S(l, x)",
         vec![
             node_line("S(l, x)", Role::Faber, &values),
@@ -42,7 +45,8 @@ pub(super) fn origin(params: &Params) -> Sheet {
     let neighbours = [0u8, 1].map(|a| model.step(&x, a).1);
     Sheet {
         title: format!(
-            "Score-life function and its neighbours · {} · γ {} · H {}",
+            "{} · {} · γ {} · H {} · {STATE_UNITS}",
+            FigureName::Origin.heading("S(l, x) and its two neighbours' functions (Theorem 1)"),
             cost_label(params),
             params.gamma,
             params.horizon
@@ -90,7 +94,9 @@ pub(super) fn faber(params: &Params) -> Sheet {
     ));
     Sheet {
         title: format!(
-            "Faber–Schauder reconstruction · x = {} · {} · γ {}",
+            "{} · x = {} · {} · γ {} · {STATE_UNITS}",
+            FigureName::Faber
+                .heading("the Faber–Schauder series' partial sums converge on S(l, x)"),
             fmt_state(&x),
             cost_label(params),
             params.gamma
@@ -105,14 +111,17 @@ pub(super) fn faber(params: &Params) -> Sheet {
 }
 
 /// Figs. 3 and 7: the polynomial fit against the fractal.
-pub(super) fn fit(params: &Params, what: &str) -> Result<Sheet, String> {
+pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet, String> {
     let x = params.initial_state();
     let curve = Curve::compute(params, &x).map_err(|e| e.to_string())?;
-    let mut panel = score_panel(params, &curve, Window::default(), None);
-    panel.title = format!("{what} of degree {} against the fractal", params.degree);
+    let panel = score_panel(params, &curve, Window::default(), None);
     Ok(Sheet {
         title: format!(
-            "x = {} · {} · γ {} · H {} · {} samples",
+            "{} · x = {} · {} · γ {} · H {} · {} samples · {STATE_UNITS}",
+            name.heading(&format!(
+                "{what} of degree {} against the fractal S(l, x)",
+                params.degree
+            )),
             fmt_state(&x),
             cost_label(params),
             params.gamma,
@@ -129,7 +138,8 @@ pub(super) fn gammas(params: &Params) -> Sheet {
     let x = params.initial_state();
     Sheet {
         title: format!(
-            "Score-life function for several γ · x = {} · {} · H {}",
+            "{} · x = {} · {} · H {} · {STATE_UNITS}",
+            FigureName::Gammas.heading("S(l, x) for four discount factors γ"),
             fmt_state(&x),
             cost_label(params),
             params.horizon
@@ -150,31 +160,15 @@ pub(super) fn gammas(params: &Params) -> Sheet {
     }
 }
 
-fn step_panel(title: String, y_label: &str, series: Vec<Series>, steps: usize) -> Panel {
-    let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
-    Panel {
-        title,
-        x: Axis {
-            label: "step".into(),
-            bounds: [0.0, steps.max(1) as f64],
-        },
-        y: Axis {
-            label: y_label.into(),
-            bounds: y,
-        },
-        series,
-        heatmap: None,
-    }
-}
-
-/// Figs. 4 and 6: both controllers from the same initial state.
+/// Figs. 4 and 6: both controllers from the same initial state, a column each, every
+/// panel on its own step axis (the exact run may end long before the approximate one).
 pub(super) fn episodes(
     params: &Params,
     steps: usize,
     progress: basin::Progress,
 ) -> Result<Sheet, String> {
-    let [approx, exact] = basin::controllers(params);
-    let runs = [("approximate", approx.1), ("exact", exact.1)];
+    let [approximate, exact] = basin::controllers(params).map(|(_, p)| p);
+    let runs = [("approximate", &approximate), ("exact", &exact)];
     let mut taken = [0; 2];
     let mut episodes: Vec<(&str, Episode)> = Vec::new();
     for (i, (name, p)) in runs.iter().enumerate() {
@@ -186,54 +180,62 @@ pub(super) fn episodes(
             .map_err(|e| e.to_string())?;
         episodes.push((*name, episode));
     }
-    let longest = episodes.iter().map(|(_, e)| e.steps()).max().unwrap_or(1);
-    // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
-    let reward = episodes
-        .iter()
-        .zip([Role::Poly, Role::Faber])
-        .map(|((name, e), role)| {
-            let points = (0..=e.steps()).map(|k| [k as f64, k as f64]).collect();
-            Series::new(
-                format!("{name} ({} steps)", e.steps()),
-                role,
-                Kind::Line,
-                points,
-            )
-        })
-        .collect();
-    let mut sheet_panels = vec![step_panel(
-        "cumulative reward".into(),
-        "reward",
-        reward,
-        longest,
-    )];
+    let mut rows: [Vec<Panel>; 3] = Default::default();
     for (name, episode) in &episodes {
-        let states: Vec<State> = episode.states().copied().collect();
-        let col = |i: usize| {
-            states
-                .iter()
-                .enumerate()
-                .map(|(k, s)| [k as f64, s[i]])
-                .collect::<Vec<_>>()
-        };
-        sheet_panels.push(step_panel(
-            format!("{name} controller: x and θ"),
-            "state",
-            vec![
-                Series::new("x", Role::Position, Kind::Line, col(0)),
-                Series::new("θ", Role::Angle, Kind::Line, col(2)),
-            ],
-            episode.steps(),
-        ));
+        let last = episode.steps().max(1) as f64;
+        // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
+        let reward: Vec<[f64; 2]> = (0..=episode.steps())
+            .map(|k| [k as f64, k as f64])
+            .collect();
+        rows[0].push(Panel {
+            title: format!(
+                "{name} controller: cumulative reward (+1 a step) · {} steps",
+                episode.steps()
+            ),
+            x: Axis {
+                label: STEP_LABEL.into(),
+                bounds: [0.0, last],
+            },
+            y: Axis {
+                label: "reward".into(),
+                bounds: padded_bounds(reward.iter().map(|p| p[1])),
+            },
+            series: vec![Series::new(
+                format!("{name} ({} steps)", episode.steps()),
+                Role::Faber,
+                Kind::Line,
+                reward,
+            )],
+            heatmap: None,
+        });
+        let [mut x, mut theta] = trajectory_panels(episode, false);
+        x.title = format!("{name} controller: cart position x");
+        theta.title = format!("{name} controller: pole angle θ");
+        rows[1].push(x);
+        rows[2].push(theta);
     }
     let x0 = params.initial_state();
+    let setting = |p: &Params| {
+        format!(
+            "{}, γ {}, H {}, order {}",
+            cost_label(p),
+            p.gamma,
+            p.horizon,
+            p.order
+        )
+    };
     Ok(Sheet {
         title: format!(
-            "Both controllers from x0 = {} (seed {})",
+            "{} · x_0 = {} (seed {}) · {STATE_UNITS} · approximate: {}, degree {} · exact: {}, replan {}",
+            FigureName::Episodes.heading("both controllers from one initial state"),
             fmt_state(&x0),
-            params.seed
+            params.seed,
+            setting(&approximate),
+            approximate.degree,
+            setting(&exact),
+            exact.replan,
         ),
-        columns: 3,
-        panels: sheet_panels,
+        columns: 2,
+        panels: rows.into_iter().flatten().collect(),
     })
 }

@@ -3,7 +3,7 @@
 //!
 //! The theorem as stated for this program: docs/design.md §3.
 
-use super::{Sheet, cost_label, fmt_state, node_line, panel};
+use super::{FigureName, STATE_UNITS, Sheet, cost_label, fmt_state, node_line, panel};
 use crate::engine::episode::Episode;
 use crate::engine::life::Life;
 use crate::engine::params::Params;
@@ -127,7 +127,8 @@ pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
     }
     Ok(Sheet {
         title: format!(
-            "Theorem 2 after N = {} steps: φ_N = {:.6}, ψ_N = {:.4} · x_0 = {} · {} · γ {} · H {}",
+            "{} · N = {} steps, φ_N = {:.6}, ψ_N = {:.4} · x_0 = {} · {} · γ {} · H {} · {STATE_UNITS}",
+            FigureName::Selfsim.heading("Theorem 2, x_N's function inside x_0's"),
             sim.steps,
             sim.phi,
             sim.psi,

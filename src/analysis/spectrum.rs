@@ -3,7 +3,7 @@
 //!
 //! The expansion and its coefficients: docs/design.md §4.
 
-use super::{Sheet, cost_label, fmt_state};
+use super::{FigureName, STATE_UNITS, Sheet, cost_label, fmt_state};
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
@@ -107,7 +107,9 @@ pub(super) fn sheet(params: &Params) -> Sheet {
     let faber = Faber::from_nodes(params.base(), &params.model().node_values(&x, params.order));
     Sheet {
         title: format!(
-            "Faber–Schauder coefficient spectrum · x = {} · {} · γ {}",
+            "{} · x = {} · {} · γ {} · {STATE_UNITS}",
+            FigureName::Spectrum
+                .heading("the Faber–Schauder coefficients' decay per level against γ^j"),
             fmt_state(&x),
             cost_label(params),
             params.gamma

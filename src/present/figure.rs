@@ -265,45 +265,66 @@ pub fn cursor_series(panel: &Panel, l: f64) -> Series {
     Series::new("cursor", Role::Cursor, Kind::Line, vec![[l, lo], [l, hi]])
 }
 
-/// The trajectory as two panels with their own y scales: x with ±2.4, and θ with ±12°
-/// (on one shared axis θ, a tenth of x's range, would look flat). With `velocities`
-/// each panel also shows the matching velocity.
+/// The x axis of a plot over an episode's steps, with its unit of time.
+pub const STEP_LABEL: &str = "step (0.02 s each)";
+
+/// The trajectory as two panels with their own y scales: x in metres with its ±2.4 m
+/// limits, and θ in degrees (read by people; the state and the mathematics keep radians)
+/// with its ±12° limits (on one shared axis θ would look flat). With `velocities` each
+/// panel also shows the matching velocity (m/s, °/s).
 pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
     let states: Vec<State> = episode.states().copied().collect();
-    let column = |i: usize| -> Vec<[f64; 2]> {
+    let column = |i: usize, scale: f64| -> Vec<[f64; 2]> {
         states
             .iter()
             .enumerate()
-            .map(|(k, s)| [k as f64, s[i]])
+            .map(|(k, s)| [k as f64, s[i] * scale])
             .collect()
     };
     let last = (states.len().saturating_sub(1)).max(1) as f64;
     let limit = |v: f64| vec![[0.0, v], [last, v]];
-    let panel = |title: &str,
-                 name: &str,
-                 role: Role,
-                 i: usize,
-                 vname: &str,
-                 vrole: Role,
-                 limit_name: &str,
-                 bound: f64| {
+    struct Quantity {
+        title: &'static str,
+        name: &'static str,
+        label: &'static str,
+        role: Role,
+        index: usize,
+        velocity: &'static str,
+        velocity_role: Role,
+        limit_name: &'static str,
+        limit: f64,
+        /// From the state's unit to the plotted one.
+        scale: f64,
+    }
+    let panel = |q: Quantity| {
+        let bound = q.limit * q.scale;
         let mut series = vec![
-            Series::new(limit_name, Role::Limit, Kind::Line, limit(bound)),
+            Series::new(q.limit_name, Role::Limit, Kind::Line, limit(bound)),
             Series::new("", Role::Limit, Kind::Line, limit(-bound)),
         ];
         if velocities {
-            series.push(Series::new(vname, vrole, Kind::Line, column(i + 1)));
+            series.push(Series::new(
+                q.velocity,
+                q.velocity_role,
+                Kind::Line,
+                column(q.index + 1, q.scale),
+            ));
         }
-        series.push(Series::new(name, role, Kind::Line, column(i)));
+        series.push(Series::new(
+            q.name,
+            q.role,
+            Kind::Line,
+            column(q.index, q.scale),
+        ));
         let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
         Panel {
-            title: format!("{title} · step {}", episode.steps()),
+            title: format!("{} · step {}", q.title, episode.steps()),
             x: Axis {
-                label: "step".into(),
+                label: STEP_LABEL.into(),
                 bounds: [0.0, last],
             },
             y: Axis {
-                label: name.into(),
+                label: q.label.into(),
                 bounds: y,
             },
             series,
@@ -311,26 +332,30 @@ pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
         }
     };
     [
-        panel(
-            "cart position",
-            "x",
-            Role::Position,
-            0,
-            "ẋ",
-            Role::Velocity,
-            "±2.4",
-            X_LIMIT,
-        ),
-        panel(
-            "pole angle",
-            "θ",
-            Role::Angle,
-            2,
-            "θ̇",
-            Role::AngularVelocity,
-            "±12°",
-            THETA_LIMIT,
-        ),
+        panel(Quantity {
+            title: "cart position",
+            name: "x",
+            label: "x (m)",
+            role: Role::Position,
+            index: 0,
+            velocity: "ẋ (m/s)",
+            velocity_role: Role::Velocity,
+            limit_name: "±2.4 m",
+            limit: X_LIMIT,
+            scale: 1.0,
+        }),
+        panel(Quantity {
+            title: "pole angle",
+            name: "θ",
+            label: "θ (°)",
+            role: Role::Angle,
+            index: 2,
+            velocity: "θ̇ (°/s)",
+            velocity_role: Role::AngularVelocity,
+            limit_name: "±12°",
+            limit: THETA_LIMIT,
+            scale: 180.0 / std::f64::consts::PI,
+        }),
     ]
 }
 

@@ -4,16 +4,19 @@
 //!
 //! plotters is built without its `ttf` feature, so no font library is needed: text goes
 //! into the file as `<text>` elements (`font-family="sans-serif"`) for the viewer to set.
-//! Every series is drawn in its theme role's colour and named in a legend above its chart,
-//! so the file can be read back series by series (tests/export.rs does).
+//! Every series is drawn in its theme role's colour (distinct hues and dashes where a
+//! role repeats, [`crate::present::look`]) and named in a legend above its chart, so the
+//! file can be read back series by series (tests/export.rs does) and printed in grey.
 
 use crate::analysis::Sheet;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::systems::cartpole::X_LIMIT;
+use crate::present::dashes::{DashedSvg, Dashes, SharedDashes};
 use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Window};
 use crate::present::format;
+use crate::present::look::{self, Dash, Look};
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -22,7 +25,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 /// The pixel sizes `--width` and `--height` accept.
 pub const SIZE_RANGE: std::ops::RangeInclusive<u32> = 100..=10_000;
 
-type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+type Area<'a> = DrawingArea<DashedSvg<'a>, Shift>;
 
 /// The whole figure as an SVG document of `width` × `height` pixels.
 pub fn render(
@@ -38,25 +41,17 @@ pub fn render(
     let score = figure::score_panel(params, curve, window, None);
     let [position, angle] = figure::trajectory_panels(episode, false);
     let drawing = figure::cartpole_drawing(&episode.state);
-
-    let mut out = String::new();
-    {
-        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
-        let style = Style::new(theme, width, height);
+    document(theme, width, height, |root, style| {
         draw_figure(
-            &root,
-            &style,
+            root,
+            style,
             params,
             episode,
             &score,
             [&position, &angle],
             &drawing,
         )
-        .map_err(|e| format!("cannot draw the figure: {e}"))?;
-        root.present()
-            .map_err(|e| format!("cannot draw the figure: {e}"))?;
-    }
-    Ok(out)
+    })
 }
 
 /// A sheet of panels (the paper's figures) as an SVG document: its title, then the panels
@@ -68,15 +63,33 @@ pub fn render_sheet(
     height: u32,
 ) -> Result<String, String> {
     check_size(width, height)?;
+    document(theme, width, height, |root, style| {
+        draw_sheet(root, style, sheet)
+    })
+}
+
+/// An SVG document of `width` × `height` pixels drawn by `draw`, its dashes written in.
+fn document(
+    theme: &Theme,
+    width: u32,
+    height: u32,
+    draw: impl FnOnce(&Area, &Style) -> DrawResult,
+) -> Result<String, String> {
+    let dashes = SharedDashes::default();
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
-        let style = Style::new(theme, width, height);
-        draw_sheet(&root, &style, sheet).map_err(|e| format!("cannot draw the figure: {e}"))?;
+        let backend = DashedSvg::new(
+            SVGBackend::with_string(&mut out, (width, height)),
+            dashes.clone(),
+        );
+        let root = backend.into_drawing_area();
+        let style = Style::new(theme, width, height, dashes.clone());
+        draw(&root, &style).map_err(|e| format!("cannot draw the figure: {e}"))?;
         root.present()
             .map_err(|e| format!("cannot draw the figure: {e}"))?;
     }
-    Ok(out)
+    let svg = dashes.borrow().apply(&out);
+    Ok(svg)
 }
 
 fn check_size(width: u32, height: u32) -> Result<(), String> {
@@ -92,19 +105,10 @@ fn check_size(width: u32, height: u32) -> Result<(), String> {
 
 fn draw_sheet(root: &Area, style: &Style, sheet: &Sheet) -> DrawResult {
     root.fill(&style.rgb(style.theme.background))?;
-    let (width, _) = root.dim_in_pixel();
     let pad = style.px(22.0);
-    let items: Vec<String> = sheet.title.split(" · ").map(str::to_string).collect();
-    let lines = wrap(&items, 18.0 * style.text, width as i32 - 2 * pad);
-    let line_height = style.tx(26.0);
-    for (i, line) in lines.iter().enumerate() {
-        root.draw_text(
-            line,
-            &style.bold(18.0, style.fg()),
-            (pad, style.tx(16.0) + i as i32 * line_height),
-        )?;
-    }
-    let header = style.tx(24.0) + lines.len() as i32 * line_height;
+    let mut items = sheet.title.split(" · ").map(str::to_string);
+    let heading = items.next().unwrap_or_default();
+    let header = draw_header(root, style, &heading, &items.collect::<Vec<_>>())?;
     let body = root.margin(header, pad / 2, pad / 2, pad / 2);
     let columns = sheet.columns.max(1);
     let count = sheet.panels.len();
@@ -130,16 +134,44 @@ struct Style<'t> {
     theme: &'t Theme,
     /// Lines, markers, margins: in proportion to the figure.
     scale: f64,
-    /// Text and the room it takes: shrinks less than the figure, so small exports stay
-    /// readable.
+    /// Text, line widths and the room they take: shrink less than the figure, and no
+    /// further than 0.8 of their full size (10 px tick labels) down to a 480 × 360 figure,
+    /// so small exports stay readable.
     text: f64,
+    /// Where the dash of the next lines is set.
+    dashes: SharedDashes,
 }
 
 impl<'t> Style<'t> {
-    fn new(theme: &'t Theme, width: u32, height: u32) -> Self {
+    fn new(theme: &'t Theme, width: u32, height: u32, dashes: SharedDashes) -> Self {
         let scale = (width as f64 / 1200.0).min(height as f64 / 900.0).max(0.1);
-        let text = if scale < 1.0 { scale.sqrt() } else { scale };
-        Self { theme, scale, text }
+        let text = if scale < 1.0 {
+            scale.sqrt().max((2.0 * scale).min(0.8))
+        } else {
+            scale
+        };
+        Self {
+            theme,
+            scale,
+            text,
+            dashes,
+        }
+    }
+
+    /// The dash of the lines drawn from now on.
+    fn dash(&self, dash: Dash) {
+        let pattern: Vec<f64> = dash.pattern().iter().map(|v| v * self.text).collect();
+        Dashes::set(&self.dashes, &pattern);
+    }
+
+    /// The rendered size of a font of `base` pixels at full size.
+    fn font_px(&self, base: f64) -> f64 {
+        (base * self.text).max(4.0)
+    }
+
+    /// The rendered size of a bold font, widened to measure its text (bold runs wider).
+    fn bold_px(&self, base: f64) -> f64 {
+        self.font_px(base) * 1.1
     }
 
     /// A length tied to text size, in pixels (never below 1).
@@ -155,14 +187,14 @@ impl<'t> Style<'t> {
     /// A font whose rendered size is `base` pixels at this scale (plotters' SVG backend
     /// writes `font-size` as the given size / 1.24).
     fn font(&self, base: f64, color: RGBColor) -> TextStyle<'static> {
-        let size = (base * self.text).max(4.0) * 1.24;
+        let size = self.font_px(base) * 1.24;
         let mut style = TextStyle::from(("sans-serif", size).into_font());
         style.color = color.to_backend_color();
         style
     }
 
     fn bold(&self, base: f64, color: RGBColor) -> TextStyle<'static> {
-        let size = (base * self.text).max(4.0) * 1.24;
+        let size = self.font_px(base) * 1.24;
         let mut style = TextStyle::from(("sans-serif", size, FontStyle::Bold).into_font());
         style.color = color.to_backend_color();
         style
@@ -177,12 +209,16 @@ impl<'t> Style<'t> {
         self.rgb(self.theme.role(role))
     }
 
-    fn fg(&self) -> RGBColor {
-        self.rgb(self.theme.foreground)
+    /// Axis lines and tick labels: most of the way from the muted colour to the
+    /// foreground, dark enough to read in print.
+    fn ink(&self) -> RGBColor {
+        let (a, b) = (self.theme.muted.rgb(), self.theme.foreground.rgb());
+        let mix = |m: u8, f: u8| ((m as f64) * 0.3 + (f as f64) * 0.7).round() as u8;
+        RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
     }
 
-    fn muted(&self) -> RGBColor {
-        self.rgb(self.theme.muted)
+    fn fg(&self) -> RGBColor {
+        self.rgb(self.theme.foreground)
     }
 
     /// Grid lines: the muted colour faded most of the way into the background.
@@ -198,6 +234,23 @@ fn text_width(text: &str, size: f64) -> i32 {
     (text.chars().count() as f64 * size * 0.53).ceil() as i32
 }
 
+/// The text, cut with an ellipsis to be no wider than `width` pixels.
+fn fit(text: &str, size: f64, width: i32) -> String {
+    if text_width(text, size) <= width {
+        return text.to_string();
+    }
+    let mut out: String = text
+        .chars()
+        .scan(String::new(), |prefix, c| {
+            prefix.push(c);
+            (text_width(prefix, size) + text_width("…", size) <= width).then_some(c)
+        })
+        .collect();
+    out = out.trim_end().to_string();
+    out.push('…');
+    out
+}
+
 fn draw_figure(
     root: &Area,
     style: &Style,
@@ -208,7 +261,7 @@ fn draw_figure(
     drawing: &figure::CartPoleDrawing,
 ) -> DrawResult {
     root.fill(&style.rgb(style.theme.background))?;
-    let (width, height) = root.dim_in_pixel();
+    let (width, _) = root.dim_in_pixel();
     let pad = style.px(22.0);
 
     // title: what is shown, then every parameter
@@ -217,22 +270,7 @@ fn draw_figure(
         episode.steps(),
         if episode.steps() == 1 { "" } else { "s" }
     );
-    root.draw_text(&title, &style.bold(22.0, style.fg()), (pad, style.tx(18.0)))?;
-    let size = 14.5;
-    let lines = wrap(
-        &parameter_items(params),
-        size * style.text,
-        width as i32 - 2 * pad,
-    );
-    let line_height = style.tx(size + 6.0);
-    for (i, line) in lines.iter().enumerate() {
-        root.draw_text(
-            line,
-            &style.font(size, style.muted()),
-            (pad, style.tx(50.0) + i as i32 * line_height),
-        )?;
-    }
-    let header = (style.tx(60.0) + lines.len() as i32 * line_height).min(height as i32 / 3);
+    let header = draw_header(root, style, &title, &parameter_items(params))?;
 
     let body = root.margin(header, pad / 2, pad / 2, pad / 2);
     let (_, body_height) = body.dim_in_pixel();
@@ -248,6 +286,65 @@ fn draw_figure(
     draw_panel(&middle, style, trajectory[1], false)?;
     draw_cartpole(&right, style, episode, drawing)?;
     Ok(())
+}
+
+/// A figure's heading in bold (at most two lines), then its parameters joined by " · "
+/// in as many lines as a third of the figure holds; returns the bottom of the header.
+fn draw_header(
+    root: &Area,
+    style: &Style,
+    heading: &str,
+    items: &[String],
+) -> Result<i32, Box<dyn std::error::Error>> {
+    let (width, height) = root.dim_in_pixel();
+    let pad = style.px(22.0);
+    let room = width as i32 - 2 * pad;
+    let (bold, size) = (21.0, 14.5);
+    let heading_lines = wrap_words(heading, style.bold_px(bold), room, 2);
+    let heading_height = style.tx(bold + 7.0);
+    let mut y = style.tx(14.0);
+    for line in &heading_lines {
+        root.draw_text(line, &style.bold(bold, style.fg()), (pad, y))?;
+        y += heading_height;
+    }
+    y += style.tx(4.0);
+    let line_height = style.tx(size + 6.0);
+    let fits = ((height as i32 / 3 - y) / line_height).max(1) as usize;
+    let mut lines = wrap(items, style.font_px(size), room);
+    if lines.len() > fits {
+        lines.truncate(fits);
+        if let Some(last) = lines.last_mut() {
+            *last = fit(&format!("{last} …"), style.font_px(size), room);
+        }
+    }
+    for line in &lines {
+        root.draw_text(line, &style.font(size, style.ink()), (pad, y))?;
+        y += line_height;
+    }
+    Ok(y + style.tx(8.0))
+}
+
+/// Words into at most `max_lines` lines no wider than `width` pixels, the last cut with
+/// an ellipsis if the words do not fit.
+fn wrap_words(text: &str, size: f64, width: i32, max_lines: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match lines.last_mut() {
+            Some(line) if text_width(&format!("{line} {word}"), size) <= width => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    if lines.len() > max_lines.max(1) {
+        let rest = lines.split_off(max_lines.max(1) - 1).join(" ");
+        lines.push(rest);
+    }
+    if let Some(last) = lines.last_mut() {
+        *last = fit(last, size, width);
+    }
+    lines
 }
 
 /// Every parameter of the figure, by flag name.
@@ -290,7 +387,8 @@ fn parameter_items(params: &Params) -> Vec<String> {
     ]
 }
 
-/// Items joined by " · " into lines no wider than `width` pixels.
+/// Items joined by " · " into lines no wider than `width` pixels (an item wider than a
+/// line on its own is cut with an ellipsis).
 fn wrap(items: &[String], size: f64, width: i32) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for item in items {
@@ -299,7 +397,7 @@ fn wrap(items: &[String], size: f64, width: i32) -> Vec<String> {
                 line.push_str("  ·  ");
                 line.push_str(item);
             }
-            _ => lines.push(item.clone()),
+            _ => lines.push(fit(item, size, width)),
         }
     }
     lines
@@ -361,22 +459,55 @@ fn line_width(series: &Series, style: &Style) -> u32 {
     }
 }
 
+/// Which series are drawn first: the scattered points under the lines they are compared
+/// with, the emphasised markers on top.
+fn layer(kind: Kind) -> u8 {
+    match kind {
+        Kind::Scatter => 0,
+        Kind::Line => 1,
+        Kind::Marker => 2,
+    }
+}
+
 /// A chart with a title and a legend row above it, the series in their theme colours.
 fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResult {
     let gap = style.tx(8.0);
     let title_size = if wide { 16.0 } else { 14.5 };
-    area.draw_text(
+    let (w, h) = area.dim_in_pixel();
+    let title = fit(
         &panel.title,
+        style.bold_px(title_size),
+        w as i32 - style.tx(20.0),
+    );
+    area.draw_text(
+        &title,
         &style.bold(title_size, style.fg()),
         (style.tx(10.0), gap),
     )?;
-    let legend_top = gap + style.tx(title_size + 10.0);
-    let legend_bottom = draw_legend(area, style, panel, (style.tx(12.0), legend_top))?;
-    let (_, h) = area.dim_in_pixel();
-    let header = (legend_bottom + gap).min(h as i32 / 2);
+    let looks = look::looks(panel, style.theme);
+    let title_bottom = gap + style.tx(title_size + 10.0);
+    let legend = legend_layout(style, panel, w as i32, (style.tx(12.0), title_bottom));
+    let legend_bottom = legend
+        .last()
+        .map_or(title_bottom, |item| item.y + style.tx(20.0));
 
+    // a small panel gives up its legend, then its x axis' name, before its plot
     let tick = 12.5;
-    let x_label_area = style.tx(46.0);
+    let min_plot = style.tx(50.0);
+    let mut x_label = style.tx(46.0);
+    let y_label = style.tx(if wide { 74.0 } else { 68.0 });
+    let fits = |header: i32, x_label: i32| h as i32 - header - x_label >= min_plot;
+    let header = if fits(legend_bottom + gap, x_label) {
+        draw_legend(area, style, panel, &looks, &legend)?;
+        legend_bottom + gap
+    } else {
+        title_bottom
+    };
+    let header = header.min(h as i32 / 2);
+    let x_named = fits(header, x_label);
+    if !x_named {
+        x_label = style.tx(26.0);
+    }
     let plot = area.margin(header, style.tx(6.0), 0, style.tx(18.0));
     // a heatmap keeps a strip on the right for its colour bar
     let (plot, bar) = match &panel.heatmap {
@@ -388,22 +519,28 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         }
         None => (plot, None),
     };
+    let (plot_w, plot_h) = plot.dim_in_pixel();
+    let y_named = text_width(&panel.y.label, style.font_px(14.0)) <= plot_h as i32 - x_label;
+    let tick_px = style.font_px(tick);
+    // as many labelled ticks as fit without crowding
+    let x_ticks = ((plot_w as f64 - y_label as f64) / (tick_px * 6.0)).clamp(3.0, 11.0) as usize;
+    let y_ticks = ((plot_h as f64 - x_label as f64) / (tick_px * 3.2)).clamp(3.0, 8.0) as usize;
     let mut chart = ChartBuilder::on(&plot)
-        .x_label_area_size(x_label_area)
-        .y_label_area_size(style.tx(if wide { 74.0 } else { 68.0 }))
+        .x_label_area_size(x_label)
+        .y_label_area_size(y_label)
         .build_cartesian_2d(range(panel.x.bounds), range(panel.y.bounds))?;
     let x_fmt = tick_format(panel.x.bounds);
     let y_fmt = tick_format(panel.y.bounds);
     let mut mesh = chart.configure_mesh();
-    mesh.x_desc(panel.x.label.as_str())
-        .y_desc(panel.y.label.as_str())
-        .x_labels(if wide { 11 } else { 6 })
-        .y_labels(if wide { 8 } else { 6 })
+    mesh.x_desc(if x_named { panel.x.label.as_str() } else { "" })
+        .y_desc(if y_named { panel.y.label.as_str() } else { "" })
+        .x_labels(x_ticks)
+        .y_labels(y_ticks)
         .x_label_formatter(&x_fmt)
         .y_label_formatter(&y_fmt)
-        .label_style(style.font(tick, style.muted()))
+        .label_style(style.font(tick, style.ink()))
         .axis_desc_style(style.font(14.0, style.fg()))
-        .axis_style(ShapeStyle::from(style.muted()).stroke_width(1))
+        .axis_style(ShapeStyle::from(style.ink()).stroke_width(1))
         .bold_line_style(ShapeStyle::from(style.grid()).stroke_width(1))
         .light_line_style(TRANSPARENT)
         .set_all_tick_mark_size(style.tx(5.0));
@@ -414,25 +551,20 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
     mesh.draw()?;
     if let Some((bar, heatmap)) = bar {
         draw_cells(&mut chart, style, heatmap)?;
-        draw_colour_bar(&bar, style, heatmap, x_label_area)?;
+        draw_colour_bar(&bar, style, heatmap, x_label)?;
     }
 
-    for (index, series) in panel.series.iter().enumerate() {
+    let mut order: Vec<usize> = (0..panel.series.len()).collect();
+    order.sort_by_key(|&i| layer(panel.series[i].kind));
+    for index in order {
+        let series = &panel.series[index];
         if series.points.is_empty() {
             continue;
         }
-        let color = shade(style, panel, index);
+        let look = looks[index];
+        let color = style.rgb(look.color);
         let points = series.points.iter().map(|p| (p[0], p[1]));
         match series.kind {
-            Kind::Line if series.role == Role::Limit => {
-                let stroke = ShapeStyle::from(color).stroke_width(line_width(series, style));
-                chart.draw_series(DashedLineSeries::new(
-                    points,
-                    style.tx(7.0),
-                    style.tx(5.0),
-                    stroke,
-                ))?;
-            }
             Kind::Line if series.points.len() == 1 => {
                 // a line through one point (a trajectory at step 0): a dot
                 let radius = style.tx(3.0) as u32;
@@ -444,16 +576,15 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
                 // per pixel column its first, lowest, highest and last, as on the screen
                 let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
                 let thinned = figure::envelope(&series.points, panel.x.bounds, columns);
+                style.dash(look.dash);
                 chart.draw_series(LineSeries::new(
                     thinned.iter().map(|p| (p[0], p[1])),
                     stroke,
                 ))?;
+                style.dash(Dash::Solid);
             }
             Kind::Scatter => {
-                let radius = style.tx(2.6) as u32;
-                chart.draw_series(
-                    points.map(|p| Circle::new(p, radius, color.mix(0.75).filled())),
-                )?;
+                chart.draw_series(points.map(|p| hollow_dot(style, p, color)))?;
             }
             Kind::Marker => {
                 let outline = style.rgb(style.theme.background);
@@ -466,26 +597,10 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
     Ok(())
 }
 
-/// A series' colour; when several series of a panel share a role (a sheet's partial sums,
-/// say), the earlier ones fade towards the background so each stays distinguishable.
-fn shade(style: &Style, panel: &Panel, index: usize) -> RGBColor {
-    let role = panel.series[index].role;
-    let color = style.role(role);
-    let same: Vec<usize> = (0..panel.series.len())
-        .filter(|&i| panel.series[i].role == role)
-        .collect();
-    if role == Role::Limit || same.len() < 2 {
-        return color;
-    }
-    let rank = same.iter().position(|&i| i == index).unwrap_or(0) as f64;
-    let weight = 0.3 + 0.7 * (rank + 1.0) / same.len() as f64;
-    let background = style.rgb(style.theme.background);
-    let mix = |c: u8, b: u8| (c as f64 * weight + b as f64 * (1.0 - weight)).round() as u8;
-    RGBColor(
-        mix(color.0, background.0),
-        mix(color.1, background.1),
-        mix(color.2, background.2),
-    )
+/// A scattered point: a ring, so a line drawn over it stays visible.
+fn hollow_dot<C>(style: &Style, at: C, color: RGBColor) -> Circle<C, u32> {
+    let ring = ShapeStyle::from(color).stroke_width(style.tx(1.3) as u32);
+    Circle::new(at, style.tx(3.0) as u32, ring)
 }
 
 /// A heatmap's cells, each filled with its value's colour (unknown cells are left empty).
@@ -518,9 +633,9 @@ fn draw_colour_bar(area: &Area, style: &Style, heatmap: &Heatmap, x_label_area: 
         .y_desc(heatmap.label.as_str())
         .y_labels(6)
         .y_label_formatter(&fmt)
-        .label_style(style.font(12.5, style.muted()))
+        .label_style(style.font(12.5, style.ink()))
         .axis_desc_style(style.font(14.0, style.fg()))
-        .axis_style(ShapeStyle::from(style.muted()).stroke_width(1))
+        .axis_style(ShapeStyle::from(style.ink()).stroke_width(1))
         .set_all_tick_mark_size(style.tx(5.0))
         .draw()?;
     let steps = 64;
@@ -536,7 +651,7 @@ fn draw_colour_bar(area: &Area, style: &Style, heatmap: &Heatmap, x_label_area: 
 
 type Chart<'a, 'b> = ChartContext<
     'a,
-    SVGBackend<'b>,
+    DashedSvg<'b>,
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
@@ -566,55 +681,68 @@ fn draw_marker(
     Ok(())
 }
 
-/// The legend: one swatch and name per named series, wrapping onto new rows; returns the
-/// bottom of the last row.
+/// Where a legend item goes: the series, its text and its top-left corner.
+struct LegendItem {
+    index: usize,
+    text: String,
+    x: i32,
+    y: i32,
+}
+
+/// The legend's items: one per named series, wrapping onto new rows.
+fn legend_layout(style: &Style, panel: &Panel, width: i32, at: (i32, i32)) -> Vec<LegendItem> {
+    let size = style.font_px(13.0);
+    let row = style.tx(20.0);
+    let swatch = style.tx(30.0);
+    let (mut x, mut y) = at;
+    let mut items = Vec::new();
+    for (index, series) in panel.series.iter().enumerate() {
+        if series.name.is_empty() {
+            continue;
+        }
+        let room = width - at.0 - swatch - style.tx(6.0);
+        let text = fit(&legend_text(series), size, room);
+        let item = swatch + style.tx(6.0) + text_width(&text, size) + style.tx(22.0);
+        if x > at.0 && x + item > width {
+            x = at.0;
+            y += row;
+        }
+        items.push(LegendItem { index, text, x, y });
+        x += item;
+    }
+    items
+}
+
+/// The legend: per item a swatch in the series' colour and dash, and its name.
 fn draw_legend(
     area: &Area,
     style: &Style,
     panel: &Panel,
-    at: (i32, i32),
-) -> Result<i32, Box<dyn std::error::Error>> {
-    let size = 13.0 * style.text;
+    looks: &[Look],
+    items: &[LegendItem],
+) -> DrawResult {
     let row = style.tx(20.0);
-    let swatch = style.tx(24.0);
-    let (width, _) = area.dim_in_pixel();
-    let (mut x, mut y) = at;
+    let swatch = style.tx(30.0);
     let text_style = style
         .font(13.0, style.fg())
         .pos(Pos::new(HPos::Left, VPos::Center));
-    for series in panel.series.iter().filter(|s| !s.name.is_empty()) {
-        let text = legend_text(series);
-        let item = swatch + style.tx(6.0) + text_width(&text, size) + style.tx(22.0);
-        if x > at.0 && x + item > width as i32 {
-            x = at.0;
-            y += row;
-        }
-        let mid = y + row / 2;
-        let color = style.role(series.role);
+    for item in items {
+        let (series, look) = (&panel.series[item.index], looks[item.index]);
+        let (x, mid) = (item.x, item.y + row / 2);
+        let color = style.rgb(look.color);
         match series.kind {
-            Kind::Line if series.role == Role::Limit => {
-                let dash = style.tx(7.0);
-                let mut x0 = x;
-                while x0 < x + swatch {
-                    let x1 = (x0 + dash).min(x + swatch);
-                    area.draw(&PathElement::new(
-                        vec![(x0, mid), (x1, mid)],
-                        ShapeStyle::from(color).stroke_width(line_width(series, style)),
-                    ))?;
-                    x0 += dash + style.tx(5.0);
-                }
-            }
             Kind::Line => {
+                style.dash(look.dash);
                 area.draw(&PathElement::new(
                     vec![(x, mid), (x + swatch, mid)],
                     ShapeStyle::from(color).stroke_width(line_width(series, style)),
                 ))?;
+                style.dash(Dash::Solid);
             }
             Kind::Scatter => {
-                let r = style.tx(2.6);
                 for dx in [0.2, 0.5, 0.8] {
                     let cx = x + (swatch as f64 * dx) as i32;
-                    area.draw(&Circle::new((cx, mid), r as u32, color.mix(0.75).filled()))?;
+                    area.draw(&hollow_dot(style, (cx, mid), color))?;
                 }
             }
             Kind::Marker => {
@@ -626,10 +754,9 @@ fn draw_legend(
                 }
             }
         }
-        area.draw_text(&text, &text_style, (x + swatch + style.tx(6.0), mid))?;
-        x += item;
+        area.draw_text(&item.text, &text_style, (x + swatch + style.tx(6.0), mid))?;
     }
-    Ok(y + row)
+    Ok(())
 }
 
 /// The cart on its track at the current state, to scale (equal units on both axes).
@@ -709,9 +836,9 @@ fn draw_cartpole(
         .x_desc("x (m)")
         .x_labels(7)
         .x_label_formatter(&fmt)
-        .label_style(style.font(12.5, style.muted()))
+        .label_style(style.font(12.5, style.ink()))
         .axis_desc_style(style.font(14.0, style.fg()))
-        .axis_style(ShapeStyle::from(style.muted()).stroke_width(1))
+        .axis_style(ShapeStyle::from(style.ink()).stroke_width(1))
         .set_all_tick_mark_size(style.tx(5.0))
         .draw()?;
 
@@ -725,12 +852,12 @@ fn draw_cartpole(
     // the termination limits
     let limit = style.role(Role::Limit);
     for (i, lx) in drawing.limits.into_iter().enumerate() {
-        chart.draw_series(DashedLineSeries::new(
+        style.dash(Dash::Dashed);
+        chart.draw_series(LineSeries::new(
             [(lx, yr[0]), (lx, yr[1])],
-            style.tx(7.0),
-            style.tx(5.0),
             ShapeStyle::from(limit).stroke_width(style.tx(1.5) as u32),
         ))?;
+        style.dash(Dash::Solid);
         let label = if i == 0 {
             format!("−{}", number(X_LIMIT))
         } else {
