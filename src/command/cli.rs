@@ -3,8 +3,8 @@
 use crate::analysis::FigureName;
 use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis, Var};
 use crate::command::mode::{
-    BasinOptions, DEFAULT_SIZE, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode,
-    ScriptOptions, Size,
+    BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
+    Mode, ScriptOptions, Size,
 };
 use crate::command::output;
 use crate::engine::control::Optimizer;
@@ -194,6 +194,12 @@ impl Cli {
         {
             return Err(format!("{flag}: expected --script FILE beside it"));
         }
+        // how every SVG of this run is drawn
+        let drawing = Drawing {
+            width: self.width,
+            height: self.height,
+            theme: self.theme.clone(),
+        };
         if self.figure == Some(FigureName::Basin) {
             if self.export.is_none() && self.json.is_none() {
                 return Err(
@@ -206,9 +212,7 @@ impl Cli {
                 export: self.export,
                 json: self.json,
                 steps: self.steps,
-                width: self.width,
-                height: self.height,
-                theme: self.theme,
+                drawing: drawing.clone(),
             }));
         }
         if let Some(name) = self.figure {
@@ -229,9 +233,7 @@ impl Cli {
                 name,
                 path,
                 steps: self.steps,
-                width: self.width,
-                height: self.height,
-                theme: self.theme,
+                drawing: drawing.clone(),
             }));
         }
         if let Some(path) = self.export {
@@ -240,9 +242,7 @@ impl Cli {
                 path,
                 json: self.json,
                 steps: self.steps,
-                width: self.width,
-                height: self.height,
-                theme: self.theme,
+                drawing,
             }));
         }
         if let Some(target) = self.json {

@@ -124,7 +124,7 @@ pub const EXPORT_THEME: &str = "light";
 /// not given) takes the figure's own default.
 pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let FigureOptions { name, path, .. } = options;
-    let (target, theme) = export_target(path, options.theme.as_deref())?;
+    let (target, theme) = export_target(path, options.drawing.theme.as_deref())?;
     let steps = if options.steps == 0 {
         name.default_steps()
     } else {
@@ -135,8 +135,13 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
         progress.update(done, total)
     })?;
     progress.finish();
-    let svg = svg::render_sheet(&sheet, &theme, options.width, options.height)
-        .map_err(|e| format!("--export {}: {e}", path.display()))?;
+    let svg = svg::render_sheet(
+        &sheet,
+        &theme,
+        options.drawing.width,
+        options.drawing.height,
+    )
+    .map_err(|e| format!("--export {}: {e}", path.display()))?;
     target.write("export", svg.as_bytes())
 }
 
@@ -146,7 +151,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
     let export = options
         .export
         .as_deref()
-        .map(|path| export_target(path, options.theme.as_deref()))
+        .map(|path| export_target(path, options.drawing.theme.as_deref()))
         .transpose()?;
     let json = options
         .json
@@ -165,8 +170,13 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
     progress.finish();
     let svg = match (&options.export, &export) {
         (Some(path), Some((_, theme))) => Some(
-            svg::render_sheet(&map.sheet(), theme, options.width, options.height)
-                .map_err(|e| format!("--export {}: {e}", path.display()))?,
+            svg::render_sheet(
+                &map.sheet(),
+                theme,
+                options.drawing.width,
+                options.drawing.height,
+            )
+            .map_err(|e| format!("--export {}: {e}", path.display()))?,
         ),
         _ => None,
     };
@@ -186,7 +196,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
 /// before the computation starts; the figure is written atomically.
 pub fn export(options: &ExportOptions) -> Result<(), String> {
     let ExportOptions { params, path, .. } = options;
-    let (target, theme) = export_target(path, options.theme.as_deref())?;
+    let (target, theme) = export_target(path, options.drawing.theme.as_deref())?;
     let json = options
         .json
         .as_deref()
@@ -203,8 +213,8 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         &curve,
         Window::default(),
         &theme,
-        options.width,
-        options.height,
+        options.drawing.width,
+        options.drawing.height,
     )
     .map_err(|e| format!("--export {}: {e}", path.display()))?;
     if let Some(json) = json {

@@ -54,9 +54,7 @@ pub struct FigureOptions {
     pub path: PathBuf,
     /// Episode steps as given (0: the figure's own default).
     pub steps: usize,
-    pub width: u32,
-    pub height: u32,
-    pub theme: Option<String>,
+    pub drawing: Drawing,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -70,9 +68,7 @@ pub struct BasinOptions {
     pub json: Option<String>,
     /// The longest episode as given (0: gymnasium's 500).
     pub steps: usize,
-    pub width: u32,
-    pub height: u32,
-    pub theme: Option<String>,
+    pub drawing: Drawing,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -83,9 +79,7 @@ pub struct ExportOptions {
     /// A JSON target written beside it (`-` for stdout).
     pub json: Option<String>,
     pub steps: usize,
-    pub width: u32,
-    pub height: u32,
-    pub theme: Option<String>,
+    pub drawing: Drawing,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -94,6 +88,15 @@ pub struct JsonOptions {
     /// A file, or `-` for stdout.
     pub target: String,
     pub steps: usize,
+}
+
+/// How an SVG is drawn: its size in pixels and the theme's name or path as given (the
+/// export theme when None).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Drawing {
+    pub width: u32,
+    pub height: u32,
+    pub theme: Option<String>,
 }
 
 /// A terminal size in cells (`--size`, and a script's `resize`).
