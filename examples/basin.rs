@@ -4,9 +4,8 @@
 //! controller. Any `--basin-x`/`--basin-y`/`--cells`/controller flag may follow.
 
 use clap::Parser;
-use scorelife::analysis::basin::Basin;
+use scorelife::analysis::basin::{self, Basin};
 use scorelife::command::cli::{Cli, flag_error};
-use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 fn main() -> Result<(), String> {
@@ -17,13 +16,7 @@ fn main() -> Result<(), String> {
     let params = cli.params().map_err(|e| flag_error(&e))?;
     let grid = cli.basin_grid(&params)?;
     let start = Instant::now();
-    let map = Basin::compute(
-        &params,
-        grid,
-        cli.steps,
-        &|_, _| {},
-        &AtomicBool::new(false),
-    )?;
+    let map = Basin::compute(&params, grid, cli.steps, &|_, _| {}, &basin::never)?;
     let elapsed = start.elapsed();
     println!(
         "{} x {} cells ({} vs {}), {} threads: {:.1} s",

@@ -3,7 +3,7 @@
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does, and the two basin maps
 //! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each.
 
-use scorelife::analysis::basin::{Basin, Grid, GridAxis, Var};
+use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::analysis::{self, FIGURES, FigureName};
 use scorelife::command::output::write_file;
 use scorelife::present::svg;
@@ -38,8 +38,7 @@ fn main() -> Result<(), String> {
     };
     for (name, grid) in [("basin", Grid::default()), ("basin-x-theta", x_theta)] {
         let params = FigureName::Basin.defaults();
-        let never = std::sync::atomic::AtomicBool::new(false);
-        let map = Basin::compute(&params, grid, 0, &|_, _| {}, &never)?;
+        let map = Basin::compute(&params, grid, 0, &|_, _| {}, &basin::never)?;
         let svg = svg::render_sheet(&map.sheet(), &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_file("export", &path, svg.as_bytes())?;

@@ -9,7 +9,6 @@ use scorelife::engine::params::{ControllerKind, Params};
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use serde_json::Value;
-use std::sync::atomic::AtomicBool;
 
 fn bin() -> Command {
     Command::cargo_bin("scorelife-tui").expect("binary")
@@ -44,9 +43,7 @@ fn run_json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("json")
 }
 
-fn never() -> AtomicBool {
-    AtomicBool::new(false)
-}
+use basin::never;
 
 /// A grid across the edge of the balancing region: some cells fall at once, some last.
 fn edge_grid(base: [f64; 4]) -> Grid {
@@ -162,7 +159,7 @@ fn every_cell_is_the_episode_from_its_state() {
     let steps = 25;
     let params = quick_params(3, Some([0.1, 0.0, 0.0, 0.0]));
     let grid = edge_grid(Grid::base_of(&params));
-    let map = Basin::compute(&params, grid, steps, &|_, _| {}, &never()).expect("basin");
+    let map = Basin::compute(&params, grid, steps, &|_, _| {}, &never).expect("basin");
     assert_eq!(map.maps.len(), 2);
     let mut seen = std::collections::BTreeSet::new();
     for (row, ys) in grid.y.values().iter().enumerate() {
@@ -257,7 +254,7 @@ fn the_same_maps_on_one_and_four_threads() {
             .num_threads(threads)
             .build()
             .expect("pool")
-            .install(|| Basin::compute(&params, grid, 20, &|_, _| {}, &never()).expect("basin"))
+            .install(|| Basin::compute(&params, grid, 20, &|_, _| {}, &never).expect("basin"))
     };
     assert_eq!(on(1), on(4));
 }
@@ -272,15 +269,14 @@ fn progress_counts_every_cell_and_cancel_stops() {
         grid,
         3,
         &|done, total| seen.lock().unwrap().push((done, total)),
-        &never(),
+        &never,
     )
     .expect("basin");
     let mut seen = seen.into_inner().unwrap();
     seen.sort();
     let expected: Vec<(usize, usize)> = (1..=12).map(|d| (d, 12)).collect();
     assert_eq!(seen, expected, "both controllers' 6 cells, each once");
-    let cancelled = AtomicBool::new(true);
-    let result = Basin::compute(&params, grid, 3, &|_, _| {}, &cancelled);
+    let result = Basin::compute(&params, grid, 3, &|_, _| {}, &|| true);
     assert_eq!(result, Err(basin::CANCELLED.to_string()));
 }
 
@@ -288,7 +284,7 @@ fn progress_counts_every_cell_and_cancel_stops() {
 fn svg_has_both_maps_their_fractions_and_a_colour_bar() {
     let params = quick_params(0, None);
     let grid = edge_grid([0.0; 4]);
-    let map = Basin::compute(&params, grid, 25, &|_, _| {}, &never()).expect("basin");
+    let map = Basin::compute(&params, grid, 25, &|_, _| {}, &never).expect("basin");
     let theme = Theme::builtin("light").expect("light");
     let text = svg::render_sheet(&map.sheet(), &theme, 1000, 600).expect("svg");
     let doc = roxmltree::Document::parse(&text).expect("valid XML");

@@ -106,6 +106,8 @@ scripted!(
     selfsim,
     figure,
     figure_back,
+    basin_partial,
+    basin,
 );
 
 #[test]
@@ -204,7 +206,7 @@ fn a_bad_line_is_named_by_number_and_text() {
         error.contains("demo.keys: line 4: \"wiat\": expected a key (space, enter"),
         "{error}"
     );
-    assert!(error.contains("wait, or resize WxH"), "{error}");
+    assert!(error.contains("wait, wait N, or resize WxH"), "{error}");
     std::fs::write(&script, "space\nresize 10x5\n").unwrap();
     let error = fails(&["--script", script.to_str().unwrap(), "--snapshot", "-"]);
     assert!(

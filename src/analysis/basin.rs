@@ -15,7 +15,7 @@ use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series};
 use rayon::prelude::*;
 use serde::Serialize;
 use serde_json::{Value, json};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A state coordinate a grid axis can vary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -213,22 +213,34 @@ pub fn cell(params: &Params, state: State, steps: usize) -> Result<usize, String
 /// Called from any thread with (cells done, cells in all).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
-/// Set to stop a computation between cells (its result is then an error).
-pub type Cancel<'a> = &'a AtomicBool;
+/// Asked between cells whether to stop (the computation then ends with [`CANCELLED`]).
+pub type Cancel<'a> = &'a (dyn Fn() -> bool + Sync);
+
+/// A [`Cancel`] that never stops.
+pub fn never() -> bool {
+    false
+}
 
 pub const CANCELLED: &str = "cancelled";
 
-/// Episode lengths of `params` at each of `states`, in parallel, in the order given (so
-/// any thread count gives the same vector).
-pub fn lengths(
+/// Row `row` (one y value) of both controllers' maps, `[approx, exact]`, in parallel: the
+/// explorer streams a map in row by row.
+pub fn row(
     params: &Params,
-    states: &[State],
+    grid: &Grid,
+    row: usize,
     steps: usize,
-    progress: Progress,
     cancel: Cancel,
-) -> Result<Vec<usize>, String> {
-    let jobs: Vec<(&Params, State)> = states.iter().map(|s| (params, *s)).collect();
-    run_cells(&jobs, steps, progress, cancel)
+) -> Result<[Vec<usize>; 2], String> {
+    let states: Vec<State> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
+    let runs = controllers(params);
+    let jobs: Vec<(&Params, State)> = runs
+        .iter()
+        .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
+        .collect();
+    let all = run_cells(&jobs, episode_steps(steps), &|_, _| {}, cancel)?;
+    let (approx, exact) = all.split_at(states.len());
+    Ok([approx.to_vec(), exact.to_vec()])
 }
 
 /// One episode per job on rayon, results in job order.
@@ -241,7 +253,7 @@ fn run_cells(
     let done = AtomicUsize::new(0);
     jobs.par_iter()
         .map(|(params, state)| {
-            if cancel.load(Ordering::Relaxed) {
+            if cancel() {
                 return Err(CANCELLED.to_string());
             }
             let length = cell(params, *state, steps)?;
@@ -262,6 +274,18 @@ pub struct Map {
 }
 
 impl Map {
+    /// The maps of both controllers with no row computed yet.
+    pub fn empty_pair(params: &Params) -> Vec<Map> {
+        controllers(params)
+            .into_iter()
+            .map(|(name, params)| Map {
+                name,
+                params,
+                lengths: Vec::new(),
+            })
+            .collect()
+    }
+
     /// How many cells last the whole `steps`.
     pub fn reaching(&self, steps: usize) -> usize {
         self.lengths

@@ -178,8 +178,7 @@ pub fn build_with(
                 base: basin::Grid::base_of(params),
                 ..basin::Grid::default()
             };
-            let never = std::sync::atomic::AtomicBool::new(false);
-            Ok(basin::Basin::compute(params, grid, steps, progress, &never)?.sheet())
+            Ok(basin::Basin::compute(params, grid, steps, progress, &basin::never)?.sheet())
         }
     }
 }

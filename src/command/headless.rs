@@ -1,7 +1,7 @@
 //! The headless modes: compute once from the flags, write the result, exit.
 
 use crate::analysis;
-use crate::analysis::basin::Basin;
+use crate::analysis::basin::{self, Basin};
 use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptions};
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
@@ -12,7 +12,6 @@ use crate::engine::params::Params;
 use crate::present::figure::Window;
 use crate::present::svg;
 use crate::present::theme::Theme;
-use std::sync::atomic::AtomicBool;
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
@@ -165,7 +164,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         options.grid,
         options.steps,
         &|done, total| progress.update(done, total),
-        &AtomicBool::new(false),
+        &basin::never,
     )?;
     progress.finish();
     let svg = match (&options.export, &export) {

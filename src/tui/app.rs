@@ -6,6 +6,7 @@
 
 use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
+use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::command::cli::flag_error;
 use crate::engine::control::{Controller, Decision, Optimizer};
@@ -200,6 +201,8 @@ pub enum Screen {
     SelfSim,
     /// One of the paper's figures (`F`), over the live view `over`.
     Figure { name: FigureName, over: Live },
+    /// The basin map of both controllers (`b`), over the live view `over`.
+    Basin { over: Live },
 }
 
 /// The views that follow the episode; a figure is opened over one of them.
@@ -229,7 +232,7 @@ impl Screen {
         match self {
             Screen::Chart => Live::Chart,
             Screen::SelfSim => Live::SelfSim,
-            Screen::Figure { over, .. } => over,
+            Screen::Figure { over, .. } | Screen::Basin { over } => over,
         }
     }
 
@@ -258,6 +261,60 @@ pub struct Latest {
     pub selfsim: Option<SelfSimView>,
     /// The latest figure built: its name and its sheet, or why it could not be built.
     pub sheet: Option<(FigureName, Result<Sheet, String>)>,
+    /// The basin map of the current parameters, as far as it is computed (kept when
+    /// finished until a parameter changes).
+    pub basin: Option<BasinView>,
+}
+
+/// The basin map (`b`): both controllers' episode lengths over a grid of initial states,
+/// filled in row by row as the worker finishes them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinView {
+    pub grid: Grid,
+    /// The longest episode.
+    pub steps: usize,
+    /// `[approx, exact]`, with the rows done so far (from the grid's first y value up).
+    pub maps: Vec<Map>,
+    /// Why a row could not be computed, if one could not.
+    pub error: Option<String>,
+}
+
+impl BasinView {
+    pub fn rows_done(&self) -> usize {
+        self.maps.first().map_or(0, |m| m.lengths.len())
+    }
+
+    pub fn finished(&self) -> bool {
+        self.rows_done() >= self.grid.y.cells
+    }
+
+    /// Whether the map is the one of these parameters.
+    fn is_for(&self, params: &Params) -> bool {
+        let wanted = basin::controllers(params);
+        self.maps.len() == wanted.len()
+            && self
+                .maps
+                .iter()
+                .zip(&wanted)
+                .all(|(m, (_, p))| m.params == *p)
+    }
+}
+
+/// The grid and episode length of the basin map (the `--figure basin` defaults unless set).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BasinSetup {
+    /// The two axes and their cells; the base state comes from the parameters.
+    pub grid: Grid,
+    pub steps: usize,
+}
+
+impl Default for BasinSetup {
+    fn default() -> Self {
+        Self {
+            grid: Grid::default(),
+            steps: basin::episode_steps(0),
+        }
+    }
 }
 
 /// The part of [0, 1] the chart shows, and the cursor in it.
@@ -288,6 +345,7 @@ struct Setup {
     options: Options,
     export_dir: PathBuf,
     figure_setup: FigureSetup,
+    basin_setup: BasinSetup,
 }
 
 /// The work in flight: one generation counter and one count of pending jobs per kind.
@@ -325,7 +383,7 @@ pub struct App {
 }
 
 /// One generation counter per kind of work.
-const SLOTS: usize = 5;
+const SLOTS: usize = 6;
 
 fn slot(kind: Kind) -> usize {
     match kind {
@@ -334,6 +392,7 @@ fn slot(kind: Kind) -> usize {
         Kind::Decide => 2,
         Kind::SelfSim => 3,
         Kind::Figure => 4,
+        Kind::Basin => 5,
     }
 }
 
@@ -398,6 +457,7 @@ impl App {
                 options,
                 export_dir: PathBuf::from("."),
                 figure_setup: paper_setup,
+                basin_setup: BasinSetup::default(),
             },
             work: Work {
                 generations: [0; SLOTS],
@@ -484,6 +544,11 @@ impl App {
     /// small orders).
     pub fn set_figure_setup(&mut self, setup: FigureSetup) {
         self.setup.figure_setup = setup;
+    }
+
+    /// The basin map's grid and episode length from now on (tests use small ones).
+    pub fn set_basin_setup(&mut self, setup: BasinSetup) {
+        self.setup.basin_setup = setup;
     }
 
     pub fn selected_param(&self) -> Param {
@@ -687,6 +752,28 @@ impl App {
         }
     }
 
+    /// Blocks until `count` outcomes are applied or no work is in flight (`--script`'s
+    /// `wait N`: a screen part-way through a long computation, the same on any machine).
+    pub fn wait_for(&mut self, count: usize) {
+        for _ in 0..count {
+            if !self.busy() {
+                return;
+            }
+            match self.work.worker.recv_timeout(Duration::from_secs(600)) {
+                Ok(Some(outcome)) => self.apply(outcome),
+                Ok(None) => {
+                    self.complain("the worker did not answer within 10 minutes");
+                    return;
+                }
+                Err(e) => {
+                    self.work.pending = [0; SLOTS];
+                    self.complain(e);
+                    return;
+                }
+            }
+        }
+    }
+
     fn apply(&mut self, outcome: Outcome) {
         let s = slot(outcome.kind());
         self.work.pending[s] = self.work.pending[s].saturating_sub(1);
@@ -777,8 +864,34 @@ impl App {
                 }
                 self.latest.sheet = Some((name, result.map(|s| *s)));
             }
+            Outcome::BasinRow {
+                generation, result, ..
+            } if generation == current => self.take_basin_row(result),
             // an older generation: superseded, dropped (a stale controller with it)
             _ => {}
+        }
+    }
+
+    fn take_basin_row(&mut self, result: Result<[Vec<usize>; 2], String>) {
+        let Some(view) = &mut self.latest.basin else {
+            return;
+        };
+        match result {
+            Ok(rows) => {
+                for (map, row) in view.maps.iter_mut().zip(rows) {
+                    map.lengths.push(row);
+                }
+                if view.finished() {
+                    let text = basin_summary(view);
+                    self.say(format!("basin map done: {text}"));
+                } else {
+                    self.request_basin_row();
+                }
+            }
+            Err(e) => {
+                view.error = Some(e.clone());
+                self.complain(format!("basin map: {e}"));
+            }
         }
     }
 
@@ -796,6 +909,15 @@ impl App {
 
     /// Keys in, state out; what the runner must do besides, if anything.
     pub fn update(&mut self, action: Action) -> Option<Command> {
+        let in_basin = matches!(self.screen, Screen::Basin { .. });
+        let command = self.act(action);
+        if in_basin && !matches!(self.screen, Screen::Basin { .. }) {
+            self.left_basin();
+        }
+        command
+    }
+
+    fn act(&mut self, action: Action) -> Option<Command> {
         match action {
             Action::Quit => self.quit = true,
             Action::Back => self.back(),
@@ -854,6 +976,7 @@ impl App {
             }
             Action::SelfSimilarity => self.toggle_selfsim(),
             Action::NextFigure => self.next_figure(),
+            Action::Basin => self.toggle_basin(),
             Action::Export => return Some(Command::Export),
         }
         None
@@ -881,8 +1004,101 @@ impl App {
         }
         match self.screen {
             Screen::Figure { .. } => self.close_figure(),
+            Screen::Basin { .. } => self.close_basin(),
             Screen::SelfSim => self.toggle_selfsim(),
             Screen::Chart => {}
+        }
+    }
+
+    /// `b`: opens the basin map of the current parameters (computing what is missing), or
+    /// closes it.
+    fn toggle_basin(&mut self) {
+        if let Screen::Basin { .. } = self.screen {
+            self.close_basin();
+            return;
+        }
+        self.latest.sheet = None;
+        self.supersede(Kind::Figure);
+        self.screen = Screen::Basin {
+            over: self.screen.live(),
+        };
+        match &self.latest.basin {
+            Some(view) if view.finished() => {
+                let text = basin_summary(view);
+                self.say(format!("basin map (kept): {text} · b or Esc back"));
+            }
+            _ => self.start_basin(),
+        }
+    }
+
+    /// A new map of the current parameters, its first row asked for.
+    fn start_basin(&mut self) {
+        let BasinSetup { grid, steps } = self.setup.basin_setup;
+        let grid = Grid {
+            base: Grid::base_of(&self.params),
+            ..grid
+        };
+        self.latest.basin = Some(BasinView {
+            grid,
+            steps,
+            maps: Map::empty_pair(&self.params),
+            error: None,
+        });
+        self.request_basin_row();
+        self.say(format!(
+            "basin map: {} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
+            grid.x.cells, grid.y.cells
+        ));
+    }
+
+    fn request_basin_row(&mut self) {
+        let Some(view) = &self.latest.basin else {
+            return;
+        };
+        if view.finished() || view.error.is_some() {
+            return;
+        }
+        let (grid, row, steps) = (Box::new(view.grid), view.rows_done(), view.steps);
+        let params = Box::new(self.params.clone());
+        self.send(Kind::Basin, |generation| Job::BasinRow {
+            generation,
+            params,
+            grid,
+            row,
+            steps,
+        });
+    }
+
+    fn close_basin(&mut self) {
+        self.screen = Screen::of(self.screen.live());
+        self.say("back to the live chart");
+    }
+
+    /// After the basin view closed (Esc, `b`, or another view opened): an unfinished map is
+    /// cancelled and dropped, a finished one kept.
+    fn left_basin(&mut self) {
+        if self.latest.basin.as_ref().is_some_and(|v| !v.finished()) {
+            self.supersede(Kind::Basin);
+            self.latest.basin = None;
+            self.say("basin map cancelled");
+        }
+    }
+
+    /// After a parameter changed: a map of other parameters is dropped (and started again
+    /// if its view is open).
+    fn basin_follows_params(&mut self) {
+        if self
+            .latest
+            .basin
+            .as_ref()
+            .is_none_or(|view| view.is_for(&self.params))
+        {
+            return;
+        }
+        self.supersede(Kind::Basin);
+        self.latest.basin = None;
+        if matches!(self.screen, Screen::Basin { .. }) {
+            self.start_basin();
         }
     }
 
@@ -1068,6 +1284,7 @@ impl App {
             return;
         }
         self.params = next;
+        self.basin_follows_params();
         self.say(format!("{} {}", param.name(), param.value(&self.params)));
         match effect {
             Effect::Controller => self.rebuild_controller(),
@@ -1171,6 +1388,18 @@ impl App {
     pub fn faber(&self) -> Option<&Faber> {
         self.latest.curve.as_ref().map(|(c, _)| &c.faber)
     }
+}
+
+/// Each map's count of cells lasting the whole episode, e.g. "approx 72/441 reach 500,
+/// exact 0/441".
+pub fn basin_summary(view: &BasinView) -> String {
+    let cells = view.grid.cells();
+    view.maps
+        .iter()
+        .map(|m| format!("{} {}/{cells}", m.name, m.reaching(view.steps)))
+        .collect::<Vec<_>>()
+        .join(", ")
+        + &format!(" reach {}", view.steps)
 }
 
 /// Actions as letters: 0 pushes left, 1 pushes right.

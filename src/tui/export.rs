@@ -1,9 +1,11 @@
 //! `e`: export the current view as SVG with the exporter (`scorelife::svg::render`), from
 //! the same curve, episode, window and theme the screen shows; a paper figure or the
-//! self-similarity view, when shown, as a sheet (`scorelife::svg::render_sheet`).
+//! self-similarity view or the basin map, when shown, as a sheet
+//! (`scorelife::svg::render_sheet`).
 
 use super::app::{App, Screen, SelfSimView};
 use crate::analysis::Sheet;
+use crate::analysis::basin::Basin;
 use std::path::PathBuf;
 
 /// The size of an exported view, in pixels.
@@ -21,6 +23,24 @@ pub fn export(app: &App) -> Result<String, String> {
         let svg = crate::present::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
+    }
+    if let Screen::Basin { .. } = screen {
+        let Some(view) = &app.latest().basin else {
+            return Err("export: no basin map".into());
+        };
+        let map = Basin {
+            grid: view.grid,
+            steps: view.steps,
+            maps: view.maps.clone(),
+        };
+        let svg = crate::present::svg::render_sheet(&map.sheet(), app.theme(), WIDTH, HEIGHT)
+            .map_err(|e| format!("export: {e}"))?;
+        let stem = if view.finished() {
+            "scorelife-basin".to_string()
+        } else {
+            format!("scorelife-basin-{}-rows", view.rows_done())
+        };
+        return write(app, &stem, &svg);
     }
     if screen == Screen::SelfSim {
         let Some(SelfSimView {

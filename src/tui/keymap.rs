@@ -38,6 +38,7 @@ pub enum Action {
     ToggleSpectrum,
     SelfSimilarity,
     NextFigure,
+    Basin,
     Export,
 }
 
@@ -132,7 +133,7 @@ pub const KEYMAP: &[Binding] = &[
     bind_open(
         &[Key::Esc],
         Action::Back,
-        "back, while the help, a figure or the self-similarity view is open",
+        "back, while the help, a figure, the basin map or the self-similarity view is open",
     ),
     bind(&[Char('?')], Action::Help, "show / hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
@@ -198,6 +199,7 @@ pub const KEYMAP: &[Binding] = &[
         Action::NextFigure,
         "next paper figure (Esc: back)",
     ),
+    bind(&[Char('b')], Action::Basin, "basin map of both controllers"),
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];
 

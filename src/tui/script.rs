@@ -7,10 +7,13 @@
 //!   `tab`, `backspace`, `ctrl-c` (any `ctrl-LETTER`), or one printable character (`q`, `G`,
 //!   `?`, `+`...); names are case-insensitive, single characters are not;
 //! - `wait`: until no computation is in flight (every outcome of the worker applied);
+//! - `wait N`: until N more outcomes of the worker are applied (or none is in flight), for a
+//!   screen part-way through a long computation (the basin map arrives a row an outcome);
 //! - `resize WxH`: the virtual terminal takes that size (as a terminal resize does);
 //! - blank lines, and lines starting with `#` (comments).
 //!
-//! The script ends with an implicit `wait`. A bad line is an error naming its number and its
+//! The script ends with an implicit `wait`, unless its last command is a `wait N` (whose
+//! screen, part-way through the work, is then the one written). A bad line is an error naming its number and its
 //! text, found before anything is replayed.
 //!
 //! # Determinism
@@ -44,6 +47,8 @@ use std::path::Path;
 pub enum Command {
     Key(KeyEvent),
     Wait,
+    /// Takes in this many outcomes.
+    WaitFor(usize),
     Resize(Size),
 }
 
@@ -54,7 +59,7 @@ pub struct Script {
 }
 
 const EXPECTED: &str = "expected a key (space, enter, esc, left, right, up, down, tab, backspace, ctrl-c, \
-     or one character), wait, or resize WxH";
+     or one character), wait, wait N, or resize WxH";
 
 /// A key by name, as the script writes it.
 pub fn key(name: &str) -> Option<KeyEvent> {
@@ -99,6 +104,12 @@ pub fn key(name: &str) -> Option<KeyEvent> {
 fn command(text: &str) -> Result<Command, String> {
     if text == "wait" {
         return Ok(Command::Wait);
+    }
+    if let Some(count) = text.strip_prefix("wait ") {
+        return match count.trim().parse::<usize>() {
+            Ok(n) if n > 0 => Ok(Command::WaitFor(n)),
+            _ => Err("expected wait N with N a positive integer".into()),
+        };
     }
     if let Some(size) = text.strip_prefix("resize") {
         if size.starts_with(char::is_whitespace) {
@@ -190,6 +201,7 @@ pub fn replay(
                 terminal::handle(&mut app, &Event::Key(*key));
             }
             Command::Wait => app.wait_idle(),
+            Command::WaitFor(n) => app.wait_for(*n),
             Command::Resize(size) => {
                 terminal.backend_mut().resize(size.width, size.height);
                 terminal
@@ -203,7 +215,9 @@ pub fn replay(
         }
         draw(&mut terminal, &app)?;
     }
-    app.wait_idle();
+    if !matches!(script.commands.last(), Some((_, Command::WaitFor(_)))) {
+        app.wait_idle();
+    }
     draw(&mut terminal, &app)?;
     Ok(buffer_text(terminal.backend().buffer()))
 }

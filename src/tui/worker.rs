@@ -1,5 +1,5 @@
 //! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
-//! decisions, Theorem 2's self-similarity, the paper's figures. One std::thread takes jobs
+//! decisions, Theorem 2's self-similarity, the paper's figures, rows of the basin map. One std::thread takes jobs
 //! from a channel and sends outcomes back; every job carries the generation of its kind at
 //! the time it was asked for. The app tells the worker each kind's current generation:
 //! waiting jobs that are no longer current are skipped, and a running one stops between
@@ -7,6 +7,7 @@
 //! in a fraction of a second. The app also drops any outcome whose generation is no longer
 //! current, so a stale result is never drawn.
 
+use crate::analysis::basin::{self, Grid};
 use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::curve::Curve;
@@ -53,10 +54,11 @@ pub enum Kind {
     Decide,
     SelfSim,
     Figure,
+    Basin,
 }
 
 /// How many kinds of work there are.
-const KINDS: usize = 5;
+const KINDS: usize = 6;
 
 impl Kind {
     fn index(self) -> usize {
@@ -66,6 +68,7 @@ impl Kind {
             Kind::Decide => 2,
             Kind::SelfSim => 3,
             Kind::Figure => 4,
+            Kind::Basin => 5,
         }
     }
 }
@@ -106,6 +109,15 @@ pub enum Job {
         params: Box<Params>,
         steps: usize,
     },
+    /// One row of the basin map (both controllers), episodes of `steps` steps at most. The
+    /// app asks for the next row when one arrives, so other work runs between rows.
+    BasinRow {
+        generation: u64,
+        params: Box<Params>,
+        grid: Box<Grid>,
+        row: usize,
+        steps: usize,
+    },
 }
 
 impl Job {
@@ -116,6 +128,7 @@ impl Job {
             Job::Decide { .. } => Kind::Decide,
             Job::SelfSim { .. } => Kind::SelfSim,
             Job::Figure { .. } => Kind::Figure,
+            Job::BasinRow { .. } => Kind::Basin,
         }
     }
 
@@ -125,7 +138,8 @@ impl Job {
             | Job::Fine { generation, .. }
             | Job::Decide { generation, .. }
             | Job::SelfSim { generation, .. }
-            | Job::Figure { generation, .. } => *generation,
+            | Job::Figure { generation, .. }
+            | Job::BasinRow { generation, .. } => *generation,
         }
     }
 }
@@ -172,6 +186,13 @@ pub enum Outcome {
         result: Result<Box<Sheet>, String>,
         elapsed: Duration,
     },
+    BasinRow {
+        generation: u64,
+        row: usize,
+        /// The row's episode lengths, `[approx, exact]`.
+        result: Result<[Vec<usize>; 2], String>,
+        elapsed: Duration,
+    },
     /// A job superseded before it started or stopped part-way: nothing of it comes back.
     Skipped { kind: Kind, generation: u64 },
 }
@@ -184,6 +205,7 @@ impl Outcome {
             Outcome::Decision { .. } => Kind::Decide,
             Outcome::SelfSim { .. } => Kind::SelfSim,
             Outcome::Figure { .. } => Kind::Figure,
+            Outcome::BasinRow { .. } => Kind::Basin,
             Outcome::Skipped { kind, .. } => *kind,
         }
     }
@@ -315,7 +337,8 @@ fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>)
             skipped
         } else {
             let watched = Arc::clone(shared);
-            score::cancellable(move || watched.stale(kind, generation), || run(job))
+            let stale = || shared.stale(kind, generation);
+            score::cancellable(move || watched.stale(kind, generation), || run(job, &stale))
                 .unwrap_or(skipped)
         };
         if outcomes.send(outcome).is_err() {
@@ -324,8 +347,9 @@ fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>)
     }
 }
 
-/// Does one job.
-pub fn run(job: Job) -> Outcome {
+/// Does one job; `stale` says when it has been superseded (work that runs on rayon's
+/// threads, where `score::cancellable` does not reach, asks it between its parts).
+fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
     let start = Instant::now();
     match job {
         Job::Curve {
@@ -417,5 +441,23 @@ pub fn run(job: Job) -> Outcome {
                 elapsed: start.elapsed(),
             }
         }
+        Job::BasinRow {
+            generation,
+            params,
+            grid,
+            row,
+            steps,
+        } => match basin::row(&params, &grid, row, steps, stale) {
+            Err(e) if e == basin::CANCELLED => Outcome::Skipped {
+                kind: Kind::Basin,
+                generation,
+            },
+            result => Outcome::BasinRow {
+                generation,
+                row,
+                result,
+                elapsed: start.elapsed(),
+            },
+        },
     }
 }

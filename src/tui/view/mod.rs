@@ -6,9 +6,11 @@
 //! ```text
 //! +--------------------------------------+-----------------+
 //! |                                      | parameters      |
-//! |  score | selfsim | sheet             +-----------------+
+//! |  score | selfsim | sheet | basin     +-----------------+
 //! |  (the app's Screen: the Score-life   | details         |
-//! |   chart, Theorem 2, or a figure)     | (minima, steps) |
+//! |   chart, Theorem 2, a figure, or the | (minima, steps) |
+//! |   basin map, which also takes the    |                 |
+//! |   trajectories' row)                 |                 |
 //! |                                      +-----------------+
 //! |                                      | cartpole        |
 //! +-------------------+------------------+-----------------+
@@ -25,6 +27,7 @@
 //! places and labels ticks, `plot` draws series on those axes.
 
 pub mod axes;
+mod basin;
 mod cartpole;
 mod details;
 mod help;
@@ -75,6 +78,20 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Min(40),
         Constraint::Length(side_width),
     ]));
+    // the spectrum sits under the side column, as wide as it, when there is room
+    let with_spectrum = app.spectrum_shown() && area.width >= SPECTRUM_MIN_WIDTH;
+    // the basin map takes the trajectories' row too (the side column the rest of it, when
+    // the spectrum is not there)
+    let basin_open = matches!(app.screen(), Screen::Basin { .. });
+    let taller = |r: Rect| Rect {
+        height: r.height + bottom.height,
+        ..r
+    };
+    let (score, side) = match (basin_open, with_spectrum) {
+        (false, _) => (score, side),
+        (true, true) => (taller(score), side),
+        (true, false) => (taller(score), taller(side)),
+    };
     // the cart-pole gets about the height that keeps metres square for a 1.6 m tall view
     let cart_height = ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14);
     let [params, info, cart] = side.layout(&Layout::vertical([
@@ -82,8 +99,6 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Min(4),
         Constraint::Length(cart_height),
     ]));
-    // the spectrum sits under the side column, as wide as it, when there is room
-    let with_spectrum = app.spectrum_shown() && area.width >= SPECTRUM_MIN_WIDTH;
     let spectrum_width = if with_spectrum { side_width } else { 0 };
     let [trajectories, spectrum_area] = bottom.layout(&Layout::horizontal([
         Constraint::Min(40),
@@ -98,13 +113,16 @@ pub fn render(app: &App, frame: &mut Frame) {
         Screen::Chart => score::draw(app, frame, score, &palette),
         Screen::SelfSim => selfsim::draw(app, frame, score, &palette),
         Screen::Figure { name, .. } => sheet::draw(app, frame, score, &palette, name),
+        Screen::Basin { .. } => basin::draw(app, frame, score, &palette),
     }
     parameters::draw(app, frame, params, &palette);
     details::draw(app, frame, info, &palette);
     cartpole::draw(app, frame, cart, &palette);
-    let [x, theta] = figure::trajectory_panels(app.episode(), false);
-    trajectory::draw(app, frame, x_panel, &palette, &x);
-    trajectory::draw(app, frame, theta_panel, &palette, &theta);
+    if !basin_open {
+        let [x, theta] = figure::trajectory_panels(app.episode(), false);
+        trajectory::draw(app, frame, x_panel, &palette, &x);
+        trajectory::draw(app, frame, theta_panel, &palette, &theta);
+    }
     if with_spectrum {
         spectrum::draw(app, frame, spectrum_area, &palette);
     }

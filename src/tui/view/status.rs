@@ -118,6 +118,9 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     if app.busy_with(Work::Figure) {
         work.push("figure");
     }
+    if app.busy_with(Work::Basin) {
+        work.push("basin map");
+    }
     let mut message = Vec::new();
     if !work.is_empty() {
         message.push(Span::styled(
