@@ -23,11 +23,14 @@ impl Cost {
     #[inline]
     pub fn stage(&self, next: &[f64]) -> f64 {
         match self {
-            Cost::Quadratic { q } => {
-                let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
-                let first = terms.next().unwrap_or(0.0);
-                terms.fold(first, |sum, term| sum + term)
-            }
+            Cost::Quadratic { q } => match next {
+                [a, b, c, d] => q[0] * a * a + q[1] * b * b + q[2] * c * c + q[3] * d * d,
+                _ => {
+                    let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
+                    let first = terms.next().unwrap_or(0.0);
+                    terms.fold(first, |sum, term| sum + term)
+                }
+            },
             Cost::Alive => -1.0,
         }
     }

@@ -39,31 +39,6 @@ pub const PAPER_MAX_ITERATIONS: usize = 6000;
 /// The largest f64 below 1: l is kept in [0, 1).
 const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
 
-/// Where l sits at one level: the parent interval i (of width M^-j), the local coordinate
-/// u = M (l M^j - i) in [0, M] and the fine cell r0 = floor(u) clamped to 0..M-1. The hats
-/// that can be non-zero there are those of the nodes r0 and r0 + 1 (when in 1..M-1).
-#[derive(Debug, Clone, Copy)]
-struct Place {
-    parent: usize,
-    u: f64,
-    cell: usize,
-}
-
-/// Places l on every level, coarse to fine (the scale M^j kept as an exact integer).
-fn places(l: f64, base: u8, order: usize) -> impl Iterator<Item = Place> {
-    let m = usize::from(base);
-    let mf = f64::from(base);
-    let mut width = 1usize;
-    (0..order).map(move |_| {
-        let scaled = l * width as f64;
-        let parent = (scaled.floor().max(0.0) as usize).min(width - 1);
-        let u = mf * (scaled - parent as f64);
-        let cell = (u.floor().max(0.0) as usize).min(m - 1);
-        width *= m;
-        Place { parent, u, cell }
-    })
-}
-
 impl Faber {
     /// Coefficients from the node values S(k / M^order), k = 0..=M^order.
     pub fn from_nodes(base: u8, values: &[f64]) -> Self {
@@ -84,17 +59,17 @@ impl Faber {
         let levels = (0..order)
             .map(|j| {
                 // node indices: a parent interval spans `stride` nodes, a fine cell `step`
-                let stride = intervals / m.pow(j as u32);
-                let step = stride / m;
-                (0..m.pow(j as u32))
-                    .flat_map(|i| {
-                        let (left, right) = (values[i * stride], values[(i + 1) * stride]);
-                        (1..m).map(move |r| {
-                            let between = (left * (m - r) as f64 + right * r as f64) / mf;
-                            values[i * stride + r * step] - between
-                        })
-                    })
-                    .collect()
+                let parents = m.pow(j as u32);
+                let (stride, step) = (intervals / parents, intervals / parents / m);
+                let mut level = Vec::with_capacity(parents * (m - 1));
+                for i in 0..parents {
+                    let (left, right) = (values[i * stride], values[(i + 1) * stride]);
+                    for r in 1..m {
+                        let between = (left * (m - r) as f64 + right * r as f64) / mf;
+                        level.push(values[i * stride + r * step] - between);
+                    }
+                }
+                level
             })
             .collect();
         Self {
@@ -124,39 +99,61 @@ impl Faber {
         fine / 2.0 * ((l - left).abs() + (l - right).abs() - (2.0 * l - twice).abs())
     }
 
-    /// The hats of level j that can be non-zero at a place: (coefficient index, r).
+    /// Visits the hats that can be non-zero at l, level by level: `visit(j, index, r, u)`
+    /// for coefficient `index` of level j, the hat of the node r (1..M-1) of the parent
+    /// interval i = floor(l M^j) (clamped into 0..M^j), where l sits at the local coordinate
+    /// u = M (l M^j - i) in [0, M]; the hats there are those of the nodes floor(u) and
+    /// floor(u) + 1 (one a level for M = 2). The scale M^j is kept as an exact integer.
     #[inline]
-    fn near(&self, place: Place) -> impl Iterator<Item = (usize, usize)> {
+    fn visit_hats(&self, l: f64, mut visit: impl FnMut(usize, usize, usize, f64)) {
         let m = usize::from(self.base);
-        let base_index = place.parent * (m - 1);
-        [place.cell, place.cell + 1]
-            .into_iter()
-            .filter(move |&r| (1..m).contains(&r))
-            .map(move |r| (base_index + r - 1, r))
+        let mf = f64::from(self.base);
+        let (mut scale, mut last) = (1.0f64, 0usize);
+        for j in 0..self.levels.len() {
+            let scaled = l * scale;
+            let parent = (scaled.floor().max(0.0) as usize).min(last);
+            let u = mf * (scaled - parent as f64);
+            if m == 2 {
+                visit(j, parent, 1, u);
+            } else {
+                let cell = (u.floor().max(0.0) as usize).min(m - 1);
+                let first = parent * (m - 1);
+                if cell >= 1 {
+                    visit(j, first + cell - 1, cell, u);
+                }
+                if cell + 1 < m {
+                    visit(j, first + cell, cell + 1, u);
+                }
+            }
+            scale *= mf;
+            last = last * m + m - 1;
+        }
     }
 
     /// The expansion at l in [0, 1], in O(order).
     pub fn eval(&self, l: f64) -> f64 {
         let mut value = self.a0 + self.a1 * l;
-        for (level, place) in self.levels.iter().zip(places(l, self.base, self.order())) {
-            for (index, r) in self.near(place) {
-                let tent = 1.0 - (place.u - r as f64).abs();
-                value += level[index] * tent;
-            }
-        }
+        self.visit_hats(l, |j, index, r, u| {
+            let tent = 1.0 - (u - r as f64).abs();
+            value += self.levels[j][index] * tent;
+        });
         value
     }
 
     /// dS/dl by the paper's rule d|al - b|/dl = a at the kink: the slope just right of l.
     pub fn derivative(&self, l: f64) -> f64 {
+        let mf = f64::from(self.base);
         let mut slope = self.a1;
-        let mut rise = f64::from(self.base);
-        for (level, place) in self.levels.iter().zip(places(l, self.base, self.order())) {
-            for (index, r) in self.near(place) {
-                slope += level[index] * if place.u < r as f64 { rise } else { -rise };
+        // the slope of a level-j hat is M^(j+1)
+        let mut rise = mf;
+        let mut level = 0;
+        self.visit_hats(l, |j, index, r, u| {
+            if level < j {
+                rise *= mf;
+                level = j;
             }
-            rise *= f64::from(self.base);
-        }
+            slope += self.levels[j][index] * if u < r as f64 { rise } else { -rise };
+        });
         slope
     }
 

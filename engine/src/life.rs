@@ -85,13 +85,12 @@ impl Packer {
 
     #[inline]
     fn push(&mut self, digit: u8) {
-        let bits = 1usize << self.width;
         let offset = (self.len << self.width) & 63;
-        if offset == 0 {
-            self.words.push(0);
+        let bits = u64::from(digit) << (64 - (1 << self.width) - offset);
+        match self.words.last_mut() {
+            Some(word) if offset != 0 => *word |= bits,
+            _ => self.words.push(bits),
         }
-        let last = self.words.len() - 1;
-        self.words[last] |= u64::from(digit) << (64 - bits - offset);
         self.len += 1;
     }
 
@@ -110,12 +109,25 @@ impl Packer {
 impl Life {
     /// The digits `digits` (each below `base`) followed by `tail` repeated forever.
     pub fn new(base: u8, digits: &[u8], tail: u8) -> Self {
-        let mut packer = Packer::new(base, digits.len());
-        for &d in digits {
-            assert!(d < base, "digit {d} is not below {base}");
-            packer.push(d);
+        let width = width_of(base);
+        let bits = 1 << width;
+        let words = digits
+            .chunks(64 >> width)
+            .map(|chunk| {
+                chunk.iter().enumerate().fold(0u64, |word, (i, &d)| {
+                    assert!(d < base, "digit {d} is not below {base}");
+                    word | u64::from(d) << (64 - bits * (i + 1))
+                })
+            })
+            .collect();
+        assert!(tail < base, "tail digit {tail} is not below {base}");
+        Self {
+            base,
+            width,
+            words,
+            len: digits.len(),
+            tail,
         }
-        packer.finish(base, tail)
     }
 
     /// The node k / M^order: the `order` base-M digits of k, most significant first, then
@@ -127,13 +139,15 @@ impl Life {
         if k == count {
             return Self::new(base, &[], base - 1);
         }
-        let mut digits = vec![0u8; order as usize];
+        // M^order fits a u64, so order <= 64
+        let mut digits = [0u8; 64];
+        let digits = &mut digits[..order as usize];
         let mut rest = k;
         for d in digits.iter_mut().rev() {
             *d = (rest % u64::from(base)) as u8;
             rest /= u64::from(base);
         }
-        Self::new(base, &digits, 0)
+        Self::new(base, digits, 0)
     }
 
     /// The M^order + 1 nodes of level `order`, left to right.

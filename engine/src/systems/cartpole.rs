@@ -178,7 +178,8 @@ impl System for CartPole {
     #[inline]
     fn step(&self, state: &State, action: u8) -> State {
         let [x, x_dot, theta, theta_dot] = *state;
-        let force = self.pushes[usize::from(action)];
+        // (a digit is below M <= 16: the mask only spares the bounds check)
+        let force = self.pushes[usize::from(action) & (MAX_BASE as usize - 1)];
         let cos_theta = theta.cos();
         let sin_theta = theta.sin();
         let temp = (force + POLEMASS_LENGTH * (theta_dot * theta_dot) * sin_theta) / TOTAL_MASS;
