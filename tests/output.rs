@@ -213,6 +213,21 @@ fn a_closed_stdout_is_an_error_line_and_exit_2() {
     assert_eq!(out.status.code(), Some(2), "{:?}", out.status);
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(stderr, "error: --json -: stdout is closed\n");
+
+    // a stdout opened read-write (as Python's DEVNULL is) is open, not closed
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("out.json");
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" \"$@\" 1<>\"$OUT\"")
+        .arg(cargo_bin("scorelife-tui"))
+        .args(SMALL)
+        .args(["--json", "-"])
+        .env("OUT", &file)
+        .output()
+        .unwrap();
+    success(&out);
+    assert!(is_json(&fs::read(&file).unwrap()));
 }
 
 #[test]

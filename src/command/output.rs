@@ -286,25 +286,28 @@ fn write_stdout(
     write(&mut out).and_then(|()| out.flush()).map_err(fail)
 }
 
-/// Rust's runtime opens the null device read-write in place of a closed standard stream,
-/// so output would vanish silently; a shell's `> /dev/null` opens it write-only.
+/// Whether stdout was closed when the process started (`>&-`). Rust's runtime opens the
+/// null device in place of a closed standard stream before `main`, so output would vanish
+/// silently; this is seen earlier, by a constructor the loader runs before the runtime.
 fn stdout_was_closed() -> bool {
-    // SAFETY: fcntl and fstat only read the descriptor's flags and status.
-    unsafe {
-        let flags = libc::fcntl(libc::STDOUT_FILENO, libc::F_GETFL);
-        if flags < 0 {
-            return true;
-        }
-        let mut stat: libc::stat = std::mem::zeroed();
-        if libc::fstat(libc::STDOUT_FILENO, &mut stat) != 0 {
-            return true;
-        }
-        let null = fs::metadata("/dev/null").map(|m| m.rdev()).ok();
-        flags & libc::O_ACCMODE == libc::O_RDWR
-            && stat.st_mode & libc::S_IFMT == libc::S_IFCHR
-            && Some(stat.st_rdev) == null
-    }
+    STDOUT_CLOSED_AT_START.load(std::sync::atomic::Ordering::Relaxed)
 }
+
+static STDOUT_CLOSED_AT_START: std::sync::atomic::AtomicBool =
+    std::sync::atomic::AtomicBool::new(false);
+
+/// Run by the dynamic loader from `.init_array`, before Rust's runtime starts.
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static SEE_STDOUT_AT_START: extern "C" fn() = {
+    extern "C" fn see_stdout() {
+        // SAFETY: F_GETFD only asks whether the descriptor is open.
+        let closed = unsafe { libc::fcntl(libc::STDOUT_FILENO, libc::F_GETFD) } == -1;
+        STDOUT_CLOSED_AT_START.store(closed, std::sync::atomic::Ordering::Relaxed);
+    }
+    see_stdout
+};
 
 /// The reader of stdout went away: end as a filter killed by SIGPIPE does, silently
 /// (Rust ignores SIGPIPE, so the write failed with EPIPE instead).
