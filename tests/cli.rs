@@ -1,4 +1,5 @@
-//! The command line as other programs meet it: `--json`'s document and the one-line errors.
+//! The command line as other programs meet it: `--json`'s document, the one-line errors,
+//! clap's own words for unknown flags and missing values, the help, completions and man page.
 
 use assert_cmd::Command;
 use predicates::prelude::*;
@@ -213,7 +214,10 @@ fn bad_input_is_one_clear_line_and_exit_status_2() {
             "--json /no/such/folder/out.json: folder /no/such/folder does not exist",
         ),
         (&["--json", "/tmp"], "--json /tmp: is a directory"),
-        (&["--bogus"], "unexpected argument '--bogus'"),
+        (
+            &["--completions", "tcsh"],
+            "--completions \"tcsh\": expected one of bash, elvish, fish, powershell, zsh",
+        ),
     ];
     for (args, message) in cases {
         let assert = bin().args(*args).assert().code(2).stdout("");
@@ -299,4 +303,111 @@ fn help_and_version_exit_0() {
         .success()
         .stdout(predicate::str::contains("--gamma"));
     bin().arg("--version").assert().success();
+}
+
+fn stderr_of(args: &[&str]) -> String {
+    let assert = bin().args(args).assert().code(2).stdout("");
+    String::from_utf8(assert.get_output().stderr.clone()).expect("utf-8")
+}
+
+#[test]
+fn unknown_flags_and_missing_values_get_clap_s_tip_and_usage() {
+    let stderr = stderr_of(&["--gammma", "0.5"]);
+    for want in [
+        "error: unexpected argument '--gammma' found",
+        "tip: a similar argument exists: '--gamma'",
+        "Usage: scorelife-tui",
+        "--help",
+    ] {
+        assert!(stderr.contains(want), "{want:?} in {stderr}");
+    }
+    let stderr = stderr_of(&["--json"]);
+    assert!(
+        stderr
+            .starts_with("error: a value is required for '--json <FILE|->' but none was supplied"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("expected one of"), "{stderr}");
+    // a flag that ends the line is missing its value too, not a bad value
+    let stderr = stderr_of(&["--order", "6", "--gamma"]);
+    assert!(
+        stderr.contains("a value is required for '--gamma <F>'"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn long_help_has_examples_keys_key_scripts_and_the_environment() {
+    let out = bin().arg("--help").output().expect("run");
+    assert!(out.status.success());
+    let help = String::from_utf8(out.stdout).expect("utf-8");
+    for want in [
+        "Examples:",
+        "scorelife-tui --figure faber --export faber.svg",
+        "scorelife-tui --completions bash",
+        "Keys:",
+        "q Esc Ctrl-C",
+        "Key scripts:",
+        "resize WxH",
+        "Environment:",
+        "NO_COLOR",
+        "Exit status:",
+    ] {
+        assert!(help.contains(want), "{want:?} not in --help");
+    }
+    // every row of the keymap, from the table itself (wrapped to the width)
+    let flat = help.split_whitespace().collect::<Vec<_>>().join(" ");
+    for binding in scorelife::tui::keymap::KEYMAP {
+        assert!(
+            flat.contains(binding.description),
+            "{}",
+            binding.description
+        );
+    }
+    for line in help.lines().skip_while(|l| !l.starts_with("Examples:")) {
+        assert!(
+            line.chars().count() <= 80,
+            "wider than 80 columns: {line:?}"
+        );
+    }
+    // the short help points at the long one
+    let short = bin().arg("-h").output().expect("run");
+    let short = String::from_utf8(short.stdout).expect("utf-8");
+    assert!(short.contains("NO_COLOR: --help"), "{short}");
+    assert!(!short.contains("Key scripts:"), "{short}");
+}
+
+#[test]
+fn completions_for_every_shell_and_a_man_page() {
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let out = bin().args(["--completions", shell]).output().expect("run");
+        assert!(out.status.success(), "{shell}");
+        let script = String::from_utf8(out.stdout).expect("utf-8");
+        assert!(script.contains("scorelife-tui"), "{shell}: {script}");
+        assert!(
+            script.contains("gamma") && script.contains("export"),
+            "{shell}"
+        );
+    }
+    let out = bin().arg("--man").output().expect("run");
+    assert!(out.status.success());
+    let man = String::from_utf8(out.stdout).expect("utf-8");
+    for want in [
+        ".TH scorelife-tui 1",
+        ".SH NAME",
+        ".SH SYNOPSIS",
+        ".SH OPTIONS",
+        "\\-\\-gamma",
+        ".SH EXAMPLES",
+        ".SH KEYS",
+        "export the view as SVG",
+        ".SH \"KEY SCRIPTS\"",
+        ".SH ENVIRONMENT",
+        "NO_COLOR",
+    ] {
+        assert!(man.contains(want), "{want:?} not in the man page");
+    }
+    // each stands alone
+    let stderr = stderr_of(&["--completions", "bash", "--gamma", "0.5"]);
+    assert!(stderr.contains("cannot be used with"), "{stderr}");
 }

@@ -6,7 +6,7 @@ use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
     Mode, ScriptOptions, Size,
 };
-use crate::command::output;
+use crate::command::{help, output};
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
@@ -14,8 +14,8 @@ use crate::engine::params::{
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::systems::cartpole::State;
 use crate::present::theme::Theme;
-use clap::Parser;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
+use clap::{CommandFactory, Parser, ValueHint};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Parser)]
@@ -24,7 +24,9 @@ use std::path::{Path, PathBuf};
     version,
     about = "Explore Score-life functions of the cart-pole in the terminal",
     long_about = "Explore Score-life functions S(l, x) of gymnasium's CartPole-v1 in the terminal. \
-                  Without --json, --export or --script it opens the interactive explorer."
+                  Without --json, --export or --script it opens the interactive explorer.",
+    after_help = help::SHORT_HELP_FOOTER,
+    after_long_help = help::long_help()
 )]
 pub struct Cli {
     /// Base settings: approx-paper or exact-paper; other flags override it.
@@ -67,13 +69,13 @@ pub struct Cli {
     #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: Option<u64>,
     /// Theme: default, light, ansi, or a path to a theme file.
-    #[arg(long, value_name = "NAME|PATH")]
+    #[arg(long, value_name = "NAME|PATH", value_hint = ValueHint::FilePath)]
     pub theme: Option<String>,
     /// Headless: run the controller K steps first.
     #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps, allow_hyphen_values = true)]
     pub steps: usize,
     /// Headless: write the figure as SVG and exit.
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
     /// (selfsim, spectrum), with its parameters as defaults; with --export, written as SVG.
@@ -90,7 +92,7 @@ pub struct Cli {
     #[arg(long, value_name = "WxH", value_parser = parse_cells, allow_hyphen_values = true)]
     pub cells: Option<(usize, usize)>,
     /// Headless: write the data as JSON ("-" for stdout) and exit.
-    #[arg(long, value_name = "FILE|-")]
+    #[arg(long, value_name = "FILE|-", value_hint = ValueHint::FilePath)]
     pub json: Option<String>,
     /// --export: figure width in pixels, 100..=10000.
     #[arg(long, value_name = "PX", default_value_t = 1200, value_parser = parse_size, allow_hyphen_values = true)]
@@ -99,14 +101,20 @@ pub struct Cli {
     #[arg(long, value_name = "PX", default_value_t = 900, value_parser = parse_size, allow_hyphen_values = true)]
     pub height: u32,
     /// Headless: replay this key script on a virtual terminal (needs --snapshot).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_hint = ValueHint::FilePath)]
     pub script: Option<PathBuf>,
     /// --script: write the final screen as text to FILE ("-" for stdout).
-    #[arg(long, value_name = "FILE|-")]
+    #[arg(long, value_name = "FILE|-", value_hint = ValueHint::FilePath)]
     pub snapshot: Option<String>,
     /// --script: the virtual terminal's size in cells, 20x10..=1000x500 [default: 120x40].
     #[arg(long, value_name = "WxH", value_parser = parse_terminal_size)]
     pub size: Option<Size>,
+    /// Print a completion script for SHELL on stdout and exit.
+    #[arg(long, value_name = "SHELL", exclusive = true)]
+    pub completions: Option<clap_complete::Shell>,
+    /// Print the man page (roff) on stdout and exit.
+    #[arg(long, exclusive = true)]
+    pub man: bool,
 }
 
 impl Cli {
@@ -351,8 +359,10 @@ pub fn flag_error(error: &ParamError) -> String {
     )
 }
 
-/// clap's error as one line: the flag, the value and what is allowed.
-pub fn one_line(error: &clap::Error) -> String {
+/// A bad value as one line: the flag, the value and what is allowed. None for the errors
+/// clap words best itself (an unknown flag with its "similar argument" tip, a missing value,
+/// help and version), which it prints with the usage line.
+pub fn one_line(error: &clap::Error) -> Option<String> {
     let context = |kind| error.get(kind).map(ToString::to_string);
     let flag = context(ContextKind::InvalidArg).map(|arg| {
         arg.split_whitespace()
@@ -360,12 +370,13 @@ pub fn one_line(error: &clap::Error) -> String {
             .unwrap_or_default()
             .to_string()
     });
-    match (error.kind(), flag, context(ContextKind::InvalidValue)) {
+    let value = context(ContextKind::InvalidValue).filter(|v| !v.is_empty());
+    match (error.kind(), flag, value) {
         (ErrorKind::ValueValidation, Some(flag), Some(value)) => {
             let reason = std::error::Error::source(error)
                 .map(ToString::to_string)
                 .unwrap_or_default();
-            format!("{flag} {value}: {reason}")
+            Some(format!("{flag} {value}: {reason}"))
         }
         (ErrorKind::InvalidValue, Some(flag), Some(value)) => {
             let allowed = match error.get(ContextKind::ValidValue) {
@@ -374,14 +385,25 @@ pub fn one_line(error: &clap::Error) -> String {
                 }
                 _ => "expected a value".to_string(),
             };
-            format!("{flag} {value:?}: {allowed}")
+            Some(format!("{flag} {value:?}: {allowed}"))
         }
-        _ => {
-            let rendered = error.render().to_string();
-            let first = rendered.lines().next().unwrap_or_default();
-            first.trim_start_matches("error: ").to_string()
-        }
+        _ => None,
     }
+}
+
+/// `--completions SHELL`: the completion script.
+pub fn completions(shell: clap_complete::Shell) -> Vec<u8> {
+    let mut out = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "scorelife-tui", &mut out);
+    out
+}
+
+/// `--man`: the man page.
+pub fn man_page() -> Vec<u8> {
+    let mut out = Vec::new();
+    // writing into memory cannot fail
+    let _ = help::man(&mut out);
+    out
 }
 
 fn number<T: std::str::FromStr>(text: &str, allowed: &str) -> Result<T, String> {

@@ -4,6 +4,7 @@
 pub mod cli;
 pub mod guard;
 pub mod headless;
+pub mod help;
 pub mod mode;
 pub mod output;
 pub mod progress;

@@ -1,0 +1,191 @@
+//! What `--help` says after the flags, and the man page's extra sections: examples, the keys
+//! (from the keymap table itself), key scripts, the environment and the exit status. Written
+//! once here, as plain text for `--help` and as roff for `--man`.
+
+use crate::tui::keymap::{KEYMAP, keys_label};
+use clap::CommandFactory;
+use std::io::{self, Write};
+
+/// A section of the long help: a title and its (term, text) entries; a term may be empty
+/// (a paragraph).
+struct Section {
+    title: &'static str,
+    entries: Vec<(String, String)>,
+}
+
+fn entry(term: &str, text: &str) -> (String, String) {
+    (term.to_string(), text.to_string())
+}
+
+fn sections() -> Vec<Section> {
+    vec![
+        Section {
+            title: "Examples",
+            entries: vec![
+                entry(
+                    "scorelife-tui",
+                    "open the explorer (approx-paper preset, seed 0); ? lists the keys",
+                ),
+                entry(
+                    "scorelife-tui --preset exact-paper --order 12",
+                    "the paper's exact controller on a finer expansion",
+                ),
+                entry(
+                    "scorelife-tui --steps 30 --export fig.svg",
+                    "30 controller steps, then the figure as SVG",
+                ),
+                entry(
+                    "scorelife-tui --figure faber --export faber.svg --width 800 --height 600",
+                    "one of the paper's figures (origin, faber, poly, gammas, episodes, \
+                     quadratic, selfsim, spectrum, basin)",
+                ),
+                entry(
+                    "scorelife-tui --order 8 --json - | head -c 300",
+                    "the curve's data as JSON on stdout",
+                ),
+                entry(
+                    "scorelife-tui --script demo.keys --snapshot - --size 100x30",
+                    "replay a key script on a virtual terminal, print the final screen",
+                ),
+                entry(
+                    "scorelife-tui --completions bash > scorelife-tui.bash",
+                    "shell completions (bash, zsh, fish, elvish, powershell)",
+                ),
+                entry(
+                    "scorelife-tui --man > scorelife-tui.1",
+                    "this help as a man page",
+                ),
+            ],
+        },
+        Section {
+            title: "Keys",
+            entries: std::iter::once(entry("", "In the explorer (? lists them there too):"))
+                .chain(
+                    KEYMAP
+                        .iter()
+                        .map(|b| (keys_label(b), b.description.to_string())),
+                )
+                .collect(),
+        },
+        Section {
+            title: "Key scripts",
+            entries: vec![
+                entry(
+                    "",
+                    "--script FILE replays one command a line on a virtual terminal; blank \
+                     lines and lines starting with # are skipped; the script ends with an \
+                     implicit wait.",
+                ),
+                entry(
+                    "KEY",
+                    "a key as the keymap names it: space, enter, esc, left, right, up, down, \
+                     tab, backspace, ctrl-LETTER, or one printable character",
+                ),
+                entry(
+                    "wait",
+                    "until no computation is in flight (results are taken in only here)",
+                ),
+                entry("resize WxH", "resize the virtual terminal"),
+            ],
+        },
+        Section {
+            title: "Environment",
+            entries: vec![entry(
+                "NO_COLOR",
+                "set to anything but empty: no colours, in the explorer and in these messages \
+                 (https://no-color.org)",
+            )],
+        },
+        Section {
+            title: "Exit status",
+            entries: vec![
+                entry("0", "success"),
+                entry(
+                    "2",
+                    "bad input or a failed output: one line on stderr naming the flag, the \
+                     value and what is allowed; no output file is written",
+                ),
+            ],
+        },
+    ]
+}
+
+/// The width `--help`'s sections are wrapped to.
+const WIDTH: usize = 80;
+
+/// Words into lines of at most `width` characters (a longer word stays whole).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match lines.last_mut() {
+            Some(line) if line.chars().count() + 1 + word.chars().count() <= width => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
+}
+
+/// The long help's text after the flags (clap's `after_long_help`): terms in a column,
+/// or, where a term is too long for one (the examples), on a line of its own.
+pub fn long_help() -> String {
+    let mut out = String::new();
+    for section in sections() {
+        out.push_str(&format!("{}:\n", section.title));
+        let terms = section.entries.iter().map(|(t, _)| t.chars().count());
+        let widest = terms.max().unwrap_or(0);
+        let column = if widest <= 16 { widest + 4 } else { 6 };
+        for (term, text) in &section.entries {
+            let indent = if term.is_empty() { 2 } else { column };
+            let lines = wrap(text, WIDTH - indent);
+            let mut lines = lines.iter();
+            if !term.is_empty() {
+                if widest <= 16 {
+                    let first = lines.next().map_or("", String::as_str);
+                    let pad = column - 2 - term.chars().count();
+                    out.push_str(&format!("  {term}{:pad$}{first}\n", ""));
+                } else {
+                    out.push_str(&format!("  {term}\n"));
+                }
+            }
+            for line in lines {
+                out.push_str(&format!("{:indent$}{line}\n", ""));
+            }
+        }
+        out.push('\n');
+    }
+    out.trim_end().to_string()
+}
+
+/// The short help's pointer to the rest (clap's `after_help`).
+pub const SHORT_HELP_FOOTER: &str =
+    "Examples, the explorer's keys, key scripts and NO_COLOR: --help (or --man).";
+
+/// The man page: clap's sections for the name, synopsis, description and flags, then the
+/// sections above.
+pub fn man(out: &mut dyn Write) -> io::Result<()> {
+    let command = super::cli::Cli::command();
+    let page = clap_mangen::Man::new(command);
+    page.render_title(out)?;
+    page.render_name_section(out)?;
+    page.render_synopsis_section(out)?;
+    page.render_description_section(out)?;
+    page.render_options_section(out)?;
+    let mut roff = roff::Roff::new();
+    for section in sections() {
+        roff.control("SH", [section.title.to_uppercase().as_str()]);
+        for (term, text) in &section.entries {
+            if term.is_empty() {
+                roff.control("PP", []).text([roff::roman(text.as_str())]);
+            } else {
+                roff.control("TP", [])
+                    .text([roff::bold(term.as_str())])
+                    .text([roff::roman(text.as_str())]);
+            }
+        }
+    }
+    roff.to_writer(out)?;
+    page.render_version_section(out)
+}
