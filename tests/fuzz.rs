@@ -433,12 +433,21 @@ proptest! {
             .chain(args.into_iter().flatten())
             .collect();
         match Cli::try_parse_from(&argv) {
-            // help and version are printed by main; anything else is one line
+            // help and version are printed by main; a bad value is one line; an unknown
+            // flag or a missing value is clap's own message (tip, usage), exit status 2
             Err(e) if matches!(
                 e.kind(),
                 clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion
             ) => {}
-            Err(e) => one_clean_line(&one_line(&e)),
+            Err(e) => match one_line(&e) {
+                Some(line) => one_clean_line(&line),
+                None => {
+                    prop_assert_eq!(e.exit_code(), 2);
+                    let text = e.render().to_string();
+                    prop_assert!(text.starts_with("error: "), "{}", text);
+                    prop_assert!(!text.contains("panicked"), "{}", text);
+                }
+            },
             Ok(cli) => {
                 if let Err(message) = cli.mode() {
                     one_clean_line(&message);
