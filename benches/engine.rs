@@ -1,6 +1,8 @@
 //! The heavy paths of the engine, against issue 2's targets (2-core machine):
 //! exact-paper plan <= 2 ms, order-12 nodes (H 200) <= 20 ms, approx decision <= 0.5 ms,
-//! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms.
+//! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms. The `action sets`
+//! group runs the exact plan and the approximate decision for the paper's four forces beside
+//! gymnasium's two, each at its presets' order (10 for M = 2, 5 for M = 4).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use scorelife::engine::control::{Approx, Controller, Exact};
@@ -9,7 +11,7 @@ use scorelife::engine::faber::Faber;
 use scorelife::engine::params::Preset;
 use scorelife::engine::rng::{Stream, stream};
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::CartPole;
+use scorelife::engine::systems::cartpole::{CartPole, Forces};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -88,5 +90,48 @@ fn faber_eval(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, exact_paper_plan, node_values, approx, faber_eval);
+fn action_sets(c: &mut Criterion) {
+    let state = CartPole::reset(0);
+    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
+    let mut group = c.benchmark_group("action sets");
+    for forces in [Forces::GYMNASIUM, four] {
+        let m = forces.len();
+        let params = Preset::ExactPaper.params().with_actions(forces);
+        let mut exact = Exact::new(
+            params.model(),
+            params.order,
+            params.replan,
+            params.optimizer,
+            stream(0, Stream::Controller),
+        );
+        group.bench_function(
+            BenchmarkId::new(
+                "exact-paper plan",
+                format!("M {m}, order {}, H {}", params.order, params.horizon),
+            ),
+            |b| b.iter(|| black_box(exact.plan(&state))),
+        );
+        let params = Preset::ApproxPaper.params().with_actions(forces);
+        let mut controller = Approx {
+            model: params.model(),
+            degree: params.degree,
+            samples: params.samples,
+            rng: stream(0, Stream::Controller),
+        };
+        group.bench_function(
+            BenchmarkId::new("approx-paper decision", format!("M {m}")),
+            |b| b.iter(|| black_box(controller.decide(&state).expect("fit"))),
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    exact_paper_plan,
+    node_values,
+    approx,
+    faber_eval,
+    action_sets
+);
 criterion_main!(benches);

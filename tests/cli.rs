@@ -411,3 +411,195 @@ fn completions_for_every_shell_and_a_man_page() {
     let stderr = stderr_of(&["--completions", "bash", "--gamma", "0.5"]);
     assert!(stderr.contains("cannot be used with"), "{stderr}");
 }
+
+fn raw_json(args: &[&str]) -> Vec<u8> {
+    let out = bin()
+        .args(args)
+        .args(["--json", "-"])
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// Gymnasium's two forces given on the command line change nothing, byte for byte.
+#[test]
+fn actions_minus_10_10_is_the_default_to_the_byte() {
+    for args in [
+        &["--order", "4", "--samples", "20", "--steps", "3"][..],
+        &["--preset", "exact-paper", "--order", "6", "--steps", "12"],
+        &[
+            "--preset",
+            "exact-paper",
+            "--optimizer",
+            "global",
+            "--steps",
+            "4",
+        ],
+    ] {
+        let plain = raw_json(args);
+        let given = raw_json(&[args, &["--actions", "-10,10"]].concat());
+        assert_eq!(plain, given, "{args:?}");
+        let doc: Value = serde_json::from_slice(&plain).unwrap();
+        assert_eq!(doc["params"]["actions"], serde_json::json!([-10.0, 10.0]));
+    }
+}
+
+#[test]
+fn json_of_the_papers_four_forces() {
+    let doc = json(&[
+        "--actions",
+        "-10,-5,5,10",
+        "--samples",
+        "20",
+        "--steps",
+        "3",
+    ]);
+    assert_eq!(
+        doc["params"]["actions"],
+        serde_json::json!([-10.0, -5.0, 5.0, 10.0])
+    );
+    // the presets' order for four actions: 4^5 <= 2^10 < 4^6
+    assert_eq!(doc["params"]["order"], 5);
+    assert_eq!(doc["params"]["replan"], 5);
+    let nodes: Vec<[f64; 2]> = serde_json::from_value(doc["nodes"].clone()).unwrap();
+    assert_eq!(nodes.len(), 1025);
+    for (k, node) in nodes.iter().enumerate() {
+        assert_eq!(node[0], k as f64 / 1024.0);
+    }
+    let levels: Vec<usize> = doc["faber"]["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_array().unwrap().len())
+        .collect();
+    assert_eq!(levels, [3, 12, 48, 192, 768]);
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    assert_eq!(trajectory.len(), 3);
+    assert!(trajectory.iter().all(|t| t["action"].as_u64().unwrap() < 4));
+    // the samples are base-4 life values, so they spread over all of [0, 1]
+    let samples: Vec<[f64; 2]> = serde_json::from_value(doc["samples"].clone()).unwrap();
+    assert!(samples.iter().all(|s| (0.0..=1.0).contains(&s[0])));
+}
+
+#[test]
+fn json_of_three_forces_with_a_zero_push() {
+    let doc = json(&[
+        "--actions",
+        "-10,0,10",
+        "--preset",
+        "exact-paper",
+        "--optimizer",
+        "global",
+        "--steps",
+        "7",
+    ]);
+    assert_eq!(doc["params"]["order"], 6);
+    assert_eq!(doc["nodes"].as_array().unwrap().len(), 730);
+    let levels: Vec<usize> = doc["faber"]["levels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_array().unwrap().len())
+        .collect();
+    assert_eq!(levels, [2, 6, 18, 54, 162, 486]);
+    let digits: Vec<u64> = doc["trajectory"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["action"].as_u64().unwrap())
+        .collect();
+    assert_eq!(digits.len(), 7);
+    assert!(digits.iter().all(|&d| d < 3));
+    // an order given wins over the presets' one; replanning follows it down
+    let doc = json(&["--actions", "-10,0,10", "--order", "3", "--samples", "20"]);
+    assert_eq!(doc["nodes"].as_array().unwrap().len(), 28);
+    assert_eq!(doc["params"]["replan"], 3);
+}
+
+#[test]
+fn bad_action_sets_and_orders_are_one_clear_line_and_exit_status_2() {
+    let allowed = "expected 2 to 16 distinct finite forces in newtons, each in -100..=100";
+    let seventeen: Vec<String> = (0..17).map(|i| i.to_string()).collect();
+    let seventeen = seventeen.join(",");
+    let cases: Vec<(Vec<&str>, String)> = vec![
+        (vec!["--actions", "5"], format!("--actions 5: {allowed}")),
+        (
+            vec!["--actions", &seventeen],
+            format!("--actions {seventeen}: {allowed}"),
+        ),
+        (
+            vec!["--actions", "1,2,1"],
+            format!("--actions 1,2,1: {allowed}"),
+        ),
+        (
+            vec!["--actions", "0,-0"],
+            format!("--actions 0,-0: {allowed}"),
+        ),
+        (
+            vec!["--actions", "1,nan"],
+            format!("--actions 1,nan: {allowed}"),
+        ),
+        (
+            vec!["--actions", "1,inf"],
+            format!("--actions 1,inf: {allowed}"),
+        ),
+        (
+            vec!["--actions", "-101,5"],
+            format!("--actions -101,5: {allowed}"),
+        ),
+        (
+            vec!["--actions", "1,,2"],
+            format!("--actions 1,,2: {allowed}"),
+        ),
+        (
+            vec!["--actions", "a,b"],
+            format!("--actions a,b: {allowed}"),
+        ),
+        (
+            vec!["--actions", "-10,-5,5,10", "--order", "13"],
+            "--order 13: expected an integer in 1..=12 (4^order <= 2^24 nodes for 4 actions)"
+                .into(),
+        ),
+        (
+            vec!["--actions", "-10,0,10", "--order", "16"],
+            "--order 16: expected an integer in 1..=15".into(),
+        ),
+        (
+            vec!["--actions", "-10,0,10", "--replan", "7"],
+            "--replan 7: expected an integer in 1..=6".into(),
+        ),
+    ];
+    for (args, message) in &cases {
+        let assert = bin()
+            .args(args)
+            .args(["--json", "-"])
+            .assert()
+            .code(2)
+            .stdout("");
+        let stderr = String::from_utf8(assert.get_output().stderr.clone()).unwrap();
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.starts_with("error: ") && stderr.contains(message.as_str()),
+            "{args:?}: {stderr}"
+        );
+    }
+    // the largest orders allowed run (checked, not computed: --order alone is validated)
+    use clap::Parser;
+    for (actions, order) in [("-10,-5,5,10", "12"), ("-10,0,10", "15")] {
+        let params = scorelife::command::cli::Cli::try_parse_from([
+            "scorelife-tui",
+            "--actions",
+            actions,
+            "--order",
+            order,
+        ])
+        .expect("flags parse")
+        .params();
+        assert!(params.is_ok(), "{actions} order {order}: {params:?}");
+    }
+}

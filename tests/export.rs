@@ -486,3 +486,38 @@ fn preview() {
     std::fs::write(Path::new(&target).with_extension("svg"), &svg).expect("write svg");
     render(&svg).save_png(&target).expect("write png");
 }
+
+/// The default figure and a paper's figure for the paper's four forces: valid SVG that names
+/// the action set, with and without --json beside it.
+#[test]
+fn m_ary_action_sets_export() {
+    let dir = tempfile::tempdir().unwrap();
+    let four = [
+        "--actions",
+        "-10,-5,5,10",
+        "--samples",
+        "40",
+        "--steps",
+        "4",
+    ];
+    let svg = export(dir.path(), "four.svg", &four);
+    let doc = roxmltree::Document::parse(&svg).expect("valid SVG");
+    let all = texts(&doc).join("\n");
+    assert!(all.contains("forces -10,-5,5,10 N"), "{all}");
+    assert!(all.contains("order 5"), "{all}");
+    let svg = export(
+        dir.path(),
+        "origin.svg",
+        &[
+            "--figure",
+            "origin",
+            "--actions",
+            "-10,0,10",
+            "--order",
+            "4",
+        ],
+    );
+    let doc = roxmltree::Document::parse(&svg).expect("valid SVG");
+    let all = texts(&doc).join("\n");
+    assert!(all.contains("f(x, 1) (push 0 N)"), "{all}");
+}

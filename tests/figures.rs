@@ -7,6 +7,8 @@ use assert_cmd::Command;
 use resvg::usvg;
 use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::engine::params::Params;
+use scorelife::engine::systems::cartpole::Forces;
+use scorelife::present::figure::Role;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use std::collections::HashSet;
@@ -433,4 +435,131 @@ fn each_episode_has_its_own_step_axis_and_theta_is_in_degrees() {
         .last()
         .expect("a point")[1];
     assert!(last.abs() > 12.0, "the exact run ends past ±12°: {last}");
+}
+
+/// The paper's four forces at a small order.
+fn four_forces(name: FigureName) -> Params {
+    let forces = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
+    Params {
+        order: 3,
+        replan: 3,
+        samples: 40,
+        ..name.defaults().with_actions(forces)
+    }
+}
+
+#[test]
+fn every_figure_follows_an_m_ary_action_set() {
+    let theme = Theme::builtin("light").expect("light theme");
+    for (name, figure) in FIGURES {
+        let params = four_forces(figure);
+        let steps = figure.default_steps().min(30);
+        let sheet = analysis::build(figure, &params, steps).expect("figure builds");
+        let svg = svg::render_sheet(&sheet, &theme, 1000, 700).expect("renders");
+        assert!(!svg.contains("NaN"), "{name}");
+        let all = texts(&svg).join("\n");
+        if figure != FigureName::Episodes {
+            assert!(
+                sheet.title.contains("forces -10,-5,5,10 N"),
+                "{name}: {}",
+                sheet.title
+            );
+        }
+        // every function panel of l is drawn at the 4^3 + 1 nodes
+        for panel in &sheet.panels {
+            for series in &panel.series {
+                if series.role == Role::Faber && panel.x.label == "l" {
+                    assert_eq!(series.points.len(), 65, "{name}: {}", series.name);
+                }
+            }
+        }
+        match figure {
+            FigureName::Origin => {
+                // S(., x) and its four neighbours, one a force
+                assert_eq!(sheet.panels.len(), 5);
+                for label in [
+                    "f(x, 0) (push -10 N)",
+                    "f(x, 1) (push -5 N)",
+                    "f(x, 3) (push 10 N)",
+                ] {
+                    assert!(all.contains(label), "origin: no {label:?} in\n{all}");
+                }
+                assert!(sheet.title.contains("its 4 neighbours"));
+            }
+            FigureName::Selfsim => {
+                let edges: Vec<f64> = sheet.panels[0]
+                    .series
+                    .iter()
+                    .filter(|s| s.role == Role::Cursor)
+                    .map(|s| s.points[0][0])
+                    .collect();
+                assert_eq!(edges.len(), 2);
+                let width = 4f64.powi(-(steps as i32));
+                assert!((edges[1] - edges[0] - width).abs() <= 1e-15, "{edges:?}");
+                assert!(all.contains("φ_N + 4^-N"), "{all}");
+            }
+            FigureName::Spectrum => {
+                assert!(all.contains("log(1/γ)/log 4"), "{all}");
+                assert!(all.contains("fitted decay 4^(-"), "{all}");
+            }
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn both_controllers_of_the_episodes_figure_use_the_action_set() {
+    let params = four_forces(FigureName::Episodes);
+    let [approx, exact] = analysis::basin::controllers(&params).map(|(_, p)| p);
+    assert_eq!(approx.actions, params.actions);
+    assert_eq!(exact.actions, params.actions);
+    // the exact-paper preset for four actions: order 5, replanning every 5 steps
+    assert_eq!((exact.order, exact.replan), (5, 5));
+    for p in [approx, exact] {
+        let episode = p.run_episode(6).expect("episode");
+        assert!(episode.trajectory.iter().all(|t| t.action < 4));
+    }
+}
+
+#[test]
+fn theorem_2_view_holds_for_four_actions() {
+    let params = four_forces(FigureName::Selfsim);
+    let episode = params.run_episode(3).expect("episode");
+    let sim = SelfSimilarity::compute(&params.model(), &episode, params.order).expect("N below H");
+    assert_eq!(sim.rescaled.len(), 65);
+    let scale = sim.direct.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
+    assert!(sim.max_difference <= 1e-9 * scale, "{}", sim.max_difference);
+    // phi_N is the value of the three digits taken, in base 4
+    let digits: Vec<u8> = episode.trajectory.iter().map(|t| t.action).collect();
+    let phi = digits
+        .iter()
+        .rev()
+        .fold(0.0, |acc, &d| (acc + f64::from(d)) / 4.0);
+    assert_eq!(sim.phi, phi);
+}
+
+#[test]
+fn spectrum_exponent_is_log_1_over_gamma_over_log_m() {
+    // hats decaying like 0.5^j on a base-4 grid
+    let faber = scorelife::engine::faber::Faber {
+        base: 4,
+        a0: 0.0,
+        a1: 0.0,
+        levels: (0..6)
+            .map(|j| vec![0.5f64.powi(j); 3 * 4usize.pow(j as u32)])
+            .collect(),
+    };
+    let spectrum = Spectrum::of(&faber, 0.5);
+    assert_eq!(spectrum.levels, spectrum.predicted);
+    assert!((spectrum.holder - 0.5).abs() < 1e-15, "{}", spectrum.holder);
+    assert!((spectrum.fitted - 0.5).abs() < 1e-12, "{}", spectrum.fitted);
+    let title = spectrum.panel(0.5).title;
+    assert!(title.contains("log(1/γ)/log 4 = 0.500"), "{title}");
+    // gamma at most 1/M: no Hölder exponent below 1 to speak of
+    assert!(
+        Spectrum::of(&faber, 0.2)
+            .panel(0.2)
+            .title
+            .contains("γ ≤ 1/4")
+    );
 }

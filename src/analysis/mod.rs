@@ -15,7 +15,7 @@ pub use spectrum::Spectrum;
 
 use crate::engine::control::Optimizer;
 use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
-use crate::engine::systems::cartpole::State;
+use crate::engine::systems::cartpole::{Forces, State};
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
 use serde::Serialize;
 
@@ -141,13 +141,14 @@ impl FigureName {
 }
 
 /// The exact run beside an approximate one (the `episodes` and `basin` figures): the
-/// exact-paper preset from the same seed and state.
+/// exact-paper preset for the same action set (its order and replanning interval), from the
+/// same seed and state.
 pub fn exact_counterpart(params: &Params) -> Params {
     Params {
         controller: ControllerKind::Exact,
         seed: params.seed,
         state: params.state,
-        ..Preset::ExactPaper.params()
+        ..Preset::ExactPaper.params().with_actions(params.actions)
     }
 }
 
@@ -193,13 +194,32 @@ fn fmt_state(x: &State) -> String {
 /// The units of a state vector, for the titles that show one.
 const STATE_UNITS: &str = "state (x m, ẋ m/s, θ rad, θ̇ rad/s)";
 
+/// The stage cost, and the action set when it is not gymnasium's.
 fn cost_label(params: &Params) -> String {
-    match params.cost {
+    let cost = match params.cost {
         CostKind::Quadratic => {
             let q = params.q;
             format!("quadratic q=({},{},{},{})", q[0], q[1], q[2], q[3])
         }
         CostKind::Alive => "alive".into(),
+    };
+    match actions_label(params) {
+        Some(actions) => format!("{cost} · {actions}"),
+        None => cost,
+    }
+}
+
+/// "forces -10,-5,5,10 N" for an action set other than gymnasium's two.
+pub fn actions_label(params: &Params) -> Option<String> {
+    (params.actions != Forces::GYMNASIUM).then(|| format!("forces {} N", params.actions))
+}
+
+/// M^-n, the width of the life values sharing n first digits (exact for M = 2).
+fn window_width(actions: u8, n: usize) -> f64 {
+    if actions == 2 {
+        (-(n as f64)).exp2()
+    } else {
+        f64::from(actions).powi(-(n as i32))
     }
 }
 

@@ -7,6 +7,7 @@ use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
+use crate::engine::system::System;
 use crate::engine::systems::cartpole::State;
 use crate::present::figure::{
     Axis, Kind, Panel, Role, STEP_LABEL, Series, Window, padded_bounds, score_panel,
@@ -38,39 +39,39 @@ fn function_panel(params: &Params, state: &State, title: &str) -> Panel {
     )
 }
 
-/// Fig. 1: S(., x) and, by Theorem 1, its two halves: S(., f(x, 0)) and S(., f(x, 1)).
+/// Fig. 1: S(., x) and, by Theorem 1, its M pieces: S(., f(x, a)) for each action a (the
+/// function on [a/M, (a+1)/M], rescaled).
 pub(super) fn origin(params: &Params) -> Sheet {
     let x = params.initial_state();
     let model = params.model();
-    let neighbours = [0u8, 1].map(|a| model.step(&x, a).1);
+    let m = params.base();
+    let shorter = Params {
+        horizon: params.horizon.max(2) - 1,
+        ..params.clone()
+    };
+    let neighbour_title = |a: u8| match (m, a) {
+        (2, 0) => "f(x, 0) (push left)".to_string(),
+        (2, _) => "f(x, 1) (push right)".to_string(),
+        _ => format!("f(x, {a}) (push {} N)", model.system.action_label(a)),
+    };
+    let mut panels = vec![function_panel(params, &x, "S(l, x)")];
+    panels.extend(
+        (0..m).map(|a| function_panel(&shorter, &model.step(&x, a).1, &neighbour_title(a))),
+    );
+    let what = match m {
+        2 => "S(l, x) and its two neighbours' functions (Theorem 1)".to_string(),
+        _ => format!("S(l, x) and its {m} neighbours' functions (Theorem 1)"),
+    };
     Sheet {
         title: format!(
             "{} · {} · γ {} · H {} · {STATE_UNITS}",
-            FigureName::Origin.heading("S(l, x) and its two neighbours' functions (Theorem 1)"),
+            FigureName::Origin.heading(&what),
             cost_label(params),
             params.gamma,
             params.horizon
         ),
-        columns: 2,
-        panels: vec![
-            function_panel(params, &x, "S(l, x)"),
-            function_panel(
-                &Params {
-                    horizon: params.horizon.max(2) - 1,
-                    ..params.clone()
-                },
-                &neighbours[0],
-                "f(x, 0) (push left)",
-            ),
-            function_panel(
-                &Params {
-                    horizon: params.horizon.max(2) - 1,
-                    ..params.clone()
-                },
-                &neighbours[1],
-                "f(x, 1) (push right)",
-            ),
-        ],
+        columns: if m <= 3 { 2 } else { 3 },
+        panels,
     }
 }
 
@@ -78,7 +79,7 @@ pub(super) fn origin(params: &Params) -> Sheet {
 pub(super) fn faber(params: &Params) -> Sheet {
     let x = params.initial_state();
     let values = params.model().node_values(&x, params.order);
-    let stride = |level: u32| 1usize << (params.order - level);
+    let stride = |level: u32| usize::from(params.base()).pow(params.order - level);
     let mut series: Vec<Series> = [1, 2, 4, 6]
         .into_iter()
         .filter(|&level| level < params.order)

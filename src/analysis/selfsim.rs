@@ -1,9 +1,11 @@
-//! Theorem 2 (self-similarity): after N steps, S(., x_N) is the window [φ_N, φ_N + 2^-N]
-//! of S(., x_0), shifted by ψ_N and scaled by γ^N.
+//! Theorem 2 (self-similarity): after N steps, S(., x_N) is the window [φ_N, φ_N + M^-N]
+//! of S(., x_0) (M actions), shifted by ψ_N and scaled by γ^N.
 //!
 //! The theorem as stated for this program: docs/design.md §3.
 
-use super::{FigureName, STATE_UNITS, Sheet, cost_label, fmt_state, node_line, panel};
+use super::{
+    FigureName, STATE_UNITS, Sheet, cost_label, fmt_state, node_line, panel, window_width,
+};
 use crate::engine::episode::Episode;
 use crate::engine::life::Life;
 use crate::engine::params::Params;
@@ -11,14 +13,14 @@ use crate::engine::score::ScoreLife;
 use crate::present::figure::{Kind, Panel, Role, Series};
 use serde::Serialize;
 
-/// Theorem 2 at step N of an episode: the window [φ_N, φ_N + 2^-N] of S_H(., x_0), rescaled,
+/// Theorem 2 at step N of an episode: the window [φ_N, φ_N + M^-N] of S_H(., x_0), rescaled,
 /// and S_{H-N}(., x_N) computed directly; they coincide up to rounding.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SelfSimilarity {
     pub steps: usize,
     pub phi: f64,
     pub psi: f64,
-    /// [l, (S_H(φ_N + l 2^-N, x_0) - ψ_N) / γ^N] at the nodes of the window.
+    /// [l, (S_H(φ_N + l M^-N, x_0) - ψ_N) / γ^N] at the nodes of the window.
     pub rescaled: Vec<[f64; 2]>,
     /// [l, S_{H-N}(l, x_N)] at the same nodes.
     pub direct: Vec<[f64; 2]>,
@@ -110,9 +112,10 @@ pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
         )
     })?;
     let values = model.node_values(&episode.initial, params.order);
-    let width = (-(sim.steps as f64)).exp2();
+    let m = params.base();
+    let width = window_width(m, sim.steps);
     let mut whole = panel(
-        "S(·, x_0) and the window [φ_N, φ_N + 2^-N]".to_string(),
+        format!("S(·, x_0) and the window [φ_N, φ_N + {m}^-N]"),
         "S(l, x_0)",
         vec![node_line("S(l, x_0)", Role::Faber, &values)],
     );

@@ -9,15 +9,19 @@ use crate::engine::params::Params;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
 use serde::Serialize;
 
-/// The coefficient spectrum of one expansion: per level j, max_i |alpha_ij|.
+/// The coefficient spectrum of one expansion: per level j, max_i |alpha_ij|. Level j's hats
+/// are M^-(j+1) wide, so a Hölder exponent h shows as a decay like M^(-h j).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Spectrum {
+    /// M, the expansion's base.
+    pub base: u8,
     pub levels: Vec<f64>,
     /// gamma^j, scaled to meet the measured spectrum at level 0.
     pub predicted: Vec<f64>,
-    /// log2(1/gamma): the Hölder exponent a gamma^j decay implies (meaningful for gamma > 1/2).
+    /// log(1/gamma) / log(M): the Hölder exponent a gamma^j decay implies (meaningful for
+    /// gamma > 1/M).
     pub holder: f64,
-    /// The decay exponent fitted to the measured levels: max|alpha_j| ~ 2^(-fitted j).
+    /// The decay exponent fitted to the measured levels: max|alpha_j| ~ M^(-fitted j).
     pub fitted: f64,
 }
 
@@ -45,11 +49,18 @@ impl Spectrum {
         let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
             (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
         });
-        let fitted = if sxx > 0.0 { -sxy / sxx } else { f64::NAN };
+        // log2 M is 1 for M = 2: the same numbers as a binary spectrum
+        let bits = f64::from(faber.base).log2();
+        let fitted = if sxx > 0.0 {
+            -sxy / sxx / bits
+        } else {
+            f64::NAN
+        };
         Self {
+            base: faber.base,
             levels,
             predicted,
-            holder: (1.0 / gamma).log2(),
+            holder: (1.0 / gamma).log2() / bits,
             fitted,
         }
     }
@@ -77,14 +88,15 @@ impl Spectrum {
             ),
         ];
         let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
-        let holder = if gamma > 0.5 {
-            format!("Hölder exponent log2(1/γ) = {:.3}", self.holder)
-        } else {
-            "γ ≤ 1/2: Lipschitz-like decay".into()
+        let m = self.base;
+        let holder = match (gamma * f64::from(m) > 1.0, m) {
+            (true, 2) => format!("Hölder exponent log2(1/γ) = {:.3}", self.holder),
+            (true, _) => format!("Hölder exponent log(1/γ)/log {m} = {:.3}", self.holder),
+            (false, _) => format!("γ ≤ 1/{m}: Lipschitz-like decay"),
         };
         Panel {
             title: format!(
-                "coefficient spectrum · {holder} · fitted decay 2^(-{:.3} j)",
+                "coefficient spectrum · {holder} · fitted decay {m}^(-{:.3} j)",
                 self.fitted
             ),
             x: Axis {

@@ -12,7 +12,7 @@ use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
 };
 use crate::engine::poly::MAX_DEGREE;
-use crate::engine::systems::cartpole::State;
+use crate::engine::systems::cartpole::{FORCES_ALLOWED, Forces, State};
 use crate::present::theme::Theme;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{CommandFactory, Parser, ValueHint};
@@ -32,6 +32,10 @@ pub struct Cli {
     /// Base settings: approx-paper or exact-paper; other flags override it.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
+    /// Action set: the cart forces in newtons, action i pushing with the i-th; 2 to 16
+    /// distinct values in -100..=100 [default: -10,10, gymnasium's].
+    #[arg(long, value_name = "u0,u1,...", value_parser = parse_actions, allow_hyphen_values = true)]
+    pub actions: Option<Forces>,
     /// Discount factor, in (0, 1).
     #[arg(long, value_name = "F", value_parser = parse_gamma, allow_hyphen_values = true)]
     pub gamma: Option<f64>,
@@ -44,7 +48,8 @@ pub struct Cli {
     /// Quadratic weights on x, x_dot, theta, theta_dot.
     #[arg(long, value_name = "a,b,c,d", value_parser = parse_q, allow_hyphen_values = true)]
     pub q: Option<[f64; 4]>,
-    /// Faber–Schauder order n (2^n + 1 nodes), 1..=24.
+    /// Faber–Schauder order n (M^n + 1 nodes for M actions), M^n <= 2^24 [default: the
+    /// largest n with M^n <= 2^10: 10 for two actions].
     #[arg(long, value_name = "N", value_parser = parse_order, allow_hyphen_values = true)]
     pub order: Option<u32>,
     /// Polynomial degree, 0..=12, below --samples.
@@ -125,6 +130,11 @@ impl Cli {
             (Some(preset), _) => preset.params(),
             (None, Some(figure)) => figure.defaults(),
             (None, None) => Preset::ApproxPaper.params(),
+        };
+        // another action set brings its own order and replanning interval
+        let base = match self.actions {
+            Some(actions) => base.with_actions(actions),
+            None => base,
         };
         let params = Params {
             preset: base.preset,
@@ -475,6 +485,15 @@ fn parse_optimizer(text: &str) -> Result<Optimizer, String> {
         text,
         &[("global", Optimizer::Global), ("paper", Optimizer::Paper)],
     )
+}
+
+fn parse_actions(text: &str) -> Result<Forces, String> {
+    let allowed = || format!("expected {FORCES_ALLOWED}");
+    let forces: Vec<f64> = text
+        .split(',')
+        .map(|part| part.trim().parse::<f64>().map_err(|_| allowed()))
+        .collect::<Result<_, _>>()?;
+    Forces::new(&forces).map_err(|e| e.to_string())
 }
 
 fn parse_gamma(text: &str) -> Result<f64, String> {

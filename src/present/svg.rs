@@ -374,8 +374,11 @@ fn parameter_items(params: &Params) -> Vec<String> {
         ),
         None => format!("seed {}", params.seed),
     };
-    vec![
-        format!("preset {}", params.preset.name()),
+    let mut items = vec![format!("preset {}", params.preset.name())];
+    if let Some(actions) = crate::analysis::actions_label(params) {
+        items.push(actions);
+    }
+    items.extend([
         cost,
         format!("γ = {}", number(params.gamma)),
         format!("horizon {}", params.horizon),
@@ -384,7 +387,8 @@ fn parameter_items(params: &Params) -> Vec<String> {
         format!("samples {}", params.samples),
         controller,
         start,
-    ]
+    ]);
+    items
 }
 
 /// Items joined by " · " into lines no wider than `width` pixels (an item wider than a
