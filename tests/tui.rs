@@ -553,3 +553,73 @@ fn esc_closes_a_figure_then_the_selfsim_view_then_quits() {
     handle(&mut app2, &key('f'));
     assert!(!app2.spectrum_shown());
 }
+
+/// The parameters panel's rows as the screen shows them (the side column's first box).
+fn parameter_rows(screen: &str) -> Vec<String> {
+    screen
+        .lines()
+        .skip_while(|l| !l.contains(" parameters "))
+        .skip(1)
+        .take_while(|l| !l.contains('╰'))
+        .map(|l| {
+            let start = l.rfind("││").map_or(0, |i| i + "││".len());
+            l[start..].to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn every_parameter_is_reachable_and_visible_at_80x24() {
+    use scorelife::tui::app::PARAMS;
+    let mut app = app(small(Preset::ApproxPaper));
+    // down through all of them, then back up: the selected row is always on screen
+    let downs = (0..PARAMS.len()).map(|_| Action::SelectNext);
+    let ups = (0..PARAMS.len()).map(|_| Action::SelectPrev);
+    for (i, action) in std::iter::once(None)
+        .chain(downs.chain(ups).map(Some))
+        .enumerate()
+    {
+        if let Some(action) = action {
+            press(&mut app, &[action]);
+        }
+        let text = screen(&app, 80, 24);
+        let rows = parameter_rows(&text);
+        let name = app.selected_param().name();
+        let selected: Vec<&String> = rows.iter().filter(|r| r.contains('▶')).collect();
+        assert_eq!(selected.len(), 1, "step {i}: {rows:?}");
+        assert!(selected[0].contains(name), "step {i}: {name} in {rows:?}");
+        assert!(rows.len() < PARAMS.len(), "80x24 shows a part of the list");
+    }
+    insta::assert_snapshot!("params_80x24_last", {
+        press(&mut app, &[Action::SelectPrev]);
+        screen(&app, 80, 24)
+    });
+}
+
+#[test]
+fn a_changed_parameter_is_the_one_shown_at_80x24() {
+    // the case: select horizon at 80x24 and press +; the row shows the new value
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::SelectNext; 3]);
+    assert_eq!(app.selected_param().name(), "horizon");
+    press(&mut app, &[Action::Increase]);
+    let rows = parameter_rows(&screen(&app, 80, 24));
+    let row = rows.iter().find(|r| r.contains('▶')).expect("selected row");
+    assert!(row.contains("horizon") && row.contains("70"), "{row}");
+}
+
+#[test]
+fn cut_titles_end_in_an_ellipsis_at_80x24() {
+    let mut app = app(small(Preset::ExactPaper));
+    press(&mut app, &[Action::NextFigure]);
+    let text = screen(&app, 80, 24);
+    let top = text.lines().next().expect("a first row");
+    assert!(top.contains("figure origin"), "{top}");
+    assert!(
+        top.contains('…'),
+        "the figure's long title is cut with …: {top}"
+    );
+    // and one help hint, not two
+    assert_eq!(text.matches("? help").count(), 1, "{text}");
+    assert!(!text.contains("? for help"), "{text}");
+}

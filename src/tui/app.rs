@@ -447,7 +447,7 @@ impl App {
                 marker: ChartMarker::default(),
             },
             status: Status {
-                text: "? for help".into(),
+                text: String::new(),
                 is_error: false,
             },
             running: false,

@@ -63,7 +63,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             palette.muted(),
         ),
     ]);
-    let block = palette.block(title).title_bottom(footer);
+    let block = palette.block_fit(title, area).title_bottom(footer);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     if inner.width < 4 || inner.height < FRAME_LINES + 1 {

@@ -29,7 +29,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     if drawing.terminated {
         title.push(Span::styled("terminated ", palette.error()));
     }
-    let block = palette.block(Line::from(title));
+    let block = palette.block_fit(Line::from(title), area);
     let inner = block.inner(area);
     let [lo, hi] = drawing.track;
     // keep metres square on screen (a cell is about twice as tall as wide) when there is room

@@ -94,8 +94,15 @@ pub fn render(app: &App, frame: &mut Frame) {
     };
     // the cart-pole gets about the height that keeps metres square for a 1.6 m tall view
     let cart_height = ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14);
+    // on a short terminal the parameters keep five rows (they scroll), the details four,
+    // and the cart-pole gives way first
+    let params_height = (PARAMS.len() as u16 + 2)
+        .min(side.height.saturating_sub(4 + cart_height))
+        .max(7)
+        .min(side.height);
+    let cart_height = cart_height.min(side.height.saturating_sub(params_height + 4));
     let [params, info, cart] = side.layout(&Layout::vertical([
-        Constraint::Length(PARAMS.len() as u16 + 2),
+        Constraint::Length(params_height),
         Constraint::Min(4),
         Constraint::Length(cart_height),
     ]));

@@ -1,12 +1,13 @@
-//! The parameters panel: every parameter, the selected one highlighted.
+//! The parameters panel: every parameter, the selected one highlighted; on a short
+//! terminal the rows scroll to keep the selected one in view (a scrollbar says where).
 
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use crate::tui::app::{App, PARAMS};
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Margin, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::Paragraph;
+use ratatui::widgets::{Paragraph, Scrollbar, ScrollbarOrientation, ScrollbarState};
 
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     let title = Line::from(vec![
@@ -22,12 +23,20 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         palette.muted(),
     )
     .right_aligned();
-    let block = palette.block(title).title_bottom(footer);
+    let width = usize::from(area.width.saturating_sub(2));
+    let block = palette
+        .block_fit(title, area)
+        .title_bottom(fit_line(footer, width));
     let inner = block.inner(area);
     frame.render_widget(block, area);
+    // the rows that fit, scrolled so the selected one is among them
+    let visible = usize::from(inner.height).min(PARAMS.len());
+    let first = first_row(app.selected(), visible, PARAMS.len());
     let rows: Vec<Line> = PARAMS
         .iter()
         .enumerate()
+        .skip(first)
+        .take(visible)
         .map(|(i, p)| {
             let selected = i == app.selected();
             let (mark, name_style, value_style) = if selected {
@@ -36,12 +45,39 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             } else {
                 ("  ", palette.muted(), Style::new())
             };
-            Line::from(vec![
+            let line = Line::from(vec![
                 Span::styled(mark, palette.highlight()),
                 Span::styled(format!("{:<11}", p.name()), name_style),
                 Span::styled(format!(" {} ", p.value(app.params())), value_style),
-            ])
+            ]);
+            fit_line(line, usize::from(inner.width))
         })
         .collect();
     frame.render_widget(Paragraph::new(rows), inner);
+    if visible < PARAMS.len() {
+        // where the rows shown are among all of them, on the right border
+        let mut state = ScrollbarState::new(PARAMS.len() - visible + 1).position(first);
+        frame.render_stateful_widget(
+            Scrollbar::new(ScrollbarOrientation::VerticalRight)
+                .begin_symbol(Some("▲"))
+                .end_symbol(Some("▼"))
+                .style(palette.muted()),
+            area.inner(Margin {
+                vertical: 1,
+                horizontal: 0,
+            }),
+            &mut state,
+        );
+    }
+}
+
+/// The first row shown of `count` when `visible` fit: the selected row stays in view, with
+/// a row of context beyond it where there is one.
+pub fn first_row(selected: usize, visible: usize, count: usize) -> usize {
+    if visible >= count || visible == 0 {
+        return 0;
+    }
+    let context = usize::from(visible >= 3);
+    let lowest = (selected + 1 + context).saturating_sub(visible);
+    lowest.min(count - visible)
 }

@@ -205,7 +205,7 @@ pub(super) fn panel_box(
     readout: Option<Line<'static>>,
     palette: &Palette,
 ) {
-    let block = palette.block(title);
+    let block = palette.block_fit(title, area);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let legend_rows = u16::from(inner.height >= 7);

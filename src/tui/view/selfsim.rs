@@ -19,7 +19,7 @@ pub(super) fn message_box(
     text: Vec<Line<'static>>,
     palette: &Palette,
 ) {
-    let block = palette.block(title);
+    let block = palette.block_fit(title, area);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let height = (text.len() as u16 + 2).min(inner.height);

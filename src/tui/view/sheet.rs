@@ -1,6 +1,6 @@
 //! A paper figure (`F`) in place of the chart.
 
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use super::plot::panel_box;
 use super::spinner;
 use crate::analysis::FigureName;
@@ -47,7 +47,12 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
                 palette.muted(),
             )],
         };
-        let block = palette.block(Line::from(title)).title_bottom(footer);
+        let block = palette
+            .block_fit(Line::from(title), area)
+            .title_bottom(fit_line(
+                footer.clone(),
+                usize::from(area.width.saturating_sub(2)),
+            ));
         let inner = block.inner(area);
         frame.render_widget(block, area);
         frame.render_widget(
@@ -59,7 +64,12 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         return;
     };
     title.push(Span::styled(format!("{} ", sheet.title), palette.muted()));
-    let block = palette.block(Line::from(title)).title_bottom(footer);
+    let block = palette
+        .block_fit(Line::from(title), area)
+        .title_bottom(fit_line(
+            footer.clone(),
+            usize::from(area.width.saturating_sub(2)),
+        ));
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let count = sheet.panels.len().max(1);

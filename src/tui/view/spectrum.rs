@@ -35,7 +35,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         Span::styled("━ ", palette.role(Role::Reference)),
         Span::styled("γ^j ", palette.muted()),
     ];
-    let block = palette.block(Line::from(title));
+    let block = palette.block_fit(Line::from(title), area);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let [chart_area, readout_area] = inner.layout(&Layout::vertical([

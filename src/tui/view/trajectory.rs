@@ -18,7 +18,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         format!("· step {} ", app.episode().steps()),
         palette.muted(),
     ));
-    let block = palette.block(Line::from(title));
+    let block = palette.block_fit(Line::from(title), area);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let x_bounds = [0.0, panel.x.bounds[1].max(10.0)];
