@@ -2,9 +2,10 @@
 //! (parsed, and replayed on a virtual terminal), random theme files mutated from the shipped
 //! ones, and random argument vectors. Nothing may panic; every error is one clean line.
 //!
-//! The number of cases follows `PROPTEST_CASES` (256 by default); the replay property, a
-//! whole explorer session per case, takes at most a hundredth of it. The longer campaign
-//! recorded in the README runs this file in release with a large `PROPTEST_CASES`.
+//! The number of cases follows `SCORELIFE_FUZZ_CASES` (256 by default); the replay
+//! property, a whole explorer session per case, takes at most 5,000 of them. (proptest's
+//! own `PROPTEST_CASES` overrides every property alike, the replay's cap included.) The
+//! longer campaign recorded in the README runs this file with a large number.
 
 use clap::Parser;
 use proptest::prelude::*;
@@ -16,9 +17,9 @@ use scorelife::tui::script;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-/// `PROPTEST_CASES` (or `default`), at most `cap`.
+/// `SCORELIFE_FUZZ_CASES` (or `default`), at most `cap`.
 fn cases(default: u32, cap: u32) -> ProptestConfig {
-    let wanted = std::env::var("PROPTEST_CASES")
+    let wanted = std::env::var("SCORELIFE_FUZZ_CASES")
         .ok()
         .and_then(|n| n.parse().ok())
         .unwrap_or(default);
