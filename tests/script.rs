@@ -108,6 +108,8 @@ scripted!(
     figure_back,
     basin_partial,
     basin,
+    actions3,
+    actions4,
 );
 
 #[test]

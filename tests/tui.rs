@@ -147,7 +147,8 @@ fn selected_parameter_changes_with_plus_minus() {
         &mut app,
         &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev],
     );
-    assert_eq!(app.selected(), 10);
+    // (the last row: seed, after the action set)
+    assert_eq!(app.selected(), 11);
     press(&mut app, &[Action::Increase]);
     assert_eq!(app.params().seed, 1);
     assert_eq!(
@@ -622,4 +623,102 @@ fn cut_titles_end_in_an_ellipsis_at_80x24() {
     // and one help hint, not two
     assert_eq!(text.matches("? help").count(), 1, "{text}");
     assert!(!text.contains("? for help"), "{text}");
+}
+
+#[test]
+fn the_a_key_cycles_the_action_sets_and_the_order_follows() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::Step]);
+    assert_eq!(app.episode().steps(), 1);
+    let mut seen = Vec::new();
+    for _ in 0..3 {
+        press(&mut app, &[Action::NextActions]);
+        let params = app.params();
+        seen.push((
+            params.actions.as_slice().to_vec(),
+            params.order,
+            params.replan,
+        ));
+        // a new action set starts the episode again (its digits were of the old M)
+        assert_eq!(app.episode().steps(), 0);
+        assert!(
+            app.status()
+                .text
+                .contains(&format!("actions {} N", params.actions)),
+            "{}",
+            app.status().text
+        );
+        // the curve arrives with M^order + 1 nodes
+        let (curve, _) = app.latest().curve.as_ref().expect("curve");
+        assert_eq!(
+            curve.nodes.len() as u64,
+            u64::from(params.base()).pow(params.order) + 1
+        );
+    }
+    assert_eq!(
+        seen,
+        [
+            (vec![-10.0, 0.0, 10.0], 6, 6),
+            (vec![-10.0, -5.0, 5.0, 10.0], 5, 5),
+            (vec![-10.0, 10.0], 10, 10),
+        ]
+    );
+}
+
+#[test]
+fn plus_and_minus_on_the_actions_row() {
+    let mut app = app(small(Preset::ApproxPaper));
+    // from the top, up twice: past seed to the actions row
+    press(&mut app, &[Action::SelectPrev, Action::SelectPrev]);
+    assert_eq!(app.selected(), 10);
+    press(&mut app, &[Action::Decrease]);
+    assert_eq!(app.params().actions.as_slice(), [-10.0, -5.0, 5.0, 10.0]);
+    press(&mut app, &[Action::Increase]);
+    assert_eq!(app.params().actions.as_slice(), [-10.0, 10.0]);
+    press(&mut app, &[Action::Increase]);
+    assert_eq!(app.params().actions.as_slice(), [-10.0, 0.0, 10.0]);
+}
+
+#[test]
+fn m_ary_actions_read_as_forces_and_digits() {
+    let mut app = app(small(Preset::ApproxPaper));
+    assert_eq!(app.digits_text(&[0, 1, 1]), "LRR");
+    assert_eq!(app.action_name(1), "R");
+    press(&mut app, &[Action::NextActions, Action::Step]);
+    assert_eq!(app.action_name(0), "-10");
+    assert_eq!(app.action_name(1), "0");
+    assert_eq!(app.digits_text(&[0, 1, 2]), "012");
+    let decision = app.last_decision().expect("a decision");
+    let scorelife::engine::control::Diagnostics::Approx { q } = &decision.diagnostics else {
+        panic!("approx");
+    };
+    assert_eq!(q.len(), 3);
+    assert!(decision.action < 3);
+    // the cursor starts at 0.5, which is 0.111... in base 3
+    assert_eq!(app.cursor_digits(), vec![1; 6]);
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("actions     -10,0,10 N"), "{text}");
+    assert!(text.contains("Q(0)"), "{text}");
+    assert!(text.contains("order       6  (730 nodes)"), "{text}");
+}
+
+#[test]
+fn zoom_magnifies_by_m_for_m_actions() {
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::NextActions, Action::NextActions]);
+    assert_eq!(app.params().base(), 4);
+    press(&mut app, &[Action::ZoomIn]);
+    assert_eq!(app.magnification(), 4);
+    assert_eq!(app.fine_order(), 6);
+    let window = app.lens().window;
+    assert!((window.hi - window.lo - 0.25).abs() < 1e-15);
+    let fine = app.latest().fine.as_ref().expect("finer nodes");
+    // the window a quarter wide holds 4^6 / 4 + 1 nodes of level 6
+    assert_eq!(fine.nodes.len(), 1025);
+    let model = app.params().model();
+    for node in fine.nodes.iter().step_by(64) {
+        let k = (node[0] * 4096.0).round() as u64;
+        let life = scorelife::engine::life::Life::node(4, k, 6);
+        assert_eq!(node[1], model.score(&life, &app.episode().state));
+    }
 }

@@ -14,8 +14,12 @@ use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::life::Life;
-use crate::engine::params::{ControllerKind, CostKind, MAX_HORIZON, MAX_ORDER, PRESETS, Params};
+use crate::engine::params::{
+    ControllerKind, CostKind, MAX_HORIZON, PRESETS, Params, largest_order,
+};
 use crate::engine::poly::MAX_DEGREE;
+use crate::engine::system::System;
+use crate::engine::systems::cartpole::Forces;
 use crate::present::figure::Window;
 use crate::present::theme::{BUILTIN, Theme};
 use std::path::{Path, PathBuf};
@@ -52,10 +56,11 @@ pub enum Param {
     Controller,
     Optimizer,
     Replan,
+    Actions,
     Seed,
 }
 
-pub const PARAMS: [Param; 11] = [
+pub const PARAMS: [Param; 12] = [
     Param::Preset,
     Param::Cost,
     Param::Gamma,
@@ -66,7 +71,16 @@ pub const PARAMS: [Param; 11] = [
     Param::Controller,
     Param::Optimizer,
     Param::Replan,
+    Param::Actions,
     Param::Seed,
+];
+
+/// The action sets the `actions` row cycles through: gymnasium's two forces, three with a
+/// zero push, the paper's four (its §3).
+pub const ACTION_SETS: [&[f64]; 3] = [
+    &[-10.0, 10.0],
+    &[-10.0, 0.0, 10.0],
+    &[-10.0, -5.0, 5.0, 10.0],
 ];
 
 impl Param {
@@ -83,6 +97,7 @@ impl Param {
             Param::Optimizer => "optimizer",
             Param::Replan => "replan",
             Param::Seed => "seed",
+            Param::Actions => "actions",
         }
     }
 
@@ -98,7 +113,11 @@ impl Param {
             },
             Param::Gamma => format!("{}", params.gamma),
             Param::Horizon => params.horizon.to_string(),
-            Param::Order => format!("{}  ({} nodes)", params.order, (1u64 << params.order) + 1),
+            Param::Order => format!(
+                "{}  ({} nodes)",
+                params.order,
+                u64::from(params.base()).pow(params.order) + 1
+            ),
             Param::Degree => params.degree.to_string(),
             Param::Samples => params.samples.to_string(),
             Param::Controller => controller_name(params.controller).into(),
@@ -108,6 +127,7 @@ impl Param {
                 Some(_) => format!("{} (state given)", params.seed),
                 None => params.seed.to_string(),
             },
+            Param::Actions => format!("{} N", params.actions),
         }
     }
 }
@@ -183,7 +203,8 @@ pub fn paper_setup(name: FigureName) -> (Params, usize) {
     (name.defaults(), name.default_steps())
 }
 
-/// The deepest level the zoom computes (l = k / 2^level stays exact in an f64).
+/// The deepest binary level the zoom computes (l = k / 2^level stays exact in an f64);
+/// for M actions, the deepest level n with M^n <= 2^50.
 pub const MAX_FINE_ORDER: u32 = 50;
 /// The cursor moves by this fraction of the window.
 pub const CURSOR_STEPS: f64 = 64.0;
@@ -649,6 +670,12 @@ impl App {
 
     fn request_figure(&mut self, name: FigureName) {
         let (params, steps) = (self.setup.figure_setup)(name);
+        // the figure follows the action set chosen here (its own order for it)
+        let params = if self.params.actions == params.actions {
+            params
+        } else {
+            params.with_actions(self.params.actions)
+        };
         let params = Box::new(params);
         self.send(Kind::Figure, |generation| Job::Figure {
             generation,
@@ -660,7 +687,17 @@ impl App {
 
     /// The level whose nodes fill the window: as many nodes in it as the order gives [0, 1].
     pub fn fine_order(&self) -> u32 {
-        (self.params.order + self.lens.zoom).min(MAX_FINE_ORDER)
+        (self.params.order + self.lens.zoom).min(self.max_fine_order())
+    }
+
+    /// The deepest level the zoom reaches for this action set.
+    fn max_fine_order(&self) -> u32 {
+        largest_order(self.params.base(), MAX_FINE_ORDER)
+    }
+
+    /// M^zoom: how much the window is magnified.
+    pub fn magnification(&self) -> u64 {
+        u64::from(self.params.base()).pow(self.lens.zoom)
     }
 
     fn request_fine(&mut self) {
@@ -670,9 +707,12 @@ impl App {
             return;
         }
         let order = self.fine_order();
-        let scale = f64::from(order).exp2();
-        let first = (self.lens.window.lo * scale).ceil() as u64;
-        let last = (self.lens.window.hi * scale).floor() as u64;
+        let count = u64::from(self.params.base()).pow(order);
+        let scale = count as f64;
+        // the window's ends are M-adic numbers rounded to f64: a node within a hair of an
+        // end belongs to the window
+        let first = ((self.lens.window.lo * scale - 1e-6).ceil().max(0.0) as u64).min(count);
+        let last = ((self.lens.window.hi * scale + 1e-6).floor() as u64).min(count);
         let params = Box::new(self.params.clone());
         let state = self.episode.state;
         self.send(Kind::Fine, |generation| Job::Fine {
@@ -957,6 +997,7 @@ impl App {
             Action::ZoomIn => self.zoom_in(),
             Action::ZoomOut => self.zoom_out(),
             Action::NextPreset => self.adjust(Param::Preset, 1),
+            Action::NextActions => self.adjust(Param::Actions, 1),
             Action::NextTheme => {
                 self.looks.theme_index = (self.looks.theme_index + 1) % self.looks.themes.len();
                 let name = self.theme().name.clone();
@@ -1187,10 +1228,11 @@ impl App {
                 let i = PRESETS.iter().position(|p| *p == next.preset).unwrap_or(0);
                 let n = PRESETS.len();
                 let preset = PRESETS[if up { (i + 1) % n } else { (i + n - 1) % n }];
+                // the action set, like the initial state, stays
                 next = Params {
                     state: next.state,
                     seed: next.seed,
-                    ..preset.params()
+                    ..preset.params().with_actions(next.actions)
                 };
                 Effect::Reset
             }
@@ -1215,7 +1257,7 @@ impl App {
             }
             Param::Order => {
                 next.order = if up {
-                    (next.order + 1).min(MAX_ORDER)
+                    (next.order + 1).min(next.max_order())
                 } else {
                     next.order.saturating_sub(1).max(1)
                 };
@@ -1269,6 +1311,24 @@ impl App {
                 };
                 Effect::Reset
             }
+            Param::Actions => {
+                // a set not in the cycle (given by --actions) steps to its first or last
+                let n = ACTION_SETS.len();
+                let at = ACTION_SETS
+                    .iter()
+                    .position(|u| *u == next.actions.as_slice());
+                let i = match (at, up) {
+                    (Some(i), true) => (i + 1) % n,
+                    (Some(i), false) => (i + n - 1) % n,
+                    (None, true) => 0,
+                    (None, false) => n - 1,
+                };
+                let forces = Forces::new(ACTION_SETS[i]).expect("the cycle's sets are valid");
+                // the presets' order and replanning for M; the episode's digits were of the
+                // old M, so it starts again
+                next = next.with_actions(forces);
+                Effect::Reset
+            }
         };
         if let Err(e) = next.validate() {
             // named as its flag, as the command line would say it
@@ -1308,8 +1368,9 @@ impl App {
     }
 
     fn zoom_in(&mut self) {
-        if self.params.order + self.lens.zoom >= MAX_FINE_ORDER {
-            self.complain(format!("zoom: at the deepest level ({MAX_FINE_ORDER})"));
+        let deepest = self.max_fine_order();
+        if self.params.order + self.lens.zoom >= deepest {
+            self.complain(format!("zoom: at the deepest level ({deepest})"));
             return;
         }
         self.lens.zoom += 1;
@@ -1317,7 +1378,7 @@ impl App {
         self.request_fine();
         self.say(format!(
             "zoom ×{} · level {} nodes",
-            1u64 << self.lens.zoom,
+            self.magnification(),
             self.fine_order()
         ));
     }
@@ -1333,15 +1394,15 @@ impl App {
         self.say(if self.lens.zoom == 0 {
             "zoom: all of [0, 1]".to_string()
         } else {
-            format!("zoom ×{}", 1u64 << self.lens.zoom)
+            format!("zoom ×{}", self.magnification())
         });
     }
 
-    /// The window 2^-zoom wide around the cursor, kept inside [0, 1] and on the grid of its
-    /// own width / 2 (so its ends are short dyadic numbers).
+    /// The window M^-zoom wide around the cursor, kept inside [0, 1] and on the grid of its
+    /// own width / M (so its ends are short M-adic numbers).
     fn set_window(&mut self) {
-        let width = (-f64::from(self.lens.zoom)).exp2();
-        let grid = width / 2.0;
+        let width = 1.0 / self.magnification() as f64;
+        let grid = width / f64::from(self.params.base());
         let lo = ((self.lens.cursor - width / 2.0) / grid).round() * grid;
         let lo = lo.clamp(0.0, 1.0 - width);
         self.lens.window = Window { lo, hi: lo + width };
@@ -1375,13 +1436,42 @@ impl App {
 
     /// The first digits of the cursor's l (as many as the finest level shown has).
     pub fn cursor_digits(&self) -> Vec<u8> {
-        let n = (self.params.order + self.lens.zoom) as usize;
-        Life::from_f64(
-            self.params.base(),
-            self.lens.cursor,
-            n.min(MAX_SHOWN_DIGITS),
-        )
-        .prefix(n.min(MAX_SHOWN_DIGITS))
+        let m = self.params.base();
+        let n = ((self.params.order + self.lens.zoom) as usize).min(MAX_SHOWN_DIGITS);
+        if !m.is_power_of_two() {
+            // l = k / M^n is not exact in an f64: a cursor on a node (within rounding) reads
+            // that node's digits, not those of the f64 just below it
+            let n = n.min(largest_order(m, 50) as usize);
+            let count = u64::from(m).pow(n as u32);
+            let scaled = self.lens.cursor * count as f64;
+            if (scaled - scaled.round()).abs() < 1e-6 {
+                let k = (scaled.round().max(0.0) as u64).min(count);
+                return Life::node(m, k, n as u32).prefix(n);
+            }
+        }
+        Life::from_f64(m, self.lens.cursor, n).prefix(n)
+    }
+
+    /// An action for people: L or R for gymnasium's two forces, else its force.
+    pub fn action_name(&self, action: u8) -> String {
+        if self.params.actions == Forces::GYMNASIUM {
+            actions(&[action])
+        } else {
+            self.params.system().action_label(action)
+        }
+    }
+
+    /// A digit sequence for people: L and R for gymnasium's two forces, else the digits
+    /// 0..M-1 (a to f above 9).
+    pub fn digits_text(&self, digits: &[u8]) -> String {
+        if self.params.actions == Forces::GYMNASIUM {
+            actions(digits)
+        } else {
+            digits
+                .iter()
+                .map(|&d| char::from_digit(u32::from(d), 16).unwrap_or('?'))
+                .collect()
+        }
     }
 
     /// The curve's expansion, if one has arrived.

@@ -33,6 +33,7 @@ pub enum Action {
     ZoomIn,
     ZoomOut,
     NextPreset,
+    NextActions,
     NextTheme,
     NextMarker,
     ToggleSpectrum,
@@ -178,6 +179,11 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('z')], Action::ZoomIn, "zoom in around the cursor"),
     bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
     bind(&[Char('p')], Action::NextPreset, "next preset (resets)"),
+    bind(
+        &[Char('a')],
+        Action::NextActions,
+        "next action set (resets)",
+    ),
     bind(&[Char('t')], Action::NextTheme, "next theme"),
     bind(
         &[Char('m')],

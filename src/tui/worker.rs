@@ -382,10 +382,8 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             let nodes = params
                 .model()
                 .node_values_between(&state, order, first, last);
-            let window = [
-                first as f64 * (-f64::from(order)).exp2(),
-                last as f64 * (-f64::from(order)).exp2(),
-            ];
+            let count = u64::from(params.base()).pow(order) as f64;
+            let window = [first as f64 / count, last as f64 / count];
             let display = envelope(&nodes, window, DISPLAY_COLUMNS);
             Outcome::Fine {
                 generation,

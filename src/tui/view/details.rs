@@ -4,7 +4,7 @@ use super::num;
 use super::palette::Palette;
 use crate::engine::control::Diagnostics;
 use crate::present::figure::Role;
-use crate::tui::app::{App, actions};
+use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -42,7 +42,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     for (t, d) in steps.rev().take(room) {
         let mut spans = vec![
             Span::styled(format!("{:>4} ", t.step), muted),
-            Span::styled(actions(&[d.action]), palette.highlight()),
+            Span::styled(app.action_name(d.action), palette.highlight()),
         ];
         match &d.diagnostics {
             Diagnostics::Approx { q } => {
@@ -62,7 +62,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                     if *replanned { " plan " } else { " rest " },
                     muted,
                 ));
-                spans.push(Span::raw(actions(planned)));
+                spans.push(Span::raw(app.digits_text(planned)));
             }
         }
         lines.push(Line::from(spans));

@@ -5,7 +5,7 @@ use super::palette::Palette;
 use super::plot::{legend, plot_series};
 use super::{num, spinner};
 use crate::present::figure::{self, Role};
-use crate::tui::app::{App, actions};
+use crate::tui::app::App;
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Constraint, Layout, Rect};
@@ -36,7 +36,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         title.push(Span::styled(
             format!(
                 "· zoom ×{} · level {} ",
-                1u64 << app.lens().zoom,
+                app.magnification(),
                 app.fine_order()
             ),
             palette.fg(app.theme().cursor),
@@ -87,13 +87,18 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         readout.push(Span::raw(num(value, 6)));
     }
     readout.push(Span::styled("  actions ", palette.muted()));
-    readout.push(Span::raw(format!("{}…", actions(&app.cursor_digits()))));
+    readout.push(Span::raw(format!(
+        "{}…",
+        app.digits_text(&app.cursor_digits())
+    )));
     frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
 }
 
-/// The cursor's l with as many decimals as its grid (1/64 of the window) needs to be read.
+/// The cursor's l with as many decimals as its grid (1/64 of the window, M^-zoom wide)
+/// needs to be read.
 pub(super) fn cursor_text(app: &App) -> String {
-    let digits = ((f64::from(app.lens().zoom) + 6.0) * std::f64::consts::LOG10_2).ceil() as usize;
+    let bits = f64::from(app.lens().zoom) * f64::from(app.params().base()).log2() + 6.0;
+    let digits = (bits * std::f64::consts::LOG10_2).ceil() as usize;
     format!("{:.*}", digits.clamp(3, 16), app.lens().cursor)
 }
 

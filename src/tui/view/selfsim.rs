@@ -34,7 +34,7 @@ pub(super) fn message_box(
 }
 
 /// Theorem 2 live (`s`): S(., x_N) computed directly (line) and the window
-/// [phi_N, phi_N + 2^-N] of S(., x_0) rescaled (dots), with N, phi_N, psi_N and how much
+/// [phi_N, phi_N + M^-N] of S(., x_0) rescaled (dots), with N, phi_N, psi_N and how much
 /// the two differ.
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     let n = app.episode().steps();

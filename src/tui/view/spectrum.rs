@@ -52,7 +52,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         ticks: ticks(panel.y.bounds, (chart_area.height as usize / 2).clamp(2, 5)),
     };
     plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
-    // max |alpha_j| ~ 2^(-fitted j): the exponent with its sign (a growing spectrum is +)
+    // max |alpha_j| ~ M^(-fitted j): the exponent with its sign (a growing spectrum is +)
     let fitted = if spectrum.fitted.is_finite() {
         format!("{:+.3}", -spectrum.fitted)
     } else {
@@ -60,26 +60,27 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     };
     let muted = palette.muted();
     let long = readout_area.width >= 46;
-    let mut readout = if gamma > 0.5 {
+    let m = spectrum.base;
+    let mut readout = if gamma * f64::from(m) > 1.0 {
+        let name = match (long, m) {
+            (false, _) => "Hölder ".to_string(),
+            (true, 2) => "Hölder log₂(1/γ) ".to_string(),
+            (true, _) => format!("Hölder log(1/γ)/log {m} "),
+        };
         vec![
-            Span::styled(
-                if long {
-                    "Hölder log₂(1/γ) "
-                } else {
-                    "Hölder "
-                },
-                muted,
-            ),
+            Span::styled(name, muted),
             Span::raw(format!("{:.3}", spectrum.holder)),
         ]
-    } else {
+    } else if m == 2 {
         vec![Span::styled("γ ≤ ½: Lipschitz", muted)]
+    } else {
+        vec![Span::styled(format!("γ ≤ 1/{m}: Lipschitz"), muted)]
     };
     readout.push(Span::styled(
         if long {
-            " · fitted decay 2^"
+            format!(" · fitted decay {m}^")
         } else {
-            " · fit 2^"
+            format!(" · fit {m}^")
         },
         muted,
     ));

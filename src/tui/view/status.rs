@@ -4,7 +4,7 @@ use super::palette::Palette;
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
 use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
-use crate::tui::app::{App, actions, controller_name};
+use crate::tui::app::{App, controller_name};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -51,14 +51,14 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         spans.push(sep());
         spans.push(Span::styled("last ", palette.muted()));
         spans.push(Span::styled(
-            actions(&[decision.action]),
+            app.action_name(decision.action),
             palette.highlight(),
         ));
         match &decision.diagnostics {
             Diagnostics::Approx { q } => {
                 for (a, v) in q.iter().enumerate() {
                     spans.push(Span::styled(
-                        format!("  Q({}) ", actions(&[a as u8])),
+                        format!("  Q({}) ", app.action_name(a as u8)),
                         palette.muted(),
                     ));
                     spans.push(Span::raw(num(*v, 5)));
@@ -74,7 +74,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                 spans.push(Span::styled(" J* ", palette.muted()));
                 spans.push(Span::raw(num(min.value, 5)));
                 spans.push(Span::styled(" plan ", palette.muted()));
-                spans.push(Span::raw(actions(planned)));
+                spans.push(Span::raw(app.digits_text(planned)));
                 if *replanned {
                     spans.push(Span::styled(" (new)", palette.muted()));
                 }
