@@ -9,7 +9,8 @@
 # The base is built once in a temporary git worktree, into its own target folder, and its
 # binary is cached under target/compare/<commit>/, so reruns only build the current tree.
 # Each workload writes `--json`; the old and new documents must be byte-identical (the
-# "same bits" check: node values, samples, fits and trajectories all in it). Runs of the two
+# "same bits" check: node values, samples, fits and trajectories all in it), but for the
+# `params` member when the current engine records parameters the base did not have. Runs of the two
 # binaries alternate, so a load change on the machine hits both; each time is the best of RUNS.
 # The script exits 1 if any document differs.
 set -euo pipefail
@@ -59,6 +60,11 @@ run_once() {
     awk -v s="$start" -v e="$end" 'BEGIN { printf "%.4f", e - s }'
 }
 
+# The document without its "params" member (an object of plain values and arrays): newer
+# engines record parameters the base did not have (such as the action set), but every
+# computed number must be the same.
+without_params() { sed -E 's/"params":\{[^{}]*\},?//' "$1"; }
+
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (b == "" || a < b) ? a : b }'; }
 
 status=0
@@ -70,12 +76,15 @@ for workload in "${workloads[@]}"; do
     for ((i = 0; i < runs; i++)); do
         best_old=$(min "$(run_once "$old" "$out/old.json" "${flags[@]}")" "$best_old")
         best_new=$(min "$(run_once "$new" "$out/new.json" "${flags[@]}")" "$best_new")
-        if ! cmp -s "$out/old.json" "$out/new.json"; then
+        if cmp -s "$out/old.json" "$out/new.json"; then
+            same="identical"
+        elif cmp -s <(without_params "$out/old.json") <(without_params "$out/new.json"); then
+            same="identical but params"
+        else
             same="**differs**"
             status=1
             break
         fi
-        same="identical"
     done
     speedup=$(awk -v o="$best_old" -v n="$best_new" 'BEGIN { printf "%.2f×", o / n }')
     table+=$'\n'"| $name | \`${flags[*]}\` | $best_old | $best_new | $speedup | $same |"

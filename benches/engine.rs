@@ -2,13 +2,14 @@
 //! exact-paper plan <= 2 ms, order-12 nodes (H 200) <= 20 ms, approx decision <= 0.5 ms,
 //! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms. The `action sets`
 //! group runs the exact plan and the approximate decision for the paper's four forces beside
-//! gymnasium's two, each at its presets' order (10 for M = 2, 5 for M = 4).
+//! gymnasium's two, each at its presets' order (10 for M = 2, 5 for M = 4); the `issue 10`
+//! group issue 10's three workloads, also with four actions (forces -10, -5, 5, 10 N).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use scorelife::engine::control::{Approx, Controller, Exact};
+use scorelife::engine::control::{Approx, Controller, Exact, Optimizer};
 use scorelife::engine::cost::{Cost, PAPER_Q};
 use scorelife::engine::faber::Faber;
-use scorelife::engine::params::Preset;
+use scorelife::engine::params::{Params, Preset};
 use scorelife::engine::rng::{Stream, stream};
 use scorelife::engine::score::ScoreLife;
 use scorelife::engine::systems::cartpole::{CartPole, Forces};
@@ -76,6 +77,72 @@ fn approx(c: &mut Criterion) {
     group.finish();
 }
 
+/// Issue 10's workloads: a 500-step approx-paper episode (seed 0), the exact-paper episode
+/// with the global optimizer from seed 1 (300 steps asked, it ends at step 200), the
+/// order-14 nodes at horizon 200 from the origin (quadratic); the same with M = 4 (an
+/// approx-paper episode of 200 steps, exact-paper global from seed 1, order-7 nodes).
+fn issue_10(c: &mut Criterion) {
+    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
+    let approx = Preset::ApproxPaper.params();
+    let exact = Params {
+        optimizer: Optimizer::Global,
+        seed: 1,
+        ..Preset::ExactPaper.params()
+    };
+    let nodes = Params {
+        horizon: 200,
+        ..Preset::ExactPaper.params()
+    };
+    let mut group = c.benchmark_group("issue 10");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    for (name, params, steps) in [
+        (
+            "approx-paper episode, 500 steps, seed 0",
+            approx.clone(),
+            500,
+        ),
+        (
+            "exact-paper global episode, 300 steps, seed 1",
+            exact.clone(),
+            300,
+        ),
+        (
+            "M = 4 approx-paper episode, 200 steps, seed 0",
+            approx.with_actions(four),
+            200,
+        ),
+        (
+            "M = 4 exact-paper global episode, 300 steps, seed 1",
+            exact.with_actions(four),
+            300,
+        ),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(params.run_episode(steps).expect("episode").steps()))
+        });
+    }
+    for (name, params, order) in [
+        (
+            "order-14 nodes, H 200, origin, quadratic",
+            nodes.clone(),
+            14,
+        ),
+        (
+            "M = 4 order-7 nodes, H 200, origin, quadratic",
+            nodes.with_actions(four),
+            7,
+        ),
+    ] {
+        let model = params.model();
+        group.bench_function(name, |b| {
+            b.iter(|| black_box(model.node_values(&[0.0; 4], order)))
+        });
+    }
+    group.finish();
+}
+
 fn faber_eval(c: &mut Criterion) {
     // order 20: 2^20 + 1 node values (synthetic: the cost of evaluation does not depend on them)
     let values: Vec<f64> = (0..=(1u32 << 20))
@@ -131,6 +198,7 @@ criterion_group!(
     exact_paper_plan,
     node_values,
     approx,
+    issue_10,
     faber_eval,
     action_sets
 );

@@ -3,7 +3,7 @@
 //! Both controllers as decided: docs/design.md §6.
 
 use crate::faber::{Faber, Minimum};
-use crate::life::Life;
+use crate::life::{Life, Lives};
 use crate::poly::{FitError, Poly};
 use crate::rng::Pcg64;
 use crate::score::ScoreLife;
@@ -64,32 +64,34 @@ impl<S: System> Approx<S> {
     /// min over [0, 1] of the fitted S_poly at each state (0 for absorbed states), with the
     /// random life values drawn in state order so the numbers never depend on threads.
     pub fn cost_to_go(&mut self, states: &[S::State]) -> Result<Vec<f64>, FitError> {
-        let m = self.model.actions();
-        let lives: Vec<Vec<Life>> = states
-            .iter()
-            .map(|_| {
-                (0..self.samples)
-                    .map(|_| Life::random(m, self.model.horizon, &mut self.rng))
-                    .collect()
-            })
+        let n = self.samples;
+        let lives = Lives::random(
+            self.model.actions(),
+            self.model.horizon,
+            states.len() * n,
+            &mut self.rng,
+        );
+        // the rollouts of the states that are not absorbed, all in one batch
+        let open: Vec<usize> = (0..states.len())
+            .filter(|&i| !self.model.absorbed(&states[i]))
             .collect();
-        let jobs: Vec<(&Life, S::State)> = lives
-            .iter()
-            .zip(states)
-            .filter(|(_, x)| !self.model.absorbed(x))
-            .flat_map(|(set, x)| set.iter().map(move |life| (life, *x)))
-            .collect();
-        let values = self.model.scores_at(&jobs);
-        let mut chunks = values.chunks(self.samples);
+        let values = self.model.batch(open.len() * n, |j| {
+            let i = open[j / n];
+            (lives.get(i * n + j % n), states[i])
+        });
+        let mut ls = vec![0.0; n];
+        let mut chunks = values.chunks(n);
         states
             .iter()
-            .zip(&lives)
-            .map(|(x, set)| {
+            .enumerate()
+            .map(|(i, x)| {
                 if self.model.absorbed(x) {
                     return Ok(0.0);
                 }
                 let ys = chunks.next().unwrap_or_default();
-                let ls: Vec<f64> = set.iter().map(Life::value).collect();
+                for (k, l) in ls.iter_mut().enumerate() {
+                    *l = lives.get(i * n + k).value();
+                }
                 Ok(Poly::fit(&ls, ys, self.degree)?.min.value)
             })
             .collect()

@@ -23,15 +23,24 @@ impl Cost {
     #[inline]
     pub fn stage(&self, next: &[f64]) -> f64 {
         match self {
-            Cost::Quadratic { q } => match next {
-                [a, b, c, d] => q[0] * a * a + q[1] * b * b + q[2] * c * c + q[3] * d * d,
-                _ => {
-                    let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
-                    let first = terms.next().unwrap_or(0.0);
-                    terms.fold(first, |sum, term| sum + term)
-                }
-            },
-            Cost::Alive => -1.0,
+            Cost::Quadratic { q } => Self::quadratic(q, next),
+            Cost::Alive => Self::ALIVE,
+        }
+    }
+
+    /// The alive cost's stage cost.
+    pub const ALIVE: f64 = -1.0;
+
+    /// x^T diag(q) x, the terms summed left to right.
+    #[inline]
+    pub fn quadratic(q: &[f64; 4], next: &[f64]) -> f64 {
+        match next {
+            [a, b, c, d] => q[0] * a * a + q[1] * b * b + q[2] * c * c + q[3] * d * d,
+            _ => {
+                let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
+                let first = terms.next().unwrap_or(0.0);
+                terms.fold(first, |sum, term| sum + term)
+            }
         }
     }
 

@@ -1,7 +1,7 @@
 //! The Score-life curve of one state: what the explorer draws and `--json` writes.
 
 use crate::faber::{Faber, Minimum};
-use crate::life::Life;
+use crate::life::Lives;
 use crate::params::Params;
 use crate::poly::{FitError, Poly};
 use crate::rng::{Stream, stream};
@@ -38,11 +38,9 @@ impl Curve {
 
         let m = params.base();
         let mut rng = stream(params.seed, Stream::Curve);
-        let lives: Vec<Life> = (0..params.samples)
-            .map(|_| Life::random(m, params.horizon, &mut rng))
-            .collect();
-        let ls: Vec<f64> = lives.iter().map(Life::value).collect();
-        let ys = model.scores(&lives, state);
+        let lives = Lives::random(m, params.horizon, params.samples, &mut rng);
+        let ls: Vec<f64> = lives.iter().map(|life| life.value()).collect();
+        let ys = model.batch(lives.len(), |i| (lives.get(i), *state));
         let poly = Poly::fit(&ls, &ys, params.degree)?;
         let samples = ls.iter().zip(&ys).map(|(&l, &y)| [l, y]).collect();
 

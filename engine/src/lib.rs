@@ -5,8 +5,9 @@
 //! minimum is the optimal cost-to-go and the digits of its argmin are the optimal actions.
 //! The decided mathematics is written down in `docs/design.md`.
 //!
-//! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `system` and
-//! `systems` (what is controlled), `cost` and `score` (S(l, x)), `faber` and `poly` (its two
+//! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `real` (f64
+//! formulas for one value or for lanes), `system` and `systems` (what is controlled), `cost`
+//! and `score` (S(l, x), its rollouts side by side in `lanes`), `faber` and `poly` (its two
 //! representations), `curve` (both at one state), `control` and `episode` (the controllers
 //! and what they do), `params` (a session's parameters and presets).
 
@@ -15,9 +16,11 @@ pub mod cost;
 pub mod curve;
 pub mod episode;
 pub mod faber;
+mod lanes;
 pub mod life;
 pub mod params;
 pub mod poly;
+pub mod real;
 pub mod rng;
 pub mod score;
 pub mod system;

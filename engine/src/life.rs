@@ -4,7 +4,8 @@
 //! value is its digit sequence: a finite prefix followed by one digit repeated forever. The
 //! prefix is packed into 64-bit words, most significant digit first, 1 bit a digit for
 //! M = 2, 2 bits for M = 3 and 4, 4 bits up to M = 16; the packing is private, so it can
-//! change without touching any caller.
+//! change without touching any caller. Many random lives of one horizon share one buffer
+//! ([`Lives`]), so drawing them allocates nothing per life.
 //!
 //! What a life value is, and how its digits are drawn: docs/design.md §1 and §11.
 
@@ -15,14 +16,15 @@ use rand_core::Rng;
 /// The largest number of actions a life value's digits can stand for.
 pub const MAX_BASE: u8 = 16;
 
+/// A life value; `W` holds its packed words (its own, or a borrowed slice of [`Lives`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Life {
+pub struct Life<W = Vec<u64>> {
     /// M: the base of the digits.
     base: u8,
     /// log2 of the stored bits per digit (0, 1 or 2).
     width: u8,
     /// The prefix, packed; the bits after its last digit are zero.
-    words: Vec<u64>,
+    words: W,
     /// The number of digits in the prefix.
     len: usize,
     /// The digit repeated after the prefix.
@@ -94,6 +96,50 @@ impl Packer {
         self.len += 1;
     }
 
+    /// Appends `horizon` random digits by [`Life::random`]'s rule.
+    fn push_random(&mut self, base: u8, horizon: usize, rng: &mut Pcg64) {
+        let end = self.len + horizon;
+        if base.is_power_of_two() {
+            let bits = base.trailing_zeros() as usize;
+            if 1 << self.width == bits {
+                // the draw is already the packed word (the packer is at a word's start)
+                let per_word = 64 / bits;
+                while self.len < end {
+                    let take = (end - self.len).min(per_word);
+                    let word = rng.next_u64();
+                    let kept = take * bits;
+                    self.words.push(if kept == 64 {
+                        word
+                    } else {
+                        word & !(u64::MAX >> kept)
+                    });
+                    self.len += take;
+                }
+            } else {
+                let per_draw = 64 / bits;
+                let mask = u64::from(base) - 1;
+                while self.len < end {
+                    let take = (end - self.len).min(per_draw);
+                    let word = rng.next_u64();
+                    for i in 0..take {
+                        self.push(((word >> (64 - bits * (i + 1))) & mask) as u8);
+                    }
+                }
+            }
+        } else {
+            for _ in 0..horizon {
+                let draw = u128::from(rng.next_u64());
+                self.push(((draw * u128::from(base)) >> 64) as u8);
+            }
+        }
+    }
+
+    /// Moves on to the start of the next word, so the next digit opens a new one.
+    fn align(&mut self) {
+        let per_word = 64 >> self.width;
+        self.len = self.len.div_ceil(per_word) * per_word;
+    }
+
     fn finish(self, base: u8, tail: u8) -> Life {
         assert!(tail < base, "tail digit {tail} is not below {base}");
         Life {
@@ -162,39 +208,7 @@ impl Life {
     /// first; for any other M each digit takes its own draw u, d = floor(u M / 2^64).
     pub fn random(base: u8, horizon: usize, rng: &mut Pcg64) -> Self {
         let mut packer = Packer::new(base, horizon);
-        if base.is_power_of_two() {
-            let bits = base.trailing_zeros() as usize;
-            if 1 << packer.width == bits {
-                // the draw is already the packed word
-                let per_word = 64 / bits;
-                while packer.len < horizon {
-                    let take = (horizon - packer.len).min(per_word);
-                    let word = rng.next_u64();
-                    let kept = take * bits;
-                    packer.words.push(if kept == 64 {
-                        word
-                    } else {
-                        word & !(u64::MAX >> kept)
-                    });
-                    packer.len += take;
-                }
-            } else {
-                let per_draw = 64 / bits;
-                let mask = u64::from(base) - 1;
-                while packer.len < horizon {
-                    let take = (horizon - packer.len).min(per_draw);
-                    let word = rng.next_u64();
-                    for i in 0..take {
-                        packer.push(((word >> (64 - bits * (i + 1))) & mask) as u8);
-                    }
-                }
-            }
-        } else {
-            for _ in 0..horizon {
-                let draw = u128::from(rng.next_u64());
-                packer.push(((draw * u128::from(base)) >> 64) as u8);
-            }
-        }
+        packer.push_random(base, horizon, rng);
         packer.finish(base, 0)
     }
 
@@ -239,7 +253,9 @@ impl Life {
         }
         packer.finish(base, 0)
     }
+}
 
+impl<W: AsRef<[u64]>> Life<W> {
     /// M: the base of the digits (the number of actions).
     pub fn base(&self) -> u8 {
         self.base
@@ -250,7 +266,7 @@ impl Life {
     pub fn digit(&self, k: usize) -> u8 {
         if k < self.len {
             let bit = k << self.width;
-            let word = self.words[bit >> 6] << (bit & 63);
+            let word = self.words.as_ref()[bit >> 6] << (bit & 63);
             (word >> (64 - (1u32 << self.width))) as u8
         } else {
             self.tail
@@ -263,14 +279,14 @@ impl Life {
     }
 
     /// The life value after the first n actions: {M^n l}, the digits shifted left by n.
-    pub fn shifted(&self, n: usize) -> Self {
+    pub fn shifted(&self, n: usize) -> Life {
         let rest: Vec<u8> = (n..self.len.max(n)).map(|k| self.digit(k)).collect();
-        Self::new(self.base, &rest, self.tail)
+        Life::new(self.base, &rest, self.tail)
     }
 
     /// φ_N: the real number of the first n digits alone.
     pub fn prefix_value(&self, n: usize) -> f64 {
-        Self::new(self.base, &self.prefix(n), 0).value()
+        Life::new(self.base, &self.prefix(n), 0).value()
     }
 
     /// The real number of the digit sequence, correctly rounded to f64 (to nearest, ties
@@ -279,6 +295,10 @@ impl Life {
         let all_ones = self.tail == self.base - 1;
         if self.base.is_power_of_two() && (self.tail == 0 || all_ones) {
             let bits = self.base.trailing_zeros() as usize;
+            if self.tail == 0 && bits == 1 << self.width {
+                // the packed words are already the binary fraction
+                return binary_value(self.words.as_ref());
+            }
             let mut words = self.binary_words(bits);
             let count = self.len * bits;
             if all_ones && !increment(&mut words, count) {
@@ -293,7 +313,7 @@ impl Life {
     /// fraction.
     fn binary_words(&self, bits: usize) -> Vec<u64> {
         if bits == 1 << self.width {
-            return self.words.clone();
+            return self.words.as_ref().to_vec();
         }
         let mut words = vec![0u64; (self.len * bits).div_ceil(64)];
         for k in 0..self.len {
@@ -348,6 +368,84 @@ impl Life {
         }
         let numerator = prefix * (m - 1) + u32::from(self.tail);
         round_ratio(&numerator, &(power * (m - 1)))
+    }
+}
+
+/// What a rollout reads of a life value: its digits, one action per step.
+pub trait Digits {
+    fn digit(&self, k: usize) -> u8;
+}
+
+impl<W: AsRef<[u64]>> Digits for Life<W> {
+    #[inline]
+    fn digit(&self, k: usize) -> u8 {
+        Life::digit(self, k)
+    }
+}
+
+impl<D: Digits + ?Sized> Digits for &D {
+    #[inline]
+    fn digit(&self, k: usize) -> u8 {
+        (**self).digit(k)
+    }
+}
+
+/// Random life values of one base and horizon side by side in one buffer: life i is drawn
+/// exactly as the i-th of as many [`Life::random`] calls, with no allocation of its own.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Lives {
+    base: u8,
+    width: u8,
+    horizon: usize,
+    /// Words per life (each starts on a word of its own).
+    stride: usize,
+    count: usize,
+    words: Vec<u64>,
+}
+
+impl Lives {
+    /// `count` random lives of `horizon` digits, drawn one after another from `rng`.
+    pub fn random(base: u8, horizon: usize, count: usize, rng: &mut Pcg64) -> Self {
+        let width = width_of(base);
+        let stride = (horizon << width).div_ceil(64);
+        let mut packer = Packer::new(base, 0);
+        packer.words.reserve_exact(stride * count);
+        for _ in 0..count {
+            packer.push_random(base, horizon, rng);
+            packer.align();
+        }
+        debug_assert_eq!(packer.words.len(), stride * count);
+        Self {
+            base,
+            width,
+            horizon,
+            stride,
+            count,
+            words: packer.words,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Life i, borrowed.
+    pub fn get(&self, i: usize) -> Life<&[u64]> {
+        Life {
+            base: self.base,
+            width: self.width,
+            words: &self.words[i * self.stride..(i + 1) * self.stride],
+            len: self.horizon,
+            tail: 0,
+        }
+    }
+
+    pub fn iter(&self) -> impl ExactSizeIterator<Item = Life<&[u64]>> {
+        (0..self.len()).map(|i| self.get(i))
     }
 }
 

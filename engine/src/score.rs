@@ -4,17 +4,23 @@
 //! The definition and Theorems 1 and 2: docs/design.md §3.
 
 use crate::cost::Cost;
-use crate::life::Life;
+use crate::lanes::Rollout;
+use crate::life::{Digits, Life};
 use crate::system::System;
 use crate::systems::cartpole::CartPole;
 use rayon::prelude::*;
-use std::borrow::Borrow;
 use std::cell::RefCell;
 use std::panic::{self, AssertUnwindSafe};
 use std::sync::Arc;
 
-/// Rollouts interleaved per batch job.
-const LANES: usize = 4;
+/// Rollouts per rayon task: enough tasks for every thread to find work (a few each, so
+/// uneven ones even out), few enough that scheduling costs nothing, small enough that a
+/// cancelled batch stops soon.
+fn task_len(count: usize) -> usize {
+    count
+        .div_ceil(4 * rayon::current_num_threads())
+        .clamp(64, 4096)
+}
 
 /// Asks whether work started on this thread should stop (see [`cancellable`]).
 type Stop = Arc<dyn Fn() -> bool + Send + Sync>;
@@ -42,6 +48,12 @@ pub fn cancellable<T>(
         Err(payload) if payload.is::<Cancelled>() => None,
         Err(payload) => panic::resume_unwind(payload),
     }
+}
+
+/// The stop check of the [`cancellable`] call this thread runs in (without one, never).
+fn stop_check() -> impl Fn() -> bool + Sync {
+    let stop = STOP.with_borrow(Clone::clone);
+    move || stop.as_ref().is_some_and(|stop| stop())
 }
 
 /// Everything S depends on besides (l, x): the system (its actions are the digits of l),
@@ -105,7 +117,7 @@ impl<S: System> ScoreLife<S> {
     }
 
     /// S(l, x).
-    pub fn score(&self, life: &Life, state: &S::State) -> f64 {
+    pub fn score(&self, life: &impl Digits, state: &S::State) -> f64 {
         let mut x = *state;
         let mut total = 0.0;
         let mut discount = 1.0;
@@ -142,60 +154,33 @@ impl<S: System> ScoreLife<S> {
         steps
     }
 
-    /// S for `LANES` rollouts advanced in lockstep: one rollout is a chain of dependent
-    /// divisions and trigonometry, so interleaving independent ones keeps the CPU busy.
-    /// Each lane does exactly the arithmetic of [`ScoreLife::score`], so results are equal.
-    fn score_lanes<L: Borrow<Life>>(&self, lives: &[L], states: &[S::State], out: &mut Vec<f64>) {
-        let mut x = [states[0]; LANES];
-        let mut total = [0.0; LANES];
-        let mut live = [false; LANES];
-        let n = lives.len();
-        x[..n].copy_from_slice(states);
-        live[..n].iter_mut().for_each(|l| *l = true);
-        let mut discount = 1.0;
-        for k in 0..self.horizon {
-            let mut any = false;
-            for i in 0..n {
-                live[i] = live[i] && !self.absorbed(&x[i]);
-                if live[i] {
-                    let (g, next) = self.step(&x[i], lives[i].borrow().digit(k));
-                    total[i] += discount * g;
-                    x[i] = next;
-                    any = true;
-                }
-            }
-            if !any {
-                break;
-            }
-            discount *= self.gamma;
-        }
-        out.extend_from_slice(&total[..n]);
-    }
-
     /// S for jobs 0..count, where `job(i)` gives the i-th (life, state): in parallel, in
-    /// input order, each value one sequential rollout, so the same on any number of threads.
+    /// input order, each value the one a sequential rollout gives, so the same on any
+    /// number of threads.
     pub fn batch<L, F>(&self, count: usize, job: F) -> Vec<f64>
     where
-        L: Borrow<Life>,
+        L: Digits,
         F: Fn(usize) -> (L, S::State) + Sync,
     {
-        let stop = STOP.with_borrow(Clone::clone);
-        let stopped = || stop.as_ref().is_some_and(|stop| stop());
-        let values = (0..count.div_ceil(LANES))
-            .into_par_iter()
-            .with_min_len(2)
-            .flat_map_iter(|chunk| {
-                let mut out = Vec::with_capacity(LANES);
-                if stopped() {
-                    return out;
+        let stop = stop_check();
+        let mut values = vec![0.0; count];
+        let len = task_len(count);
+        values
+            .par_chunks_mut(len)
+            .enumerate()
+            .for_each(|(task, out)| {
+                if stop() {
+                    return;
                 }
-                let range = chunk * LANES..((chunk + 1) * LANES).min(count);
-                let (lives, states): (Vec<L>, Vec<S::State>) = range.map(&job).unzip();
-                self.score_lanes(&lives, &states, &mut out);
-                out
-            })
-            .collect();
-        if stopped() {
+                let first = task * len;
+                let jobs: Vec<(L, S::State)> = (first..first + out.len()).map(&job).collect();
+                self.finish(
+                    out,
+                    |j| Rollout::start(jobs[j].1),
+                    |j, k| jobs[j].0.digit(k),
+                );
+            });
+        if stop() {
             // resume_unwind: no panic message, straight back to `cancellable`
             panic::resume_unwind(Box::new(Cancelled));
         }
@@ -212,12 +197,63 @@ impl<S: System> ScoreLife<S> {
         self.batch(jobs.len(), |i| (jobs[i].0, jobs[i].1))
     }
 
-    /// S at the M^order + 1 nodes k / M^order.
+    /// S at the M^order + 1 nodes k / M^order. Node k < M^order reads the `order` digits of
+    /// k, then zeros: the nodes form a tree whose level j holds the states after j digits,
+    /// so each shared prefix is stepped once (blocks of the tree in parallel), and the tails
+    /// of zeros run side by side.
     pub fn node_values(&self, state: &S::State, order: u32) -> Vec<f64> {
-        let m = self.actions();
-        self.batch(u64::from(m).pow(order) as usize + 1, |k| {
-            (Life::node(m, k as u64, order), *state)
-        })
+        let m = usize::from(self.actions());
+        let count = m.pow(order);
+        let mut values = vec![0.0; count + 1];
+        // the node l = 1 reads the digit M - 1 forever
+        values[count] = self.score(&Life::node(m as u8, count as u64, order), state);
+        // a block is the subtree of a node at level order - depth
+        let depth = (0..=order)
+            .find(|&d| m.pow(d) >= task_len(count))
+            .unwrap_or(order);
+        let block = m.pow(depth);
+        let above = order - depth;
+        let stop = stop_check();
+        values[..count]
+            .par_chunks_mut(block)
+            .enumerate()
+            .for_each_init(
+                || (Vec::new(), Vec::new()),
+                |(level, below), (index, out)| {
+                    if stop() {
+                        return;
+                    }
+                    // the block's root: the path of the block index's digits
+                    let mut root = Rollout::start(*state);
+                    for j in (0..above).rev() {
+                        if !self.over(&root) {
+                            self.advance(&mut root, (index / m.pow(j) % m) as u8);
+                        }
+                    }
+                    // its tree, level by level: the children of node p are p M + a
+                    level.clear();
+                    level.push(root);
+                    for _ in 0..depth {
+                        below.clear();
+                        for parent in level.iter() {
+                            for a in 0..m {
+                                let mut child = *parent;
+                                if !self.over(&child) {
+                                    self.advance(&mut child, a as u8);
+                                }
+                                below.push(child);
+                            }
+                        }
+                        std::mem::swap(level, below);
+                    }
+                    // the tails of zeros
+                    self.finish(out, |j| level[j], |_, _| 0);
+                },
+            );
+        if stop() {
+            panic::resume_unwind(Box::new(Cancelled));
+        }
+        values
     }
 
     /// S at the nodes k / M^order for k in `first..=last` (a zoomed window), as [l, S].

@@ -15,6 +15,15 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync {
     fn actions(&self) -> u8;
     /// x_{k+1} = f(x_k, u_k).
     fn step(&self, state: &Self::State, action: u8) -> Self::State;
+    /// `L` independent steps, `states[i] = step(states[i], actions[i])` to the bit. A system
+    /// may compute the lanes side by side (the CPU then overlaps their latencies and packs
+    /// their arithmetic into vector registers); this default takes them one by one.
+    #[inline]
+    fn step_lanes<const L: usize>(&self, states: &mut [Self::State; L], actions: &[u8; L]) {
+        for (state, &action) in states.iter_mut().zip(actions) {
+            *state = self.step(state, action);
+        }
+    }
     /// Whether the episode ends in this state.
     fn terminated(&self, state: &Self::State) -> bool;
     /// The steps after which an episode is cut off without terminating.

@@ -4,6 +4,7 @@
 //! The constants and rules: docs/design.md §9.
 
 use crate::life::MAX_BASE;
+use crate::real::{Lanes, Real};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::System;
 use serde::{Serialize, Serializer};
@@ -166,6 +167,25 @@ impl CartPole {
     }
 }
 
+/// Explicit Euler with every product in gymnasium's order (no reassociation, no FMA), given
+/// sin and cos of theta: for one state, or for lanes of states (the same operations in each).
+#[inline(always)]
+fn euler<T: Real>(state: [T; 4], force: T, sin_theta: T, cos_theta: T) -> [T; 4] {
+    let c = T::splat;
+    let [x, x_dot, theta, theta_dot] = state;
+    let temp = (force + c(POLEMASS_LENGTH) * (theta_dot * theta_dot) * sin_theta) / c(TOTAL_MASS);
+    let theta_acc = (c(GRAVITY) * sin_theta - cos_theta * temp)
+        / (c(HALF_LENGTH)
+            * (c(4.0 / 3.0) - c(MASS_POLE) * (cos_theta * cos_theta) / c(TOTAL_MASS)));
+    let x_acc = temp - c(POLEMASS_LENGTH) * theta_acc * cos_theta / c(TOTAL_MASS);
+    [
+        x + c(TAU) * x_dot,
+        x_dot + c(TAU) * x_acc,
+        theta + c(TAU) * theta_dot,
+        theta_dot + c(TAU) * theta_acc,
+    ]
+}
+
 impl System for CartPole {
     type State = State;
 
@@ -174,24 +194,31 @@ impl System for CartPole {
         self.forces.len()
     }
 
-    /// Explicit Euler with every product in gymnasium's order (no reassociation, no FMA).
     #[inline]
     fn step(&self, state: &State, action: u8) -> State {
-        let [x, x_dot, theta, theta_dot] = *state;
-        // (a digit is below M <= 16: the mask only spares the bounds check)
-        let force = self.pushes[usize::from(action) & (MAX_BASE as usize - 1)];
-        let cos_theta = theta.cos();
-        let sin_theta = theta.sin();
-        let temp = (force + POLEMASS_LENGTH * (theta_dot * theta_dot) * sin_theta) / TOTAL_MASS;
-        let theta_acc = (GRAVITY * sin_theta - cos_theta * temp)
-            / (HALF_LENGTH * (4.0 / 3.0 - MASS_POLE * (cos_theta * cos_theta) / TOTAL_MASS));
-        let x_acc = temp - POLEMASS_LENGTH * theta_acc * cos_theta / TOTAL_MASS;
-        [
-            x + TAU * x_dot,
-            x_dot + TAU * x_acc,
-            theta + TAU * theta_dot,
-            theta_dot + TAU * theta_acc,
-        ]
+        let cos_theta = state[2].cos();
+        let sin_theta = state[2].sin();
+        euler(
+            *state,
+            self.pushes[usize::from(action) & (MAX_BASE as usize - 1)],
+            sin_theta,
+            cos_theta,
+        )
+    }
+
+    /// The libm calls of all lanes first, then the arithmetic of all lanes at once.
+    #[inline(always)]
+    fn step_lanes<const L: usize>(&self, states: &mut [State; L], actions: &[u8; L]) {
+        // a digit is below M <= 16, so the mask changes none (and spares bounds checks)
+        let force = Lanes(actions.map(|a| self.pushes[usize::from(a) & (MAX_BASE as usize - 1)]));
+        let cos_theta = Lanes(states.map(|s| s[2].cos()));
+        let sin_theta = Lanes(states.map(|s| s[2].sin()));
+        let coordinate = |c: usize| Lanes(states.map(|s| s[c]));
+        let state = [coordinate(0), coordinate(1), coordinate(2), coordinate(3)];
+        let next = euler(state, force, sin_theta, cos_theta);
+        for (i, s) in states.iter_mut().enumerate() {
+            *s = next.map(|c| c.0[i]);
+        }
     }
 
     #[inline]

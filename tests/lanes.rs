@@ -1,0 +1,111 @@
+//! The fast paths give the bits of the plain ones: node values from the tree of shared
+//! prefixes, batches run side by side in lanes, and random lives drawn into one buffer,
+//! against one sequential `score` per life value, for M = 2, 3, 4 and 16.
+
+use scorelife::engine::cost::{Cost, PAPER_Q};
+use scorelife::engine::life::{Life, Lives};
+use scorelife::engine::rng::numpy_pcg64;
+use scorelife::engine::score::ScoreLife;
+use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
+
+fn action_sets() -> Vec<(Vec<f64>, u32)> {
+    vec![
+        (vec![-10.0, 10.0], 9),
+        (vec![-10.0, 0.0, 10.0], 5),
+        (vec![-10.0, -5.0, 5.0, 10.0], 4),
+        ((0..16).map(|i| f64::from(i) - 7.5).collect(), 2),
+    ]
+}
+
+/// Upright, tilted, already out of bounds (absorbed under the alive cost) and falling.
+fn states() -> [State; 4] {
+    [
+        [0.0; 4],
+        [0.01, -0.02, 0.03, 0.04],
+        [2.5, 0.0, 0.0, 0.0],
+        [0.0, 0.5, 0.15, -1.0],
+    ]
+}
+
+fn models() -> Vec<ScoreLife> {
+    let mut out = Vec::new();
+    for (forces, _) in action_sets() {
+        let system = CartPole::new(Forces::new(&forces).expect("forces"));
+        for cost in [Cost::Alive, Cost::Quadratic { q: PAPER_Q }] {
+            // horizons below, at and above the orders, and one not a multiple of the lanes
+            for horizon in [1, 3, 9, 61] {
+                out.push(ScoreLife::of(system, cost, 0.8, horizon));
+            }
+        }
+    }
+    out
+}
+
+fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|v| v.to_bits()).collect()
+}
+
+#[test]
+fn node_values_are_one_sequential_rollout_per_node() {
+    for model in models() {
+        let m = model.actions();
+        let top = action_sets()
+            .into_iter()
+            .find(|(f, _)| f.len() == usize::from(m))
+            .map(|(_, order)| order)
+            .expect("order");
+        for state in states() {
+            for order in 1..=top {
+                let plain: Vec<f64> = Life::nodes(m, order)
+                    .iter()
+                    .map(|life| model.score(life, &state))
+                    .collect();
+                assert_eq!(
+                    bits(&model.node_values(&state, order)),
+                    bits(&plain),
+                    "M {m}, {:?}, H {}, order {order}, {state:?}",
+                    model.cost,
+                    model.horizon
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn lives_in_one_buffer_are_the_lives_drawn_one_by_one() {
+    for (forces, _) in action_sets() {
+        let m = forces.len() as u8;
+        for horizon in [1, 31, 64, 65, 200] {
+            let lives = Lives::random(m, horizon, 57, &mut numpy_pcg64(11, &[]));
+            let mut rng = numpy_pcg64(11, &[]);
+            assert_eq!(lives.len(), 57);
+            for (i, life) in lives.iter().enumerate() {
+                let alone = Life::random(m, horizon, &mut rng);
+                assert_eq!(life.prefix(horizon + 3), alone.prefix(horizon + 3), "M {m}");
+                assert_eq!(
+                    life.value().to_bits(),
+                    alone.value().to_bits(),
+                    "M {m}, {i}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_batch_is_one_sequential_rollout_per_job() {
+    for model in models() {
+        let m = model.actions();
+        let lives = Lives::random(m, model.horizon, 203, &mut numpy_pcg64(5, &[]));
+        let states = states();
+        // jobs from every state, interleaved, so neighbouring lanes end at different steps
+        let batch = model.batch(lives.len(), |i| (lives.get(i), states[i % states.len()]));
+        let plain: Vec<f64> = lives
+            .iter()
+            .enumerate()
+            .map(|(i, life)| model.score(&life, &states[i % states.len()]))
+            .collect();
+        assert_eq!(bits(&batch), bits(&plain), "M {m}, {:?}", model.cost);
+    }
+}
