@@ -6,6 +6,7 @@
 use rayon::prelude::*;
 use scorelife::engine::control::Optimizer;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
+use scorelife::engine::systems::cartpole::Forces;
 use std::time::Instant;
 
 struct Row {
@@ -16,6 +17,8 @@ struct Row {
 fn rows() -> Vec<Row> {
     let approx = Preset::ApproxPaper.params();
     let exact = Preset::ExactPaper.params();
+    // the paper's §3 action set: four forces, with the presets' order for M = 4 (5, replan 5)
+    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
     vec![
         Row {
             name: "approx-paper (alive, γ 0.8, H 200, degree 2)",
@@ -75,7 +78,7 @@ fn rows() -> Vec<Row> {
                 gamma: 0.75,
                 horizon: 200,
                 replan: 2,
-                ..exact
+                ..exact.clone()
             },
         },
         Row {
@@ -89,7 +92,22 @@ fn rows() -> Vec<Row> {
             name: "approx, alive, γ 0.9",
             params: Params {
                 gamma: 0.9,
-                ..approx
+                ..approx.clone()
+            },
+        },
+        Row {
+            name: "approx-paper, forces -10,-5,5,10 N",
+            params: approx.with_actions(four),
+        },
+        Row {
+            name: "exact-paper, forces -10,-5,5,10 N (order 5, replan 5)",
+            params: exact.with_actions(four),
+        },
+        Row {
+            name: "exact, optimizer global, forces -10,-5,5,10 N (order 5, replan 5)",
+            params: Params {
+                optimizer: Optimizer::Global,
+                ..exact.with_actions(four)
             },
         },
     ]

@@ -4,6 +4,7 @@
 
 use scorelife::engine::control::Optimizer;
 use scorelife::engine::params::{Params, Preset};
+use scorelife::engine::systems::cartpole::Forces;
 
 fn lengths(base: &Params) -> Vec<usize> {
     (0..20)
@@ -40,6 +41,22 @@ fn exact_global_replan_1_lengths_are_the_tables() {
         52, 89, 109, 108, 62, 316, 284, 77, 111, 116, 134, 243, 83, 67, 208, 128, 67, 178, 118, 114,
     ];
     assert_eq!(lengths(&global(1)), expected);
+}
+
+/// The paper's four forces under the exact controller with the true minimum: the presets'
+/// order for M = 4 (5) and replanning every 5 steps; no random numbers, so exact lengths.
+#[test]
+fn exact_global_four_forces_lengths_are_the_tables() {
+    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
+    let params = Params {
+        optimizer: Optimizer::Global,
+        ..Preset::ExactPaper.params().with_actions(four)
+    };
+    assert_eq!((params.order, params.replan), (5, 5));
+    let expected = [
+        42, 63, 104, 125, 87, 94, 66, 102, 80, 76, 135, 79, 52, 92, 192, 57, 45, 64, 56, 58,
+    ];
+    assert_eq!(lengths(&params), expected);
 }
 
 #[test]
