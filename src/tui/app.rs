@@ -776,18 +776,25 @@ impl App {
     /// Blocks until no work is in flight, applying each outcome (tests, `--script`).
     /// Continuous stepping only asks for a step on `tick`, so this always returns.
     pub fn wait_idle(&mut self) {
-        while self.busy() {
-            match self.work.worker.recv_timeout(Duration::from_secs(600)) {
-                Ok(Some(outcome)) => self.apply(outcome),
-                Ok(None) => {
-                    self.complain("the worker did not answer within 10 minutes");
-                    return;
-                }
-                Err(e) => {
-                    self.work.pending = [0; SLOTS];
-                    self.complain(e);
-                    return;
-                }
+        while self.busy() && self.take_one() {}
+    }
+
+    /// Waits for the worker's next outcome and applies it; false when the worker failed or
+    /// fell silent (said on the status line), so a waiting loop ends.
+    fn take_one(&mut self) -> bool {
+        match self.work.worker.recv_timeout(Duration::from_secs(600)) {
+            Ok(Some(outcome)) => {
+                self.apply(outcome);
+                true
+            }
+            Ok(None) => {
+                self.complain("the worker did not answer within 10 minutes");
+                false
+            }
+            Err(e) => {
+                self.work.pending = [0; SLOTS];
+                self.complain(e);
+                false
             }
         }
     }
@@ -796,20 +803,8 @@ impl App {
     /// `wait N`: a screen part-way through a long computation, the same on any machine).
     pub fn wait_for(&mut self, count: usize) {
         for _ in 0..count {
-            if !self.busy() {
+            if !self.busy() || !self.take_one() {
                 return;
-            }
-            match self.work.worker.recv_timeout(Duration::from_secs(600)) {
-                Ok(Some(outcome)) => self.apply(outcome),
-                Ok(None) => {
-                    self.complain("the worker did not answer within 10 minutes");
-                    return;
-                }
-                Err(e) => {
-                    self.work.pending = [0; SLOTS];
-                    self.complain(e);
-                    return;
-                }
             }
         }
     }
