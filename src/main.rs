@@ -52,7 +52,7 @@ fn run(cli: Cli) -> Result<(), String> {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen
             let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-            tui::run(options.params, theme)
+            tui::run(&options.start, theme)
         }
     }
 }

@@ -603,3 +603,33 @@ fn bad_action_sets_and_orders_are_one_clear_line_and_exit_status_2() {
         assert!(params.is_ok(), "{actions} order {order}: {params:?}");
     }
 }
+
+/// The explorer's start as the flags give it (the mode `main` runs).
+fn start_of(args: &[&str]) -> scorelife::command::mode::Start {
+    use clap::Parser;
+    use scorelife::command::mode::Mode;
+    let cli = scorelife::command::cli::Cli::try_parse_from(
+        std::iter::once("scorelife-tui").chain(args.iter().copied()),
+    )
+    .expect("flags parse");
+    match cli.mode().expect("a mode") {
+        Mode::Explore(options) => options.start,
+        Mode::Script(options) => options.start,
+        other => panic!("not the explorer: {other:?}"),
+    }
+}
+
+#[test]
+fn the_explorer_keeps_the_replan_chosen_and_headless_replan_follows_the_order_down() {
+    // no --replan: the presets' 10, which the order keys follow back up to
+    let start = start_of(&["--order", "6"]);
+    assert_eq!((start.params.replan, start.replan_choice), (6, 10));
+    // an explicit one is the choice, even where it equals the order
+    let start = start_of(&["--order", "6", "--replan", "6"]);
+    assert_eq!((start.params.replan, start.replan_choice), (6, 6));
+    let start = start_of(&["--replan", "3", "--script", "x.keys", "--snapshot", "-"]);
+    assert_eq!((start.params.replan, start.replan_choice), (3, 3));
+    // headless, an unset --replan follows a smaller --order down to min(10, order)
+    let doc = json(&["--preset", "exact-paper", "--order", "4", "--samples", "20"]);
+    assert_eq!(doc["params"]["replan"], 4);
+}

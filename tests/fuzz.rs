@@ -10,7 +10,7 @@
 use clap::Parser;
 use proptest::prelude::*;
 use scorelife::command::cli::{Cli, one_line};
-use scorelife::command::mode::Size;
+use scorelife::command::mode::{Size, Start};
 use scorelife::engine::params::Preset;
 use scorelife::present::theme::Theme;
 use scorelife::tui::script;
@@ -187,10 +187,9 @@ proptest! {
         let export_dir = tempfile::tempdir().expect("tempdir");
         let screen = script::replay(
             &parsed,
-            params,
+            &Start::at(params),
             Theme::builtin("default").unwrap(),
             Size { width, height },
-            0,
             export_dir.path(),
         );
         match screen {

@@ -123,6 +123,63 @@ fn degree_order_horizon_keys() {
     assert!(app.params().replan <= 6);
 }
 
+/// Presses `down` until the given row of the parameters panel is selected.
+fn select(app: &mut App, param: scorelife::tui::app::Param) {
+    while app.selected_param() != param {
+        press(app, &[Action::SelectNext]);
+    }
+}
+
+#[test]
+fn replan_follows_the_order_back_up_to_the_replan_chosen() {
+    use scorelife::tui::app::Param;
+    // order 7: the presets' replanning (min(10, order)) reads as the presets' 10
+    let mut app = app(small(Preset::ExactPaper));
+    assert_eq!((app.params().order, app.params().replan), (7, 7));
+    assert_eq!(app.replan_choice(), 10);
+    press(&mut app, &[Action::OrderDown, Action::OrderDown]);
+    assert_eq!((app.params().order, app.params().replan), (5, 5));
+    press(&mut app, &[Action::OrderUp]);
+    assert_eq!((app.params().order, app.params().replan), (6, 6));
+    // said, not silent
+    assert_eq!(app.status().text, "order 6  (65 nodes) · replan 6");
+    press(&mut app, &[Action::OrderUp, Action::OrderUp]);
+    assert_eq!((app.params().order, app.params().replan), (8, 8));
+    // a replan set on its row is the one chosen from then on
+    select(&mut app, Param::Replan);
+    press(&mut app, &[Action::Decrease, Action::Decrease]);
+    assert_eq!((app.params().replan, app.replan_choice()), (6, 6));
+    press(
+        &mut app,
+        &[Action::OrderDown, Action::OrderDown, Action::OrderDown],
+    );
+    assert_eq!((app.params().order, app.params().replan), (5, 5));
+    press(
+        &mut app,
+        &[Action::OrderUp, Action::OrderUp, Action::OrderUp],
+    );
+    assert_eq!((app.params().order, app.params().replan), (8, 6));
+    // the order changing without moving the replan says only the order
+    assert_eq!(app.status().text, "order 8  (257 nodes)");
+    // a preset brings the presets' choice back
+    press(&mut app, &[Action::NextPreset, Action::OrderDown]);
+    assert_eq!(app.replan_choice(), 10);
+    press(&mut app, &[Action::OrderUp]);
+    assert_eq!((app.params().order, app.params().replan), (10, 10));
+}
+
+#[test]
+fn an_explicit_replan_is_kept_as_the_choice() {
+    // --replan 5 at order 5 is a choice, not the presets' default
+    let mut params = small(Preset::ExactPaper);
+    params.order = 5;
+    params.replan = 5;
+    let mut app = app(params);
+    app.set_replan_choice(5);
+    press(&mut app, &[Action::OrderUp, Action::OrderUp]);
+    assert_eq!((app.params().order, app.params().replan), (7, 5));
+}
+
 #[test]
 fn limits_are_refused_with_a_reason() {
     let mut params = small(Preset::ApproxPaper);

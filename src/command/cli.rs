@@ -4,12 +4,13 @@ use crate::analysis::FigureName;
 use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis, Var};
 use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
-    Mode, ScriptOptions, Size,
+    Mode, ScriptOptions, Size, Start,
 };
 use crate::command::{help, output};
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
-    ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, ParamError, Params, Preset,
+    ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, PRESET_REPLAN, ParamError,
+    Params, Preset,
 };
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::systems::cartpole::{FORCES_ALLOWED, Forces, State};
@@ -194,11 +195,14 @@ impl Cli {
                 ));
             };
             return Ok(Mode::Script(ScriptOptions {
-                params,
+                start: Start {
+                    params,
+                    replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
+                    steps: self.steps,
+                },
                 script,
                 snapshot,
                 size: self.size.unwrap_or(DEFAULT_SIZE),
-                steps: self.steps,
                 theme: self.theme,
             }));
         }
@@ -271,7 +275,11 @@ impl Cli {
             }));
         }
         Ok(Mode::Explore(ExploreOptions {
-            params,
+            start: Start {
+                params,
+                replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
+                steps: self.steps,
+            },
             theme: self.theme,
         }))
     }

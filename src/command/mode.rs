@@ -27,23 +27,43 @@ pub enum Mode {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExploreOptions {
-    pub params: Params,
+    pub start: Start,
     /// The theme's name or path as given (`default` when None).
     pub theme: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScriptOptions {
-    pub params: Params,
+    pub start: Start,
     /// The key script, as given.
     pub script: PathBuf,
     /// Where the final screen goes: a file, or `-` for stdout.
     pub snapshot: String,
     /// The virtual terminal's size.
     pub size: Size,
-    /// Controller steps taken before the script starts.
-    pub steps: usize,
     pub theme: Option<String>,
+}
+
+/// How the explorer starts, in a terminal or in a script's replay.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Start {
+    pub params: Params,
+    /// The replan the order keys keep as far as the order allows: `--replan`, else the
+    /// presets' 10.
+    pub replan_choice: usize,
+    /// Controller steps taken before the first screen (`--steps`; fewer if the episode ends).
+    pub steps: usize,
+}
+
+impl Start {
+    /// At these parameters, no steps taken, the replan chosen as the parameters tell.
+    pub fn at(params: Params) -> Self {
+        Self {
+            replan_choice: crate::tui::app::default_replan_choice(&params),
+            params,
+            steps: 0,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -15,7 +15,7 @@ use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::life::Life;
 use crate::engine::params::{
-    ControllerKind, CostKind, MAX_HORIZON, PRESETS, Params, largest_order,
+    ControllerKind, CostKind, MAX_HORIZON, PRESET_REPLAN, PRESETS, Params, largest_order,
 };
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::system::System;
@@ -392,6 +392,9 @@ pub struct App {
     show_spectrum: bool,
     /// Index into PARAMS.
     selected: usize,
+    /// The replanning interval chosen (by `--replan`, the replan row, or a preset's 10): the
+    /// replan shown is min(chosen, order), so it follows the order down and back up.
+    replan_choice: usize,
     looks: Looks,
     status: Status,
     /// Continuous stepping (`r`).
@@ -428,6 +431,17 @@ enum Effect {
     Reset,
 }
 
+/// The replan the parameters were chosen with, as far as they tell: the presets' default
+/// (replanning every min(10, order) steps) reads as the presets' 10, anything else as itself.
+/// [`App::set_replan_choice`] says it exactly (an explicit `--replan`).
+pub fn default_replan_choice(params: &Params) -> usize {
+    if params.replan == PRESET_REPLAN.min(params.order as usize) {
+        PRESET_REPLAN
+    } else {
+        params.replan
+    }
+}
+
 fn round(value: f64) -> f64 {
     (value * 1e9).round() / 1e9
 }
@@ -448,6 +462,7 @@ impl App {
         };
         let episode = Episode::new(params.model(), params.initial_state());
         let controller = Some(params.controller());
+        let replan_choice = default_replan_choice(&params);
         let mut app = Self {
             params,
             episode,
@@ -462,6 +477,7 @@ impl App {
             help: false,
             show_spectrum: true,
             selected: 0,
+            replan_choice,
             looks: Looks {
                 themes,
                 theme_index,
@@ -559,6 +575,17 @@ impl App {
 
     pub fn set_export_dir(&mut self, dir: impl Into<PathBuf>) {
         self.setup.export_dir = dir.into();
+    }
+
+    /// The replan chosen (`--replan K`, or the presets' 10 when it was not given): the order
+    /// keys keep the replan at min(chosen, order).
+    pub fn set_replan_choice(&mut self, replan: usize) {
+        self.replan_choice = replan.max(1);
+    }
+
+    /// The replan chosen, which the shown one follows as far as the order allows.
+    pub fn replan_choice(&self) -> usize {
+        self.replan_choice
     }
 
     /// How figures are built from now on (the paper's parameters unless set; tests use
@@ -1256,8 +1283,9 @@ impl App {
                 } else {
                     next.order.saturating_sub(1).max(1)
                 };
-                // replan may not exceed the order: it follows a smaller order down
-                next.replan = next.replan.min(next.order as usize);
+                // replan may not exceed the order: it follows the order down, and back up as
+                // far as the replan chosen
+                next.replan = self.replan_choice.min(next.order as usize);
                 Effect::Curve
             }
             Param::Degree => {
@@ -1338,9 +1366,21 @@ impl App {
             ));
             return;
         }
+        let replan_followed = param == Param::Order && next.replan != self.params.replan;
         self.params = next;
+        match param {
+            Param::Replan => self.replan_choice = self.params.replan,
+            // a preset (and an action set, which brings the presets' order) replans every
+            // min(10, order) steps
+            Param::Preset | Param::Actions => self.replan_choice = PRESET_REPLAN,
+            _ => {}
+        }
         self.basin_follows_params();
-        self.say(format!("{} {}", param.name(), param.value(&self.params)));
+        let mut said = format!("{} {}", param.name(), param.value(&self.params));
+        if replan_followed {
+            said.push_str(&format!(" · replan {}", self.params.replan));
+        }
+        self.say(said);
         match effect {
             Effect::Controller => self.rebuild_controller(),
             Effect::Curve => {

@@ -34,8 +34,7 @@
 use super::app::{App, Options};
 use super::terminal;
 use super::{buffer_text, view};
-use crate::command::mode::{ScriptOptions, Size};
-use crate::engine::params::Params;
+use crate::command::mode::{ScriptOptions, Size, Start};
 use crate::present::theme::Theme;
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
@@ -161,25 +160,25 @@ pub fn parse(name: &str, text: &str) -> Result<Script, String> {
     Ok(script)
 }
 
-/// Replays a script against the app on a virtual terminal of `size`, after `steps`
+/// Replays a script against the app on a virtual terminal of `size`, after the start's
 /// controller steps (`--steps`); the final screen as text, one line per row.
 /// `e` writes its SVG files into `export_dir`.
 pub fn replay(
     script: &Script,
-    params: Params,
+    start: &Start,
     theme: Theme,
     size: Size,
-    steps: usize,
     export_dir: &Path,
 ) -> Result<String, String> {
     let options = Options {
         deterministic: true,
         no_color: false,
     };
-    let mut app = App::new(params, theme, options);
+    let mut app = App::new(start.params.clone(), theme, options);
+    app.set_replan_choice(start.replan_choice);
     app.set_export_dir(export_dir);
     app.wait_idle();
-    for _ in 0..steps {
+    for _ in 0..start.steps {
         if app.episode().done() {
             break;
         }
@@ -240,14 +239,7 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     let script = parse(&name, &text)?;
     let target = Target::parse("snapshot", &options.snapshot, None)?;
     let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-    let screen = replay(
-        &script,
-        options.params.clone(),
-        theme,
-        options.size,
-        options.steps,
-        Path::new("."),
-    )?;
+    let screen = replay(&script, &options.start, theme, options.size, Path::new("."))?;
     target.write("snapshot", screen.as_bytes())
 }
 

@@ -6,7 +6,7 @@
 use super::app::{App, Command, Options};
 use super::keymap::action_in;
 use super::{export, view};
-use crate::engine::params::Params;
+use crate::command::mode::Start;
 use crate::present::theme::Theme;
 use crossterm::event::{self, Event, KeyCode, KeyEvent, KeyModifiers};
 use crossterm::terminal::EnterAlternateScreen;
@@ -127,7 +127,7 @@ fn take_back() {
 /// way out: quit, an error, a panic (ratatui's hook restores it before the message),
 /// Ctrl-C (raw mode delivers it as a key, which quits), and the signals [`Crossterm`]
 /// watches.
-pub fn run(params: Params, theme: Theme) -> Result<(), String> {
+pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     let options = Options {
         deterministic: false,
         no_color: Theme::no_color_requested(),
@@ -135,7 +135,8 @@ pub fn run(params: Params, theme: Theme) -> Result<(), String> {
     let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
     let result = {
-        let mut app = App::new(params, theme, options);
+        let mut app = App::new(start.params.clone(), theme, options);
+        app.set_replan_choice(start.replan_choice);
         event_loop(&mut terminal, &mut app, &mut events)
     };
     ratatui::restore();
