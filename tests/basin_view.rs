@@ -8,13 +8,14 @@ use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::engine::params::{Params, Preset};
 use scorelife::present::theme::Theme;
 use scorelife::tui::app::{BasinSetup, Screen};
-use scorelife::tui::view::palette::color;
+use scorelife::tui::colors::Colors;
+
 use scorelife::tui::worker::Kind;
 use scorelife::tui::{Action, App, Options, view};
 
 const OPTIONS: Options = Options {
     deterministic: true,
-    no_color: false,
+    colors: Colors::TrueColor,
 };
 
 /// A 5 × 4 grid of short episodes, so each test takes a moment.
@@ -155,7 +156,7 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
     }
     let heat = |length: usize| {
         let t = (length as f64 - 1.0) / (setup.steps as f64 - 1.0);
-        color(theme.heat(t))
+        Colors::TrueColor.convert(theme.heat(t))
     };
     // each map's top-left character: the top row (highest θ̇) over the next one
     let corners: Vec<(u16, u16)> = (0..24)
@@ -176,7 +177,7 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
     // the current state (the seed-0 reset state, near the origin) is marked in both maps,
     // in the cursor colour, and named in the legend
     assert!(view.grid.cell_of(&app.episode().state).is_some());
-    let cursor = color(theme.cursor);
+    let cursor = Colors::TrueColor.convert(theme.cursor);
     let marks = (0..24)
         .flat_map(|y| (0..80).map(move |x| (x, y)))
         .filter(|&p| screen[p].symbol() == "◆" && screen[p].fg == cursor)
@@ -212,7 +213,7 @@ fn a_narrow_screen_still_shows_both_maps_and_the_legend() {
 fn no_color_shades_and_e_exports_the_map() {
     let options = Options {
         deterministic: true,
-        no_color: true,
+        colors: Colors::None,
     };
     let mut app = App::new(quick(), Theme::builtin("default").unwrap(), options);
     app.set_basin_setup(SETUP);

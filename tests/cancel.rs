@@ -5,6 +5,7 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::engine::params::{Params, Preset};
 use scorelife::present::theme::Theme;
+use scorelife::tui::colors::Colors;
 use scorelife::tui::{Action, App, Options, terminal, view};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
@@ -17,7 +18,7 @@ fn heavy_app(preset: Preset, order: u32) -> App {
     params.order = order;
     let options = Options {
         deterministic: true,
-        no_color: false,
+        colors: Colors::TrueColor,
     };
     App::new(params, Theme::builtin("default").unwrap(), options)
 }

@@ -5,6 +5,7 @@
 use assert_cmd::Command;
 use scorelife::engine::params::Preset;
 use scorelife::present::theme::{Color, Theme};
+use scorelife::tui::colors::Colors;
 use scorelife::tui::script;
 use scorelife::tui::{Action, App, Options};
 
@@ -64,7 +65,7 @@ fn heavy_explorer_work_is_named_on_the_status_line() {
     params.horizon = 100_000;
     let options = Options {
         deterministic: true,
-        no_color: false,
+        colors: Colors::TrueColor,
     };
     let mut app = App::new(params, Theme::builtin("default").unwrap(), options);
     app.update(Action::OrderUp);

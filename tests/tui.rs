@@ -5,11 +5,12 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
 use scorelife::present::theme::Theme;
+use scorelife::tui::colors::Colors;
 use scorelife::tui::{Action, App, Options, buffer_text, view};
 
 const OPTIONS: Options = Options {
     deterministic: true,
-    no_color: false,
+    colors: Colors::TrueColor,
 };
 
 /// Small, fast settings (order 7 = 129 nodes, 60 samples).
@@ -360,7 +361,7 @@ fn light_theme_and_no_color_render() {
         Theme::builtin("ansi").unwrap(),
         Options {
             deterministic: true,
-            no_color: true,
+            colors: Colors::None,
         },
     );
     let mut plain = plain;
@@ -372,6 +373,47 @@ fn light_theme_and_no_color_render() {
         assert_eq!(cell.fg, ratatui::style::Color::Reset);
         assert_eq!(cell.bg, ratatui::style::Color::Reset);
     }
+}
+
+/// The colours of every cell of a rendered explorer (with the basin map, the heat scale too).
+fn colours_at(colors: Colors) -> Vec<ratatui::style::Color> {
+    let mut app = App::new(
+        small(Preset::ApproxPaper),
+        Theme::builtin("default").unwrap(),
+        Options {
+            deterministic: true,
+            colors,
+        },
+    );
+    app.wait_idle();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| view::render(&app, frame)).unwrap();
+    let buffer = terminal.backend().buffer();
+    buffer.content().iter().flat_map(|c| [c.fg, c.bg]).collect()
+}
+
+#[test]
+fn the_default_theme_falls_back_to_256_and_16_colours() {
+    use ratatui::style::Color;
+    let is_named = |c: &Color| !matches!(c, Color::Rgb(..) | Color::Indexed(_));
+    let full = colours_at(Colors::TrueColor);
+    assert!(full.iter().any(|c| matches!(c, Color::Rgb(..))));
+    let indexed = colours_at(Colors::Ansi256);
+    assert!(indexed.iter().all(|c| !matches!(c, Color::Rgb(..))));
+    assert!(
+        indexed
+            .iter()
+            .any(|c| matches!(c, Color::Indexed(i) if *i >= 16))
+    );
+    let basic = colours_at(Colors::Ansi16);
+    assert!(basic.iter().all(is_named), "16 colours: only named ones");
+    // the background stays a background and the text stays readable on it
+    assert!(basic.contains(&Color::Black));
+    assert!(basic.iter().filter(|c| **c != Color::Black).count() > 0);
+    // the same cells are coloured at every depth: only the colour values change
+    let coloured = |v: &[Color]| v.iter().filter(|c| **c != Color::Reset).count();
+    assert_eq!(coloured(&full), coloured(&indexed));
+    assert_eq!(coloured(&full), coloured(&basic));
 }
 
 #[test]

@@ -90,11 +90,24 @@ fn sections() -> Vec<Section> {
         },
         Section {
             title: "Environment",
-            entries: vec![entry(
-                "NO_COLOR",
-                "set to anything but empty: no colours, in the explorer and in these messages \
-                 (https://no-color.org)",
-            )],
+            entries: vec![
+                entry(
+                    "NO_COLOR",
+                    "set to anything but empty: no colours, in the explorer and in these \
+                     messages (https://no-color.org)",
+                ),
+                entry(
+                    "COLORTERM, TERM",
+                    "how many colours the explorer draws: 24-bit with COLORTERM=truecolor (or \
+                     24bit), the nearest of 256 with a TERM naming 256 colours \
+                     (xterm-256color), else the nearest of the 16 ANSI colours; none with \
+                     TERM=dumb",
+                ),
+                entry(
+                    "FORCE_COLOR",
+                    "0, 1, 2 or 3: no colour, 16, 256 or 24-bit whatever the terminal announces",
+                ),
+            ],
         },
         Section {
             title: "Exit status",

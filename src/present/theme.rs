@@ -243,9 +243,4 @@ impl Theme {
             }
         })
     }
-
-    /// `NO_COLOR` (https://no-color.org): every colour becomes the terminal's own.
-    pub fn no_color_requested() -> bool {
-        std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty())
-    }
 }

@@ -4,6 +4,7 @@
 //! for the runner (the terminal loop, the script replay). So tests drive it key by key and
 //! render it on a TestBackend.
 
+use super::colors::Colors;
 use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::basin::{self, Grid, Map};
@@ -31,8 +32,8 @@ pub struct Options {
     /// No wall-clock text (compute times, spinner phase): the screen depends only on the
     /// state, so snapshots and `--script` replays are identical on any machine.
     pub deterministic: bool,
-    /// `NO_COLOR`: no colours at all.
-    pub no_color: bool,
+    /// The colours the terminal shows (none under `NO_COLOR`).
+    pub colors: Colors,
 }
 
 /// What an update asks of whoever runs the app (it changes only its own state itself).

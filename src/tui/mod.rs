@@ -2,6 +2,7 @@
 //! worker thread for heavy computation, and the terminal loop around them.
 
 pub mod app;
+pub mod colors;
 pub mod export;
 pub mod keymap;
 pub mod script;

@@ -32,6 +32,7 @@
 //! is not replayed; the final screen (after the implicit wait) is still written.
 
 use super::app::{App, Options};
+use super::colors::Colors;
 use super::terminal;
 use super::{buffer_text, view};
 use crate::command::mode::{ScriptOptions, Size, Start};
@@ -172,7 +173,7 @@ pub fn replay(
 ) -> Result<String, String> {
     let options = Options {
         deterministic: true,
-        no_color: false,
+        colors: Colors::TrueColor,
     };
     let mut app = App::new(start.params.clone(), theme, options);
     app.set_replan_choice(start.replan_choice);

@@ -4,6 +4,7 @@
 //! injected, so the loop also runs on a TestBackend.
 
 use super::app::{App, Command, Options};
+use super::colors::Colors;
 use super::keymap::action_in;
 use super::{export, view};
 use crate::command::mode::Start;
@@ -130,7 +131,7 @@ fn take_back() {
 pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     let options = Options {
         deterministic: false,
-        no_color: Theme::no_color_requested(),
+        colors: Colors::detect(),
     };
     let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;

@@ -1,14 +1,14 @@
 //! The cart-pole as it stands, drawn to scale on a canvas.
 
 use super::num;
-use super::palette::{Palette, color};
+use super::palette::Palette;
 use super::plot::marker;
 use crate::engine::systems::cartpole::X_LIMIT;
 use crate::present::figure;
 use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Style};
+use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 
@@ -46,11 +46,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     let rows = f64::from(inner.height.max(1)) * 4.0;
     let canvas = Canvas::default()
         .block(block)
-        .background_color(if palette.no_color {
-            Color::Reset
-        } else {
-            color(theme.background)
-        })
+        .background_color(palette.paint(theme.background))
         .marker(marker(app))
         .x_bounds([lo, hi])
         .y_bounds([y_lo, y_lo + height])

@@ -61,7 +61,7 @@ const SPINNER: [&str; 10] = ["⠋", "⠙", "⠹", "⠸", "⠼", "⠴", "⠦", "�
 /// Draws the whole screen.
 pub fn render(app: &App, frame: &mut Frame) {
     let area = frame.area();
-    let palette = Palette::new(app.theme(), app.options().no_color);
+    let palette = Palette::new(app.theme(), app.options().colors);
     frame.render_widget(Block::new().style(palette.base()), area);
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         too_small(frame, area, &palette);

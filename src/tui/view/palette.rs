@@ -1,62 +1,45 @@
 //! The theme's colours as ratatui styles.
 
 use crate::present::figure::Role;
-use crate::present::theme::{Ansi, Color as ThemeColor, Theme};
+use crate::present::theme::{Color as ThemeColor, Theme};
+use crate::tui::colors::Colors;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, BorderType};
 
-/// The theme's colours as ratatui styles (or no colour at all under `NO_COLOR`).
+/// The theme's colours as ratatui styles, at the terminal's colour depth (no colour at all
+/// under `NO_COLOR`).
 pub struct Palette<'a> {
     theme: &'a Theme,
+    colors: Colors,
     pub(super) no_color: bool,
 }
 
-pub fn color(c: ThemeColor) -> Color {
-    match c {
-        ThemeColor::Rgb(r, g, b) => Color::Rgb(r, g, b),
-        ThemeColor::Ansi(a) => match a {
-            Ansi::Black => Color::Black,
-            Ansi::Red => Color::Red,
-            Ansi::Green => Color::Green,
-            Ansi::Yellow => Color::Yellow,
-            Ansi::Blue => Color::Blue,
-            Ansi::Magenta => Color::Magenta,
-            Ansi::Cyan => Color::Cyan,
-            Ansi::Gray => Color::Gray,
-            Ansi::DarkGray => Color::DarkGray,
-            Ansi::LightRed => Color::LightRed,
-            Ansi::LightGreen => Color::LightGreen,
-            Ansi::LightYellow => Color::LightYellow,
-            Ansi::LightBlue => Color::LightBlue,
-            Ansi::LightMagenta => Color::LightMagenta,
-            Ansi::LightCyan => Color::LightCyan,
-            Ansi::White => Color::White,
-        },
-    }
-}
-
 impl<'a> Palette<'a> {
-    pub fn new(theme: &'a Theme, no_color: bool) -> Self {
-        Self { theme, no_color }
+    pub fn new(theme: &'a Theme, colors: Colors) -> Self {
+        Self {
+            theme,
+            colors,
+            no_color: colors == Colors::None,
+        }
+    }
+
+    fn color(&self, c: ThemeColor) -> Color {
+        self.colors.convert(c)
     }
 
     pub fn fg(&self, c: ThemeColor) -> Style {
         if self.no_color {
             Style::new()
         } else {
-            Style::new().fg(color(c))
+            Style::new().fg(self.color(c))
         }
     }
 
     /// A canvas colour (Reset under NO_COLOR).
     pub fn paint(&self, c: ThemeColor) -> Color {
-        if self.no_color {
-            Color::Reset
-        } else {
-            color(c)
-        }
+        self.color(c)
     }
 
     pub fn base(&self) -> Style {
@@ -64,8 +47,8 @@ impl<'a> Palette<'a> {
             Style::new()
         } else {
             Style::new()
-                .fg(color(self.theme.foreground))
-                .bg(color(self.theme.background))
+                .fg(self.color(self.theme.foreground))
+                .bg(self.color(self.theme.background))
         }
     }
 
