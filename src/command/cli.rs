@@ -109,7 +109,8 @@ pub struct Cli {
     /// Headless: replay this key script on a virtual terminal (needs --snapshot).
     #[arg(long, value_name = "FILE", value_hint = ValueHint::FilePath)]
     pub script: Option<PathBuf>,
-    /// --script: write the final screen as text to FILE ("-" for stdout).
+    /// --script: write the final screen to FILE, as text ("-" for stdout) or, for a FILE
+    /// ending in .svg, as a picture of its cells and colours.
     #[arg(long, value_name = "FILE|-", value_hint = ValueHint::FilePath)]
     pub snapshot: Option<String>,
     /// --script: the virtual terminal's size in cells, 20x10..=1000x500 [default: 120x40].

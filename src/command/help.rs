@@ -48,6 +48,10 @@ fn sections() -> Vec<Section> {
                     "replay a key script on a virtual terminal, print the final screen",
                 ),
                 entry(
+                    "scorelife-tui --script demo.keys --snapshot screen.svg",
+                    "the same screen as a picture (its cells and colours, as SVG)",
+                ),
+                entry(
                     "scorelife-tui --completions bash > scorelife-tui.bash",
                     "shell completions (bash, zsh, fish, elvish, powershell)",
                 ),

@@ -5,6 +5,7 @@ pub mod app;
 pub mod colors;
 pub mod export;
 pub mod keymap;
+pub mod picture;
 pub mod script;
 pub mod terminal;
 pub mod view;

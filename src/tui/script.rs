@@ -1,5 +1,6 @@
 //! Scripted sessions (`--script FILE --snapshot FILE|- --size WxH`): a key script replayed
-//! against the real [`App`] on a ratatui TestBackend, and the final screen written as text.
+//! against the real [`App`] on a ratatui TestBackend, and the final screen written as text
+//! (or, to a `.svg` file, as a picture of its cells and colours).
 //!
 //! # Script format
 //! One command a line; surrounding spaces are ignored, and so is a comment after ` #`:
@@ -33,6 +34,7 @@
 
 use super::app::{App, Options};
 use super::colors::Colors;
+use super::picture;
 use super::terminal;
 use super::{buffer_text, view};
 use crate::command::mode::{ScriptOptions, Size, Start};
@@ -40,6 +42,7 @@ use crate::present::theme::Theme;
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
 use std::path::Path;
 
 /// One command of a script.
@@ -171,6 +174,17 @@ pub fn replay(
     size: Size,
     export_dir: &Path,
 ) -> Result<String, String> {
+    replay_screen(script, start, theme, size, export_dir).map(|buffer| buffer_text(&buffer))
+}
+
+/// As [`replay`], the final screen as its cells (characters, colours, styles).
+pub fn replay_screen(
+    script: &Script,
+    start: &Start,
+    theme: Theme,
+    size: Size,
+    export_dir: &Path,
+) -> Result<Buffer, String> {
     let options = Options {
         deterministic: true,
         colors: Colors::TrueColor,
@@ -219,7 +233,7 @@ pub fn replay(
         app.wait_idle();
     }
     draw(&mut terminal, &app)?;
-    Ok(buffer_text(terminal.backend().buffer()))
+    Ok(terminal.backend().buffer().clone())
 }
 
 /// `--script FILE --snapshot FILE|-`: every path is checked and the script parsed before
@@ -240,8 +254,20 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     let script = parse(&name, &text)?;
     let target = Target::parse("snapshot", &options.snapshot, None)?;
     let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-    let screen = replay(&script, &options.start, theme, options.size, Path::new("."))?;
-    target.write("snapshot", screen.as_bytes())
+    let screen = replay_screen(
+        &script,
+        &options.start,
+        theme.clone(),
+        options.size,
+        Path::new("."),
+    )?;
+    // a picture for a `.svg` file, the text otherwise
+    let bytes = if options.snapshot.to_ascii_lowercase().ends_with(".svg") {
+        picture::svg(&screen, &theme)
+    } else {
+        buffer_text(&screen)
+    };
+    target.write("snapshot", bytes.as_bytes())
 }
 
 #[cfg(test)]

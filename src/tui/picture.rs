@@ -1,0 +1,221 @@
+//! A picture of the explorer: the cells of a rendered screen as an SVG, each character at
+//! its cell (so the grid holds whatever monospace font the viewer has), runs of one
+//! background as one rectangle, runs of one style as one text element. The README's picture
+//! is made this way from a key script, so it shows the screen the code draws today.
+
+use crate::present::theme::{ANSI_NAMES, Theme};
+use ratatui::buffer::Buffer;
+use ratatui::style::{Color, Modifier};
+use std::fmt::Write;
+
+/// A cell's size in pixels, and the font size that fills it.
+const CELL_W: f64 = 9.0;
+const CELL_H: f64 = 18.0;
+const FONT: f64 = 15.0;
+
+/// One cell as the picture paints it.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Look {
+    fg: (u8, u8, u8),
+    bg: (u8, u8, u8),
+    bold: bool,
+}
+
+/// The screen as an SVG document; the terminal's own colours (`Reset`) are the theme's
+/// foreground and background.
+pub fn svg(buffer: &Buffer, theme: &Theme) -> String {
+    let area = buffer.area;
+    let (width, height) = (
+        f64::from(area.width) * CELL_W,
+        f64::from(area.height) * CELL_H,
+    );
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="DejaVu Sans Mono, Menlo, Consolas, monospace" font-size="{FONT}" xml:space="preserve">"#
+    );
+    let (fg, bg) = (theme.foreground.rgb(), theme.background.rgb());
+    let _ = writeln!(
+        out,
+        r#"<rect width="100%" height="100%" fill="{}"/>"#,
+        hex(bg)
+    );
+    for y in area.top()..area.bottom() {
+        let looks: Vec<(Look, &str)> = (area.left()..area.right())
+            .map(|x| {
+                let cell = &buffer[(x, y)];
+                let mut look = Look {
+                    fg: rgb(cell.fg, fg),
+                    bg: rgb(cell.bg, bg),
+                    bold: cell.modifier.contains(Modifier::BOLD),
+                };
+                if cell.modifier.contains(Modifier::REVERSED) {
+                    std::mem::swap(&mut look.fg, &mut look.bg);
+                }
+                (look, cell.symbol())
+            })
+            .collect();
+        let top = f64::from(y - area.top()) * CELL_H;
+        for (start, len, look) in runs(&looks, |a, b| a.bg == b.bg) {
+            if look.bg != bg {
+                let _ = writeln!(
+                    out,
+                    r#"<rect x="{}" y="{top}" width="{}" height="{CELL_H}" fill="{}"/>"#,
+                    start as f64 * CELL_W,
+                    len as f64 * CELL_W,
+                    hex(look.bg)
+                );
+            }
+        }
+        let baseline = top + CELL_H * 0.75;
+        for (start, len, look) in runs(&looks, |a, b| a.fg == b.fg && a.bold == b.bold) {
+            let cells = &looks[start..start + len];
+            // trailing blanks draw nothing
+            let len = len
+                - cells
+                    .iter()
+                    .rev()
+                    .take_while(|(_, s)| s.trim().is_empty())
+                    .count();
+            if len == 0 {
+                continue;
+            }
+            let cells = &cells[..len];
+            // every character at its cell (x per character, for viewers that place them
+            // so), and the run held to its cells' width (for those that only lay text out)
+            let mut xs = String::new();
+            let mut text = String::new();
+            for (i, (_, symbol)) in cells.iter().enumerate() {
+                let _ = write!(xs, "{} ", (start + i) as f64 * CELL_W);
+                escape_into(&mut text, if symbol.is_empty() { " " } else { symbol });
+            }
+            let _ = writeln!(
+                out,
+                r#"<text x="{}" y="{baseline}" textLength="{}" lengthAdjust="spacingAndGlyphs" fill="{}"{}>{}</text>"#,
+                xs.trim_end(),
+                len as f64 * CELL_W,
+                hex(look.fg),
+                if look.bold {
+                    r#" font-weight="bold""#
+                } else {
+                    ""
+                },
+                text
+            );
+        }
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+/// Maximal runs of neighbouring cells that `same` groups: (start, length, look).
+fn runs(looks: &[(Look, &str)], same: impl Fn(&Look, &Look) -> bool) -> Vec<(usize, usize, Look)> {
+    let mut out: Vec<(usize, usize, Look)> = Vec::new();
+    for (i, (look, _)) in looks.iter().enumerate() {
+        match out.last_mut() {
+            Some((_, len, last)) if same(last, look) => *len += 1,
+            _ => out.push((i, 1, *look)),
+        }
+    }
+    out
+}
+
+fn escape_into(out: &mut String, text: &str) {
+    for c in text.chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            c => out.push(c),
+        }
+    }
+}
+
+fn hex((r, g, b): (u8, u8, u8)) -> String {
+    format!("#{r:02x}{g:02x}{b:02x}")
+}
+
+/// A terminal colour as RGB: ANSI colours take xterm's values (as everywhere in SVG output),
+/// the 256-colour palette its cube and grey ramp, `Reset` the given default.
+fn rgb(color: Color, default: (u8, u8, u8)) -> (u8, u8, u8) {
+    let ansi = |i: usize| ANSI_NAMES[i].2;
+    match color {
+        Color::Reset => default,
+        Color::Rgb(r, g, b) => (r, g, b),
+        Color::Indexed(i @ 0..=15) => ansi(usize::from(i)),
+        Color::Indexed(i @ 16..=231) => {
+            let level = |v: u8| if v == 0 { 0 } else { 55 + 40 * v };
+            let i = i - 16;
+            (level(i / 36), level(i / 6 % 6), level(i % 6))
+        }
+        Color::Indexed(i) => {
+            let v = 8 + 10 * (i - 232);
+            (v, v, v)
+        }
+        Color::Black => ansi(0),
+        Color::Red => ansi(1),
+        Color::Green => ansi(2),
+        Color::Yellow => ansi(3),
+        Color::Blue => ansi(4),
+        Color::Magenta => ansi(5),
+        Color::Cyan => ansi(6),
+        Color::Gray => ansi(7),
+        Color::DarkGray => ansi(8),
+        Color::LightRed => ansi(9),
+        Color::LightGreen => ansi(10),
+        Color::LightYellow => ansi(11),
+        Color::LightBlue => ansi(12),
+        Color::LightMagenta => ansi(13),
+        Color::LightCyan => ansi(14),
+        Color::White => ansi(15),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_256_palette_is_xterms() {
+        assert_eq!(rgb(Color::Indexed(16), (1, 1, 1)), (0, 0, 0));
+        assert_eq!(rgb(Color::Indexed(75), (1, 1, 1)), (95, 175, 255));
+        assert_eq!(rgb(Color::Indexed(231), (1, 1, 1)), (255, 255, 255));
+        assert_eq!(rgb(Color::Indexed(232), (1, 1, 1)), (8, 8, 8));
+        assert_eq!(rgb(Color::Indexed(255), (1, 1, 1)), (238, 238, 238));
+        assert_eq!(rgb(Color::Indexed(9), (1, 1, 1)), (255, 0, 0));
+        assert_eq!(rgb(Color::Reset, (1, 2, 3)), (1, 2, 3));
+    }
+
+    #[test]
+    fn cells_become_rectangles_and_placed_text() {
+        use ratatui::layout::Rect;
+        use ratatui::style::Style;
+        let theme = Theme::builtin("default").unwrap();
+        let mut buffer = Buffer::empty(Rect::new(0, 0, 6, 2));
+        buffer.set_string(0, 0, "a<b", Style::new().fg(Color::Rgb(1, 2, 3)));
+        let reversed = Style::new()
+            .fg(Color::Rgb(9, 9, 9))
+            .bg(Color::Rgb(7, 7, 7))
+            .add_modifier(Modifier::REVERSED | Modifier::BOLD);
+        buffer.set_string(2, 1, "xy", reversed);
+        let svg = svg(&buffer, &theme);
+        assert!(svg.contains(r#"width="54" height="36""#), "{svg}");
+        // three characters, each at its cell, escaped, in their colour
+        assert!(
+            svg.contains(r##"<text x="0 9 18" y="13.5" textLength="27" lengthAdjust="spacingAndGlyphs" fill="#010203">a&lt;b</text>"##),
+            "{svg}"
+        );
+        // reversed: the foreground is the cell's background, the rectangle its foreground
+        assert!(
+            svg.contains(r##"<rect x="18" y="18" width="18" height="18" fill="#090909"/>"##),
+            "{svg}"
+        );
+        assert!(
+            svg.contains(r##"fill="#070707" font-weight="bold">xy</text>"##),
+            "{svg}"
+        );
+        // blank cells draw nothing: one background, one rectangle, two runs of text
+        assert_eq!(svg.matches("<rect").count(), 2);
+        assert_eq!(svg.matches("<text").count(), 2);
+    }
+}
