@@ -170,6 +170,38 @@ fn replan_follows_the_order_back_up_to_the_replan_chosen() {
 }
 
 #[test]
+fn a_modified_preset_is_marked_until_a_preset_is_chosen() {
+    use scorelife::tui::app::Param;
+    let preset_row = |app: &App| Param::Preset.value(app.params());
+    let mut app = app(Preset::ApproxPaper.params());
+    assert_eq!(preset_row(&app), "approx-paper");
+    assert!(parameter_rows(&screen(&app, 120, 40))[0].contains("preset      approx-paper "));
+    // c: the controller is the preset's, so changing it modifies the preset
+    press(&mut app, &[Action::SwitchController]);
+    assert_eq!(preset_row(&app), "approx-paper*");
+    assert!(parameter_rows(&screen(&app, 120, 40))[0].contains("preset      approx-paper*"));
+    // back to the preset's value: not modified any more
+    press(&mut app, &[Action::SwitchController]);
+    assert_eq!(preset_row(&app), "approx-paper");
+    // the seed is not a preset's
+    select(&mut app, Param::Seed);
+    press(&mut app, &[Action::Increase]);
+    assert_eq!(preset_row(&app), "approx-paper");
+    // gamma is; another preset clears the mark, and the status line names it as the row does
+    press(&mut app, &[Action::GammaDown]);
+    assert_eq!(preset_row(&app), "approx-paper*");
+    press(&mut app, &[Action::NextPreset]);
+    assert_eq!(preset_row(&app), "exact-paper");
+    assert_eq!(app.status().text, "preset exact-paper");
+    press(&mut app, &[Action::OrderDown]);
+    select(&mut app, Param::Preset);
+    press(&mut app, &[Action::Decrease, Action::Increase]);
+    assert_eq!(app.status().text, "preset exact-paper");
+    press(&mut app, &[Action::HorizonUp]);
+    assert!(screen(&app, 120, 40).contains("preset      exact-paper*"));
+}
+
+#[test]
 fn an_explicit_replan_is_kept_as_the_choice() {
     // --replan 5 at order 5 is a choice, not the presets' default
     let mut params = small(Preset::ExactPaper);

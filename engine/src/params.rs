@@ -226,6 +226,19 @@ impl Params {
         }
     }
 
+    /// Whether a parameter its preset sets differs from the preset's. A preset sets every
+    /// parameter but the action set (whose order and replanning it follows, as
+    /// [`Params::with_actions`] does), the seed and the initial state: those stay when the
+    /// preset changes, so they do not modify it.
+    pub fn modifies_preset(&self) -> bool {
+        let preset = Params {
+            state: self.state,
+            seed: self.seed,
+            ..self.preset.params().with_actions(self.actions)
+        };
+        *self != preset
+    }
+
     /// M: the number of actions.
     pub fn base(&self) -> u8 {
         self.actions.len()
@@ -340,5 +353,53 @@ impl Params {
             return Err(ParamError::State(bad));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_preset_is_modified_by_what_it_sets_only() {
+        for preset in PRESETS {
+            let params = preset.params();
+            assert!(!params.modifies_preset());
+            // the seed, the initial state and the action set (with its order) are not a preset's
+            let kept = Params {
+                seed: 7,
+                state: Some([0.0, 0.1, 0.0, 0.0]),
+                ..params.with_actions(Forces::new(&[-10.0, 0.0, 10.0]).unwrap())
+            };
+            assert!(!kept.modifies_preset());
+            for changed in [
+                Params {
+                    gamma: 0.75,
+                    ..params.clone()
+                },
+                Params {
+                    order: 9,
+                    replan: 9,
+                    ..params.clone()
+                },
+                Params {
+                    q: [1.0; 4],
+                    ..params.clone()
+                },
+                Params {
+                    optimizer: match params.optimizer {
+                        Optimizer::Global => Optimizer::Paper,
+                        Optimizer::Paper => Optimizer::Global,
+                    },
+                    ..params.clone()
+                },
+                Params {
+                    order: 5,
+                    ..kept.clone()
+                },
+            ] {
+                assert!(changed.modifies_preset(), "{changed:?}");
+            }
+        }
     }
 }

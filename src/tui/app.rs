@@ -105,6 +105,8 @@ impl Param {
     /// The parameter's value as the panel shows it.
     pub fn value(self, params: &Params) -> String {
         match self {
+            // a preset some parameter of which was changed: approx-paper*
+            Param::Preset if params.modifies_preset() => format!("{}*", params.preset.name()),
             Param::Preset => params.preset.name().into(),
             Param::Cost => match params.cost {
                 CostKind::Alive => "alive".into(),
