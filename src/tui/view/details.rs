@@ -1,7 +1,7 @@
 //! The minima and the decisions of the episode so far.
 
 use super::num;
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use crate::engine::control::Diagnostics;
 use crate::present::figure::Role;
 use crate::tui::app::App;
@@ -65,7 +65,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                 spans.push(Span::raw(app.digits_text(planned)));
             }
         }
-        lines.push(Line::from(spans));
+        lines.push(fit_line(Line::from(spans), usize::from(inner.width)));
     }
     frame.render_widget(Paragraph::new(lines), inner);
 }

@@ -2,7 +2,7 @@
 //! ticks, its legend, and a panel of the figure model in a box.
 
 use super::axes::{AxisSpec, dyadic_ticks, integer_ticks, readable, ticks};
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use crate::present::figure::{self, Kind, Panel, Role, Series};
 use crate::tui::app::{App, ChartMarker};
 use ratatui::Frame;
@@ -216,7 +216,8 @@ pub(super) fn panel_box(
         Constraint::Length(readout_rows),
     ]));
     if legend_rows > 0 {
-        frame.render_widget(Paragraph::new(legend(&panel.series, palette)), legend_area);
+        let legend = fit_line(legend(&panel.series, palette), usize::from(inner.width));
+        frame.render_widget(Paragraph::new(legend), legend_area);
     }
     let x_bounds = if panel.x.bounds[1] > panel.x.bounds[0] {
         panel.x.bounds
@@ -239,6 +240,7 @@ pub(super) fn panel_box(
     };
     plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
     if let Some(readout) = readout.filter(|_| readout_rows > 0) {
+        let readout = fit_line(readout, usize::from(inner.width));
         frame.render_widget(Paragraph::new(readout), readout_area);
     }
 }

@@ -1,7 +1,7 @@
 //! The Score-life chart: S(l, x) of the current state, its minima, the cursor and the zoom.
 
 use super::axes::{AxisSpec, dyadic_ticks, readable, ticks};
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use super::plot::{legend, plot_series};
 use super::{num, spinner};
 use crate::present::figure::{self, Role};
@@ -57,7 +57,11 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         Constraint::Length(1),
     ]));
 
-    frame.render_widget(Paragraph::new(legend(&panel.series, palette)), legend_area);
+    let fit = |line: Line<'static>| fit_line(line, usize::from(inner.width));
+    frame.render_widget(
+        Paragraph::new(fit(legend(&panel.series, palette))),
+        legend_area,
+    );
 
     // the cursor goes first so every curve is drawn over it
     panel
@@ -91,7 +95,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         "{}…",
         app.digits_text(&app.cursor_digits())
     )));
-    frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
+    frame.render_widget(Paragraph::new(fit(Line::from(readout))), readout_area);
 }
 
 /// The cursor's l with as many decimals as its grid (1/64 of the window, M^-zoom wide)

@@ -1,7 +1,7 @@
 //! The coefficient spectrum panel (`f`).
 
 use super::axes::{AxisSpec, integer_ticks, readable, ticks};
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use super::plot::plot_series;
 use super::spinner;
 use crate::present::figure::Role;
@@ -86,5 +86,6 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     ));
     readout.push(Span::raw(fitted));
     readout.push(Span::styled("j", muted));
-    frame.render_widget(Paragraph::new(Line::from(readout)), readout_area);
+    let readout = fit_line(Line::from(readout), usize::from(readout_area.width));
+    frame.render_widget(Paragraph::new(readout), readout_area);
 }

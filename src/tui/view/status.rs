@@ -1,6 +1,6 @@
 //! The two status lines: the episode and the last decision, then work in flight and the last message.
 
-use super::palette::Palette;
+use super::palette::{Palette, fit_line};
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
 use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
@@ -146,6 +146,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         Constraint::Min(1),
         Constraint::Length(hint.width() as u16),
     ]));
-    frame.render_widget(Paragraph::new(Line::from(message)), left);
+    let message = fit_line(Line::from(message), usize::from(left.width));
+    frame.render_widget(Paragraph::new(message), left);
     frame.render_widget(Paragraph::new(hint), right);
 }
