@@ -449,6 +449,26 @@ fn the_default_theme_falls_back_to_256_and_16_colours() {
 }
 
 #[test]
+fn a_rejected_change_is_said_in_the_explorers_words() {
+    let mut params = small(Preset::ApproxPaper);
+    params.samples = 4;
+    params.degree = 3;
+    let mut app = app(params);
+    press(&mut app, &[Action::DegreeUp]);
+    let status = &app.status().text;
+    assert!(app.status().is_error);
+    assert_eq!(app.params().degree, 3, "the change is refused");
+    assert!(
+        status.starts_with("degree not changed: samples 4: expected more samples"),
+        "{status}"
+    );
+    assert!(
+        !status.contains("--"),
+        "no flag syntax in the explorer: {status}"
+    );
+}
+
+#[test]
 fn keymap_doc_is_current() {
     let doc =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();

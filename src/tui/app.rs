@@ -9,7 +9,6 @@ use super::keymap::Action;
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
-use crate::command::cli::flag_error;
 use crate::engine::control::{Controller, Decision, Optimizer};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -1357,8 +1356,14 @@ impl App {
             }
         };
         if let Err(e) = next.validate() {
-            // named as its flag, as the command line would say it
-            self.complain(format!("{} not changed: {}", param.name(), flag_error(&e)));
+            // in the explorer's words: the parameter as its row names it, not as a flag
+            self.complain(format!(
+                "{} not changed: {} {}: expected {}",
+                param.name(),
+                e.parameter(),
+                e.value(),
+                e.allowed()
+            ));
             return;
         }
         if next == self.params {
