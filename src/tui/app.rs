@@ -1110,8 +1110,9 @@ impl App {
             error: None,
         });
         self.request_basin_row();
+        // read after the spinner's "computing basin map"
         self.say(format!(
-            "basin map: {} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
+            "of {} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
             grid.x.cells, grid.y.cells
         ));
     }
