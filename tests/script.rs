@@ -106,6 +106,7 @@ scripted!(
     selfsim,
     figure,
     figure_back,
+    figure_paper,
     basin_partial,
     basin,
     actions3,

@@ -650,10 +650,24 @@ fn selfsim_screen() {
 #[test]
 fn figures_cycle_and_export() {
     use scorelife::analysis::{FIGURES, FigureName};
+    use scorelife::tui::app::FigureParams;
     let mut app = app(small(Preset::ApproxPaper));
     app.set_figure_setup(quick_figure);
     press(&mut app, &[Action::NextFigure]);
     assert_eq!(app.screen().figure(), Some(FigureName::Origin));
+    // with the explorer's parameters, at its state
+    assert_eq!(app.figure_params(), FigureParams::Yours);
+    let sheet = app.shown_sheet().expect("origin built").clone();
+    let yours = FigureName::Origin.yours(app.params(), app.episode().state);
+    assert_eq!(yours.order, 7);
+    assert_eq!(
+        sheet,
+        scorelife::analysis::build(FigureName::Origin, &yours, 0).unwrap()
+    );
+    assert!(screen(&app, 120, 40).contains("your parameters · P the paper's"));
+    // P: the paper's parameters (the figure setup's)
+    press(&mut app, &[Action::FigureParams]);
+    assert_eq!(app.figure_params(), FigureParams::Paper);
     let sheet = app.shown_sheet().expect("origin built").clone();
     let (params, steps) = quick_figure(FigureName::Origin);
     assert_eq!(
@@ -668,6 +682,7 @@ fn figures_cycle_and_export() {
     assert!(!app.status().is_error, "{}", app.status().text);
     let svg = std::fs::read_to_string(dir.path().join("scorelife-figure-origin.svg")).unwrap();
     assert!(svg.contains("f(x, 0) (push left)"));
+    assert!(svg.contains("the paper&apos;s parameters") || svg.contains("the paper's parameters"));
     // each F the next figure; past the last, the live chart again
     for (_, name) in &FIGURES[1..] {
         press(&mut app, &[Action::NextFigure]);
@@ -679,6 +694,84 @@ fn figures_cycle_and_export() {
     assert_eq!(app.screen().figure(), None);
     assert!(app.latest().sheet.is_none());
     assert!(screen(&app, 120, 40).contains("Score-life S(l, x)"));
+}
+
+#[test]
+fn a_figure_with_your_parameters_follows_them_and_p_switches() {
+    use scorelife::analysis::FigureName;
+    use scorelife::tui::app::FigureParams;
+    let mut app = app(small(Preset::ApproxPaper));
+    app.set_figure_setup(quick_figure);
+    press(&mut app, &[Action::Step, Action::Step]);
+    press(&mut app, &[Action::NextFigure, Action::NextFigure]);
+    assert_eq!(app.screen().figure(), Some(FigureName::Faber));
+    // at the current state (two steps in), with the explorer's model
+    let at = app.episode().state;
+    let built = |app: &App| app.shown_sheet().expect("built").clone();
+    let faber = |params: &Params| scorelife::analysis::build(FigureName::Faber, params, 0).unwrap();
+    assert_eq!(
+        built(&app),
+        faber(&FigureName::Faber.yours(app.params(), at))
+    );
+    assert!(built(&app).title.contains("γ 0.8"), "{}", built(&app).title);
+    // a parameter changed: built again with it
+    press(&mut app, &[Action::GammaDown]);
+    assert!(
+        built(&app).title.contains("γ 0.75"),
+        "{}",
+        built(&app).title
+    );
+    assert_eq!(
+        built(&app),
+        faber(&FigureName::Faber.yours(app.params(), at))
+    );
+    // P: the paper's (γ 0.5 at the origin), which a parameter change leaves alone
+    press(&mut app, &[Action::FigureParams]);
+    assert_eq!(app.figure_params(), FigureParams::Paper);
+    let paper = faber(&quick_figure(FigureName::Faber).0);
+    assert_eq!(built(&app), paper);
+    press(&mut app, &[Action::HorizonDown]);
+    assert_eq!(built(&app), paper);
+    // the choice stays for the next figure; P again is yours
+    press(&mut app, &[Action::NextFigure]);
+    assert!(screen(&app, 120, 40).contains("the paper's parameters · P yours"));
+    press(&mut app, &[Action::FigureParams]);
+    assert_eq!(app.figure_params(), FigureParams::Yours);
+    assert_eq!(
+        built(&app),
+        scorelife::analysis::build(
+            FigureName::Poly,
+            &FigureName::Poly.yours(app.params(), at),
+            0
+        )
+        .unwrap()
+    );
+    // P without a figure shown says what it is for
+    press(&mut app, &[Action::NextFigure]);
+    while app.screen().figure().is_some() {
+        press(&mut app, &[Action::NextFigure]);
+    }
+    press(&mut app, &[Action::FigureParams]);
+    assert!(app.status().is_error && app.status().text.contains("F shows one"));
+}
+
+#[test]
+fn figures_of_yours_keep_what_defines_them() {
+    use scorelife::analysis::FigureName;
+    let params = Params {
+        degree: 4,
+        gamma: 0.7,
+        ..small(Preset::ApproxPaper)
+    };
+    let at = [0.01, 0.0, -0.02, 0.1];
+    let quadratic = FigureName::Quadratic.yours(&params, at);
+    assert_eq!((quadratic.degree, quadratic.gamma), (2, 0.7));
+    assert_eq!(quadratic.state, Some(at));
+    let poly = FigureName::Poly.yours(&params, at);
+    assert_eq!((poly.degree, poly.samples, poly.state), (4, 60, Some(at)));
+    // the episode figures start where the explorer's episode did
+    assert_eq!(FigureName::Episodes.yours(&params, at), params);
+    assert_eq!(FigureName::Selfsim.yours(&params, at), params);
 }
 
 #[test]

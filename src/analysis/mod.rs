@@ -111,6 +111,31 @@ impl FigureName {
         }
     }
 
+    /// This figure for someone exploring `params` at the state `at`: their parameters
+    /// wherever the figure depends on them (cost, q, γ, horizon, order, degree, samples,
+    /// action set, controller, seed), at `at` for the figures of one state; the episode
+    /// figures start where their episode did (the seed or the state given) and keep their
+    /// own rules for the exact run ([`exact_counterpart`]). What defines a figure stays its
+    /// own: `gammas`' four γ, `quadratic`'s degree 2.
+    pub fn yours(self, params: &Params, at: State) -> Params {
+        match self {
+            FigureName::Episodes | FigureName::Selfsim | FigureName::Basin => params.clone(),
+            FigureName::Quadratic => Params {
+                degree: 2,
+                state: Some(at),
+                ..params.clone()
+            },
+            FigureName::Origin
+            | FigureName::Faber
+            | FigureName::Poly
+            | FigureName::Gammas
+            | FigureName::Spectrum => Params {
+                state: Some(at),
+                ..params.clone()
+            },
+        }
+    }
+
     /// Where the figure comes from: the paper's number, or beyond it.
     pub fn source(self) -> &'static str {
         match self {

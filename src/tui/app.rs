@@ -5,7 +5,7 @@
 //! render it on a TestBackend.
 
 use super::colors::Colors;
-use super::keymap::Action;
+use super::keymap::{Action, Scope};
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
@@ -195,6 +195,41 @@ pub struct SelfSimView {
     /// `max_difference` is over every node.
     pub result: Option<SelfSimilarity>,
     pub elapsed: Duration,
+}
+
+/// Whose parameters a figure (`F`) is built with; `P` switches while one is shown.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum FigureParams {
+    /// The explorer's own, where the figure depends on them ([`FigureName::yours`]).
+    #[default]
+    Yours,
+    /// The paper's, for the action set chosen (what `--figure NAME` uses by default).
+    Paper,
+}
+
+impl FigureParams {
+    /// How a title says it: "your parameters", "the paper's parameters".
+    pub fn describe(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "your parameters",
+            FigureParams::Paper => "the paper's parameters",
+        }
+    }
+
+    /// The other one, as a key hint says it: "P the paper's", "P yours".
+    pub fn other_hint(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "P the paper's",
+            FigureParams::Paper => "P yours",
+        }
+    }
+
+    fn other(self) -> Self {
+        match self {
+            FigureParams::Yours => FigureParams::Paper,
+            FigureParams::Paper => FigureParams::Yours,
+        }
+    }
 }
 
 /// What a paper figure is built with: its parameters and episode steps.
@@ -394,6 +429,8 @@ pub struct App {
     show_spectrum: bool,
     /// Index into PARAMS.
     selected: usize,
+    /// Whose parameters the figures are built with (`P`).
+    figure_params: FigureParams,
     /// The replanning interval chosen (by `--replan`, the replan row, or a preset's 10): the
     /// replan shown is min(chosen, order), so it follows the order down and back up.
     replan_choice: usize,
@@ -479,6 +516,7 @@ impl App {
             help: false,
             show_spectrum: true,
             selected: 0,
+            figure_params: FigureParams::default(),
             replan_choice,
             looks: Looks {
                 themes,
@@ -538,6 +576,11 @@ impl App {
 
     pub fn help_shown(&self) -> bool {
         self.help
+    }
+
+    /// Whose parameters the figures are built with.
+    pub fn figure_params(&self) -> FigureParams {
+        self.figure_params
     }
 
     pub fn spectrum_shown(&self) -> bool {
@@ -698,12 +741,12 @@ impl App {
     }
 
     fn request_figure(&mut self, name: FigureName) {
-        let (params, steps) = (self.setup.figure_setup)(name);
-        // the figure follows the action set chosen here (its own order for it)
-        let params = if self.params.actions == params.actions {
-            params
-        } else {
-            params.with_actions(self.params.actions)
+        let (paper, steps) = (self.setup.figure_setup)(name);
+        let params = match self.figure_params {
+            FigureParams::Yours => name.yours(&self.params, self.episode.state),
+            // the figure follows the action set chosen here (its own order for it)
+            FigureParams::Paper if self.params.actions == paper.actions => paper,
+            FigureParams::Paper => paper.with_actions(self.params.actions),
         };
         let params = Box::new(params);
         self.send(Kind::Figure, |generation| Job::Figure {
@@ -1041,6 +1084,7 @@ impl App {
             }
             Action::SelfSimilarity => self.toggle_selfsim(),
             Action::NextFigure => self.next_figure(),
+            Action::FigureParams => self.switch_figure_params(),
             Action::Basin => self.toggle_basin(),
             Action::Export => return Some(Command::Export),
         }
@@ -1059,6 +1103,18 @@ impl App {
     /// view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
     pub fn can_go_back(&self) -> bool {
         self.help || self.screen != Screen::Chart
+    }
+
+    /// The keymap's scopes that hold now besides [`Scope::Always`], first looked up first: a
+    /// figure's keys while one is shown, Esc's `Back` while something is open.
+    pub fn scopes(&self) -> &'static [Scope] {
+        if self.screen.figure().is_some() {
+            &[Scope::Figure, Scope::Open]
+        } else if self.can_go_back() {
+            &[Scope::Open]
+        } else {
+            &[]
+        }
     }
 
     /// Closes the help, else the figure, else the self-similarity view.
@@ -1206,14 +1262,40 @@ impl App {
                 };
                 self.request_figure(name);
                 self.say(format!(
-                    "figure {text} ({}/{}) with the paper's parameters · F next · Esc back · e exports it",
+                    "figure {text} ({}/{}) with {} · {} · F next · Esc back · e exports it",
                     i + 1,
-                    FIGURES.len()
+                    FIGURES.len(),
+                    self.figure_params.describe(),
+                    self.figure_params.other_hint()
                 ));
             }
             None => {
                 self.close_figure();
             }
+        }
+    }
+
+    /// `P`: the figure shown again with the other parameters (the paper's or yours).
+    fn switch_figure_params(&mut self) {
+        let Some(name) = self.screen.figure() else {
+            self.complain("P switches a figure's parameters: F shows one");
+            return;
+        };
+        self.figure_params = self.figure_params.other();
+        self.latest.sheet = None;
+        self.request_figure(name);
+        self.say(format!(
+            "figure {} with {} · {}",
+            name.name(),
+            self.figure_params.describe(),
+            self.figure_params.other_hint()
+        ));
+    }
+
+    /// After a parameter changed: a figure built with them is built again.
+    fn figure_follows_params(&mut self) {
+        if let (Some(name), FigureParams::Yours) = (self.screen.figure(), self.figure_params) {
+            self.request_figure(name);
         }
     }
 
@@ -1400,6 +1482,7 @@ impl App {
             }
             Effect::Reset => self.reset(),
         }
+        self.figure_follows_params();
     }
 
     fn move_cursor(&mut self, dir: f64) {

@@ -20,7 +20,12 @@ pub fn export(app: &App) -> Result<String, String> {
         let Some(sheet) = app.shown_sheet() else {
             return Err(format!("export: figure {} is not built yet", name.name()));
         };
-        let svg = crate::present::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
+        // whose parameters, as the screen says
+        let sheet = Sheet {
+            title: format!("{} · {}", sheet.title, app.figure_params().describe()),
+            ..sheet.clone()
+        };
+        let svg = crate::present::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
             .map_err(|e| format!("export: {e}"))?;
         return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
     }

@@ -39,6 +39,8 @@ pub enum Action {
     ToggleSpectrum,
     SelfSimilarity,
     NextFigure,
+    /// While a figure is shown: build it with the paper's parameters or the explorer's.
+    FigureParams,
     Basin,
     Export,
 }
@@ -99,6 +101,8 @@ pub enum Scope {
     /// Only while something is open over the live chart (the help, a figure, the
     /// self-similarity view); there these rows are looked up before the others.
     Open,
+    /// Only while a figure (`F`) is shown; there these rows are looked up first.
+    Figure,
 }
 
 /// One row of the keymap.
@@ -122,6 +126,13 @@ const fn bind(keys: &'static [Key], action: Action, description: &'static str) -
 const fn bind_open(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
     Binding {
         scope: Scope::Open,
+        ..bind(keys, action, description)
+    }
+}
+
+const fn bind_figure(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
+    Binding {
+        scope: Scope::Figure,
         ..bind(keys, action, description)
     }
 }
@@ -205,6 +216,11 @@ pub const KEYMAP: &[Binding] = &[
         Action::NextFigure,
         "next paper figure (Esc: back)",
     ),
+    bind_figure(
+        &[Char('P')],
+        Action::FigureParams,
+        "in a figure: yours / the paper's",
+    ),
     bind(&[Char('b')], Action::Basin, "basin map of both controllers"),
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];
@@ -212,25 +228,27 @@ pub const KEYMAP: &[Binding] = &[
 /// The action of a key press on the live chart with nothing open over it (releases are
 /// ignored).
 pub fn action_for(event: &KeyEvent) -> Option<Action> {
-    action_in(event, false)
+    action_in(event, &[])
 }
 
-/// The action of a key press; `open`: something is open over the live chart, so the rows
-/// of [`Scope::Open`] come first.
-pub fn action_in(event: &KeyEvent, open: bool) -> Option<Action> {
+/// The action of a key press; `open`: the scopes that hold besides [`Scope::Always`]
+/// (what is open over the live chart), whose rows come first, in that order.
+pub fn action_in(event: &KeyEvent, open: &[Scope]) -> Option<Action> {
     if event.kind == KeyEventKind::Release {
         return None;
     }
     let matching = |b: &&Binding| b.keys.iter().any(|k| k.matches(event));
-    let open_rows = KEYMAP.iter().filter(|b| open && b.scope == Scope::Open);
+    let open_rows = open
+        .iter()
+        .flat_map(|&scope| KEYMAP.iter().filter(move |b| b.scope == scope));
     let rows = KEYMAP.iter().filter(|b| b.scope == Scope::Always);
     open_rows.chain(rows).find(matching).map(|b| b.action)
 }
 
-/// The rows the help overlay lists: those that hold everywhere (its footer says what Esc
-/// does while it is open).
+/// The rows the help overlay lists: those that hold everywhere, and those of a figure
+/// (their description says so); its footer says what Esc does while it is open.
 pub fn help_rows() -> Vec<&'static Binding> {
-    KEYMAP.iter().filter(|b| b.scope == Scope::Always).collect()
+    KEYMAP.iter().filter(|b| b.scope != Scope::Open).collect()
 }
 
 /// The keys of a binding as one label, e.g. "q Esc Ctrl-C".
@@ -321,13 +339,27 @@ mod tests {
     #[test]
     fn esc_goes_back_while_something_is_open() {
         let esc = press(KeyCode::Esc, KeyModifiers::NONE);
-        assert_eq!(action_in(&esc, true), Some(Action::Back));
-        assert_eq!(action_in(&esc, false), Some(Action::Quit));
+        assert_eq!(action_in(&esc, &[Scope::Open]), Some(Action::Back));
+        assert_eq!(action_in(&esc, &[]), Some(Action::Quit));
         // q and Ctrl-C quit wherever they are pressed
         let q = press(KeyCode::Char('q'), KeyModifiers::NONE);
-        assert_eq!(action_in(&q, true), Some(Action::Quit));
+        assert_eq!(action_in(&q, &[Scope::Open]), Some(Action::Quit));
         let ctrl_c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
-        assert_eq!(action_in(&ctrl_c, true), Some(Action::Quit));
+        assert_eq!(action_in(&ctrl_c, &[Scope::Open]), Some(Action::Quit));
         assert!(help_rows().iter().all(|b| b.action != Action::Back));
+    }
+
+    #[test]
+    fn a_figure_s_keys_hold_only_while_one_is_shown() {
+        let p = press(KeyCode::Char('P'), KeyModifiers::SHIFT);
+        assert_eq!(action_for(&p), None);
+        assert_eq!(action_in(&p, &[Scope::Open]), None);
+        let figure = [Scope::Figure, Scope::Open];
+        assert_eq!(action_in(&p, &figure), Some(Action::FigureParams));
+        // Esc still goes back from a figure
+        let esc = press(KeyCode::Esc, KeyModifiers::NONE);
+        assert_eq!(action_in(&esc, &figure), Some(Action::Back));
+        // the help lists it
+        assert!(help_rows().iter().any(|b| b.action == Action::FigureParams));
     }
 }

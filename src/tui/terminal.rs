@@ -148,7 +148,7 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
 pub fn handle(app: &mut App, event: &Event) -> bool {
     match event {
         // Esc goes back from the help, a figure, the self-similarity view before it quits
-        Event::Key(key) => match action_in(key, app.can_go_back()) {
+        Event::Key(key) => match action_in(key, app.scopes()) {
             Some(action) => {
                 if let Some(command) = app.update(action) {
                     perform(app, command);

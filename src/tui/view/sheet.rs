@@ -24,8 +24,13 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         ),
         palette.highlight(),
     )];
+    let whose = app.figure_params();
     let footer = Line::styled(
-        " paper parameters · F next · Esc back · e exports ",
+        format!(
+            " {} · {} · F next · Esc back · e exports ",
+            whose.describe(),
+            whose.other_hint()
+        ),
         palette.muted(),
     )
     .right_aligned();
@@ -40,9 +45,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
             ],
             _ => vec![Line::styled(
                 format!(
-                    "{} building figure {} with the paper's parameters…",
+                    "{} building figure {} with {}…",
                     spinner(app),
-                    name.name()
+                    name.name(),
+                    whose.describe()
                 ),
                 palette.muted(),
             )],
