@@ -39,7 +39,8 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
     let start = Instant::now();
     for _ in 0..12 {
         let key = crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Char('n'));
-        terminal::handle(&mut app, &crossterm::event::Event::Key(key));
+        let area = screen.get_frame().area();
+        terminal::handle(&mut app, &crossterm::event::Event::Key(key), area);
     }
     assert_eq!(app.params().order, 10);
     // the explorer's loop, on a test backend: take in outcomes, draw

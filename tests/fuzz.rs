@@ -86,6 +86,16 @@ fn script_line() -> impl Strategy<Value = String> {
         "resize",
         "resize ",
         "wait # done",
+        "click 40 12",
+        "wheel up 40 12",
+        "wheel down 0 0",
+        "click",
+        "click 1",
+        "click 1 2 3",
+        "click -1 0",
+        "click 70000 0",
+        "wheel",
+        "wheel left 1 2",
         "SPACE",
         "ctrl-",
         "ctrl-1",
@@ -162,9 +172,12 @@ fn light_key() -> impl Strategy<Value = String> {
         "ctrl-c",
         "x",
     ];
+    const MOUSE: &[&str] = &["click", "wheel up", "wheel down"];
     prop_oneof![
         8 => proptest::sample::select(KEYS).prop_map(str::to_string),
         1 => (20u32..200, 10u32..80).prop_map(|(w, h)| format!("resize {w}x{h}")),
+        2 => (proptest::sample::select(MOUSE), 0u16..200, 0u16..80)
+            .prop_map(|(what, column, row)| format!("{what} {column} {row}")),
     ]
 }
 

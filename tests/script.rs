@@ -111,6 +111,7 @@ scripted!(
     basin,
     actions3,
     actions4,
+    mouse,
 );
 
 #[test]
@@ -209,7 +210,10 @@ fn a_bad_line_is_named_by_number_and_text() {
         error.contains("demo.keys: line 4: \"wiat\": expected a key (space, enter"),
         "{error}"
     );
-    assert!(error.contains("wait, wait N, or resize WxH"), "{error}");
+    assert!(
+        error.contains("wait, wait N, resize WxH, click COL ROW, or wheel up|down COL ROW"),
+        "{error}"
+    );
     std::fs::write(&script, "space\nresize 10x5\n").unwrap();
     let error = fails(&["--script", script.to_str().unwrap(), "--snapshot", "-"]);
     assert!(

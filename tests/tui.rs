@@ -780,22 +780,24 @@ fn esc_closes_a_figure_then_the_selfsim_view_then_quits() {
     use scorelife::tui::terminal::handle;
     let esc = Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE));
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    // a terminal's area: keys do not depend on it
+    let area = ratatui::layout::Rect::new(0, 0, 120, 40);
     let mut app = app(small(Preset::ApproxPaper));
     app.set_figure_setup(quick_figure);
-    handle(&mut app, &key('s'));
-    handle(&mut app, &key('F'));
+    handle(&mut app, &key('s'), area);
+    handle(&mut app, &key('F'), area);
     app.wait_idle();
     assert!(app.screen().selfsim_open());
     assert!(app.screen().figure().is_some());
-    handle(&mut app, &esc);
+    handle(&mut app, &esc, area);
     assert!(app.screen().figure().is_none() && !app.has_quit());
-    handle(&mut app, &esc);
+    handle(&mut app, &esc, area);
     assert!(!app.screen().selfsim_open() && !app.has_quit());
-    handle(&mut app, &esc);
+    handle(&mut app, &esc, area);
     assert!(app.has_quit());
     // f toggles the spectrum, s and F their views
     let mut app2 = self::app(small(Preset::ApproxPaper));
-    handle(&mut app2, &key('f'));
+    handle(&mut app2, &key('f'), area);
     assert!(!app2.spectrum_shown());
 }
 

@@ -2,7 +2,7 @@
 //! (from the keymap table itself), key scripts, the environment and the exit status. Written
 //! once here, as plain text for `--help` and as roff for `--man`.
 
-use crate::tui::keymap::{KEYMAP, keys_label};
+use crate::tui::keymap::{KEYMAP, MOUSE, keys_label};
 use clap::CommandFactory;
 use std::io::{self, Write};
 
@@ -69,6 +69,7 @@ fn sections() -> Vec<Section> {
                         .iter()
                         .map(|b| (keys_label(b), b.description.to_string())),
                 )
+                .chain(std::iter::once(entry(MOUSE.0, MOUSE.1)))
                 .collect(),
         },
         Section {
@@ -90,6 +91,11 @@ fn sections() -> Vec<Section> {
                     "until no computation is in flight (results are taken in only here)",
                 ),
                 entry("resize WxH", "resize the virtual terminal"),
+                entry(
+                    "click COL ROW",
+                    "a left click on the cell at column COL, row ROW (from 0 at the top left)",
+                ),
+                entry("wheel up|down COL ROW", "the mouse wheel turned there"),
             ],
         },
         Section {

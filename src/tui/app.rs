@@ -1099,6 +1099,21 @@ impl App {
         }
     }
 
+    /// Puts the l cursor on `l`, kept in the window (a click on the chart).
+    pub fn set_cursor_at(&mut self, l: f64) {
+        if l.is_finite() {
+            self.lens.cursor = l.clamp(self.lens.window.lo, self.lens.window.hi);
+        }
+    }
+
+    /// Selects the parameter `index` of [`PARAMS`] (a click on its row); any other index
+    /// is ignored.
+    pub fn select_param(&mut self, index: usize) {
+        if index < PARAMS.len() {
+            self.selected = index;
+        }
+    }
+
     /// Whether something is open to go back from (the help, a figure, the self-similarity
     /// view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
     pub fn can_go_back(&self) -> bool {

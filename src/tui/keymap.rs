@@ -225,6 +225,10 @@ pub const KEYMAP: &[Binding] = &[
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
 ];
 
+/// What the mouse does, as the table's listings (the overlay, docs/keys.md, --help) end:
+/// no key, so no binding (`terminal::handle` maps clicks and the wheel through the view).
+pub const MOUSE: (&str, &str) = ("mouse", "click: l cursor or parameter · wheel: zoom");
+
 /// The action of a key press on the live chart with nothing open over it (releases are
 /// ignored).
 pub fn action_for(event: &KeyEvent) -> Option<Action> {
@@ -261,7 +265,7 @@ pub fn keys_label(binding: &Binding) -> String {
         .join(" ")
 }
 
-/// The keymap as a markdown table (docs/keys.md is this text).
+/// The keymap as a markdown table, the mouse's row last (docs/keys.md is this text).
 pub fn markdown() -> String {
     let mut text = String::from("| key | action |\n|---|---|\n");
     for binding in KEYMAP {
@@ -276,6 +280,8 @@ pub fn markdown() -> String {
             binding.description
         ));
     }
+    let (mouse, description) = MOUSE;
+    text.push_str(&format!("| {mouse} | {description} |\n"));
     text
 }
 

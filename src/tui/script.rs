@@ -11,6 +11,9 @@
 //! - `wait N`: until N more outcomes of the worker are applied (or none is in flight), for a
 //!   screen part-way through a long computation (the basin map arrives a row an outcome);
 //! - `resize WxH`: the virtual terminal takes that size (as a terminal resize does);
+//! - `click COL ROW`: a left click on the cell at column COL, row ROW (from 0, the top left
+//!   cell being `click 0 0`), as the mouse gives it;
+//! - `wheel up|down COL ROW`: the mouse wheel turned there;
 //! - blank lines, and lines starting with `#` (comments).
 //!
 //! The script ends with an implicit `wait`, unless its last command is a `wait N` (whose
@@ -28,7 +31,7 @@
 //! - a replay has no clock: nothing happens on ticks. `r` takes its first step at once, as in
 //!   the explorer, but continuous stepping needs the clock; step with `space` and `wait`.
 //!
-//! Keys go through the explorer's own event handler ([`terminal::handle`]), so `esc` closes
+//! Keys and the mouse go through the explorer's own event handler ([`terminal::handle`]), so `esc` closes
 //! the help before it quits. Once a key quits (`q`, `esc`, `ctrl-c`), the rest of the script
 //! is not replayed; the final screen (after the implicit wait) is still written.
 
@@ -39,7 +42,9 @@ use super::terminal;
 use super::{buffer_text, view};
 use crate::command::mode::{ScriptOptions, Size, Start};
 use crate::present::theme::Theme;
-use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
@@ -53,6 +58,8 @@ pub enum Command {
     /// Takes in this many outcomes.
     WaitFor(usize),
     Resize(Size),
+    /// A click or the wheel, at a cell of the screen.
+    Mouse(MouseEvent),
 }
 
 /// A parsed script: its commands with the line each came from (1-based).
@@ -62,7 +69,7 @@ pub struct Script {
 }
 
 const EXPECTED: &str = "expected a key (space, enter, esc, left, right, up, down, tab, backspace, ctrl-c, \
-     or one character), wait, wait N, or resize WxH";
+     or one character), wait, wait N, resize WxH, click COL ROW, or wheel up|down COL ROW";
 
 /// A key by name, as the script writes it.
 pub fn key(name: &str) -> Option<KeyEvent> {
@@ -121,6 +128,28 @@ fn command(text: &str) -> Result<Command, String> {
         if size.is_empty() {
             return Err("expected resize WxH".into());
         }
+    }
+    let mut words = text.split_whitespace();
+    let kind = match words.next() {
+        Some("click") => Some(MouseEventKind::Down(MouseButton::Left)),
+        Some("wheel") => match words.next() {
+            Some("up") => Some(MouseEventKind::ScrollUp),
+            Some("down") => Some(MouseEventKind::ScrollDown),
+            _ => return Err("expected wheel up COL ROW or wheel down COL ROW".into()),
+        },
+        _ => None,
+    };
+    if let Some(kind) = kind {
+        let cell: Vec<Option<u16>> = words.map(|w| w.parse().ok()).collect();
+        let [Some(column), Some(row)] = cell[..] else {
+            return Err("expected a column and a row, whole numbers from 0 (click 40 12)".into());
+        };
+        return Ok(Command::Mouse(MouseEvent {
+            kind,
+            column,
+            row,
+            modifiers: KeyModifiers::NONE,
+        }));
     }
     key(text).map(Command::Key).ok_or_else(|| EXPECTED.into())
 }
@@ -210,9 +239,14 @@ pub fn replay_screen(
     };
     draw(&mut terminal, &app)?;
     for (_, command) in &script.commands {
+        // the screen as last drawn
+        let area = terminal.get_frame().area();
         match command {
             Command::Key(key) => {
-                terminal::handle(&mut app, &Event::Key(*key));
+                terminal::handle(&mut app, &Event::Key(*key), area);
+            }
+            Command::Mouse(mouse) => {
+                terminal::handle(&mut app, &Event::Mouse(*mouse), area);
             }
             Command::Wait => app.wait_idle(),
             Command::WaitFor(n) => app.wait_for(*n),
@@ -221,7 +255,7 @@ pub fn replay_screen(
                 terminal
                     .autoresize()
                     .map_err(|e| format!("--script: virtual terminal: {e}"))?;
-                terminal::handle(&mut app, &Event::Resize(size.width, size.height));
+                terminal::handle(&mut app, &Event::Resize(size.width, size.height), area);
             }
         }
         if app.has_quit() {
@@ -327,5 +361,51 @@ mod tests {
         );
         let error = parse("s.keys", "resize").unwrap_err();
         assert!(error.contains("expected resize WxH"), "{error}");
+    }
+
+    #[test]
+    fn clicks_and_the_wheel() {
+        let at = |kind, column, row| {
+            Command::Mouse(MouseEvent {
+                kind,
+                column,
+                row,
+                modifiers: KeyModifiers::NONE,
+            })
+        };
+        let script = parse(
+            "m.keys",
+            "click 40 12\nwheel up 0 0  # zoom\nwheel down 7 3\n",
+        )
+        .unwrap();
+        assert_eq!(
+            script.commands,
+            vec![
+                (1, at(MouseEventKind::Down(MouseButton::Left), 40, 12)),
+                (2, at(MouseEventKind::ScrollUp, 0, 0)),
+                (3, at(MouseEventKind::ScrollDown, 7, 3)),
+            ]
+        );
+        for bad in [
+            "click",
+            "click 1",
+            "click 1 2 3",
+            "click -1 0",
+            "click 70000 0",
+            "click a b",
+        ] {
+            let error = parse("m.keys", bad).unwrap_err();
+            assert!(
+                error.contains(&format!("line 1: {bad:?}: expected a column and a row")),
+                "{error}"
+            );
+        }
+        for bad in ["wheel", "wheel left 1 2", "wheel 1 2"] {
+            let error = parse("m.keys", bad).unwrap_err();
+            assert!(
+                error.contains("expected wheel up COL ROW or wheel down COL ROW"),
+                "{error}"
+            );
+        }
     }
 }

@@ -1,18 +1,24 @@
-//! The terminal around the app: setup and restore on every exit path (signals included),
-//! suspend and resume (Ctrl-Z, `fg`), and the event loop (crossterm input polled with a
-//! tick, worker outcomes applied as they arrive). The backend and the event source are
-//! injected, so the loop also runs on a TestBackend.
+//! The terminal around the app: setup and restore on every exit path (signals and panics
+//! included; mouse capture is part of both), suspend and resume (Ctrl-Z, `fg`), the event
+//! loop (crossterm input polled with a tick, worker outcomes applied as they arrive) and
+//! what a key or the mouse does. The backend and the event source are injected, so the
+//! loop also runs on a TestBackend.
 
 use super::app::{App, Command, Options};
 use super::colors::Colors;
-use super::keymap::action_in;
-use super::{export, view};
+use super::export;
+use super::keymap::{Action, action_in};
+use super::view::{self, Spot};
 use crate::command::mode::Start;
 use crate::present::theme::Theme;
-use crossterm::event::{self, Event, KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::{
+    self, DisableMouseCapture, EnableMouseCapture, Event, KeyCode, KeyEvent, KeyModifiers,
+    MouseButton, MouseEvent, MouseEventKind,
+};
 use crossterm::terminal::EnterAlternateScreen;
 use ratatui::Terminal;
 use ratatui::backend::Backend;
+use ratatui::layout::Rect;
 use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGTSTP};
 use signal_hook::iterator::Signals;
 use std::io::Write;
@@ -109,25 +115,51 @@ impl Events for Crossterm {
     }
 }
 
-/// The terminal as the shell had it: raw mode off, the main screen, the cursor shown.
+/// The terminal as the shell had it: no mouse capture (the shell would receive the
+/// mouse's escape codes), raw mode off, the main screen, the cursor shown.
 fn give_back() {
+    release_mouse();
     ratatui::restore();
     let mut out = std::io::stdout();
     let _ = crossterm::execute!(out, crossterm::cursor::Show);
     let _ = out.flush();
 }
 
-/// The explorer's terminal again: raw mode, the alternate screen, no cursor.
+/// The explorer's terminal again: raw mode, the alternate screen, no cursor, the mouse
+/// captured.
 fn take_back() {
     let _ = crossterm::terminal::enable_raw_mode();
     let mut out = std::io::stdout();
-    let _ = crossterm::execute!(out, EnterAlternateScreen, crossterm::cursor::Hide);
+    let _ = crossterm::execute!(
+        out,
+        EnterAlternateScreen,
+        crossterm::cursor::Hide,
+        EnableMouseCapture
+    );
 }
 
-/// Opens the explorer full screen until the user quits. The terminal is restored on every
-/// way out: quit, an error, a panic (ratatui's hook restores it before the message),
-/// Ctrl-C (raw mode delivers it as a key, which quits), and the signals [`Crossterm`]
-/// watches.
+/// Mouse reporting off (what every way out does first).
+fn release_mouse() {
+    let mut out = std::io::stdout();
+    let _ = crossterm::execute!(out, DisableMouseCapture);
+    let _ = out.flush();
+}
+
+/// Mouse reporting on, with a panic hook that turns it off again before ratatui's own
+/// (which restores the rest of the terminal, then prints the message).
+fn capture_mouse() {
+    let restore = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        release_mouse();
+        restore(info);
+    }));
+    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
+}
+
+/// Opens the explorer full screen, the mouse captured, until the user quits. The terminal
+/// is restored on every way out: quit, an error, a panic (our hook releases the mouse,
+/// then ratatui's restores the rest before the message), Ctrl-C (raw mode delivers it as a
+/// key, which quits), and the signals [`Crossterm`] watches.
 pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     let options = Options {
         deterministic: false,
@@ -135,30 +167,65 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     };
     let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
+    capture_mouse();
     let result = {
         let mut app = App::new(start.params.clone(), theme, options);
         app.set_replan_choice(start.replan_choice);
         event_loop(&mut terminal, &mut app, &mut events)
     };
-    ratatui::restore();
+    give_back();
     result
 }
 
-/// Handles one event; true if the screen must be redrawn.
-pub fn handle(app: &mut App, event: &Event) -> bool {
+/// Handles one event on the screen last drawn on `area` (where the mouse points); true if
+/// the screen must be redrawn.
+pub fn handle(app: &mut App, event: &Event, area: Rect) -> bool {
     match event {
         // Esc goes back from the help, a figure, the self-similarity view before it quits
         Event::Key(key) => match action_in(key, app.scopes()) {
             Some(action) => {
-                if let Some(command) = app.update(action) {
-                    perform(app, command);
-                }
+                act(app, action);
                 true
             }
             None => false,
         },
+        Event::Mouse(mouse) => point(app, mouse, area),
         Event::Resize(..) => true,
         _ => false,
+    }
+}
+
+/// The mouse: a left click on the chart's plot puts the l cursor in that column, one on a
+/// parameter row selects it; the wheel over the plot zooms in (up) or out (down) around
+/// the l under the pointer, which becomes the cursor. Anything else (moves, drags, other
+/// buttons, a click where nothing is, the help shown) does nothing. True if it did.
+fn point(app: &mut App, mouse: &MouseEvent, area: Rect) -> bool {
+    let zoom = match mouse.kind {
+        MouseEventKind::Down(MouseButton::Left) => None,
+        MouseEventKind::ScrollUp => Some(Action::ZoomIn),
+        MouseEventKind::ScrollDown => Some(Action::ZoomOut),
+        _ => return false,
+    };
+    match (view::spot(app, area, mouse.column, mouse.row), zoom) {
+        (Some(Spot::Chart { l }), zoom) => {
+            app.set_cursor_at(l);
+            if let Some(action) = zoom {
+                act(app, action);
+            }
+            true
+        }
+        (Some(Spot::Param(index)), None) => {
+            app.select_param(index);
+            true
+        }
+        _ => false,
+    }
+}
+
+/// An action, and the command it asks for performed.
+fn act(app: &mut App, action: Action) {
+    if let Some(command) = app.update(action) {
+        perform(app, command);
     }
 }
 
@@ -180,15 +247,18 @@ pub fn event_loop<B: Backend>(
 ) -> Result<(), String> {
     let mut dirty = true;
     let mut last_tick = Instant::now();
+    // the screen as last drawn, where the mouse points
+    let mut area = Rect::default();
     loop {
         if events.take_redraw() {
             terminal.clear().map_err(|e| format!("terminal: {e}"))?;
             dirty = true;
         }
         if dirty {
-            terminal
+            area = terminal
                 .draw(|frame| view::render(app, frame))
-                .map_err(|e| format!("terminal: {e}"))?;
+                .map_err(|e| format!("terminal: {e}"))?
+                .area;
             dirty = false;
         }
         if app.has_quit() {
@@ -201,10 +271,10 @@ pub fn event_loop<B: Backend>(
             until_tick
         };
         if let Some(event) = events.next(timeout)? {
-            dirty |= handle(app, &event);
+            dirty |= handle(app, &event, area);
             // take in everything already typed before drawing again
             while let Some(event) = events.next(Duration::ZERO)? {
-                dirty |= handle(app, &event);
+                dirty |= handle(app, &event, area);
             }
         }
         dirty |= app.poll();

@@ -1,14 +1,15 @@
 //! The help overlay (`?`), generated from the keymap.
 
-use super::palette::Palette;
-use crate::tui::keymap::{Binding, help_rows, keys_label};
+use super::palette::{Palette, fit_line};
+use crate::tui::keymap::{Binding, MOUSE, help_rows, keys_label};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
 pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
-    // one column when it fits, else two; each column as wide as its own rows need
+    // one column when it fits, else two; each column as wide as its own rows need; the
+    // mouse's row under them all, aligned with the first column
     let rows = help_rows();
     let columns = if rows.len() as u16 + 4 <= area.height {
         1
@@ -27,19 +28,35 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
         .collect();
     // key, 2 spaces, description; 3 spaces between columns; 1 of padding each side
     let total: usize = widths.iter().map(|(k, d)| k + 2 + d).sum::<usize>() + 3 * (columns - 1);
+    let (mouse, mouse_text) = MOUSE;
+    let mouse_keys = widths.first().map_or(0, |&(k, _)| k);
+    let total = total.max(mouse_keys + 2 + mouse_text.chars().count());
     let width = (total + 4).min(area.width as usize) as u16;
+    // a blank row above the keys when there is room
     let margin = u16::from(per_column as u16 + 4 <= area.height);
-    let height = (per_column as u16 + 2 + 2 * margin).min(area.height);
+    let height = (per_column as u16 + 3 + margin).min(area.height);
     let popup = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, popup);
     let block = palette
         .block(Line::styled(" keys ", palette.highlight()))
         .title_bottom(Line::styled(" ? or Esc closes ", palette.muted()).right_aligned())
         .style(palette.base());
-    let inner = block
-        .inner(popup)
-        .inner(ratatui::layout::Margin::new(1, margin));
+    let inner = block.inner(popup).inner(ratatui::layout::Margin::new(1, 0));
     frame.render_widget(block, popup);
+    let [_, inner, mouse_row] = inner.layout(&Layout::vertical([
+        Constraint::Length(margin),
+        Constraint::Fill(1),
+        Constraint::Length(1),
+    ]));
+    let mouse_line = Line::from(vec![
+        Span::styled(format!("{mouse:>mouse_keys$}"), palette.highlight()),
+        Span::raw("  "),
+        Span::raw(mouse_text),
+    ]);
+    frame.render_widget(
+        Paragraph::new(fit_line(mouse_line, usize::from(mouse_row.width))),
+        mouse_row,
+    );
     let constraints: Vec<Constraint> = widths
         .iter()
         .enumerate()

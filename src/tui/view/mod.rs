@@ -23,8 +23,11 @@
 //!            help (?) drawn over the middle of it all
 //! ```
 //!
-//! Below 80x24 a message replaces it all. `palette` turns the theme into styles, `axes`
-//! places and labels ticks, `plot` draws series on those axes.
+//! Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
+//! them and [`spot`] tells the mouse what is under a cell, from the same areas (and the
+//! chart's and the parameters' own geometry, shared the same way), so a click hits what is
+//! drawn. `palette` turns the theme into styles, `axes` places and labels ticks, `plot`
+//! draws series on those axes.
 
 pub mod axes;
 mod basin;
@@ -46,7 +49,7 @@ use crate::present::figure;
 use crate::present::format::{self, SCREEN};
 use palette::Palette;
 use ratatui::Frame;
-use ratatui::layout::{Alignment, Constraint, Layout, Rect};
+use ratatui::layout::{Alignment, Constraint, Layout, Position, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
@@ -58,14 +61,28 @@ pub const SPECTRUM_MIN_WIDTH: u16 = 100;
 
 const SPINNER: [&str; 10] = ["⠋", "⠙", "⠹", "⠸", "⠼", "⠴", "⠦", "⠧", "⠇", "⠏"];
 
-/// Draws the whole screen.
-pub fn render(app: &App, frame: &mut Frame) {
-    let area = frame.area();
-    let palette = Palette::new(app.theme(), app.options().colors);
-    frame.render_widget(Block::new().style(palette.base()), area);
+/// Where each panel goes on a terminal of a given size: the one computation behind both
+/// [`render`] and the mouse's hit test ([`spot`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Areas {
+    /// The chart area: the app's Screen (taller while the basin map is open).
+    pub main: Rect,
+    pub params: Rect,
+    pub info: Rect,
+    pub cart: Rect,
+    /// The trajectories (not drawn while the basin map takes their row).
+    pub x_panel: Rect,
+    pub theta_panel: Rect,
+    /// The spectrum panel, when it is shown.
+    pub spectrum: Option<Rect>,
+    pub status: Rect,
+}
+
+/// The panels' areas on a terminal of `area`; None below [`MIN_WIDTH`]x[`MIN_HEIGHT`],
+/// where a message replaces them.
+pub fn areas(app: &App, area: Rect) -> Option<Areas> {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
-        too_small(frame, area, &palette);
-        return;
+        return None;
     }
     let trajectory_height = (area.height / 4).clamp(8, 14);
     let [top, bottom, status] = area.layout(&Layout::vertical([
@@ -74,7 +91,7 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Length(2),
     ]));
     let side_width = (area.width * 3 / 10).clamp(34, 52);
-    let [score, side] = top.layout(&Layout::horizontal([
+    let [main, side] = top.layout(&Layout::horizontal([
         Constraint::Min(40),
         Constraint::Length(side_width),
     ]));
@@ -87,10 +104,10 @@ pub fn render(app: &App, frame: &mut Frame) {
         height: r.height + bottom.height,
         ..r
     };
-    let (score, side) = match (basin_open, with_spectrum) {
-        (false, _) => (score, side),
-        (true, true) => (taller(score), side),
-        (true, false) => (taller(score), taller(side)),
+    let (main, side) = match (basin_open, with_spectrum) {
+        (false, _) => (main, side),
+        (true, true) => (taller(main), side),
+        (true, false) => (taller(main), taller(side)),
     };
     // the cart-pole gets about the height that keeps metres square for a 1.6 m tall view
     let cart_height = ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14);
@@ -107,7 +124,7 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Length(cart_height),
     ]));
     let spectrum_width = if with_spectrum { side_width } else { 0 };
-    let [trajectories, spectrum_area] = bottom.layout(&Layout::horizontal([
+    let [trajectories, spectrum] = bottom.layout(&Layout::horizontal([
         Constraint::Min(40),
         Constraint::Length(spectrum_width),
     ]));
@@ -115,28 +132,75 @@ pub fn render(app: &App, frame: &mut Frame) {
         Constraint::Ratio(1, 2),
         Constraint::Ratio(1, 2),
     ]));
+    Some(Areas {
+        main,
+        params,
+        info,
+        cart,
+        x_panel,
+        theta_panel,
+        spectrum: with_spectrum.then_some(spectrum),
+        status,
+    })
+}
 
+/// Draws the whole screen.
+pub fn render(app: &App, frame: &mut Frame) {
+    let area = frame.area();
+    let palette = Palette::new(app.theme(), app.options().colors);
+    frame.render_widget(Block::new().style(palette.base()), area);
+    let Some(areas) = areas(app, area) else {
+        too_small(frame, area, &palette);
+        return;
+    };
     match app.screen() {
-        Screen::Chart => score::draw(app, frame, score, &palette),
-        Screen::SelfSim => selfsim::draw(app, frame, score, &palette),
-        Screen::Figure { name, .. } => sheet::draw(app, frame, score, &palette, name),
-        Screen::Basin { .. } => basin::draw(app, frame, score, &palette),
+        Screen::Chart => score::draw(app, frame, areas.main, &palette),
+        Screen::SelfSim => selfsim::draw(app, frame, areas.main, &palette),
+        Screen::Figure { name, .. } => sheet::draw(app, frame, areas.main, &palette, name),
+        Screen::Basin { .. } => basin::draw(app, frame, areas.main, &palette),
     }
-    parameters::draw(app, frame, params, &palette);
-    details::draw(app, frame, info, &palette);
-    cartpole::draw(app, frame, cart, &palette);
-    if !basin_open {
+    parameters::draw(app, frame, areas.params, &palette);
+    details::draw(app, frame, areas.info, &palette);
+    cartpole::draw(app, frame, areas.cart, &palette);
+    if !matches!(app.screen(), Screen::Basin { .. }) {
         let [x, theta] = figure::trajectory_panels(app.episode(), false);
-        trajectory::draw(app, frame, x_panel, &palette, &x);
-        trajectory::draw(app, frame, theta_panel, &palette, &theta);
+        trajectory::draw(app, frame, areas.x_panel, &palette, &x);
+        trajectory::draw(app, frame, areas.theta_panel, &palette, &theta);
     }
-    if with_spectrum {
-        spectrum::draw(app, frame, spectrum_area, &palette);
+    if let Some(spectrum) = areas.spectrum {
+        spectrum::draw(app, frame, spectrum, &palette);
     }
-    status::draw(app, frame, status, &palette);
+    status::draw(app, frame, areas.status, &palette);
     if app.help_shown() {
         help::draw(frame, area, &palette);
     }
+}
+
+/// What the mouse points at on the screen, as drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Spot {
+    /// The Score-life chart's plot, in the column where the chart draws this l.
+    Chart { l: f64 },
+    /// A row of the parameters panel: its parameter's index in [`PARAMS`].
+    Param(usize),
+}
+
+/// What is under the cell (`column`, `row`) of a terminal of `area`, with the same layout
+/// as [`render`] draws: the chart's plot while the live chart is shown, or a parameter row
+/// on any screen. Nothing while the help is shown over it all or the terminal is too small.
+pub fn spot(app: &App, area: Rect, column: u16, row: u16) -> Option<Spot> {
+    if app.help_shown() {
+        return None;
+    }
+    let areas = areas(app, area)?;
+    let at = Position::new(column, row);
+    if areas.params.contains(at) {
+        return parameters::row_at(app, areas.params, at).map(Spot::Param);
+    }
+    if app.screen() == Screen::Chart && areas.main.contains(at) {
+        return score::l_at(app, areas.main, at).map(|l| Spot::Chart { l });
+    }
+    None
 }
 
 fn too_small(frame: &mut Frame, area: Rect, palette: &Palette) {

@@ -4,10 +4,10 @@
 use super::palette::{Palette, fit_line};
 use crate::tui::app::{App, PARAMS};
 use ratatui::Frame;
-use ratatui::layout::{Margin, Rect};
+use ratatui::layout::{Margin, Position, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Paragraph, Scrollbar, ScrollbarOrientation, ScrollbarState};
+use ratatui::widgets::{Block, Paragraph, Scrollbar, ScrollbarOrientation, ScrollbarState};
 
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     let title = Line::from(vec![
@@ -27,11 +27,12 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     let block = palette
         .block_fit(title, area)
         .title_bottom(fit_line(footer, width));
-    let inner = block.inner(area);
     frame.render_widget(block, area);
-    // the rows that fit, scrolled so the selected one is among them
-    let visible = usize::from(inner.height).min(PARAMS.len());
-    let first = first_row(app.selected(), visible, PARAMS.len());
+    let Rows {
+        inner,
+        first,
+        visible,
+    } = rows(app, area);
     let rows: Vec<Line> = PARAMS
         .iter()
         .enumerate()
@@ -69,6 +70,42 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             &mut state,
         );
     }
+}
+
+/// Where the rows go in the panel's `area` and which of them are shown.
+struct Rows {
+    /// Inside the border.
+    inner: Rect,
+    /// The index of the first parameter shown, on the inner area's top row.
+    first: usize,
+    /// How many are shown.
+    visible: usize,
+}
+
+/// The rows that fit, scrolled so the selected one is among them (drawing and the mouse
+/// both ask here).
+fn rows(app: &App, area: Rect) -> Rows {
+    let inner = Block::bordered().inner(area);
+    let visible = usize::from(inner.height).min(PARAMS.len());
+    Rows {
+        inner,
+        first: first_row(app.selected(), visible, PARAMS.len()),
+        visible,
+    }
+}
+
+/// The parameter on the panel's row under `at` (none on the border or below the last).
+pub(super) fn row_at(app: &App, area: Rect, at: Position) -> Option<usize> {
+    let Rows {
+        inner,
+        first,
+        visible,
+    } = rows(app, area);
+    if !inner.contains(at) {
+        return None;
+    }
+    let offset = usize::from(at.y - inner.y);
+    (offset < visible).then_some(first + offset)
 }
 
 /// The first row shown of `count` when `visible` fit: the selected row stays in view, with

@@ -21,22 +21,10 @@ pub(super) fn plot(
     y_axis: &AxisSpec,
     palette: &Palette,
 ) {
-    let label_width = y_axis
-        .ticks
-        .iter()
-        .map(|(_, l)| l.chars().count() as u16)
-        .max()
-        .unwrap_or(0)
-        .min(area.width / 3);
-    if area.width <= label_width + 2 || area.height < 3 {
+    let Some(graph) = graph_area(area, y_axis) else {
         return;
-    }
-    let graph = Rect::new(
-        area.x + label_width + 1,
-        area.y,
-        area.width - label_width - 1,
-        area.height - 2,
-    );
+    };
+    let label_width = graph.x - area.x - 1;
     let chart = Chart::new(datasets)
         .style(palette.base())
         .legend_position(None)
@@ -55,12 +43,6 @@ pub(super) fn plot(
     for col in graph.left()..graph.right() {
         buf.set_string(col, axis_y, "─", style);
     }
-    // the cell of a value: the braille dot it maps to, as the chart's canvas computes it
-    let cell = |v: f64, [lo, hi]: [f64; 2], cells: u16| -> u16 {
-        let dots = f64::from(cells) * 2.0 - 1.0;
-        let f = ((v - lo) / (hi - lo)).clamp(0.0, 1.0);
-        ((f * dots).round() as u16 / 2).min(cells - 1)
-    };
     for (v, label) in &y_axis.ticks {
         let row_cells = graph.height;
         let dots = f64::from(row_cells) * 4.0 - 1.0;
@@ -74,7 +56,7 @@ pub(super) fn plot(
     let label_row = axis_y + 1;
     let mut free_from = area.x;
     for (v, label) in &x.ticks {
-        let col = graph.x + cell(*v, x.bounds, graph.width);
+        let col = graph.x + column_of(*v, x.bounds, graph.width, 2);
         buf.set_string(col, axis_y, "┴", style);
         let w = label.chars().count() as u16;
         let start = col
@@ -86,6 +68,52 @@ pub(super) fn plot(
             free_from = start + w + 1;
         }
     }
+}
+
+/// Where [`plot`] puts the plot itself in `area`: right of the y axis's labels and its
+/// line, above the x axis and its labels; None when there is no room for one.
+pub(super) fn graph_area(area: Rect, y_axis: &AxisSpec) -> Option<Rect> {
+    let label_width = y_axis
+        .ticks
+        .iter()
+        .map(|(_, l)| l.chars().count() as u16)
+        .max()
+        .unwrap_or(0)
+        .min(area.width / 3);
+    if area.width <= label_width + 2 || area.height < 3 {
+        return None;
+    }
+    Some(Rect::new(
+        area.x + label_width + 1,
+        area.y,
+        area.width - label_width - 1,
+        area.height - 2,
+    ))
+}
+
+/// Dots across one cell with `marker`, as the chart's canvas has them.
+pub(super) fn dots_per_cell(marker: Marker) -> u16 {
+    match marker {
+        Marker::Braille | Marker::Quadrant | Marker::Sextant | Marker::Octant => 2,
+        _ => 1,
+    }
+}
+
+/// The column (of `cells`) where the chart's canvas draws `v` on an axis over `bounds`
+/// with `dots` dots a cell: the nearest of its dots, then that dot's cell.
+pub(super) fn column_of(v: f64, [lo, hi]: [f64; 2], cells: u16, dots: u16) -> u16 {
+    let last_dot = f64::from(cells) * f64::from(dots) - 1.0;
+    let f = ((v - lo) / (hi - lo)).clamp(0.0, 1.0);
+    ((f * last_dot).round() as u16 / dots).min(cells.saturating_sub(1))
+}
+
+/// The values [`column_of`] puts in `column`, as a range [from, to) (the ends of the axis
+/// closed).
+pub(super) fn column_span(column: u16, [lo, hi]: [f64; 2], cells: u16, dots: u16) -> [f64; 2] {
+    let last_dot = (f64::from(cells) * f64::from(dots) - 1.0).max(1.0);
+    let at = |dot: f64| lo + (hi - lo) * (dot / last_dot).clamp(0.0, 1.0);
+    let first_dot = f64::from(column) * f64::from(dots);
+    [at(first_dot - 0.5), at(first_dot + f64::from(dots) - 0.5)]
 }
 
 /// The chart marker the user picked (`m`), as ratatui names it.

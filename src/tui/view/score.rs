@@ -2,18 +2,107 @@
 
 use super::axes::{AxisSpec, dyadic_ticks, readable, ticks};
 use super::palette::{Palette, fit_line};
-use super::plot::{legend, plot_series};
+use super::plot::{column_of, column_span, dots_per_cell, graph_area, legend, marker, plot_series};
 use super::{num, spinner};
-use crate::present::figure::{self, Role};
-use crate::tui::app::App;
+use crate::present::figure::{self, Panel, Role};
+use crate::tui::app::{App, CURSOR_STEPS};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
-use ratatui::layout::{Alignment, Constraint, Layout, Rect};
+use ratatui::layout::{Alignment, Constraint, Layout, Position, Rect};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::Paragraph;
+use ratatui::widgets::{Block, Paragraph};
+
+/// The chart as it is drawn on an area: its panel (the cursor not yet among its series),
+/// its axes and the areas inside the box. Drawing and the mouse both start here.
+struct Chart {
+    panel: Panel,
+    x: AxisSpec,
+    y: AxisSpec,
+    legend: Rect,
+    /// The plot with its axes and their labels.
+    chart: Rect,
+    readout: Rect,
+}
+
+/// The chart on `area`, or None before the first curve.
+fn chart(app: &App, area: Rect) -> Option<Chart> {
+    let (Some(curve), Some((_, params))) = (&app.latest().display, &app.latest().curve) else {
+        return None;
+    };
+    let fine = app.latest().fine.as_ref().map(|f| f.display.as_slice());
+    let mut panel = figure::score_panel(params, curve, app.lens().window, fine);
+    panel.y.bounds = readable(panel.y.bounds);
+    let inner = Block::bordered().inner(area);
+    let [legend, chart, readout] = inner.layout(&Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(3),
+        Constraint::Length(1),
+    ]));
+    let x = AxisSpec {
+        bounds: panel.x.bounds,
+        ticks: dyadic_ticks(panel.x.bounds, (chart.width as usize / 12).clamp(2, 9)),
+    };
+    let y = AxisSpec {
+        bounds: panel.y.bounds,
+        ticks: ticks(panel.y.bounds, (chart.height as usize / 3).clamp(2, 8)),
+    };
+    Some(Chart {
+        panel,
+        x,
+        y,
+        legend,
+        chart,
+        readout,
+    })
+}
+
+/// The l a click at `at` puts the cursor on: one the chart draws in that column of its plot
+/// (the cursor itself when it is already drawn there, else the shortest number on the
+/// cursor's grid that is); None outside the plot or before the first curve.
+pub(super) fn l_at(app: &App, area: Rect, at: Position) -> Option<f64> {
+    let Chart { x, y, chart, .. } = chart(app, area)?;
+    let graph = graph_area(chart, &y)?;
+    if !graph.contains(at) {
+        return None;
+    }
+    let column = at.x - graph.x;
+    let dots = dots_per_cell(marker(app));
+    let cursor = app.lens().cursor;
+    if column_of(cursor, x.bounds, graph.width, dots) == column {
+        return Some(cursor);
+    }
+    // the values drawn in this column, and the shortest on the grid of the cursor's keys
+    // (the window / 64, halved until one is drawn there) nearest its middle
+    let [from, to] = column_span(column, x.bounds, graph.width, dots);
+    let middle = (from + to) / 2.0;
+    let [lo, hi] = x.bounds;
+    let mut step = (hi - lo) / CURSOR_STEPS;
+    for _ in 0..40 {
+        let first = ((from - lo) / step).floor() as i64;
+        let last = ((to - lo) / step).ceil() as i64;
+        let nearest = (first..=last)
+            .map(|k| lo + k as f64 * step)
+            .filter(|&l| (lo..=hi).contains(&l))
+            .filter(|&l| column_of(l, x.bounds, graph.width, dots) == column)
+            .min_by(|a, b| (a - middle).abs().total_cmp(&(b - middle).abs()));
+        if nearest.is_some() {
+            return nearest;
+        }
+        step /= 2.0;
+    }
+    Some(middle)
+}
 
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
-    let (Some(curve), Some((_, params))) = (&app.latest().display, &app.latest().curve) else {
+    let Some(Chart {
+        mut panel,
+        x,
+        y,
+        legend: legend_area,
+        chart: chart_area,
+        readout: readout_area,
+    }) = chart(app, area)
+    else {
         let block = palette.block(Line::styled(" Score-life S(l, x) ", palette.highlight()));
         let inner = block.inner(area);
         frame.render_widget(block, area);
@@ -25,9 +114,6 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         );
         return;
     };
-    let fine = app.latest().fine.as_ref().map(|f| f.display.as_slice());
-    let mut panel = figure::score_panel(params, curve, app.lens().window, fine);
-    panel.y.bounds = readable(panel.y.bounds);
     let mut title = vec![Span::styled(
         format!(" Score-life {} ", panel.title.replace("  ", " ")),
         palette.highlight(),
@@ -48,16 +134,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             palette.muted(),
         ));
     }
-    let block = palette.block_fit(Line::from(title), area);
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
-    let [legend_area, chart_area, readout_area] = inner.layout(&Layout::vertical([
-        Constraint::Length(1),
-        Constraint::Min(3),
-        Constraint::Length(1),
-    ]));
+    frame.render_widget(palette.block_fit(Line::from(title), area), area);
 
-    let fit = |line: Line<'static>| fit_line(line, usize::from(inner.width));
+    // the box's inner width, as wide as the legend's row
+    let fit = |line: Line<'static>| fit_line(line, usize::from(legend_area.width));
     frame.render_widget(
         Paragraph::new(fit(legend(&panel.series, palette))),
         legend_area,
@@ -67,14 +147,6 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     panel
         .series
         .insert(0, figure::cursor_series(&panel, app.lens().cursor));
-    let x = AxisSpec {
-        bounds: panel.x.bounds,
-        ticks: dyadic_ticks(panel.x.bounds, (chart_area.width as usize / 12).clamp(2, 9)),
-    };
-    let y = AxisSpec {
-        bounds: panel.y.bounds,
-        ticks: ticks(panel.y.bounds, (chart_area.height as usize / 3).clamp(2, 8)),
-    };
     plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
 
     // the cursor readout: l, its first digits as actions, S(l)
