@@ -516,6 +516,20 @@ fn smallest_layout_with_help() {
 }
 
 #[test]
+fn every_key_of_the_help_is_in_sight_at_80x24() {
+    use scorelife::tui::keymap::{help_rows, keys_label};
+    let mut app = app(small(Preset::ApproxPaper));
+    press(&mut app, &[Action::Help]);
+    let text = screen(&app, 80, 24);
+    for binding in help_rows() {
+        // the key and the start of what it does, side by side (a cut description ends in …)
+        let start: String = binding.description.chars().take(4).collect();
+        let row = format!(" {}  {start}", keys_label(binding));
+        assert!(text.contains(&row), "{row:?} is not in sight:\n{text}");
+    }
+}
+
+#[test]
 fn spectrum_arrives_with_the_curve_and_f_toggles_its_panel() {
     let mut app = app(small(Preset::ExactPaper));
     let (curve, params) = app.latest().curve.clone().unwrap();

@@ -27,11 +27,28 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
         })
         .collect();
     // key, 2 spaces, description; 3 spaces between columns; 1 of padding each side
-    let total: usize = widths.iter().map(|(k, d)| k + 2 + d).sum::<usize>() + 3 * (columns - 1);
+    let keys_total: usize =
+        widths.iter().map(|(k, d)| k + 2 + d).sum::<usize>() + 3 * (columns - 1);
     let (mouse, mouse_text) = MOUSE;
     let mouse_keys = widths.first().map_or(0, |&(k, _)| k);
-    let total = total.max(mouse_keys + 2 + mouse_text.chars().count());
+    let total = keys_total.max(mouse_keys + 2 + mouse_text.chars().count());
     let width = (total + 4).min(area.width as usize) as u16;
+    // too narrow: the descriptions give up room where that cuts the fewest rows and end in
+    // "…", so every key stays in sight
+    let lengths: Vec<Vec<usize>> = chunks
+        .iter()
+        .map(|chunk| {
+            chunk
+                .iter()
+                .map(|b| b.description.chars().count())
+                .collect()
+        })
+        .collect();
+    let widths = narrowed(
+        widths,
+        &lengths,
+        keys_total.saturating_sub(usize::from(width.saturating_sub(4))),
+    );
     // a blank row above the keys when there is room
     let margin = u16::from(per_column as u16 + 4 <= area.height);
     let height = (per_column as u16 + 3 + margin).min(area.height);
@@ -65,7 +82,7 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
         })
         .collect();
     let areas = inner.layout_vec(&Layout::horizontal(constraints));
-    for ((chunk, &(key_width, _)), column) in chunks.iter().zip(&widths).zip(areas) {
+    for ((chunk, &(key_width, text_width)), column) in chunks.iter().zip(&widths).zip(areas) {
         let rows: Vec<Line> = chunk
             .iter()
             .map(|b| {
@@ -78,7 +95,33 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
                     Span::raw(b.description),
                 ])
             })
+            .map(|line| fit_line(line, key_width + 2 + text_width))
             .collect();
         frame.render_widget(Paragraph::new(rows), column);
     }
+}
+
+/// The columns' (key, description) widths with `excess` cells taken from the descriptions,
+/// a cell at a time from the column where that cuts the fewest rows not already cut.
+fn narrowed(
+    mut widths: Vec<(usize, usize)>,
+    lengths: &[Vec<usize>],
+    excess: usize,
+) -> Vec<(usize, usize)> {
+    for _ in 0..excess {
+        let newly_cut = |(i, (_, d)): (usize, &(usize, usize))| {
+            (lengths[i].iter().filter(|&&n| n == *d).count(), usize::MAX - d)
+        };
+        let Some(i) = widths
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, d))| *d > 1)
+            .min_by_key(|&(i, w)| newly_cut((i, w)))
+            .map(|(i, _)| i)
+        else {
+            break;
+        };
+        widths[i].1 -= 1;
+    }
+    widths
 }
