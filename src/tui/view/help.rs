@@ -110,7 +110,10 @@ fn narrowed(
 ) -> Vec<(usize, usize)> {
     for _ in 0..excess {
         let newly_cut = |(i, (_, d)): (usize, &(usize, usize))| {
-            (lengths[i].iter().filter(|&&n| n == *d).count(), usize::MAX - d)
+            (
+                lengths[i].iter().filter(|&&n| n == *d).count(),
+                usize::MAX - d,
+            )
         };
         let Some(i) = widths
             .iter()
