@@ -620,7 +620,7 @@ fn start_of(args: &[&str]) -> scorelife::command::mode::Start {
 }
 
 #[test]
-fn the_explorer_keeps_the_replan_chosen_and_headless_replan_follows_the_order_down() {
+fn the_explorer_starts_with_the_replan_chosen_and_the_steps_asked_for() {
     // no --replan: the presets' 10, which the order keys follow back up to
     let start = start_of(&["--order", "6"]);
     assert_eq!((start.params.replan, start.replan_choice), (6, 10));
@@ -629,6 +629,9 @@ fn the_explorer_keeps_the_replan_chosen_and_headless_replan_follows_the_order_do
     assert_eq!((start.params.replan, start.replan_choice), (6, 6));
     let start = start_of(&["--replan", "3", "--script", "x.keys", "--snapshot", "-"]);
     assert_eq!((start.params.replan, start.replan_choice), (3, 3));
+    // --steps reaches the explorer (and the replay) too
+    assert_eq!(start_of(&["--steps", "7"]).steps, 7);
+    assert_eq!(start_of(&[]).steps, 0);
     // headless, an unset --replan follows a smaller --order down to min(10, order)
     let doc = json(&["--preset", "exact-paper", "--order", "4", "--samples", "20"]);
     assert_eq!(doc["params"]["replan"], 4);

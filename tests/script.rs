@@ -174,6 +174,30 @@ fn same_script_same_screen_on_one_and_four_threads() {
 }
 
 #[test]
+fn steps_flag_pre_steps_the_replay_as_the_keys_would() {
+    // --steps 3 and one space: the screen approx_steps reaches with four spaces
+    let dir = tempfile::tempdir().expect("temp dir");
+    let keys = dir.path().join("one.keys");
+    std::fs::write(&keys, "space\n").unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(script_args("approx_steps"))
+        .args(["--steps", "3", "--script"])
+        .arg(&keys)
+        .args(["--snapshot", "-"])
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let screen = String::from_utf8(out.stdout).unwrap();
+    assert!(screen.contains("step 4/500"), "{screen}");
+    assert_eq!(screen, replay("approx_steps"));
+}
+
+#[test]
 fn snapshot_to_a_file_is_the_same_text() {
     let dir = tempfile::tempdir().expect("temp dir");
     let file = dir.path().join("screen.txt");

@@ -77,7 +77,8 @@ pub struct Cli {
     /// Theme: default, light, ansi, or a path to a theme file.
     #[arg(long, value_name = "NAME|PATH", value_hint = ValueHint::FilePath)]
     pub theme: Option<String>,
-    /// Headless: run the controller K steps first.
+    /// Run the controller K steps first (fewer if the episode ends); the explorer and
+    /// --script open at step K.
     #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps, allow_hyphen_values = true)]
     pub steps: usize,
     /// Headless: write the figure as SVG and exit.

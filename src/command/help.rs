@@ -31,6 +31,10 @@ fn sections() -> Vec<Section> {
                     "the paper's exact controller on a finer expansion",
                 ),
                 entry(
+                    "scorelife-tui --preset exact-paper --steps 8",
+                    "open the explorer at step 8 (the steps taken on its worker; q quits meanwhile)",
+                ),
+                entry(
                     "scorelife-tui --steps 30 --export fig.svg",
                     "30 controller steps, then the figure as SVG",
                 ),

@@ -9,6 +9,7 @@ use super::keymap::{Action, Scope};
 use super::worker::{Job, Kind, Outcome, Worker};
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FIGURES, FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::command::mode::Start;
 use crate::engine::control::{Controller, Decision, Optimizer};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -384,6 +385,15 @@ pub struct Lens {
     pub cursor: f64,
 }
 
+/// `--steps K`: the first K steps of the episode, taken one after the other before the curve
+/// is computed again (only the last state's curve is drawn).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct PreSteps {
+    /// The episode's steps when they started.
+    from: usize,
+    count: usize,
+}
+
 /// The last message for the user (a change made, an error).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Status {
@@ -438,6 +448,8 @@ pub struct App {
     status: Status,
     /// Continuous stepping (`r`).
     running: bool,
+    /// `--steps K` being taken (on the worker, a step at a time, keys still answered).
+    pre_steps: Option<PreSteps>,
     quit: bool,
     /// Ticks so far (the spinner's phase).
     ticks: u64,
@@ -528,6 +540,7 @@ impl App {
                 is_error: false,
             },
             running: false,
+            pre_steps: None,
             quit: false,
             ticks: 0,
             setup: Setup {
@@ -543,6 +556,15 @@ impl App {
             },
         };
         app.request_curve();
+        app
+    }
+
+    /// The explorer as the command line starts it: the start's parameters and replan
+    /// chosen, and its `--steps` being taken.
+    pub fn start(start: &Start, theme: Theme, options: Options) -> Self {
+        let mut app = Self::new(start.params.clone(), theme, options);
+        app.set_replan_choice(start.replan_choice);
+        app.pre_step(start.steps);
         app
     }
 
@@ -812,6 +834,49 @@ impl App {
     fn rebuild_controller(&mut self) {
         self.supersede(Kind::Decide);
         self.controller = Some(self.params.controller());
+        if self.pre_steps.take().is_some() {
+            // stopped part-way (a change, a reset): the chart catches up with the state
+            self.request_curve();
+        }
+    }
+
+    /// `--steps K`: takes K controller steps (fewer if the episode ends) on the worker, one
+    /// after the other, the status line counting them; keys are answered meanwhile (a change
+    /// or a reset stops them). The curve is computed again after the last one.
+    pub fn pre_step(&mut self, count: usize) {
+        if count == 0 || self.episode.done() {
+            return;
+        }
+        self.pre_steps = Some(PreSteps {
+            from: self.episode.steps(),
+            count,
+        });
+        self.say(format!("--steps {count}: taking the first steps · q quits"));
+        self.request_decision();
+    }
+
+    /// Whether `--steps K` is still being taken.
+    pub fn pre_stepping(&self) -> bool {
+        self.pre_steps.is_some()
+    }
+
+    /// After a step: the next of `--steps K`, or the curve of the state reached.
+    fn after_step(&mut self) {
+        match self.pre_steps {
+            Some(PreSteps { from, count })
+                if self.episode.steps() < from + count && !self.episode.done() =>
+            {
+                let taken = self.episode.steps() - from;
+                self.say(format!("--steps {count}: {taken} taken · q quits"));
+                self.request_decision();
+            }
+            Some(_) => {
+                self.pre_steps = None;
+                self.say("");
+                self.request_curve();
+            }
+            None => self.request_curve(),
+        }
     }
 
     fn reset(&mut self) {
@@ -926,7 +991,7 @@ impl App {
                 match result {
                     Ok(decision) => {
                         self.episode.apply(decision);
-                        self.request_curve();
+                        self.after_step();
                         if self.episode.done() {
                             self.running = false;
                             let how = if self.episode.terminated {
@@ -942,6 +1007,9 @@ impl App {
                     }
                     Err(e) => {
                         self.running = false;
+                        if self.pre_steps.take().is_some() {
+                            self.request_curve();
+                        }
                         self.complain(format!("decision: {e}"));
                     }
                 }

@@ -218,17 +218,9 @@ pub fn replay_screen(
         deterministic: true,
         colors: Colors::TrueColor,
     };
-    let mut app = App::new(start.params.clone(), theme, options);
-    app.set_replan_choice(start.replan_choice);
+    let mut app = App::start(start, theme, options);
     app.set_export_dir(export_dir);
     app.wait_idle();
-    for _ in 0..start.steps {
-        if app.episode().done() {
-            break;
-        }
-        app.update(super::Action::Step);
-        app.wait_idle();
-    }
     let mut terminal = Terminal::new(TestBackend::new(size.width, size.height))
         .map_err(|e| format!("--script: virtual terminal: {e}"))?;
     let draw = |terminal: &mut Terminal<TestBackend>, app: &App| {

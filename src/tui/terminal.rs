@@ -169,8 +169,7 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
     capture_mouse();
     let result = {
-        let mut app = App::new(start.params.clone(), theme, options);
-        app.set_replan_choice(start.replan_choice);
+        let mut app = App::start(start, theme, options);
         event_loop(&mut terminal, &mut app, &mut events)
     };
     give_back();
