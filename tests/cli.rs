@@ -632,6 +632,11 @@ fn the_explorer_starts_with_the_replan_chosen_and_the_steps_asked_for() {
     // --steps reaches the explorer (and the replay) too
     assert_eq!(start_of(&["--steps", "7"]).steps, 7);
     assert_eq!(start_of(&[]).steps, 0);
+    // and --export-dir, the folder of the e key (the current one by default)
+    assert_eq!(start_of(&[]).export_dir, std::path::Path::new("."));
+    let dir = std::env::temp_dir();
+    let start = start_of(&["--export-dir", dir.to_str().unwrap()]);
+    assert_eq!(start.export_dir, dir);
     // headless, an unset --replan follows a smaller --order down to min(10, order)
     let doc = json(&["--preset", "exact-paper", "--order", "4", "--samples", "20"]);
     assert_eq!(doc["params"]["replan"], 4);

@@ -198,12 +198,15 @@ proptest! {
         let parsed = script::parse("fuzz.keys", &keys.join("\n")).expect("light keys parse");
         // the e key writes its SVG files here
         let export_dir = tempfile::tempdir().expect("tempdir");
+        let start = Start {
+            export_dir: export_dir.path().to_path_buf(),
+            ..Start::at(params)
+        };
         let screen = script::replay(
             &parsed,
-            &Start::at(params),
+            &start,
             Theme::builtin("default").unwrap(),
             Size { width, height },
-            export_dir.path(),
         );
         match screen {
             Ok(text) => prop_assert!(text.lines().count() >= usize::from(height.min(10))),

@@ -289,3 +289,51 @@ fn a_signal_during_a_large_write_leaves_no_temporary_file() {
     assert!(!seen.exists(), "{} left behind", seen.display());
     assert_eq!(names(dir.path()), Vec::<String>::new());
 }
+
+#[test]
+fn a_new_file_never_replaces_anything() {
+    use scorelife::command::output::{NotWritten, write_new_file};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("view.svg");
+    write_new_file(&path, b"first").unwrap();
+    assert_eq!(fs::read(&path).unwrap(), b"first");
+    // a plain create's mode: 0666 less this process's umask, read back by creating a file
+    let plain = dir.path().join("plain");
+    fs::File::create(&plain).unwrap();
+    assert_eq!(mode(&path), mode(&plain));
+    // the file, a link to it, a dangling link, a folder: all refused, all left as they were
+    let link = dir.path().join("link.svg");
+    std::os::unix::fs::symlink(&path, &link).unwrap();
+    let dangling = dir.path().join("dangling.svg");
+    std::os::unix::fs::symlink(dir.path().join("nowhere"), &dangling).unwrap();
+    let folder = dir.path().join("folder.svg");
+    fs::create_dir(&folder).unwrap();
+    for taken in [&path, &link, &dangling, &folder] {
+        let error = write_new_file(taken, b"second").unwrap_err();
+        assert!(matches!(error, NotWritten::Exists), "{taken:?}: {error}");
+    }
+    assert_eq!(fs::read(&path).unwrap(), b"first");
+    assert!(!dir.path().join("nowhere").exists());
+    // no folder: said, nothing made
+    let error = write_new_file(&dir.path().join("no/view.svg"), b"x").unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        format!("no folder {}", dir.path().join("no").display())
+    );
+    // and no temporary file left behind by any of it
+    let mut names: Vec<String> = fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "dangling.svg",
+            "folder.svg",
+            "link.svg",
+            "plain",
+            "view.svg"
+        ]
+    );
+}

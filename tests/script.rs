@@ -284,3 +284,81 @@ fn missing_or_unusable_paths_fail_before_replaying() {
     let error = fails(&["--script", script, "--snapshot", "-", "--json", "-"]);
     assert!(error.contains("cannot be combined with --json"), "{error}");
 }
+
+#[test]
+fn export_dir_is_an_existing_folder_checked_first() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "").unwrap();
+    let missing = dir.path().join("missing");
+    let keys = script_path("export");
+    let keys = keys.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, String)> = vec![
+        // the explorer: refused before the terminal is touched
+        (
+            vec!["--export-dir", missing.to_str().unwrap()],
+            format!(
+                "error: --export-dir {}: no such folder, expected an existing folder to write in",
+                missing.display()
+            ),
+        ),
+        (
+            vec![
+                "--export-dir",
+                file.to_str().unwrap(),
+                "--script",
+                keys,
+                "--snapshot",
+                "-",
+            ],
+            format!(
+                "error: --export-dir {}: is not a folder, expected an existing folder to write in",
+                file.display()
+            ),
+        ),
+        // where no e is pressed it is refused rather than dropped
+        (
+            vec!["--export-dir", ".", "--json", "-"],
+            "error: --export-dir .: cannot be combined with --json".to_string(),
+        ),
+        (
+            vec!["--export-dir", ".", "--export", "view.svg"],
+            "error: --export-dir .: cannot be combined with --export".to_string(),
+        ),
+    ];
+    for (args, expected) in cases {
+        let stderr = fails(&args);
+        assert!(stderr.starts_with(&expected), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn e_in_a_script_writes_into_the_export_dir() {
+    let run = tempfile::tempdir().expect("temp dir");
+    let out = tempfile::tempdir().expect("temp dir");
+    let screen = {
+        let mut cmd = bin();
+        cmd.current_dir(run.path())
+            .args(script_args("export"))
+            .arg("--export-dir")
+            .arg(out.path())
+            .arg("--script")
+            .arg(script_path("export"))
+            .args(["--snapshot", "-"]);
+        let output = cmd.output().expect("run");
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        String::from_utf8(output.stdout).unwrap()
+    };
+    let written = out.path().join("scorelife-step1.svg");
+    assert!(
+        screen.contains(&format!("exported {}", written.display())),
+        "{screen}"
+    );
+    assert!(written.is_file());
+    // nothing in the folder the run started in
+    assert_eq!(std::fs::read_dir(run.path()).unwrap().count(), 0);
+}

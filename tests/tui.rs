@@ -1062,3 +1062,104 @@ fn zoom_magnifies_by_m_for_m_actions() {
         assert_eq!(node[1], model.score(&life, &app.episode().state));
     }
 }
+
+#[test]
+fn e_asks_for_the_path_and_never_overwrites_a_file() {
+    use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use scorelife::tui::terminal::handle;
+    let area = ratatui::layout::Rect::new(0, 0, 120, 40);
+    let key = |code| Event::Key(KeyEvent::new(code, KeyModifiers::NONE));
+    let ctrl = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL));
+    let type_in = |app: &mut App, text: &str| {
+        for c in text.chars() {
+            handle(app, &key(KeyCode::Char(c)), area);
+        }
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app(small(Preset::ApproxPaper));
+    app.set_export_dir(dir.path());
+    app.set_export_prompt(true);
+    // the default name is taken: the prompt offers the next free one
+    std::fs::write(dir.path().join("scorelife-step0.svg"), "old").unwrap();
+    handle(&mut app, &key(KeyCode::Char('e')), area);
+    let value = |app: &App| app.prompt().expect("prompt open").input.value().to_string();
+    let default = dir.path().join("scorelife-step0-2.svg");
+    assert_eq!(value(&app), default.display().to_string());
+    let shown = screen(&app, 120, 40);
+    assert!(
+        shown.contains(&format!("export to {}", default.display())),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("Enter writes the SVG · Esc cancels"),
+        "{shown}"
+    );
+    // keys go to the prompt, not to the keymap: q types a q
+    type_in(&mut app, "q");
+    assert!(!app.has_quit());
+    assert!(value(&app).ends_with(".svgq"));
+    handle(&mut app, &key(KeyCode::Backspace), area);
+    // an existing file is refused, said, and the prompt stays open
+    handle(&mut app, &ctrl('u'), area);
+    let old = dir.path().join("scorelife-step0.svg");
+    type_in(&mut app, &old.display().to_string());
+    handle(&mut app, &key(KeyCode::Enter), area);
+    assert!(app.prompt().is_some());
+    assert!(app.status().is_error);
+    assert!(
+        app.status().text.contains("exists"),
+        "{}",
+        app.status().text
+    );
+    assert_eq!(std::fs::read_to_string(&old).unwrap(), "old");
+    // a folder that is not there, a name that is not .svg: the same, no panic
+    for bad in ["no/such/folder/view.svg", "view.png"] {
+        handle(&mut app, &ctrl('u'), area);
+        type_in(&mut app, &dir.path().join(bad).display().to_string());
+        handle(&mut app, &key(KeyCode::Enter), area);
+        assert!(app.prompt().is_some(), "{bad}");
+        assert!(app.status().is_error, "{bad}: {}", app.status().text);
+    }
+    // a new path in the folder: written, the prompt closed
+    handle(&mut app, &ctrl('u'), area);
+    let mine = dir.path().join("mine.svg");
+    type_in(&mut app, &mine.display().to_string());
+    handle(&mut app, &key(KeyCode::Enter), area);
+    assert!(app.prompt().is_none());
+    assert_eq!(app.status().text, format!("exported {}", mine.display()));
+    let svg = std::fs::read_to_string(&mine).unwrap();
+    assert!(roxmltree::Document::parse(&svg).is_ok());
+    // Esc cancels; keys are the keymap's again
+    handle(&mut app, &key(KeyCode::Char('e')), area);
+    assert!(app.prompt().is_some());
+    handle(&mut app, &key(KeyCode::Esc), area);
+    assert!(app.prompt().is_none() && !app.has_quit());
+    assert_eq!(app.status().text, "export cancelled");
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["mine.svg", "scorelife-step0.svg"]);
+    // Ctrl-C still quits from the prompt
+    handle(&mut app, &key(KeyCode::Char('e')), area);
+    handle(&mut app, &ctrl('c'), area);
+    assert!(app.has_quit());
+}
+
+#[test]
+fn export_prompt_screen() {
+    use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use scorelife::tui::terminal::handle;
+    let area = ratatui::layout::Rect::new(0, 0, 80, 24);
+    let mut app = app(small(Preset::ApproxPaper));
+    // a folder that is not there: the prompt only shows the path (nothing is written)
+    app.set_export_dir("figures");
+    app.set_export_prompt(true);
+    let e = Event::Key(KeyEvent::new(KeyCode::Char('e'), KeyModifiers::NONE));
+    handle(&mut app, &e, area);
+    insta::assert_snapshot!(screen(&app, 80, 24));
+    handle(&mut app, &Event::Key(KeyEvent::from(KeyCode::Enter)), area);
+    assert_eq!(app.status().text, "no folder figures");
+    insta::assert_snapshot!("export_prompt_refused", screen(&app, 80, 24));
+}

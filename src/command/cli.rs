@@ -81,6 +81,10 @@ pub struct Cli {
     /// --script open at step K.
     #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps, allow_hyphen_values = true)]
     pub steps: usize,
+    /// The folder the explorer's e key (and --script's) writes its SVG files in: an
+    /// existing folder you can write to [default: the current folder].
+    #[arg(long = "export-dir", value_name = "DIR", value_hint = ValueHint::DirPath)]
+    pub export_dir: Option<PathBuf>,
     /// Headless: write the figure as SVG and exit.
     #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
@@ -173,6 +177,13 @@ impl Cli {
             Theme::load(theme)?;
         }
         self.check_paths()?;
+        if let Some(dir) = &self.export_dir {
+            output::check_folder("export-dir", dir)?;
+        }
+        let export_dir = self
+            .export_dir
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("."));
         // the basin flags need --figure basin, in every mode
         let grid = self.basin_grid(&params)?;
         if let Some(script) = self.script {
@@ -201,6 +212,7 @@ impl Cli {
                     params,
                     replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
                     steps: self.steps,
+                    export_dir,
                 },
                 script,
                 snapshot,
@@ -217,6 +229,23 @@ impl Cli {
         .next()
         {
             return Err(format!("{flag}: expected --script FILE beside it"));
+        }
+        // the folder of the e key: refused rather than dropped where no e is pressed
+        if let Some(dir) = &self.export_dir
+            && let Some(other) = [
+                self.figure.is_some().then_some("--figure"),
+                self.export.is_some().then_some("--export"),
+                self.json.is_some().then_some("--json"),
+            ]
+            .into_iter()
+            .flatten()
+            .next()
+        {
+            return Err(format!(
+                "--export-dir {}: cannot be combined with {other} (it is the folder of the \
+                 explorer's e key; --export takes the file's path)",
+                dir.display()
+            ));
         }
         // how every SVG of this run is drawn
         let drawing = Drawing {
@@ -281,6 +310,7 @@ impl Cli {
                 params,
                 replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
                 steps: self.steps,
+                export_dir,
             },
             theme: self.theme,
         }))

@@ -35,6 +35,11 @@ fn sections() -> Vec<Section> {
                     "open the explorer at step 8 (the steps taken on its worker; q quits meanwhile)",
                 ),
                 entry(
+                    "scorelife-tui --export-dir ~/figures",
+                    "the explorer, its e key offering ~/figures/scorelife-stepN.svg (edit the \
+                     path, Enter writes, Esc cancels; an existing file is never replaced)",
+                ),
+                entry(
                     "scorelife-tui --steps 30 --export fig.svg",
                     "30 controller steps, then the figure as SVG",
                 ),
@@ -83,7 +88,7 @@ fn sections() -> Vec<Section> {
                     "",
                     "--script FILE replays one command a line on a virtual terminal; blank \
                      lines and lines starting with # are skipped; the script ends with an \
-                     implicit wait.",
+                     implicit wait. e writes to its default path at once (no prompt).",
                 ),
                 entry(
                     "KEY",

@@ -53,6 +53,8 @@ pub struct Start {
     pub replan_choice: usize,
     /// Controller steps taken before the first screen (`--steps`; fewer if the episode ends).
     pub steps: usize,
+    /// Where `e` writes (`--export-dir`, an existing folder; the current one by default).
+    pub export_dir: PathBuf,
 }
 
 impl Start {
@@ -62,6 +64,7 @@ impl Start {
             replan_choice: crate::tui::app::default_replan_choice(&params),
             params,
             steps: 0,
+            export_dir: PathBuf::from("."),
         }
     }
 }

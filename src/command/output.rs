@@ -175,6 +175,73 @@ pub fn check_path(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
     })
 }
 
+/// A folder results are written into (`--export-dir`), checked before any work: it exists,
+/// is a folder, and a file can be created in it.
+pub fn check_folder(flag: &str, folder: &Path) -> Result<(), String> {
+    let shown = folder.display();
+    match fs::metadata(folder) {
+        Ok(meta) if meta.is_dir() => {}
+        Ok(_) => {
+            return Err(format!(
+                "--{flag} {shown}: is not a folder, expected an existing folder to write in"
+            ));
+        }
+        Err(e) if absent(&e) => {
+            return Err(format!(
+                "--{flag} {shown}: no such folder, expected an existing folder to write in"
+            ));
+        }
+        Err(e) => return Err(format!("--{flag} {shown}: {e}")),
+    }
+    Temporary::create(folder)
+        .map(drop)
+        .map_err(|e| format!("--{flag} {shown}: cannot write in this folder: {e}"))
+}
+
+/// Why [`write_new_file`] wrote nothing.
+#[derive(Debug)]
+pub enum NotWritten {
+    /// Something is at the path already (a file, a link, a folder).
+    Exists,
+    /// The path's folder does not exist (or is not a folder).
+    NoFolder(PathBuf),
+    Failed(io::Error),
+}
+
+impl std::fmt::Display for NotWritten {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NotWritten::Exists => write!(f, "exists, and a file is never replaced"),
+            NotWritten::NoFolder(folder) => write!(f, "no folder {}", folder.display()),
+            NotWritten::Failed(e) => write!(f, "cannot write: {e}"),
+        }
+    }
+}
+
+/// Writes `bytes` to a new file at `path`, never replacing anything: not what is there
+/// now, nor a file that appears while it is written (the temporary file takes the name
+/// only if it is still free). The file gets the mode a plain create gives.
+pub fn write_new_file(path: &Path, bytes: &[u8]) -> Result<(), NotWritten> {
+    if fs::symlink_metadata(path).is_ok() {
+        return Err(NotWritten::Exists);
+    }
+    let folder = folder_of(path);
+    if !folder.is_dir() {
+        return Err(NotWritten::NoFolder(folder));
+    }
+    let temp = Temporary::create(&folder).map_err(NotWritten::Failed)?;
+    let mut out = BufWriter::new(temp.file());
+    out.write_all(bytes)
+        .and_then(|()| out.flush())
+        .and_then(|()| temp.file().sync_all())
+        .map_err(NotWritten::Failed)?;
+    drop(out);
+    temp.persist_new(path).map_err(|e| match e.kind() {
+        io::ErrorKind::AlreadyExists => NotWritten::Exists,
+        _ => NotWritten::Failed(e),
+    })
+}
+
 /// What a path names, to tell whether two paths are the same file: an existing file by its
 /// device and inode (so links and `..` do not hide it), a new one by its canonical folder
 /// and name. None for a stream (FIFO, device), which two flags may share.
@@ -359,6 +426,16 @@ impl Temporary {
             .as_ref()
             .expect("present until persisted")
             .as_file()
+    }
+
+    /// Takes the name `target` only if nothing is there (no rename over a file).
+    fn persist_new(mut self, target: &Path) -> io::Result<()> {
+        let mut live = temporaries();
+        let file = self.file.take().expect("present until persisted");
+        live.retain(|p| p != &self.path);
+        file.persist_noclobber(target)
+            .map(drop)
+            .map_err(|e| e.error)
     }
 
     fn persist(mut self, target: &Path) -> io::Result<()> {

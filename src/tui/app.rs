@@ -23,6 +23,7 @@ use crate::engine::system::System;
 use crate::engine::systems::cartpole::Forces;
 use crate::present::figure::Window;
 use crate::present::theme::{BUILTIN, Theme};
+use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -37,11 +38,23 @@ pub struct Options {
 }
 
 /// What an update asks of whoever runs the app (it changes only its own state itself).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Command {
-    /// `e`: write the view shown as SVG into the export directory (`tui::export`), then
-    /// [`App::report`] the outcome.
+    /// `e` where nobody types (a script): write the view shown as SVG into the export
+    /// directory under a free default name (`tui::export`), then [`App::report`] the outcome.
     Export,
+    /// `e` in the explorer: open the prompt line ([`App::open_prompt`]) with the default path.
+    AskExportPath,
+    /// Enter on the prompt line: write the view to this new file, then
+    /// [`App::prompt_answered`] with the outcome.
+    ExportTo(PathBuf),
+}
+
+/// The prompt line of `e` (in place of the status line's message): the SVG's path,
+/// editable; while it is open, keys go to it and not to the keymap.
+#[derive(Debug, Clone, Default)]
+pub struct Prompt {
+    pub input: tui_input::Input,
 }
 
 /// The rows of the parameters panel, in order; `up`/`down` select, `+`/`-` change.
@@ -412,6 +425,8 @@ struct Looks {
 struct Setup {
     options: Options,
     export_dir: PathBuf,
+    /// Whether `e` asks for the path (the explorer) or writes at once (scripts, tests).
+    ask_export_path: bool,
     figure_setup: FigureSetup,
     basin_setup: BasinSetup,
 }
@@ -450,6 +465,8 @@ pub struct App {
     running: bool,
     /// `--steps K` being taken (on the worker, a step at a time, keys still answered).
     pre_steps: Option<PreSteps>,
+    /// The path prompt of `e`, while it is open.
+    prompt: Option<Prompt>,
     quit: bool,
     /// Ticks so far (the spinner's phase).
     ticks: u64,
@@ -541,11 +558,13 @@ impl App {
             },
             running: false,
             pre_steps: None,
+            prompt: None,
             quit: false,
             ticks: 0,
             setup: Setup {
                 options,
                 export_dir: PathBuf::from("."),
+                ask_export_path: false,
                 figure_setup: paper_setup,
                 basin_setup: BasinSetup::default(),
             },
@@ -564,6 +583,7 @@ impl App {
     pub fn start(start: &Start, theme: Theme, options: Options) -> Self {
         let mut app = Self::new(start.params.clone(), theme, options);
         app.set_replan_choice(start.replan_choice);
+        app.set_export_dir(&start.export_dir);
         app.pre_step(start.steps);
         app
     }
@@ -642,6 +662,69 @@ impl App {
 
     pub fn set_export_dir(&mut self, dir: impl Into<PathBuf>) {
         self.setup.export_dir = dir.into();
+    }
+
+    /// Whether `e` asks for the path on a prompt line (the explorer: on) or writes to the
+    /// default one at once (off: scripts, which nobody types into).
+    pub fn set_export_prompt(&mut self, ask: bool) {
+        self.setup.ask_export_path = ask;
+    }
+
+    /// The prompt line, while it is open.
+    pub fn prompt(&self) -> Option<&Prompt> {
+        self.prompt.as_ref()
+    }
+
+    /// Opens the prompt line of `e` with `path` to edit.
+    pub fn open_prompt(&mut self, path: &Path) {
+        self.prompt = Some(Prompt {
+            input: tui_input::Input::new(path.display().to_string()),
+        });
+        self.say("Enter writes the SVG · Esc cancels");
+    }
+
+    /// A key while the prompt is open: Enter asks for the file, Esc closes the prompt,
+    /// Ctrl-C quits, anything else edits the line.
+    pub fn prompt_key(&mut self, key: &KeyEvent) -> Option<Command> {
+        use tui_input::backend::crossterm::EventHandler;
+        let prompt = self.prompt.as_mut()?;
+        if key.kind == KeyEventKind::Release {
+            return None;
+        }
+        match key.code {
+            KeyCode::Enter => {
+                let path = prompt.input.value().trim().to_string();
+                if path.is_empty() {
+                    self.complain("export: type the path of a new .svg file, or Esc");
+                    return None;
+                }
+                Some(Command::ExportTo(PathBuf::from(path)))
+            }
+            KeyCode::Esc => {
+                self.prompt = None;
+                self.say("export cancelled");
+                None
+            }
+            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+                self.quit = true;
+                None
+            }
+            _ => {
+                prompt
+                    .input
+                    .handle_event(&crossterm::event::Event::Key(*key));
+                None
+            }
+        }
+    }
+
+    /// The outcome of writing the prompt's file: done closes the prompt; a failure (the
+    /// file exists, no such folder) is said and the prompt stays open for another path.
+    pub fn prompt_answered(&mut self, outcome: Result<String, String>) {
+        if outcome.is_ok() {
+            self.prompt = None;
+        }
+        self.report(outcome);
     }
 
     /// The replan chosen (`--replan K`, or the presets' 10 when it was not given): the order
@@ -1154,6 +1237,9 @@ impl App {
             Action::NextFigure => self.next_figure(),
             Action::FigureParams => self.switch_figure_params(),
             Action::Basin => self.toggle_basin(),
+            Action::Export if self.setup.ask_export_path => {
+                return Some(Command::AskExportPath);
+            }
             Action::Export => return Some(Command::Export),
         }
         None

@@ -1,12 +1,14 @@
 //! `e`: export the current view as SVG with the exporter (`scorelife::svg::render`), from
 //! the same curve, episode, window and theme the screen shows; a paper figure or the
 //! self-similarity view or the basin map, when shown, as a sheet
-//! (`scorelife::svg::render_sheet`).
+//! (`scorelife::svg::render_sheet`). Written through `command::output`: at once to a free
+//! default name ([`export`], scripts), or to the path the prompt line was given
+//! ([`export_to`], never over an existing file).
 
 use super::app::{App, Screen, SelfSimView};
 use crate::analysis::Sheet;
 use crate::analysis::basin::Basin;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The size of an exported view, in pixels.
 pub const WIDTH: u32 = 1600;
@@ -15,19 +17,82 @@ pub const HEIGHT: u32 = 1000;
 /// Writes `scorelife-step<N>.svg` (or `-2`, `-3`... so nothing is overwritten) into the
 /// app's export directory; the message for the status line: Ok on success, Err on failure.
 pub fn export(app: &App) -> Result<String, String> {
+    let svg = svg(app)?;
+    let path = default_path(app);
+    crate::command::output::write_file("export", &path, svg.as_bytes())?;
+    Ok(format!("exported {}", path.display()))
+}
+
+/// Writes the view to `path`, a new `.svg` file. An existing file is never replaced: the
+/// error (short, beside the prompt that stays open for another name) says so.
+pub fn export_to(app: &App, path: &Path) -> Result<String, String> {
+    let is_svg = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
+    if !is_svg {
+        return Err("expected a file name ending in .svg".into());
+    }
+    let svg = svg(app)?;
+    crate::command::output::write_new_file(path, svg.as_bytes()).map_err(|e| e.to_string())?;
+    Ok(format!("exported {}", path.display()))
+}
+
+/// Where `e` writes by default: `<export dir>/<stem>.svg`, or `<stem>-2.svg`... if that
+/// exists (the stem names the view: `scorelife-step<N>`, `scorelife-figure-<name>`...).
+pub fn default_path(app: &App) -> PathBuf {
+    let stem = stem(app);
+    let mut path = app.export_dir().join(format!("{stem}.svg"));
+    let mut n = 2;
+    while path.symlink_metadata().is_ok() {
+        path = app.export_dir().join(format!("{stem}-{n}.svg"));
+        n += 1;
+    }
+    path
+}
+
+/// The name of the view shown, for its file.
+fn stem(app: &App) -> String {
     let screen = app.screen();
     if let Some(name) = screen.figure() {
-        let Some(sheet) = app.shown_sheet() else {
+        return format!("scorelife-figure-{}", name.name());
+    }
+    match screen {
+        Screen::Basin { .. } => match &app.latest().basin {
+            Some(view) if !view.finished() => {
+                format!("scorelife-basin-{}-rows", view.rows_done())
+            }
+            _ => "scorelife-basin".to_string(),
+        },
+        Screen::SelfSim => {
+            let steps = match &app.latest().selfsim {
+                Some(SelfSimView {
+                    result: Some(sim), ..
+                }) => sim.steps,
+                _ => app.episode().steps(),
+            };
+            format!("scorelife-selfsim-step{steps}")
+        }
+        _ => format!("scorelife-step{}", app.episode().steps()),
+    }
+}
+
+/// The view shown as an SVG document, or why it cannot be exported yet.
+fn svg(app: &App) -> Result<String, String> {
+    let screen = app.screen();
+    let sheet = |sheet: &Sheet| {
+        crate::present::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
+            .map_err(|e| format!("export: {e}"))
+    };
+    if let Some(name) = screen.figure() {
+        let Some(shown) = app.shown_sheet() else {
             return Err(format!("export: figure {} is not built yet", name.name()));
         };
         // whose parameters, as the screen says
-        let sheet = Sheet {
-            title: format!("{} · {}", sheet.title, app.figure_params().describe()),
-            ..sheet.clone()
-        };
-        let svg = crate::present::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
-            .map_err(|e| format!("export: {e}"))?;
-        return write(app, &format!("scorelife-figure-{}", name.name()), &svg);
+        return sheet(&Sheet {
+            title: format!("{} · {}", shown.title, app.figure_params().describe()),
+            ..shown.clone()
+        });
     }
     if let Screen::Basin { .. } = screen {
         let Some(view) = &app.latest().basin else {
@@ -38,14 +103,7 @@ pub fn export(app: &App) -> Result<String, String> {
             steps: view.steps,
             maps: view.maps.clone(),
         };
-        let svg = crate::present::svg::render_sheet(&map.sheet(), app.theme(), WIDTH, HEIGHT)
-            .map_err(|e| format!("export: {e}"))?;
-        let stem = if view.finished() {
-            "scorelife-basin".to_string()
-        } else {
-            format!("scorelife-basin-{}-rows", view.rows_done())
-        };
-        return write(app, &stem, &svg);
+        return sheet(&map.sheet());
     }
     if screen == Screen::SelfSim {
         let Some(SelfSimView {
@@ -54,23 +112,20 @@ pub fn export(app: &App) -> Result<String, String> {
         else {
             return Err("export: no self-similarity result at this step".into());
         };
-        let sheet = Sheet {
+        return sheet(&Sheet {
             title: format!(
                 "Theorem 2 after N = {} steps: φ_N = {}, ψ_N = {:.6}, max |Δ| = {:.1e}",
                 sim.steps, sim.phi, sim.psi, sim.max_difference
             ),
             columns: 1,
             panels: vec![sim.panel()],
-        };
-        let svg = crate::present::svg::render_sheet(&sheet, app.theme(), WIDTH, HEIGHT)
-            .map_err(|e| format!("export: {e}"))?;
-        return write(app, &format!("scorelife-selfsim-step{}", sim.steps), &svg);
+        });
     }
     let latest = app.latest();
     let (Some(display), Some((_, params))) = (&latest.display, &latest.curve) else {
         return Err("export: no curve yet".into());
     };
-    let svg = crate::present::svg::render(
+    crate::present::svg::render(
         params,
         app.episode(),
         display,
@@ -79,27 +134,5 @@ pub fn export(app: &App) -> Result<String, String> {
         WIDTH,
         HEIGHT,
     )
-    .map_err(|e| format!("export: {e}"))?;
-    write(
-        app,
-        &format!("scorelife-step{}", app.episode().steps()),
-        &svg,
-    )
-}
-
-/// Writes `svg` to `<stem>.svg` (or `<stem>-2.svg`...) in the export directory.
-fn write(app: &App, stem: &str, svg: &str) -> Result<String, String> {
-    let path = free_path(app, stem);
-    crate::command::output::write_file("export", &path, svg.as_bytes())?;
-    Ok(format!("exported {}", path.display()))
-}
-
-fn free_path(app: &App, stem: &str) -> PathBuf {
-    let mut path = app.export_dir().join(format!("{stem}.svg"));
-    let mut n = 2;
-    while path.exists() {
-        path = app.export_dir().join(format!("{stem}-{n}.svg"));
-        n += 1;
-    }
-    path
+    .map_err(|e| format!("export: {e}"))
 }

@@ -48,7 +48,6 @@ use crossterm::event::{
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
-use std::path::Path;
 
 /// One command of a script.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -195,15 +194,9 @@ pub fn parse(name: &str, text: &str) -> Result<Script, String> {
 
 /// Replays a script against the app on a virtual terminal of `size`, after the start's
 /// controller steps (`--steps`); the final screen as text, one line per row.
-/// `e` writes its SVG files into `export_dir`.
-pub fn replay(
-    script: &Script,
-    start: &Start,
-    theme: Theme,
-    size: Size,
-    export_dir: &Path,
-) -> Result<String, String> {
-    replay_screen(script, start, theme, size, export_dir).map(|buffer| buffer_text(&buffer))
+/// `e` writes its SVG files into the start's export folder, under free default names.
+pub fn replay(script: &Script, start: &Start, theme: Theme, size: Size) -> Result<String, String> {
+    replay_screen(script, start, theme, size).map(|buffer| buffer_text(&buffer))
 }
 
 /// As [`replay`], the final screen as its cells (characters, colours, styles).
@@ -212,14 +205,12 @@ pub fn replay_screen(
     start: &Start,
     theme: Theme,
     size: Size,
-    export_dir: &Path,
 ) -> Result<Buffer, String> {
     let options = Options {
         deterministic: true,
         colors: Colors::TrueColor,
     };
     let mut app = App::start(start, theme, options);
-    app.set_export_dir(export_dir);
     app.wait_idle();
     let mut terminal = Terminal::new(TestBackend::new(size.width, size.height))
         .map_err(|e| format!("--script: virtual terminal: {e}"))?;
@@ -280,13 +271,7 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     let script = parse(&name, &text)?;
     let target = Target::parse("snapshot", &options.snapshot, None)?;
     let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-    let screen = replay_screen(
-        &script,
-        &options.start,
-        theme.clone(),
-        options.size,
-        Path::new("."),
-    )?;
+    let screen = replay_screen(&script, &options.start, theme.clone(), options.size)?;
     // a picture for a `.svg` file, the text otherwise
     let bytes = if options.snapshot.to_ascii_lowercase().ends_with(".svg") {
         picture::svg(&screen, &theme)

@@ -170,6 +170,7 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     capture_mouse();
     let result = {
         let mut app = App::start(start, theme, options);
+        app.set_export_prompt(true);
         event_loop(&mut terminal, &mut app, &mut events)
     };
     give_back();
@@ -181,6 +182,13 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
 pub fn handle(app: &mut App, event: &Event, area: Rect) -> bool {
     match event {
         // Esc goes back from the help, a figure, the self-similarity view before it quits
+        // the prompt line of `e` takes every key while it is open
+        Event::Key(key) if app.prompt().is_some() => {
+            if let Some(command) = app.prompt_key(key) {
+                perform(app, command);
+            }
+            true
+        }
         Event::Key(key) => match action_in(key, app.scopes()) {
             Some(action) => {
                 act(app, action);
@@ -234,6 +242,14 @@ pub fn perform(app: &mut App, command: Command) {
         Command::Export => {
             let outcome = export::export(app);
             app.report(outcome);
+        }
+        Command::AskExportPath => {
+            let path = export::default_path(app);
+            app.open_prompt(&path);
+        }
+        Command::ExportTo(path) => {
+            let outcome = export::export_to(app, &path);
+            app.prompt_answered(outcome);
         }
     }
 }

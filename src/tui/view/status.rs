@@ -4,11 +4,11 @@ use super::palette::{Palette, fit_line};
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
 use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
-use crate::tui::app::{App, controller_name};
+use crate::tui::app::{App, Prompt, controller_name};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::Style;
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
@@ -102,6 +102,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), first);
 
+    if let Some(prompt) = app.prompt() {
+        draw_prompt(app, frame, second, palette, prompt);
+        return;
+    }
     let mut work = Vec::new();
     if app.busy_with(Work::Decide) {
         work.push("decision");
@@ -149,4 +153,42 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     let message = fit_line(Line::from(message), usize::from(left.width));
     frame.render_widget(Paragraph::new(message), left);
     frame.render_widget(Paragraph::new(hint), right);
+}
+
+/// The prompt line of `e` in place of the message line: the path being edited (scrolled to
+/// keep the cursor in view, the terminal's cursor on it), then the last message (how to
+/// answer, or why the last path was refused).
+fn draw_prompt(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, prompt: &Prompt) {
+    let label = Span::styled("export to ", palette.highlight());
+    let status = app.status();
+    let message = Span::styled(
+        format!(" {}", status.text),
+        if status.is_error {
+            palette.error()
+        } else {
+            palette.muted()
+        },
+    );
+    // the path as wide as it is (at least 12 cells), the message the rest: a refusal is
+    // read whole beside a path of usual length
+    let room = area.width.saturating_sub(label.width() as u16);
+    let path = (prompt.input.value().chars().count() as u16 + 1).clamp(12, room.max(12));
+    let [left, field, right] = area.layout(&Layout::horizontal([
+        Constraint::Length(label.width() as u16),
+        Constraint::Length(path.min(room.saturating_sub(24).max(12))),
+        Constraint::Min(0),
+    ]));
+    let width = usize::from(field.width.saturating_sub(1));
+    let scroll = prompt.input.visual_scroll(width);
+    frame.render_widget(Paragraph::new(Line::from(label)), left);
+    frame.render_widget(
+        Paragraph::new(prompt.input.value())
+            .style(palette.highlight().add_modifier(Modifier::UNDERLINED))
+            .scroll((0, scroll as u16)),
+        field,
+    );
+    let message = fit_line(Line::from(message), usize::from(right.width));
+    frame.render_widget(Paragraph::new(message), right);
+    let cursor = prompt.input.visual_cursor().saturating_sub(scroll) as u16;
+    frame.set_cursor_position((field.x + cursor.min(field.width.saturating_sub(1)), field.y));
 }
