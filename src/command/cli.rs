@@ -186,16 +186,9 @@ impl Cli {
             .unwrap_or_else(|| PathBuf::from("."));
         // the basin flags need --figure basin, in every mode
         let grid = self.basin_grid(&params)?;
+        let headless = self.headless_flag();
         if let Some(script) = self.script {
-            if let Some(other) = [
-                self.figure.is_some().then_some("--figure"),
-                self.export.is_some().then_some("--export"),
-                self.json.is_some().then_some("--json"),
-            ]
-            .into_iter()
-            .flatten()
-            .next()
-            {
+            if let Some(other) = headless {
                 return Err(format!(
                     "--script {}: cannot be combined with {other}",
                     script.display()
@@ -232,14 +225,7 @@ impl Cli {
         }
         // the folder of the e key: refused rather than dropped where no e is pressed
         if let Some(dir) = &self.export_dir
-            && let Some(other) = [
-                self.figure.is_some().then_some("--figure"),
-                self.export.is_some().then_some("--export"),
-                self.json.is_some().then_some("--json"),
-            ]
-            .into_iter()
-            .flatten()
-            .next()
+            && let Some(other) = headless
         {
             return Err(format!(
                 "--export-dir {}: cannot be combined with {other} (it is the folder of the \
@@ -353,6 +339,19 @@ impl Cli {
         .into_iter()
         .flatten()
         .collect()
+    }
+
+    /// The first headless mode given (`--figure`, `--export`, `--json`), which the
+    /// explorer-only flags cannot join.
+    fn headless_flag(&self) -> Option<&'static str> {
+        [
+            self.figure.is_some().then_some("--figure"),
+            self.export.is_some().then_some("--export"),
+            self.json.is_some().then_some("--json"),
+        ]
+        .into_iter()
+        .flatten()
+        .next()
     }
 
     /// The basin grid of `--figure basin`: the flags on top of the default grid, around

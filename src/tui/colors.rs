@@ -92,6 +92,19 @@ impl Colors {
     }
 }
 
+/// A terminal colour as RGB, with xterm's values for the 16 and 256 palettes; None for
+/// `Reset` (the terminal's own colour).
+pub fn rgb(color: Color) -> Option<(u8, u8, u8)> {
+    let index = match color {
+        Color::Reset => return None,
+        Color::Rgb(r, g, b) => return Some((r, g, b)),
+        Color::Indexed(i) => i,
+        name => ANSI_NAMES.iter().position(|(_, a, _)| named(*a) == name)? as u8,
+    };
+    let c = anstyle_lossy::xterm_to_rgb(anstyle::Ansi256Color(index), XTERM);
+    Some((c.r(), c.g(), c.b()))
+}
+
 /// The 16 colours with the values xterm gives them (ANSI_NAMES is in the terminal's order).
 const XTERM: Palette = {
     let mut raw = [RgbColor(0, 0, 0); 16];

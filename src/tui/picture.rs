@@ -3,7 +3,8 @@
 //! background as one rectangle, runs of one style as one text element. The README's picture
 //! is made this way from a key script, so it shows the screen the code draws today.
 
-use crate::present::theme::{ANSI_NAMES, Theme};
+use super::colors;
+use crate::present::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier};
 use std::fmt::Write;
@@ -135,40 +136,9 @@ fn hex((r, g, b): (u8, u8, u8)) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
 }
 
-/// A terminal colour as RGB: ANSI colours take xterm's values (as everywhere in SVG output),
-/// the 256-colour palette its cube and grey ramp, `Reset` the given default.
+/// A cell's colour as RGB (xterm's values), `Reset` the given default.
 fn rgb(color: Color, default: (u8, u8, u8)) -> (u8, u8, u8) {
-    let ansi = |i: usize| ANSI_NAMES[i].2;
-    match color {
-        Color::Reset => default,
-        Color::Rgb(r, g, b) => (r, g, b),
-        Color::Indexed(i @ 0..=15) => ansi(usize::from(i)),
-        Color::Indexed(i @ 16..=231) => {
-            let level = |v: u8| if v == 0 { 0 } else { 55 + 40 * v };
-            let i = i - 16;
-            (level(i / 36), level(i / 6 % 6), level(i % 6))
-        }
-        Color::Indexed(i) => {
-            let v = 8 + 10 * (i - 232);
-            (v, v, v)
-        }
-        Color::Black => ansi(0),
-        Color::Red => ansi(1),
-        Color::Green => ansi(2),
-        Color::Yellow => ansi(3),
-        Color::Blue => ansi(4),
-        Color::Magenta => ansi(5),
-        Color::Cyan => ansi(6),
-        Color::Gray => ansi(7),
-        Color::DarkGray => ansi(8),
-        Color::LightRed => ansi(9),
-        Color::LightGreen => ansi(10),
-        Color::LightYellow => ansi(11),
-        Color::LightBlue => ansi(12),
-        Color::LightMagenta => ansi(13),
-        Color::LightCyan => ansi(14),
-        Color::White => ansi(15),
-    }
+    colors::rgb(color).unwrap_or(default)
 }
 
 #[cfg(test)]

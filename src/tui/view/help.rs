@@ -18,12 +18,22 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
     };
     let per_column = rows.len().div_ceil(columns);
     let chunks: Vec<&[&Binding]> = rows.chunks(per_column).collect();
-    let widths: Vec<(usize, usize)> = chunks
+    // each description's length, per column; a column is as wide as its longest key and text
+    let lengths: Vec<Vec<usize>> = chunks
         .iter()
         .map(|chunk| {
+            chunk
+                .iter()
+                .map(|b| b.description.chars().count())
+                .collect()
+        })
+        .collect();
+    let widths: Vec<(usize, usize)> = chunks
+        .iter()
+        .zip(&lengths)
+        .map(|(chunk, texts)| {
             let keys = chunk.iter().map(|b| keys_label(b).chars().count()).max();
-            let text = chunk.iter().map(|b| b.description.chars().count()).max();
-            (keys.unwrap_or(0), text.unwrap_or(0))
+            (keys.unwrap_or(0), texts.iter().copied().max().unwrap_or(0))
         })
         .collect();
     // key, 2 spaces, description; 3 spaces between columns; 1 of padding each side
@@ -35,15 +45,6 @@ pub(super) fn draw(frame: &mut Frame, area: Rect, palette: &Palette) {
     let width = (total + 4).min(area.width as usize) as u16;
     // too narrow: the descriptions give up room where that cuts the fewest rows and end in
     // "…", so every key stays in sight
-    let lengths: Vec<Vec<usize>> = chunks
-        .iter()
-        .map(|chunk| {
-            chunk
-                .iter()
-                .map(|b| b.description.chars().count())
-                .collect()
-        })
-        .collect();
     let widths = narrowed(
         widths,
         &lengths,
