@@ -1,0 +1,188 @@
+//! Keys in: `update`, the action table's effects, the prompt line of `e`, going back.
+
+use super::{App, Command, PARAMS, Param, Prompt, Screen};
+use crate::tui::keymap::{Action, Scope};
+use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use std::path::{Path, PathBuf};
+
+impl App {
+    /// Keys in, state out; what the runner must do besides, if anything.
+    pub fn update(&mut self, action: Action) -> Option<Command> {
+        let in_basin = matches!(self.screen, Screen::Basin { .. });
+        let command = self.act(action);
+        if in_basin && !matches!(self.screen, Screen::Basin { .. }) {
+            self.left_basin();
+        }
+        command
+    }
+
+    fn act(&mut self, action: Action) -> Option<Command> {
+        match action {
+            Action::Quit => self.quit = true,
+            Action::Back => self.back(),
+            Action::Help => self.help = !self.help,
+            Action::Step => self.step(),
+            Action::RunPause => {
+                if self.episode.done() {
+                    self.complain("the episode is over · R resets");
+                } else {
+                    self.running = !self.running;
+                    self.say(if self.running { "running" } else { "paused" });
+                    self.tick();
+                }
+            }
+            Action::Reset => {
+                self.reset();
+                self.say("episode reset");
+            }
+            Action::SwitchController => self.adjust(Param::Controller, 1),
+            Action::SwitchOptimizer => self.adjust(Param::Optimizer, 1),
+            Action::GammaDown => self.adjust(Param::Gamma, -1),
+            Action::GammaUp => self.adjust(Param::Gamma, 1),
+            Action::DegreeDown => self.adjust(Param::Degree, -1),
+            Action::DegreeUp => self.adjust(Param::Degree, 1),
+            Action::OrderDown => self.adjust(Param::Order, -1),
+            Action::OrderUp => self.adjust(Param::Order, 1),
+            Action::HorizonDown => self.adjust(Param::Horizon, -1),
+            Action::HorizonUp => self.adjust(Param::Horizon, 1),
+            Action::SelectPrev => {
+                self.selected = (self.selected + PARAMS.len() - 1) % PARAMS.len();
+            }
+            Action::SelectNext => self.selected = (self.selected + 1) % PARAMS.len(),
+            Action::Increase => self.adjust(self.selected_param(), 1),
+            Action::Decrease => self.adjust(self.selected_param(), -1),
+            Action::CursorLeft => self.move_cursor(-1.0),
+            Action::CursorRight => self.move_cursor(1.0),
+            Action::ZoomIn => self.zoom_in(),
+            Action::ZoomOut => self.zoom_out(),
+            Action::NextPreset => self.adjust(Param::Preset, 1),
+            Action::NextActions => self.adjust(Param::Actions, 1),
+            Action::NextTheme => {
+                self.looks.theme_index = (self.looks.theme_index + 1) % self.looks.themes.len();
+                let name = self.theme().name.clone();
+                self.say(format!("theme {name}"));
+            }
+            Action::NextMarker => {
+                self.looks.marker = self.looks.marker.next();
+                self.say(format!("marker {}", self.looks.marker.name()));
+            }
+            Action::ToggleSpectrum => {
+                self.show_spectrum = !self.show_spectrum;
+                self.say(if self.show_spectrum {
+                    "spectrum panel shown (needs a terminal 100 columns wide)"
+                } else {
+                    "spectrum panel hidden"
+                });
+            }
+            Action::SelfSimilarity => self.toggle_selfsim(),
+            Action::NextFigure => self.next_figure(),
+            Action::FigureParams => self.switch_figure_params(),
+            Action::Basin => self.toggle_basin(),
+            Action::Export if self.setup.ask_export_path => {
+                return Some(Command::AskExportPath);
+            }
+            Action::Export => return Some(Command::Export),
+        }
+        None
+    }
+
+    /// The outcome of a command, on the status line (an error as one).
+    pub fn report(&mut self, outcome: Result<String, String>) {
+        match outcome {
+            Ok(message) => self.say(message),
+            Err(message) => self.complain(message),
+        }
+    }
+
+    /// Opens the prompt line of `e` with `path` to edit.
+    pub fn open_prompt(&mut self, path: &Path) {
+        self.prompt = Some(Prompt {
+            input: tui_input::Input::new(path.display().to_string()),
+        });
+        self.say("Enter writes the SVG · Esc cancels");
+    }
+
+    /// A key while the prompt is open: Enter asks for the file, Esc closes the prompt,
+    /// Ctrl-C quits, anything else edits the line.
+    pub fn prompt_key(&mut self, key: &KeyEvent) -> Option<Command> {
+        use tui_input::backend::crossterm::EventHandler;
+        let prompt = self.prompt.as_mut()?;
+        if key.kind == KeyEventKind::Release {
+            return None;
+        }
+        match key.code {
+            KeyCode::Enter => {
+                let path = prompt.input.value().trim().to_string();
+                if path.is_empty() {
+                    self.complain("export: type the path of a new .svg file, or Esc");
+                    return None;
+                }
+                Some(Command::ExportTo(PathBuf::from(path)))
+            }
+            KeyCode::Esc => {
+                self.prompt = None;
+                self.say("export cancelled");
+                None
+            }
+            KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+                self.quit = true;
+                None
+            }
+            _ => {
+                prompt
+                    .input
+                    .handle_event(&crossterm::event::Event::Key(*key));
+                None
+            }
+        }
+    }
+
+    /// The outcome of writing the prompt's file: done closes the prompt; a failure (the
+    /// file exists, no such folder) is said and the prompt stays open for another path.
+    pub fn prompt_answered(&mut self, outcome: Result<String, String>) {
+        if outcome.is_ok() {
+            self.prompt = None;
+        }
+        self.report(outcome);
+    }
+
+    /// Selects the parameter `index` of [`PARAMS`] (a click on its row); any other index
+    /// is ignored.
+    pub fn select_param(&mut self, index: usize) {
+        if index < PARAMS.len() {
+            self.selected = index;
+        }
+    }
+
+    /// Whether something is open to go back from (the help, a figure, the self-similarity
+    /// view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
+    pub fn can_go_back(&self) -> bool {
+        self.help || self.screen != Screen::Chart
+    }
+
+    /// The keymap's scopes that hold now besides [`Scope::Always`], first looked up first: a
+    /// figure's keys while one is shown, Esc's `Back` while something is open.
+    pub fn scopes(&self) -> &'static [Scope] {
+        if self.screen.figure().is_some() {
+            &[Scope::Figure, Scope::Open]
+        } else if self.can_go_back() {
+            &[Scope::Open]
+        } else {
+            &[]
+        }
+    }
+
+    /// Closes the help, else the figure, else the self-similarity view.
+    fn back(&mut self) {
+        if self.help {
+            self.help = false;
+            return;
+        }
+        match self.screen {
+            Screen::Figure { .. } => self.close_figure(),
+            Screen::Basin { .. } => self.close_basin(),
+            Screen::SelfSim => self.toggle_selfsim(),
+            Screen::Chart => {}
+        }
+    }
+}

@@ -1,0 +1,599 @@
+//! The explorer's state and its one entry point for change, `App::update(Action)`.
+//! Heavy work goes to the worker; `poll` / `wait_idle` apply what comes back. Nothing here
+//! touches a terminal or a file: what needs one comes back from `update` as a [`Command`]
+//! for the runner (the terminal loop, the script replay). So tests drive it key by key and
+//! render it on a TestBackend.
+//!
+//! The state and its small types are here; `impl App` is split along its seams, one file
+//! each: `accessors` (reading the state, the status line), `work` (requests to the worker,
+//! the episode's steps, the outcomes that come back), `keys` (`update`, the prompt line of
+//! `e`, going back), `screens` (Theorem 2's view, the figures, the basin map), `edit`
+//! (changing a parameter) and `lens` (zoom, window, cursor).
+
+mod accessors;
+mod edit;
+mod keys;
+mod lens;
+mod screens;
+mod work;
+
+use super::colors::Colors;
+use super::worker::{Kind, Worker};
+use crate::analysis::basin::{self, Grid, Map};
+use crate::analysis::{FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::command::mode::Start;
+use crate::engine::control::{Controller, Optimizer};
+use crate::engine::curve::Curve;
+use crate::engine::episode::Episode;
+use crate::engine::params::{ControllerKind, CostKind, PRESET_REPLAN, Params};
+use crate::present::figure::Window;
+use crate::present::theme::{BUILTIN, Theme};
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// How the app presents itself, fixed at start.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Options {
+    /// No wall-clock text (compute times, spinner phase): the screen depends only on the
+    /// state, so snapshots and `--script` replays are identical on any machine.
+    pub deterministic: bool,
+    /// The colours the terminal shows (none under `NO_COLOR`).
+    pub colors: Colors,
+}
+
+/// What an update asks of whoever runs the app (it changes only its own state itself).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Command {
+    /// `e` where nobody types (a script): write the view shown as SVG into the export
+    /// directory under a free default name (`tui::export`), then [`App::report`] the outcome.
+    Export,
+    /// `e` in the explorer: open the prompt line ([`App::open_prompt`]) with the default path.
+    AskExportPath,
+    /// Enter on the prompt line: write the view to this new file, then
+    /// [`App::prompt_answered`] with the outcome.
+    ExportTo(PathBuf),
+}
+
+/// The prompt line of `e` (in place of the status line's message): the SVG's path,
+/// editable; while it is open, keys go to it and not to the keymap.
+#[derive(Debug, Clone, Default)]
+pub struct Prompt {
+    pub input: tui_input::Input,
+}
+
+/// The rows of the parameters panel, in order; `up`/`down` select, `+`/`-` change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    Preset,
+    Cost,
+    Gamma,
+    Horizon,
+    Order,
+    Degree,
+    Samples,
+    Controller,
+    Optimizer,
+    Replan,
+    Actions,
+    Seed,
+}
+
+pub const PARAMS: [Param; 12] = [
+    Param::Preset,
+    Param::Cost,
+    Param::Gamma,
+    Param::Horizon,
+    Param::Order,
+    Param::Degree,
+    Param::Samples,
+    Param::Controller,
+    Param::Optimizer,
+    Param::Replan,
+    Param::Actions,
+    Param::Seed,
+];
+
+/// The action sets the `actions` row cycles through: gymnasium's two forces, three with a
+/// zero push, the paper's four (its §3).
+pub const ACTION_SETS: [&[f64]; 3] = [
+    &[-10.0, 10.0],
+    &[-10.0, 0.0, 10.0],
+    &[-10.0, -5.0, 5.0, 10.0],
+];
+
+impl Param {
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Preset => "preset",
+            Param::Cost => "cost",
+            Param::Gamma => "gamma",
+            Param::Horizon => "horizon",
+            Param::Order => "order",
+            Param::Degree => "degree",
+            Param::Samples => "samples",
+            Param::Controller => "controller",
+            Param::Optimizer => "optimizer",
+            Param::Replan => "replan",
+            Param::Seed => "seed",
+            Param::Actions => "actions",
+        }
+    }
+
+    /// The parameter's value as the panel shows it.
+    pub fn value(self, params: &Params) -> String {
+        match self {
+            // a preset some parameter of which was changed: approx-paper*
+            Param::Preset if params.modifies_preset() => format!("{}*", params.preset.name()),
+            Param::Preset => params.preset.name().into(),
+            Param::Cost => match params.cost {
+                CostKind::Alive => "alive".into(),
+                CostKind::Quadratic => {
+                    format!("quadratic q={}", params.q.map(|v| v.to_string()).join(","))
+                }
+            },
+            Param::Gamma => format!("{}", params.gamma),
+            Param::Horizon => params.horizon.to_string(),
+            Param::Order => format!(
+                "{}  ({} nodes)",
+                params.order,
+                u64::from(params.base()).pow(params.order) + 1
+            ),
+            Param::Degree => params.degree.to_string(),
+            Param::Samples => params.samples.to_string(),
+            Param::Controller => controller_name(params.controller).into(),
+            Param::Optimizer => optimizer_name(params.optimizer).into(),
+            Param::Replan => params.replan.to_string(),
+            Param::Seed => match params.state {
+                Some(_) => format!("{} (state given)", params.seed),
+                None => params.seed.to_string(),
+            },
+            Param::Actions => format!("{} N", params.actions),
+        }
+    }
+}
+
+pub fn controller_name(kind: ControllerKind) -> &'static str {
+    match kind {
+        ControllerKind::Approx => "approx",
+        ControllerKind::Exact => "exact",
+    }
+}
+
+pub fn optimizer_name(kind: Optimizer) -> &'static str {
+    match kind {
+        Optimizer::Global => "global",
+        Optimizer::Paper => "paper",
+    }
+}
+
+/// The chart marker (`m`): braille by default, dot and half-block for fonts without braille.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum ChartMarker {
+    #[default]
+    Braille,
+    Dot,
+    HalfBlock,
+}
+
+impl ChartMarker {
+    pub fn next(self) -> Self {
+        match self {
+            ChartMarker::Braille => ChartMarker::Dot,
+            ChartMarker::Dot => ChartMarker::HalfBlock,
+            ChartMarker::HalfBlock => ChartMarker::Braille,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartMarker::Braille => "braille",
+            ChartMarker::Dot => "dot",
+            ChartMarker::HalfBlock => "half-block",
+        }
+    }
+}
+
+/// The nodes of a finer level inside the zoomed window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fine {
+    pub order: u32,
+    pub nodes: Vec<[f64; 2]>,
+    /// The nodes reduced for the screen (figure::envelope).
+    pub display: Vec<[f64; 2]>,
+}
+
+/// Theorem 2 at a step of the episode, as the worker computed it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelfSimView {
+    /// N: the steps the episode had taken.
+    pub steps: usize,
+    /// The horizon H of the model (Theorem 2 needs 0 < N < H).
+    pub horizon: usize,
+    /// None when N = 0 or N >= H. Its series are reduced to their envelope for the screen;
+    /// `max_difference` is over every node.
+    pub result: Option<SelfSimilarity>,
+    pub elapsed: Duration,
+}
+
+/// Whose parameters a figure (`F`) is built with; `P` switches while one is shown.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum FigureParams {
+    /// The explorer's own, where the figure depends on them ([`FigureName::yours`]).
+    #[default]
+    Yours,
+    /// The paper's, for the action set chosen (what `--figure NAME` uses by default).
+    Paper,
+}
+
+impl FigureParams {
+    /// How a title says it: "your parameters", "the paper's parameters".
+    pub fn describe(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "your parameters",
+            FigureParams::Paper => "the paper's parameters",
+        }
+    }
+
+    /// The other one, as a key hint says it: "P the paper's", "P yours".
+    pub fn other_hint(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "P the paper's",
+            FigureParams::Paper => "P yours",
+        }
+    }
+
+    fn other(self) -> Self {
+        match self {
+            FigureParams::Yours => FigureParams::Paper,
+            FigureParams::Paper => FigureParams::Yours,
+        }
+    }
+}
+
+/// What a paper figure is built with: its parameters and episode steps.
+pub type FigureSetup = fn(FigureName) -> (Params, usize);
+
+/// The paper's parameters and steps for a figure (what `--figure NAME` uses by default).
+pub fn paper_setup(name: FigureName) -> (Params, usize) {
+    (name.defaults(), name.default_steps())
+}
+
+/// The deepest binary level the zoom computes (l = k / 2^level stays exact in an f64);
+/// for M actions, the deepest level n with M^n <= 2^50.
+pub const MAX_FINE_ORDER: u32 = 50;
+/// The cursor moves by this fraction of the window.
+pub const CURSOR_STEPS: f64 = 64.0;
+/// How many digits of the cursor's l the screen spells as actions, at most.
+pub const MAX_SHOWN_DIGITS: usize = 24;
+
+/// What fills the chart area. A figure is shown over one of the live views, and Esc (or
+/// `F` past the last figure) returns to that view.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Screen {
+    /// The Score-life chart of the current state.
+    #[default]
+    Chart,
+    /// Theorem 2 at the current step (`s`).
+    SelfSim,
+    /// One of the paper's figures (`F`), over the live view `over`.
+    Figure { name: FigureName, over: Live },
+    /// The basin map of both controllers (`b`), over the live view `over`.
+    Basin { over: Live },
+}
+
+/// The views that follow the episode; a figure is opened over one of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Live {
+    Chart,
+    SelfSim,
+}
+
+impl Screen {
+    /// Whether the self-similarity view is open, shown or under a figure (its result is
+    /// kept current either way).
+    pub fn selfsim_open(self) -> bool {
+        self.live() == Live::SelfSim
+    }
+
+    /// The figure shown, if any.
+    pub fn figure(self) -> Option<FigureName> {
+        match self {
+            Screen::Figure { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+
+    /// The live view shown, or under the figure.
+    pub fn live(self) -> Live {
+        match self {
+            Screen::Chart => Live::Chart,
+            Screen::SelfSim => Live::SelfSim,
+            Screen::Figure { over, .. } | Screen::Basin { over } => over,
+        }
+    }
+
+    fn of(live: Live) -> Self {
+        match live {
+            Live::Chart => Screen::Chart,
+            Live::SelfSim => Screen::SelfSim,
+        }
+    }
+}
+
+/// The latest result of each kind of work (a superseded request's outcome never lands here).
+#[derive(Default)]
+pub struct Latest {
+    /// The curve and the parameters it was computed with.
+    pub curve: Option<(Curve, Params)>,
+    /// The same curve for the screen: nodes reduced to their envelope, no coefficients.
+    pub display: Option<Curve>,
+    pub curve_time: Option<Duration>,
+    /// The coefficient spectrum of the curve (computed with it on the worker).
+    pub spectrum: Option<Spectrum>,
+    /// The finer nodes of the zoomed window (None at zoom 0).
+    pub fine: Option<Fine>,
+    pub fine_time: Option<Duration>,
+    /// Theorem 2 at the current step, while its view is open.
+    pub selfsim: Option<SelfSimView>,
+    /// The latest figure built: its name and its sheet, or why it could not be built.
+    pub sheet: Option<(FigureName, Result<Sheet, String>)>,
+    /// The basin map of the current parameters, as far as it is computed (kept when
+    /// finished until a parameter changes).
+    pub basin: Option<BasinView>,
+}
+
+/// The basin map (`b`): both controllers' episode lengths over a grid of initial states,
+/// filled in row by row as the worker finishes them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinView {
+    pub grid: Grid,
+    /// The longest episode.
+    pub steps: usize,
+    /// `[approx, exact]`, with the rows done so far (from the grid's first y value up).
+    pub maps: Vec<Map>,
+    /// Why a row could not be computed, if one could not.
+    pub error: Option<String>,
+}
+
+impl BasinView {
+    pub fn rows_done(&self) -> usize {
+        self.maps.first().map_or(0, |m| m.lengths.len())
+    }
+
+    pub fn finished(&self) -> bool {
+        self.rows_done() >= self.grid.y.cells
+    }
+
+    /// Whether the map is the one of these parameters.
+    fn is_for(&self, params: &Params) -> bool {
+        let wanted = basin::controllers(params);
+        self.maps.len() == wanted.len()
+            && self
+                .maps
+                .iter()
+                .zip(&wanted)
+                .all(|(m, (_, p))| m.params == *p)
+    }
+}
+
+/// The grid and episode length of the basin map (the `--figure basin` defaults unless set).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BasinSetup {
+    /// The two axes and their cells; the base state comes from the parameters.
+    pub grid: Grid,
+    pub steps: usize,
+}
+
+impl Default for BasinSetup {
+    fn default() -> Self {
+        Self {
+            grid: Grid::default(),
+            steps: basin::episode_steps(0),
+        }
+    }
+}
+
+/// The part of [0, 1] the chart shows, and the cursor in it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lens {
+    /// Zoom depth: the window is 2^-zoom wide.
+    pub zoom: u32,
+    pub window: Window,
+    pub cursor: f64,
+}
+
+/// `--steps K`: the first K steps of the episode, taken one after the other before the curve
+/// is computed again (only the last state's curve is drawn).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct PreSteps {
+    /// The episode's steps when they started.
+    from: usize,
+    count: usize,
+}
+
+/// The last message for the user (a change made, an error).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Status {
+    pub text: String,
+    pub is_error: bool,
+}
+
+/// How the app looks: the themes `t` cycles through and the chart marker `m` picks.
+struct Looks {
+    themes: Vec<Theme>,
+    theme_index: usize,
+    marker: ChartMarker,
+}
+
+/// Fixed at start: how the app presents itself, where `e` writes, how figures are built.
+struct Setup {
+    options: Options,
+    export_dir: PathBuf,
+    /// Whether `e` asks for the path (the explorer) or writes at once (scripts, tests).
+    ask_export_path: bool,
+    figure_setup: FigureSetup,
+    basin_setup: BasinSetup,
+}
+
+/// The work in flight: one generation counter and one count of pending jobs per kind.
+struct Work {
+    generations: [u64; SLOTS],
+    pending: [usize; SLOTS],
+    worker: Worker,
+}
+
+/// The explorer's whole state: read through its accessors, changed only by `update`, the
+/// clock (`tick`) and the worker's outcomes (`poll`, `wait_idle`).
+pub struct App {
+    params: Params,
+    episode: Episode,
+    /// None while the worker holds it for a decision.
+    controller: Option<Box<dyn Controller>>,
+    latest: Latest,
+    lens: Lens,
+    screen: Screen,
+    help: bool,
+    /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
+    /// enough for it).
+    show_spectrum: bool,
+    /// Index into PARAMS.
+    selected: usize,
+    /// Whose parameters the figures are built with (`P`).
+    figure_params: FigureParams,
+    /// The replanning interval chosen (by `--replan`, the replan row, or a preset's 10): the
+    /// replan shown is min(chosen, order), so it follows the order down and back up.
+    replan_choice: usize,
+    looks: Looks,
+    status: Status,
+    /// Continuous stepping (`r`).
+    running: bool,
+    /// `--steps K` being taken (on the worker, a step at a time, keys still answered).
+    pre_steps: Option<PreSteps>,
+    /// The path prompt of `e`, while it is open.
+    prompt: Option<Prompt>,
+    quit: bool,
+    /// Ticks so far (the spinner's phase).
+    ticks: u64,
+    setup: Setup,
+    work: Work,
+}
+
+/// One generation counter per kind of work.
+const SLOTS: usize = 6;
+
+fn slot(kind: Kind) -> usize {
+    match kind {
+        Kind::Curve => 0,
+        Kind::Fine => 1,
+        Kind::Decide => 2,
+        Kind::SelfSim => 3,
+        Kind::Figure => 4,
+        Kind::Basin => 5,
+    }
+}
+
+/// The replan the parameters were chosen with, as far as they tell: the presets' default
+/// (replanning every min(10, order) steps) reads as the presets' 10, anything else as itself.
+/// [`App::set_replan_choice`] says it exactly (an explicit `--replan`).
+pub fn default_replan_choice(params: &Params) -> usize {
+    if params.replan == PRESET_REPLAN.min(params.order as usize) {
+        PRESET_REPLAN
+    } else {
+        params.replan
+    }
+}
+
+impl App {
+    /// The explorer at the parameters' initial state; the first curve is requested at once.
+    pub fn new(params: Params, theme: Theme, options: Options) -> Self {
+        let mut themes: Vec<Theme> = BUILTIN
+            .iter()
+            .filter_map(|(name, _)| Theme::builtin(name))
+            .collect();
+        let theme_index = match themes.iter().position(|t| *t == theme) {
+            Some(i) => i,
+            None => {
+                themes.push(theme);
+                themes.len() - 1
+            }
+        };
+        let episode = Episode::new(params.model(), params.initial_state());
+        let controller = Some(params.controller());
+        let replan_choice = default_replan_choice(&params);
+        let mut app = Self {
+            params,
+            episode,
+            controller,
+            latest: Latest::default(),
+            lens: Lens {
+                zoom: 0,
+                window: Window::default(),
+                cursor: 0.5,
+            },
+            screen: Screen::Chart,
+            help: false,
+            show_spectrum: true,
+            selected: 0,
+            figure_params: FigureParams::default(),
+            replan_choice,
+            looks: Looks {
+                themes,
+                theme_index,
+                marker: ChartMarker::default(),
+            },
+            status: Status {
+                text: String::new(),
+                is_error: false,
+            },
+            running: false,
+            pre_steps: None,
+            prompt: None,
+            quit: false,
+            ticks: 0,
+            setup: Setup {
+                options,
+                export_dir: PathBuf::from("."),
+                ask_export_path: false,
+                figure_setup: paper_setup,
+                basin_setup: BasinSetup::default(),
+            },
+            work: Work {
+                generations: [0; SLOTS],
+                pending: [0; SLOTS],
+                worker: Worker::spawn(),
+            },
+        };
+        app.request_curve();
+        app
+    }
+
+    /// The explorer as the command line starts it: the start's parameters and replan
+    /// chosen, and its `--steps` being taken.
+    pub fn start(start: &Start, theme: Theme, options: Options) -> Self {
+        let mut app = Self::new(start.params.clone(), theme, options);
+        app.set_replan_choice(start.replan_choice);
+        app.set_export_dir(&start.export_dir);
+        app.pre_step(start.steps);
+        app
+    }
+}
+
+/// Each map's count of cells lasting the whole episode, e.g. "approx 72/441 reach 500,
+/// exact 0/441".
+pub fn basin_summary(view: &BasinView) -> String {
+    let cells = view.grid.cells();
+    view.maps
+        .iter()
+        .map(|m| format!("{} {}/{cells}", m.name, m.reaching(view.steps)))
+        .collect::<Vec<_>>()
+        .join(", ")
+        + &format!(" reach {}", view.steps)
+}
+
+/// Actions as letters: 0 pushes left, 1 pushes right.
+pub fn actions(digits: &[u8]) -> String {
+    digits
+        .iter()
+        .map(|&d| if d == 0 { 'L' } else { 'R' })
+        .collect()
+}

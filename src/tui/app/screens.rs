@@ -1,0 +1,174 @@
+//! What fills the chart area besides the live chart: Theorem 2's view, the paper's figures
+//! and the basin map.
+
+use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen, basin_summary};
+use crate::analysis::basin::{Grid, Map};
+use crate::analysis::{FIGURES, Sheet};
+use crate::tui::worker::Kind;
+
+impl App {
+    pub(super) fn toggle_selfsim(&mut self) {
+        let live = match self.screen.live() {
+            Live::Chart => Live::SelfSim,
+            Live::SelfSim => Live::Chart,
+        };
+        self.screen = match self.screen {
+            Screen::Figure { name, .. } => Screen::Figure { name, over: live },
+            _ => Screen::of(live),
+        };
+        self.latest.selfsim = None;
+        if self.screen.selfsim_open() {
+            self.request_selfsim();
+            self.say("self-similarity (Theorem 2): S(·, x_N) against x_0's window · s closes");
+        } else {
+            self.supersede(Kind::SelfSim);
+            self.say("self-similarity view closed");
+        }
+    }
+
+    /// `F`: the next paper figure, or the live chart again after the last one.
+    pub(super) fn next_figure(&mut self) {
+        let next = match self.screen.figure() {
+            None => Some(0),
+            Some(name) => FIGURES
+                .iter()
+                .position(|(_, f)| *f == name)
+                .map(|i| i + 1)
+                .filter(|&i| i < FIGURES.len()),
+        };
+        match next {
+            Some(i) => {
+                let (text, name) = FIGURES[i];
+                self.screen = Screen::Figure {
+                    name,
+                    over: self.screen.live(),
+                };
+                self.request_figure(name);
+                self.say(format!(
+                    "figure {text} ({}/{}) with {} · {} · F next · Esc back · e exports it",
+                    i + 1,
+                    FIGURES.len(),
+                    self.figure_params.describe(),
+                    self.figure_params.other_hint()
+                ));
+            }
+            None => {
+                self.close_figure();
+            }
+        }
+    }
+
+    /// `P`: the figure shown again with the other parameters (the paper's or yours).
+    pub(super) fn switch_figure_params(&mut self) {
+        let Some(name) = self.screen.figure() else {
+            self.complain("P switches a figure's parameters: F shows one");
+            return;
+        };
+        self.figure_params = self.figure_params.other();
+        self.latest.sheet = None;
+        self.request_figure(name);
+        self.say(format!(
+            "figure {} with {} · {}",
+            name.name(),
+            self.figure_params.describe(),
+            self.figure_params.other_hint()
+        ));
+    }
+
+    /// After a parameter changed: a figure built with them is built again.
+    pub(super) fn figure_follows_params(&mut self) {
+        if let (Some(name), FigureParams::Yours) = (self.screen.figure(), self.figure_params) {
+            self.request_figure(name);
+        }
+    }
+
+    pub(super) fn close_figure(&mut self) {
+        self.screen = Screen::of(self.screen.live());
+        self.latest.sheet = None;
+        self.supersede(Kind::Figure);
+        self.say("back to the live chart");
+    }
+
+    /// The sheet of the figure shown, once it has been built.
+    pub fn shown_sheet(&self) -> Option<&Sheet> {
+        match (self.screen.figure(), &self.latest.sheet) {
+            (Some(name), Some((built, Ok(sheet)))) if name == *built => Some(sheet),
+            _ => None,
+        }
+    }
+
+    /// `b`: opens the basin map of the current parameters (computing what is missing), or
+    /// closes it.
+    pub(super) fn toggle_basin(&mut self) {
+        if let Screen::Basin { .. } = self.screen {
+            self.close_basin();
+            return;
+        }
+        self.latest.sheet = None;
+        self.supersede(Kind::Figure);
+        self.screen = Screen::Basin {
+            over: self.screen.live(),
+        };
+        match &self.latest.basin {
+            Some(view) if view.finished() => {
+                let text = basin_summary(view);
+                self.say(format!("basin map (kept): {text} · b or Esc back"));
+            }
+            _ => self.start_basin(),
+        }
+    }
+
+    /// A new map of the current parameters, its first row asked for.
+    fn start_basin(&mut self) {
+        let BasinSetup { grid, steps } = self.setup.basin_setup;
+        let grid = Grid {
+            base: Grid::base_of(&self.params),
+            ..grid
+        };
+        self.latest.basin = Some(BasinView {
+            grid,
+            steps,
+            maps: Map::empty_pair(&self.params),
+            error: None,
+        });
+        self.request_basin_row();
+        // read after the spinner's "computing basin map"
+        self.say(format!(
+            "of {} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
+            grid.x.cells, grid.y.cells
+        ));
+    }
+
+    pub(super) fn close_basin(&mut self) {
+        self.screen = Screen::of(self.screen.live());
+        self.say("back to the live chart");
+    }
+
+    /// After the basin view closed (Esc, `b`, or another view opened): an unfinished map is
+    /// cancelled and dropped, a finished one kept.
+    pub(super) fn left_basin(&mut self) {
+        if self.latest.basin.as_ref().is_some_and(|v| !v.finished()) {
+            self.supersede(Kind::Basin);
+            self.latest.basin = None;
+            self.say("basin map cancelled");
+        }
+    }
+
+    /// After a parameter changed: a map of other parameters is dropped (and started again
+    /// if its view is open).
+    pub(super) fn basin_follows_params(&mut self) {
+        if self
+            .latest
+            .basin
+            .as_ref()
+            .is_none_or(|view| view.is_for(&self.params))
+        {
+            return;
+        }
+        self.supersede(Kind::Basin);
+        self.latest.basin = None;
+        if matches!(self.screen, Screen::Basin { .. }) {
+            self.start_basin();
+        }
+    }
+}
