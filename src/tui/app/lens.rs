@@ -1,10 +1,8 @@
 //! The lens on [0, 1]: zoom, window and the l cursor, and what the cursor reads.
 
-use super::{App, CURSOR_STEPS, MAX_FINE_ORDER, MAX_SHOWN_DIGITS, actions};
+use super::{App, CURSOR_STEPS, MAX_FINE_ORDER, MAX_SHOWN_DIGITS};
 use crate::engine::life::Life;
 use crate::engine::params::largest_order;
-use crate::engine::system::System;
-use crate::engine::systems::cartpole::Forces;
 use crate::present::figure::Window;
 
 impl App {
@@ -122,27 +120,5 @@ impl App {
             }
         }
         Life::from_f64(m, self.lens.cursor, n).prefix(n)
-    }
-
-    /// An action for people: L or R for gymnasium's two forces, else its force.
-    pub fn action_name(&self, action: u8) -> String {
-        if self.params.actions == Forces::GYMNASIUM {
-            actions(&[action])
-        } else {
-            self.params.system().action_label(action)
-        }
-    }
-
-    /// A digit sequence for people: L and R for gymnasium's two forces, else the digits
-    /// 0..M-1 (a to f above 9).
-    pub fn digits_text(&self, digits: &[u8]) -> String {
-        if self.params.actions == Forces::GYMNASIUM {
-            actions(digits)
-        } else {
-            digits
-                .iter()
-                .map(|&d| char::from_digit(u32::from(d), 16).unwrap_or('?'))
-                .collect()
-        }
     }
 }

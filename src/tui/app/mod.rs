@@ -17,15 +17,18 @@ mod lens;
 mod screens;
 mod work;
 
+/// Actions as letters (the view's words, kept at this path for the app's users).
+pub use super::view::names::actions;
+
 use super::colors::Colors;
 use super::worker::{Kind, Worker};
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::command::mode::Start;
-use crate::engine::control::{Controller, Optimizer};
+use crate::engine::control::Controller;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
-use crate::engine::params::{ControllerKind, CostKind, PRESET_REPLAN, Params};
+use crate::engine::params::{PRESET_REPLAN, Params};
 use crate::present::figure::Window;
 use crate::present::theme::{BUILTIN, Theme};
 use std::path::PathBuf;
@@ -101,71 +104,6 @@ pub const ACTION_SETS: [&[f64]; 3] = [
     &[-10.0, -5.0, 5.0, 10.0],
 ];
 
-impl Param {
-    pub fn name(self) -> &'static str {
-        match self {
-            Param::Preset => "preset",
-            Param::Cost => "cost",
-            Param::Gamma => "gamma",
-            Param::Horizon => "horizon",
-            Param::Order => "order",
-            Param::Degree => "degree",
-            Param::Samples => "samples",
-            Param::Controller => "controller",
-            Param::Optimizer => "optimizer",
-            Param::Replan => "replan",
-            Param::Seed => "seed",
-            Param::Actions => "actions",
-        }
-    }
-
-    /// The parameter's value as the panel shows it.
-    pub fn value(self, params: &Params) -> String {
-        match self {
-            // a preset some parameter of which was changed: approx-paper*
-            Param::Preset if params.modifies_preset() => format!("{}*", params.preset.name()),
-            Param::Preset => params.preset.name().into(),
-            Param::Cost => match params.cost {
-                CostKind::Alive => "alive".into(),
-                CostKind::Quadratic => {
-                    format!("quadratic q={}", params.q.map(|v| v.to_string()).join(","))
-                }
-            },
-            Param::Gamma => format!("{}", params.gamma),
-            Param::Horizon => params.horizon.to_string(),
-            Param::Order => format!(
-                "{}  ({} nodes)",
-                params.order,
-                u64::from(params.base()).pow(params.order) + 1
-            ),
-            Param::Degree => params.degree.to_string(),
-            Param::Samples => params.samples.to_string(),
-            Param::Controller => controller_name(params.controller).into(),
-            Param::Optimizer => optimizer_name(params.optimizer).into(),
-            Param::Replan => params.replan.to_string(),
-            Param::Seed => match params.state {
-                Some(_) => format!("{} (state given)", params.seed),
-                None => params.seed.to_string(),
-            },
-            Param::Actions => format!("{} N", params.actions),
-        }
-    }
-}
-
-pub fn controller_name(kind: ControllerKind) -> &'static str {
-    match kind {
-        ControllerKind::Approx => "approx",
-        ControllerKind::Exact => "exact",
-    }
-}
-
-pub fn optimizer_name(kind: Optimizer) -> &'static str {
-    match kind {
-        Optimizer::Global => "global",
-        Optimizer::Paper => "paper",
-    }
-}
-
 /// The chart marker (`m`): braille by default, dot and half-block for fonts without braille.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum ChartMarker {
@@ -181,14 +119,6 @@ impl ChartMarker {
             ChartMarker::Braille => ChartMarker::Dot,
             ChartMarker::Dot => ChartMarker::HalfBlock,
             ChartMarker::HalfBlock => ChartMarker::Braille,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            ChartMarker::Braille => "braille",
-            ChartMarker::Dot => "dot",
-            ChartMarker::HalfBlock => "half-block",
         }
     }
 }
@@ -226,22 +156,6 @@ pub enum FigureParams {
 }
 
 impl FigureParams {
-    /// How a title says it: "your parameters", "the paper's parameters".
-    pub fn describe(self) -> &'static str {
-        match self {
-            FigureParams::Yours => "your parameters",
-            FigureParams::Paper => "the paper's parameters",
-        }
-    }
-
-    /// The other one, as a key hint says it: "P the paper's", "P yours".
-    pub fn other_hint(self) -> &'static str {
-        match self {
-            FigureParams::Yours => "P the paper's",
-            FigureParams::Paper => "P yours",
-        }
-    }
-
     fn other(self) -> Self {
         match self {
             FigureParams::Yours => FigureParams::Paper,
@@ -576,24 +490,4 @@ impl App {
         app.pre_step(start.steps);
         app
     }
-}
-
-/// Each map's count of cells lasting the whole episode, e.g. "approx 72/441 reach 500,
-/// exact 0/441".
-pub fn basin_summary(view: &BasinView) -> String {
-    let cells = view.grid.cells();
-    view.maps
-        .iter()
-        .map(|m| format!("{} {}/{cells}", m.name, m.reaching(view.steps)))
-        .collect::<Vec<_>>()
-        .join(", ")
-        + &format!(" reach {}", view.steps)
-}
-
-/// Actions as letters: 0 pushes left, 1 pushes right.
-pub fn actions(digits: &[u8]) -> String {
-    digits
-        .iter()
-        .map(|&d| if d == 0 { 'L' } else { 'R' })
-        .collect()
 }

@@ -1,9 +1,10 @@
 //! What fills the chart area besides the live chart: Theorem 2's view, the paper's figures
 //! and the basin map.
 
-use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen, basin_summary};
+use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen};
 use crate::analysis::basin::{Grid, Map};
 use crate::analysis::{FIGURES, Sheet};
+use crate::tui::view::names::basin_summary;
 use crate::tui::worker::Kind;
 
 impl App {

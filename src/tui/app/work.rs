@@ -1,9 +1,10 @@
 //! Background work: the requests sent to the worker, the episode's steps taken through it,
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
-use super::{App, FigureParams, Fine, PreSteps, SLOTS, SelfSimView, Status, basin_summary, slot};
+use super::{App, FigureParams, Fine, PreSteps, SLOTS, SelfSimView, Status, slot};
 use crate::analysis::FigureName;
 use crate::engine::episode::Episode;
+use crate::tui::view::names::basin_summary;
 use crate::tui::worker::{Job, Kind, Outcome};
 use std::time::Duration;
 

@@ -26,14 +26,15 @@
 //! Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
 //! them and [`spot`] tells the mouse what is under a cell, from the same areas (and the
 //! chart's and the parameters' own geometry, shared the same way), so a click hits what is
-//! drawn. `palette` turns the theme into styles, `axes` places and labels ticks, `plot`
-//! draws series on those axes.
+//! drawn. `names` holds the words the screen uses for the app's things, `palette` turns the
+//! theme into styles, `axes` places and labels ticks, `plot` draws series on those axes.
 
 pub mod axes;
 mod basin;
 mod cartpole;
 mod details;
 mod help;
+pub mod names;
 pub mod palette;
 mod parameters;
 mod plot;

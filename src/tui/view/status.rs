@@ -1,10 +1,11 @@
 //! The two status lines: the episode and the last decision, then work in flight and the last message.
 
+use super::names::controller_name;
 use super::palette::{Palette, fit_line};
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
 use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
-use crate::tui::app::{App, Prompt, controller_name};
+use crate::tui::app::{App, Prompt};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};

@@ -1,0 +1,147 @@
+//! The words the screen uses for the app's things: the parameters' names and values, the
+//! controllers, optimizers and chart markers, whose parameters a figure uses, the basin
+//! map's summary, and actions and digit sequences (L and R for gymnasium's two forces).
+//! The app's status messages use the same words.
+
+use crate::engine::control::Optimizer;
+use crate::engine::params::{ControllerKind, CostKind, Params};
+use crate::engine::system::System;
+use crate::engine::systems::cartpole::Forces;
+use crate::tui::app::{App, BasinView, ChartMarker, FigureParams, Param};
+
+impl Param {
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::Preset => "preset",
+            Param::Cost => "cost",
+            Param::Gamma => "gamma",
+            Param::Horizon => "horizon",
+            Param::Order => "order",
+            Param::Degree => "degree",
+            Param::Samples => "samples",
+            Param::Controller => "controller",
+            Param::Optimizer => "optimizer",
+            Param::Replan => "replan",
+            Param::Seed => "seed",
+            Param::Actions => "actions",
+        }
+    }
+
+    /// The parameter's value as the panel shows it.
+    pub fn value(self, params: &Params) -> String {
+        match self {
+            // a preset some parameter of which was changed: approx-paper*
+            Param::Preset if params.modifies_preset() => format!("{}*", params.preset.name()),
+            Param::Preset => params.preset.name().into(),
+            Param::Cost => match params.cost {
+                CostKind::Alive => "alive".into(),
+                CostKind::Quadratic => {
+                    format!("quadratic q={}", params.q.map(|v| v.to_string()).join(","))
+                }
+            },
+            Param::Gamma => format!("{}", params.gamma),
+            Param::Horizon => params.horizon.to_string(),
+            Param::Order => format!(
+                "{}  ({} nodes)",
+                params.order,
+                u64::from(params.base()).pow(params.order) + 1
+            ),
+            Param::Degree => params.degree.to_string(),
+            Param::Samples => params.samples.to_string(),
+            Param::Controller => controller_name(params.controller).into(),
+            Param::Optimizer => optimizer_name(params.optimizer).into(),
+            Param::Replan => params.replan.to_string(),
+            Param::Seed => match params.state {
+                Some(_) => format!("{} (state given)", params.seed),
+                None => params.seed.to_string(),
+            },
+            Param::Actions => format!("{} N", params.actions),
+        }
+    }
+}
+
+pub fn controller_name(kind: ControllerKind) -> &'static str {
+    match kind {
+        ControllerKind::Approx => "approx",
+        ControllerKind::Exact => "exact",
+    }
+}
+
+pub fn optimizer_name(kind: Optimizer) -> &'static str {
+    match kind {
+        Optimizer::Global => "global",
+        Optimizer::Paper => "paper",
+    }
+}
+
+impl ChartMarker {
+    pub fn name(self) -> &'static str {
+        match self {
+            ChartMarker::Braille => "braille",
+            ChartMarker::Dot => "dot",
+            ChartMarker::HalfBlock => "half-block",
+        }
+    }
+}
+
+impl FigureParams {
+    /// How a title says it: "your parameters", "the paper's parameters".
+    pub fn describe(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "your parameters",
+            FigureParams::Paper => "the paper's parameters",
+        }
+    }
+
+    /// The other one, as a key hint says it: "P the paper's", "P yours".
+    pub fn other_hint(self) -> &'static str {
+        match self {
+            FigureParams::Yours => "P the paper's",
+            FigureParams::Paper => "P yours",
+        }
+    }
+}
+
+impl App {
+    /// An action for people: L or R for gymnasium's two forces, else its force.
+    pub fn action_name(&self, action: u8) -> String {
+        if self.params().actions == Forces::GYMNASIUM {
+            actions(&[action])
+        } else {
+            self.params().system().action_label(action)
+        }
+    }
+
+    /// A digit sequence for people: L and R for gymnasium's two forces, else the digits
+    /// 0..M-1 (a to f above 9).
+    pub fn digits_text(&self, digits: &[u8]) -> String {
+        if self.params().actions == Forces::GYMNASIUM {
+            actions(digits)
+        } else {
+            digits
+                .iter()
+                .map(|&d| char::from_digit(u32::from(d), 16).unwrap_or('?'))
+                .collect()
+        }
+    }
+}
+
+/// Each map's count of cells lasting the whole episode, e.g. "approx 72/441 reach 500,
+/// exact 0/441".
+pub fn basin_summary(view: &BasinView) -> String {
+    let cells = view.grid.cells();
+    view.maps
+        .iter()
+        .map(|m| format!("{} {}/{cells}", m.name, m.reaching(view.steps)))
+        .collect::<Vec<_>>()
+        .join(", ")
+        + &format!(" reach {}", view.steps)
+}
+
+/// Actions as letters: 0 pushes left, 1 pushes right.
+pub fn actions(digits: &[u8]) -> String {
+    digits
+        .iter()
+        .map(|&d| if d == 0 { 'L' } else { 'R' })
+        .collect()
+}
