@@ -7,6 +7,7 @@ use crate::engine::params::{
 };
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::systems::cartpole::Forces;
+use std::ops::RangeInclusive;
 
 /// A change of one parameter and what it invalidates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -23,23 +24,35 @@ fn round(value: f64) -> f64 {
     (value * 1e9).round() / 1e9
 }
 
+/// `value` one notch of `by` up or down, kept in `bounds` on the side it moved to.
+fn notch(value: usize, by: usize, up: bool, bounds: RangeInclusive<usize>) -> usize {
+    if up {
+        (value + by).min(*bounds.end())
+    } else {
+        value.saturating_sub(by).max(*bounds.start())
+    }
+}
+
 impl App {
     /// Changes one parameter by one notch up (`dir` > 0) or down; an out-of-range value is
     /// refused with the reason.
     pub(super) fn adjust(&mut self, param: Param, dir: i64) {
+        let (next, effect) = self.notched(param, dir > 0);
+        if let Some(refusal) = self.refusal(param, &next) {
+            self.complain(refusal);
+            return;
+        }
+        self.take_params(param, next);
+        self.follow(effect);
+        self.figure_follows_params();
+    }
+
+    /// The parameters with `param` one notch up or down, and what the change invalidates.
+    fn notched(&self, param: Param, up: bool) -> (Params, Effect) {
         let mut next = self.params.clone();
-        let up = dir > 0;
         let effect = match param {
             Param::Preset => {
-                let i = PRESETS.iter().position(|p| *p == next.preset).unwrap_or(0);
-                let n = PRESETS.len();
-                let preset = PRESETS[if up { (i + 1) % n } else { (i + n - 1) % n }];
-                // the action set, like the initial state, stays
-                next = Params {
-                    state: next.state,
-                    seed: next.seed,
-                    ..preset.params().with_actions(next.actions)
-                };
+                next = next_preset(&next, up);
                 Effect::Reset
             }
             Param::Cost => {
@@ -54,11 +67,7 @@ impl App {
                 Effect::Curve
             }
             Param::Horizon => {
-                next.horizon = if up {
-                    (next.horizon + 10).min(MAX_HORIZON)
-                } else {
-                    next.horizon.saturating_sub(10).max(1)
-                };
+                next.horizon = notch(next.horizon, 10, up, 1..=MAX_HORIZON);
                 Effect::Curve
             }
             Param::Order => {
@@ -73,19 +82,11 @@ impl App {
                 Effect::Curve
             }
             Param::Degree => {
-                next.degree = if up {
-                    (next.degree + 1).min(MAX_DEGREE)
-                } else {
-                    next.degree.saturating_sub(1)
-                };
+                next.degree = notch(next.degree, 1, up, 0..=MAX_DEGREE);
                 Effect::Curve
             }
             Param::Samples => {
-                next.samples = if up {
-                    next.samples + 50
-                } else {
-                    next.samples.saturating_sub(50).max(next.degree + 1)
-                };
+                next.samples = notch(next.samples, 50, up, next.degree + 1..=usize::MAX);
                 Effect::Curve
             }
             Param::Controller => {
@@ -103,11 +104,7 @@ impl App {
                 Effect::Controller
             }
             Param::Replan => {
-                next.replan = if up {
-                    (next.replan + 1).min(next.order as usize)
-                } else {
-                    next.replan.saturating_sub(1).max(1)
-                };
+                next.replan = notch(next.replan, 1, up, 1..=next.order as usize);
                 Effect::Controller
             }
             Param::Seed => {
@@ -119,43 +116,40 @@ impl App {
                 Effect::Reset
             }
             Param::Actions => {
-                // a set not in the cycle (given by --actions) steps to its first or last
-                let n = ACTION_SETS.len();
-                let at = ACTION_SETS
-                    .iter()
-                    .position(|u| *u == next.actions.as_slice());
-                let i = match (at, up) {
-                    (Some(i), true) => (i + 1) % n,
-                    (Some(i), false) => (i + n - 1) % n,
-                    (None, true) => 0,
-                    (None, false) => n - 1,
-                };
-                let forces = Forces::new(ACTION_SETS[i]).expect("the cycle's sets are valid");
                 // the presets' order and replanning for M; the episode's digits were of the
                 // old M, so it starts again
-                next = next.with_actions(forces);
+                next = next.with_actions(next_actions(&next, up));
                 Effect::Reset
             }
         };
+        (next, effect)
+    }
+
+    /// Why `next` cannot be taken, if it cannot: a value out of range, or no change at all.
+    fn refusal(&self, param: Param, next: &Params) -> Option<String> {
         if let Err(e) = next.validate() {
             // in the explorer's words: the parameter as its row names it, not as a flag
-            self.complain(format!(
+            return Some(format!(
                 "{} not changed: {} {}: expected {}",
                 param.name(),
                 e.parameter(),
                 e.value(),
                 e.allowed()
             ));
-            return;
         }
-        if next == self.params {
-            self.complain(format!(
+        if *next == self.params {
+            return Some(format!(
                 "{} stays {}: at its limit",
                 param.name(),
                 param.value(&self.params)
             ));
-            return;
         }
+        None
+    }
+
+    /// `next` becomes the parameters (the replan chosen and the basin map following them),
+    /// and the status line says the new value.
+    fn take_params(&mut self, param: Param, next: Params) {
         let replan_followed = param == Param::Order && next.replan != self.params.replan;
         self.params = next;
         match param {
@@ -171,6 +165,10 @@ impl App {
             said.push_str(&format!(" · replan {}", self.params.replan));
         }
         self.say(said);
+    }
+
+    /// What a change invalidates, built or computed again.
+    fn follow(&mut self, effect: Effect) {
         match effect {
             Effect::Controller => self.rebuild_controller(),
             Effect::Curve => {
@@ -181,6 +179,38 @@ impl App {
             }
             Effect::Reset => self.reset(),
         }
-        self.figure_follows_params();
     }
+}
+
+/// The next preset in the cycle (or the one before), with the parameters' action set,
+/// initial state and seed.
+fn next_preset(params: &Params, up: bool) -> Params {
+    let i = PRESETS
+        .iter()
+        .position(|p| *p == params.preset)
+        .unwrap_or(0);
+    let n = PRESETS.len();
+    let preset = PRESETS[if up { (i + 1) % n } else { (i + n - 1) % n }];
+    // the action set, like the initial state, stays
+    Params {
+        state: params.state,
+        seed: params.seed,
+        ..preset.params().with_actions(params.actions)
+    }
+}
+
+/// The next action set of the cycle (or the one before).
+fn next_actions(params: &Params, up: bool) -> Forces {
+    // a set not in the cycle (given by --actions) steps to its first or last
+    let n = ACTION_SETS.len();
+    let at = ACTION_SETS
+        .iter()
+        .position(|u| *u == params.actions.as_slice());
+    let i = match (at, up) {
+        (Some(i), true) => (i + 1) % n,
+        (Some(i), false) => (i + n - 1) % n,
+        (None, true) => 0,
+        (None, false) => n - 1,
+    };
+    Forces::new(ACTION_SETS[i]).expect("the cycle's sets are valid")
 }

@@ -2,8 +2,11 @@
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
 use super::{App, FigureParams, Fine, PreSteps, SLOTS, SelfSimView, Status, slot};
-use crate::analysis::FigureName;
+use crate::analysis::{FigureName, Sheet, Spectrum};
+use crate::engine::control::{Controller, Decision};
+use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
+use crate::engine::params::Params;
 use crate::tui::view::names::basin_summary;
 use crate::tui::worker::{Job, Kind, Outcome};
 use std::time::Duration;
@@ -285,16 +288,7 @@ impl App {
                 params,
                 result,
                 elapsed,
-            } if generation == current => match result {
-                Ok(pair) => {
-                    let (curve, display, spectrum) = *pair;
-                    self.latest.spectrum = Some(spectrum);
-                    self.latest.curve = Some((curve, *params));
-                    self.latest.display = Some(display);
-                    self.latest.curve_time = Some(elapsed);
-                }
-                Err(e) => self.complain(format!("curve: {e}")),
-            },
+            } if generation == current => self.take_curve(*params, result, elapsed),
             Outcome::Fine {
                 generation,
                 order,
@@ -314,34 +308,7 @@ impl App {
                 controller,
                 result,
                 ..
-            } if generation == current => {
-                self.controller = Some(controller);
-                match result {
-                    Ok(decision) => {
-                        self.episode.apply(decision);
-                        self.after_step();
-                        if self.episode.done() {
-                            self.running = false;
-                            let how = if self.episode.terminated {
-                                "terminated"
-                            } else {
-                                "truncated"
-                            };
-                            self.say(format!(
-                                "episode {how} after {} steps · R resets",
-                                self.episode.steps()
-                            ));
-                        }
-                    }
-                    Err(e) => {
-                        self.running = false;
-                        if self.pre_steps.take().is_some() {
-                            self.request_curve();
-                        }
-                        self.complain(format!("decision: {e}"));
-                    }
-                }
-            }
+            } if generation == current => self.take_decision(controller, result),
             Outcome::SelfSim {
                 generation,
                 steps,
@@ -361,18 +328,71 @@ impl App {
                 name,
                 result,
                 ..
-            } if generation == current => {
-                if let Err(e) = &result {
-                    self.complain(format!("figure {}: {e}", name.name()));
-                }
-                self.latest.sheet = Some((name, result.map(|s| *s)));
-            }
+            } if generation == current => self.take_sheet(name, result),
             Outcome::BasinRow {
                 generation, result, ..
             } if generation == current => self.take_basin_row(result),
             // an older generation: superseded, dropped (a stale controller with it)
             _ => {}
         }
+    }
+
+    /// A curve computed with `params`: it, its screen copy and its spectrum are the latest
+    /// (an error is said, and the last curve stays).
+    fn take_curve(
+        &mut self,
+        params: Params,
+        result: Result<Box<(Curve, Curve, Spectrum)>, String>,
+        elapsed: Duration,
+    ) {
+        match result {
+            Ok(pair) => {
+                let (curve, display, spectrum) = *pair;
+                self.latest.spectrum = Some(spectrum);
+                self.latest.curve = Some((curve, params));
+                self.latest.display = Some(display);
+                self.latest.curve_time = Some(elapsed);
+            }
+            Err(e) => self.complain(format!("curve: {e}")),
+        }
+    }
+
+    /// The controller back from a decision, and the decision taken (or why there is none).
+    fn take_decision(&mut self, controller: Box<dyn Controller>, result: Result<Decision, String>) {
+        self.controller = Some(controller);
+        match result {
+            Ok(decision) => {
+                self.episode.apply(decision);
+                self.after_step();
+                if self.episode.done() {
+                    self.running = false;
+                    let how = if self.episode.terminated {
+                        "terminated"
+                    } else {
+                        "truncated"
+                    };
+                    self.say(format!(
+                        "episode {how} after {} steps · R resets",
+                        self.episode.steps()
+                    ));
+                }
+            }
+            Err(e) => {
+                self.running = false;
+                if self.pre_steps.take().is_some() {
+                    self.request_curve();
+                }
+                self.complain(format!("decision: {e}"));
+            }
+        }
+    }
+
+    /// A figure built, or why it could not be (said as well).
+    fn take_sheet(&mut self, name: FigureName, result: Result<Box<Sheet>, String>) {
+        if let Err(e) = &result {
+            self.complain(format!("figure {}: {e}", name.name()));
+        }
+        self.latest.sheet = Some((name, result.map(|s| *s)));
     }
 
     fn take_basin_row(&mut self, result: Result<[Vec<usize>; 2], String>) {
