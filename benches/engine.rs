@@ -6,21 +6,33 @@
 //! group issue 10's three workloads, also with four actions (forces -10, -5, 5, 10 N).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use scorelife::engine::control::{Approx, Controller, Exact, Optimizer};
+use scorelife::engine::control::{Approx, Exact, Optimizer};
+use scorelife::engine::coords::Coords;
 use scorelife::engine::cost::{Cost, PAPER_Q};
 use scorelife::engine::faber::Faber;
 use scorelife::engine::params::{Params, Preset};
 use scorelife::engine::rng::{Stream, stream};
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::{CartPole, Forces};
+use scorelife::engine::systems::cartpole;
+use scorelife::engine::systems::cartpole::CartPole;
 use std::hint::black_box;
 use std::time::Duration;
+
+/// The cart-pole's S(l, x) with these parameters, typed (the controllers' own code).
+fn typed_model(params: &Params) -> ScoreLife<CartPole> {
+    ScoreLife::of(
+        CartPole::new(params.actions),
+        params.cost_fn(),
+        params.gamma,
+        params.horizon,
+    )
+}
 
 fn exact_paper_plan(c: &mut Criterion) {
     let params = Preset::ExactPaper.params();
     let state = CartPole::reset(0);
     let mut exact = Exact::new(
-        params.model(),
+        typed_model(&params),
         params.order,
         params.replan,
         params.optimizer,
@@ -56,7 +68,7 @@ fn approx(c: &mut Criterion) {
     let params = Preset::ApproxPaper.params();
     let state = CartPole::reset(0);
     let mut controller = Approx {
-        model: params.model(),
+        model: typed_model(&params),
         degree: params.degree,
         samples: params.samples,
         rng: stream(0, Stream::Controller),
@@ -82,7 +94,7 @@ fn approx(c: &mut Criterion) {
 /// order-14 nodes at horizon 200 from the origin (quadratic); the same with M = 4 (an
 /// approx-paper episode of 200 steps, exact-paper global from seed 1, order-7 nodes).
 fn issue_10(c: &mut Criterion) {
-    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
+    let four = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
     let approx = Preset::ApproxPaper.params();
     let exact = Params {
         optimizer: Optimizer::Global,
@@ -137,7 +149,7 @@ fn issue_10(c: &mut Criterion) {
     ] {
         let model = params.model();
         group.bench_function(name, |b| {
-            b.iter(|| black_box(model.node_values(&[0.0; 4], order)))
+            b.iter(|| black_box(model.node_values(&Coords::of([0.0; 4]), order)))
         });
     }
     group.finish();
@@ -159,13 +171,13 @@ fn faber_eval(c: &mut Criterion) {
 
 fn action_sets(c: &mut Criterion) {
     let state = CartPole::reset(0);
-    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
+    let four = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
     let mut group = c.benchmark_group("action sets");
-    for forces in [Forces::GYMNASIUM, four] {
+    for forces in [cartpole::GYMNASIUM_FORCES, four] {
         let m = forces.len();
         let params = Preset::ExactPaper.params().with_actions(forces);
         let mut exact = Exact::new(
-            params.model(),
+            typed_model(&params),
             params.order,
             params.replan,
             params.optimizer,
@@ -180,7 +192,7 @@ fn action_sets(c: &mut Criterion) {
         );
         let params = Preset::ApproxPaper.params().with_actions(forces);
         let mut controller = Approx {
-            model: params.model(),
+            model: typed_model(&params),
             degree: params.degree,
             samples: params.samples,
             rng: stream(0, Stream::Controller),

@@ -6,6 +6,8 @@
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::analysis::{self, FIGURES, FigureName};
 use scorelife::command::output::write_file;
+use scorelife::engine::coords::Coords;
+use scorelife::engine::systems::SystemId;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use std::path::Path;
@@ -23,18 +25,18 @@ fn main() -> Result<(), String> {
     }
     let x_theta = Grid {
         x: GridAxis {
-            var: Var::X,
+            var: Var::parse(SystemId::CartPole, "x").expect("a coordinate"),
             lo: -2.4,
             hi: 2.4,
             cells: 21,
         },
         y: GridAxis {
-            var: Var::Theta,
+            var: Var::parse(SystemId::CartPole, "theta").expect("a coordinate"),
             lo: -0.2,
             hi: 0.2,
             cells: 21,
         },
-        base: [0.0; 4],
+        base: Coords::of([0.0; 4]),
     };
     for (name, grid) in [("basin", Grid::default()), ("basin-x-theta", x_theta)] {
         let params = FigureName::Basin.defaults();

@@ -6,7 +6,7 @@
 use rayon::prelude::*;
 use scorelife::engine::control::Optimizer;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
-use scorelife::engine::systems::cartpole::Forces;
+use scorelife::engine::systems::cartpole;
 use std::time::Instant;
 
 struct Row {
@@ -18,7 +18,7 @@ fn rows() -> Vec<Row> {
     let approx = Preset::ApproxPaper.params();
     let exact = Preset::ExactPaper.params();
     // the paper's §3 action set: four forces, with the presets' order for M = 4 (5, replan 5)
-    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
+    let four = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
     vec![
         Row {
             name: "approx-paper (alive, γ 0.8, H 200, degree 2)",

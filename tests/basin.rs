@@ -4,6 +4,21 @@
 
 use assert_cmd::Command;
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
+use scorelife::engine::coords::Coords;
+use scorelife::engine::systems::SystemId;
+
+const X: Var = Var {
+    system: SystemId::CartPole,
+    index: 0,
+};
+const THETA: Var = Var {
+    system: SystemId::CartPole,
+    index: 2,
+};
+const THETA_DOT: Var = Var {
+    system: SystemId::CartPole,
+    index: 3,
+};
 use scorelife::analysis::exact_counterpart;
 use scorelife::engine::params::{ControllerKind, Params};
 use scorelife::present::svg;
@@ -22,7 +37,7 @@ fn quick_params(seed: u64, state: Option<[f64; 4]>) -> Params {
         samples: 24,
         horizon: 40,
         seed,
-        state,
+        state: state.map(Coords::from),
         ..Params::default()
     }
 }
@@ -49,18 +64,18 @@ use basin::never;
 fn edge_grid(base: [f64; 4]) -> Grid {
     Grid {
         x: GridAxis {
-            var: Var::Theta,
+            var: THETA,
             lo: -0.18,
             hi: 0.18,
             cells: 3,
         },
         y: GridAxis {
-            var: Var::ThetaDot,
+            var: THETA_DOT,
             lo: -1.5,
             hi: 1.5,
             cells: 2,
         },
-        base,
+        base: base.into(),
     }
 }
 
@@ -158,7 +173,7 @@ fn json_follows_the_documented_schema() {
 fn every_cell_is_the_episode_from_its_state() {
     let steps = 25;
     let params = quick_params(3, Some([0.1, 0.0, 0.0, 0.0]));
-    let grid = edge_grid(Grid::base_of(&params));
+    let grid = edge_grid(Grid::base_of(&params).to_array());
     let map = Basin::compute(&params, grid, steps, &|_, _| {}, &never).expect("basin");
     assert_eq!(map.maps.len(), 2);
     let mut seen = std::collections::BTreeSet::new();
@@ -430,7 +445,7 @@ fn bad_basin_flags_are_one_line_errors_and_write_nothing() {
 #[test]
 fn axis_values_and_cells() {
     let axis = GridAxis {
-        var: Var::X,
+        var: X,
         lo: -0.3,
         hi: 0.7,
         cells: 11,
@@ -451,13 +466,13 @@ fn axis_values_and_cells() {
     assert_eq!(grid.cell_of(&[0.0, 0.0, 0.0, 0.0]), Some((10, 10)));
     assert_eq!(grid.cell_of(&[0.0, 0.0, 0.5, 0.0]), None);
     assert_eq!(
-        GridAxis::parse_range("theta_dot:-2:2.5"),
-        Ok((Var::ThetaDot, -2.0, 2.5))
+        GridAxis::parse_range(SystemId::CartPole, "theta_dot:-2:2.5"),
+        Ok((THETA_DOT, -2.0, 2.5))
     );
-    assert!(GridAxis::parse_range("theta:2:-2").is_err());
-    assert_eq!(basin::episode_steps(0), 500);
-    assert_eq!(basin::episode_steps(900), 500);
-    assert_eq!(basin::episode_steps(30), 30);
+    assert!(GridAxis::parse_range(SystemId::CartPole, "theta:2:-2").is_err());
+    assert_eq!(basin::episode_steps(&Params::default(), 0), 500);
+    assert_eq!(basin::episode_steps(&Params::default(), 900), 500);
+    assert_eq!(basin::episode_steps(&Params::default(), 30), 30);
 }
 
 #[test]

@@ -5,6 +5,17 @@
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
+use scorelife::engine::coords::Coords;
+use scorelife::engine::systems::SystemId;
+
+const THETA: Var = Var {
+    system: SystemId::CartPole,
+    index: 2,
+};
+const THETA_DOT: Var = Var {
+    system: SystemId::CartPole,
+    index: 3,
+};
 use scorelife::engine::params::{Params, Preset};
 use scorelife::present::theme::Theme;
 use scorelife::tui::app::{BasinSetup, Screen};
@@ -22,18 +33,18 @@ const OPTIONS: Options = Options {
 const SETUP: BasinSetup = BasinSetup {
     grid: Grid {
         x: GridAxis {
-            var: Var::Theta,
+            var: THETA,
             lo: -0.16,
             hi: 0.16,
             cells: 5,
         },
         y: GridAxis {
-            var: Var::ThetaDot,
+            var: THETA_DOT,
             lo: -1.5,
             hi: 1.5,
             cells: 4,
         },
-        base: [0.0; 4],
+        base: Coords::of([0.0; 4]),
     },
     steps: 30,
 };
@@ -135,7 +146,7 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
                 cells: 20,
                 ..SETUP.grid.y
             },
-            base: [0.0; 4],
+            base: Coords::of([0.0; 4]),
         },
         steps: 20,
     };

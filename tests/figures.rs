@@ -7,7 +7,7 @@ use assert_cmd::Command;
 use resvg::usvg;
 use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::engine::params::Params;
-use scorelife::engine::systems::cartpole::Forces;
+use scorelife::engine::systems::cartpole;
 use scorelife::present::figure::Role;
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
@@ -95,7 +95,7 @@ fn every_figure_renders_with_its_series() {
 #[test]
 fn figure_defaults_are_the_papers() {
     let origin = FigureName::Origin.defaults();
-    assert_eq!((origin.gamma, origin.state), (0.5, Some([0.0; 4])));
+    assert_eq!((origin.gamma, origin.state), (0.5, Some([0.0; 4].into())));
     let poly = FigureName::Poly.defaults();
     assert_eq!((poly.degree, poly.state), (5, Some(analysis::FIG3_STATE)));
     assert_eq!(FigureName::Quadratic.defaults().degree, 2);
@@ -106,7 +106,8 @@ fn figure_defaults_are_the_papers() {
 fn theorem_2_view_coincides_with_the_direct_function() {
     let params = quick(FigureName::Selfsim);
     let episode = params.run_episode(6).expect("episode");
-    let sim = SelfSimilarity::compute(&params.model(), &episode, params.order).expect("N below H");
+    let sim = SelfSimilarity::compute(params.model().as_ref(), &episode, params.order)
+        .expect("N below H");
     assert_eq!(sim.steps, 6);
     assert_eq!(sim.rescaled.len(), 129);
     let scale = sim.direct.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
@@ -439,7 +440,7 @@ fn each_episode_has_its_own_step_axis_and_theta_is_in_degrees() {
 
 /// The paper's four forces at a small order.
 fn four_forces(name: FigureName) -> Params {
-    let forces = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
+    let forces = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
     Params {
         order: 3,
         replan: 3,
@@ -525,7 +526,8 @@ fn both_controllers_of_the_episodes_figure_use_the_action_set() {
 fn theorem_2_view_holds_for_four_actions() {
     let params = four_forces(FigureName::Selfsim);
     let episode = params.run_episode(3).expect("episode");
-    let sim = SelfSimilarity::compute(&params.model(), &episode, params.order).expect("N below H");
+    let sim = SelfSimilarity::compute(params.model().as_ref(), &episode, params.order)
+        .expect("N below H");
     assert_eq!(sim.rescaled.len(), 65);
     let scale = sim.direct.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
     assert!(sim.max_difference <= 1e-9 * scale, "{}", sim.max_difference);

@@ -4,7 +4,8 @@
 use rand_core::Rng;
 use scorelife::engine::rng::SeedSequence;
 use scorelife::engine::system::System;
-use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
+use scorelife::engine::systems::cartpole;
+use scorelife::engine::systems::cartpole::{CartPole, State};
 use serde_json::Value;
 
 fn golden(name: &str) -> Value {
@@ -92,7 +93,7 @@ fn mary_force_sets_match_gymnasium_bit_for_bit() {
     for case in cases {
         let name = case["name"].as_str().unwrap_or("?");
         let forces: Vec<f64> = serde_json::from_value(case["forces"].clone()).expect("forces");
-        let system = CartPole::new(Forces::new(&forces).expect("a valid force set"));
+        let system = CartPole::new(cartpole::forces(&forces).expect("a valid force set"));
         assert_eq!(usize::from(system.actions()), forces.len());
         if !sets.contains(&forces) {
             sets.push(forces.clone());

@@ -6,7 +6,8 @@ use scorelife::engine::cost::{Cost, PAPER_Q};
 use scorelife::engine::life::{Life, Lives};
 use scorelife::engine::rng::numpy_pcg64;
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
+use scorelife::engine::systems::cartpole;
+use scorelife::engine::systems::cartpole::{CartPole, State};
 
 fn action_sets() -> Vec<(Vec<f64>, u32)> {
     vec![
@@ -27,10 +28,10 @@ fn states() -> [State; 4] {
     ]
 }
 
-fn models() -> Vec<ScoreLife> {
+fn models() -> Vec<ScoreLife<CartPole>> {
     let mut out = Vec::new();
     for (forces, _) in action_sets() {
-        let system = CartPole::new(Forces::new(&forces).expect("forces"));
+        let system = CartPole::new(cartpole::forces(&forces).expect("forces"));
         for cost in [Cost::Alive, Cost::Quadratic { q: PAPER_Q }] {
             // horizons below, at and above the orders, and one not a multiple of the lanes
             for horizon in [1, 3, 9, 61] {

@@ -5,7 +5,7 @@ mod common;
 
 use num_bigint::BigUint;
 use rand_core::Rng;
-use scorelife::engine::control::{Approx, Controller, Diagnostics, Exact, Optimizer};
+use scorelife::engine::control::{Approx, Diagnostics, Exact, Optimizer};
 use scorelife::engine::cost::{Cost, PAPER_Q};
 use scorelife::engine::faber::Faber;
 use scorelife::engine::life::Life;
@@ -13,6 +13,7 @@ use scorelife::engine::params::{Params, Preset, largest_order};
 use scorelife::engine::rng::{Pcg64, numpy_pcg64, uniform01};
 use scorelife::engine::score::ScoreLife;
 use scorelife::engine::system::System;
+use scorelife::engine::systems::cartpole;
 use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
 
 const TWO: &[f64] = &[-10.0, 10.0];
@@ -20,7 +21,7 @@ const THREE: &[f64] = &[-10.0, 0.0, 10.0];
 const FOUR: &[f64] = &[-10.0, -5.0, 5.0, 10.0];
 
 fn forces(u: &[f64]) -> Forces {
-    Forces::new(u).expect("a valid force set")
+    cartpole::forces(u).expect("a valid force set")
 }
 
 fn rng(seed: u64) -> Pcg64 {
@@ -36,7 +37,7 @@ fn digits(r: &mut Pcg64, m: u8, n: usize) -> Vec<u8> {
 }
 
 /// Models of both costs for a force set.
-fn models(u: &[f64]) -> Vec<ScoreLife> {
+fn models(u: &[f64]) -> Vec<ScoreLife<CartPole>> {
     let system = CartPole::new(forces(u));
     vec![
         ScoreLife::of(system, Cost::Quadratic { q: PAPER_Q }, 0.5, 60),
@@ -535,24 +536,26 @@ fn preset_orders_follow_the_number_of_actions() {
     assert!(Params { order: 12, ..four }.validate().is_ok());
     // two actions keep today's parameters exactly
     assert_eq!(
-        Preset::ExactPaper.params().with_actions(Forces::GYMNASIUM),
+        Preset::ExactPaper
+            .params()
+            .with_actions(cartpole::GYMNASIUM_FORCES),
         Preset::ExactPaper.params()
     );
 }
 
 #[test]
 fn force_sets_are_checked() {
-    assert!(Forces::new(&[1.0]).is_err());
-    assert!(Forces::new(&[]).is_err());
+    assert!(cartpole::forces(&[1.0]).is_err());
+    assert!(cartpole::forces(&[]).is_err());
     let seventeen: Vec<f64> = (0..17).map(f64::from).collect();
-    assert!(Forces::new(&seventeen).is_err());
-    assert!(Forces::new(&seventeen[..16]).is_ok());
-    assert!(Forces::new(&[1.0, 2.0, 1.0]).is_err());
-    assert!(Forces::new(&[0.0, -0.0]).is_err());
-    assert!(Forces::new(&[1.0, f64::NAN]).is_err());
-    assert!(Forces::new(&[1.0, f64::INFINITY]).is_err());
-    assert!(Forces::new(&[-100.0, 100.0]).is_ok());
-    assert!(Forces::new(&[-100.5, 100.0]).is_err());
+    assert!(cartpole::forces(&seventeen).is_err());
+    assert!(cartpole::forces(&seventeen[..16]).is_ok());
+    assert!(cartpole::forces(&[1.0, 2.0, 1.0]).is_err());
+    assert!(cartpole::forces(&[0.0, -0.0]).is_err());
+    assert!(cartpole::forces(&[1.0, f64::NAN]).is_err());
+    assert!(cartpole::forces(&[1.0, f64::INFINITY]).is_err());
+    assert!(cartpole::forces(&[-100.0, 100.0]).is_ok());
+    assert!(cartpole::forces(&[-100.5, 100.0]).is_err());
     assert_eq!(forces(FOUR).to_string(), "-10,-5,5,10");
     assert_eq!(serde_json_list(forces(THREE)), "[-10.0,0.0,10.0]");
 }
@@ -650,8 +653,8 @@ fn episodes_step_with_the_chosen_forces() {
         };
         let episode = params.run_episode(12).expect("episode");
         assert_eq!(episode.steps(), 12);
-        let system = params.system();
-        let mut x = params.initial_state();
+        let system = CartPole::new(params.actions);
+        let mut x: State = params.initial_state().to_array();
         for t in &episode.trajectory {
             assert!(usize::from(t.action) < u.len());
             assert_eq!(t.state, x);

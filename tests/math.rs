@@ -19,11 +19,11 @@ fn rng(seed: u64) -> Pcg64 {
     numpy_pcg64(seed, &[])
 }
 
-fn quadratic() -> ScoreLife {
+fn quadratic() -> ScoreLife<CartPole> {
     ScoreLife::new(Cost::Quadratic { q: PAPER_Q }, 0.5, 100)
 }
 
-fn alive() -> ScoreLife {
+fn alive() -> ScoreLife<CartPole> {
     ScoreLife::new(Cost::Alive, 0.8, 200)
 }
 
@@ -38,7 +38,7 @@ fn states() -> Vec<State> {
     ]
 }
 
-fn models() -> Vec<ScoreLife> {
+fn models() -> Vec<ScoreLife<CartPole>> {
     vec![quadratic(), alive()]
 }
 
@@ -790,7 +790,7 @@ fn episode_bits(params: &Params, steps: usize) -> Vec<u64> {
     for (t, d) in episode.trajectory.iter().zip(&episode.decisions) {
         out.push(u64::from(t.action));
         out.push(u64::from(t.terminated));
-        out.extend(t.state.map(f64::to_bits));
+        out.extend(t.state.iter().map(|v| v.to_bits()));
         out.push(t.cost.to_bits());
         assert_eq!(t.action, d.action);
         match &d.diagnostics {
@@ -806,7 +806,7 @@ fn episode_bits(params: &Params, steps: usize) -> Vec<u64> {
             }
         }
     }
-    out.extend(episode.state.map(f64::to_bits));
+    out.extend(episode.state.iter().map(|v| v.to_bits()));
     out
 }
 

@@ -4,7 +4,7 @@
 
 use scorelife::engine::control::Optimizer;
 use scorelife::engine::params::{Params, Preset};
-use scorelife::engine::systems::cartpole::Forces;
+use scorelife::engine::systems::cartpole;
 
 fn lengths(base: &Params) -> Vec<usize> {
     (0..20)
@@ -47,7 +47,7 @@ fn exact_global_replan_1_lengths_are_the_tables() {
 /// order for M = 4 (5) and replanning every 5 steps; no random numbers, so exact lengths.
 #[test]
 fn exact_global_four_forces_lengths_are_the_tables() {
-    let four = Forces::new(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
+    let four = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("the paper's forces");
     let params = Params {
         optimizer: Optimizer::Global,
         ..Preset::ExactPaper.params().with_actions(four)

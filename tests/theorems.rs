@@ -9,7 +9,8 @@ use scorelife::engine::cost::Cost;
 use scorelife::engine::life::Life;
 use scorelife::engine::rng::numpy_pcg64;
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
+use scorelife::engine::systems::cartpole;
+use scorelife::engine::systems::cartpole::{CartPole, State};
 
 /// States in a box around upright; |theta| > 12 degrees (0.209) already terminates, so some
 /// of these start absorbed under the alive cost.
@@ -21,7 +22,7 @@ fn state() -> impl Strategy<Value = State> {
 fn cost() -> impl Strategy<Value = Cost> {
     prop_oneof![
         Just(Cost::Alive),
-        prop::array::uniform4(0.0..10.0f64).prop_map(|q| Cost::Quadratic { q }),
+        prop::array::uniform4(0.0..10.0f64).prop_map(|q| Cost::Quadratic { q: q.into() }),
     ]
 }
 
@@ -32,7 +33,7 @@ fn system(m: u8) -> CartPole {
         3 => &[-10.0, 0.0, 10.0],
         _ => &[-10.0, -5.0, 5.0, 10.0],
     };
-    CartPole::new(Forces::new(forces).expect("forces"))
+    CartPole::new(cartpole::forces(forces).expect("forces"))
 }
 
 /// A life value of base M: explicit random digits with a random tail (so horizons past the
@@ -50,7 +51,7 @@ fn life(m: u8) -> impl Strategy<Value = Life> {
 }
 
 /// M in {2, 3, 4}, a model of that many actions and a life value of base M.
-fn model_and_life() -> impl Strategy<Value = (ScoreLife, Life)> {
+fn model_and_life() -> impl Strategy<Value = (ScoreLife<CartPole>, Life)> {
     (2u8..=4).prop_flat_map(|m| {
         (cost(), 0.05..0.99f64, 2usize..=300, life(m)).prop_map(
             move |(cost, gamma, horizon, life)| {
@@ -184,7 +185,7 @@ proptest! {
 fn theorems_on_a_fixed_example() {
     let model = ScoreLife::new(
         Cost::Quadratic {
-            q: [2.0, 1.0, 8.0, 1.0],
+            q: [2.0, 1.0, 8.0, 1.0].into(),
         },
         0.9,
         150,

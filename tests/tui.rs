@@ -669,9 +669,12 @@ fn selfsim_view_follows_the_episode_and_theorem_2_holds() {
     assert_eq!(sim.steps, 3);
     assert!(sim.max_difference < 1e-12, "{}", sim.max_difference);
     assert_eq!(sim.direct.len(), 65);
-    let expected =
-        scorelife::analysis::SelfSimilarity::compute(&app.params().model(), app.episode(), 6)
-            .unwrap();
+    let expected = scorelife::analysis::SelfSimilarity::compute(
+        app.params().model().as_ref(),
+        app.episode(),
+        6,
+    )
+    .unwrap();
     assert_eq!(sim, expected);
     // the window starts at the life value of the actions taken
     assert!((0.0..1.0).contains(&sim.phi));
@@ -857,7 +860,7 @@ fn figures_of_yours_keep_what_defines_them() {
         gamma: 0.7,
         ..small(Preset::ApproxPaper)
     };
-    let at = [0.01, 0.0, -0.02, 0.1];
+    let at: scorelife::engine::coords::Coords = [0.01, 0.0, -0.02, 0.1].into();
     let quadratic = FigureName::Quadratic.yours(&params, at);
     assert_eq!((quadratic.degree, quadratic.gamma), (2, 0.7));
     assert_eq!(quadratic.state, Some(at));

@@ -2,13 +2,13 @@
 //!
 //! Both controllers as decided: docs/design.md §6.
 
+use crate::coords::Coords;
 use crate::faber::{Faber, Minimum};
 use crate::life::{Life, Lives};
 use crate::poly::{FitError, Poly};
 use crate::rng::Pcg64;
 use crate::score::ScoreLife;
 use crate::system::System;
-use crate::systems::cartpole::CartPole;
 use serde::Serialize;
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
@@ -47,13 +47,15 @@ pub struct Decision {
     pub elapsed: Duration,
 }
 
-pub trait Controller<S: System = CartPole>: Send {
+/// Decides actions on states given as coordinates, so a front end can hold one without
+/// knowing the system; each implementation converts them to its system's typed state.
+pub trait Controller: Send {
     /// The action (a digit in 0..M) to take in `state`.
-    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError>;
+    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError>;
 }
 
 /// The approximate controller (paper eq. 30): a one-step lookahead on polynomial fits.
-pub struct Approx<S: System = CartPole> {
+pub struct Approx<S: System> {
     pub model: ScoreLife<S>,
     pub degree: usize,
     pub samples: usize,
@@ -98,8 +100,9 @@ impl<S: System> Approx<S> {
     }
 }
 
-impl<S: System> Controller<S> for Approx<S> {
-    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
+impl<S: System> Approx<S> {
+    /// The decision at a typed state.
+    pub fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
         let start = Instant::now();
         let steps: Vec<(f64, S::State)> = (0..self.model.actions())
             .map(|a| self.model.step(state, a))
@@ -121,7 +124,7 @@ impl<S: System> Controller<S> for Approx<S> {
 }
 
 /// The exact controller: minimise the order-n expansion, execute the first `replan` digits.
-pub struct Exact<S: System = CartPole> {
+pub struct Exact<S: System> {
     pub model: ScoreLife<S>,
     pub order: u32,
     pub replan: usize,
@@ -170,8 +173,16 @@ impl<S: System> Exact<S> {
     }
 }
 
-impl<S: System> Controller<S> for Exact<S> {
-    fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
+impl<S: System> Controller for Approx<S> {
+    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
+        let state = self.model.system.state(state);
+        Approx::decide(self, &state)
+    }
+}
+
+impl<S: System> Exact<S> {
+    /// The decision at a typed state.
+    pub fn decide(&mut self, state: &S::State) -> Result<Decision, FitError> {
         let start = Instant::now();
         let replanned = self.plan.is_empty();
         if replanned {
@@ -190,5 +201,12 @@ impl<S: System> Controller<S> for Exact<S> {
             },
             elapsed: start.elapsed(),
         })
+    }
+}
+
+impl<S: System> Controller for Exact<S> {
+    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
+        let state = self.model.system.state(state);
+        Exact::decide(self, &state)
     }
 }

@@ -2,20 +2,22 @@
 //!
 //! The two costs as decided: docs/design.md §2.
 
-use serde::{Deserialize, Serialize};
+use crate::coords::{Coords, MAX_DIM};
+use serde::Serialize;
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Cost {
-    /// x_{k+1}^T diag(q) x_{k+1}; never stops early.
-    Quadratic { q: [f64; 4] },
+    /// x_{k+1}^T diag(q) x_{k+1}, one weight per coordinate of the system's state (the
+    /// parameters check the count); never stops early.
+    Quadratic { q: Coords },
     /// -1 for every step taken (the terminating one included); a terminated state is
     /// absorbing with cost 0, so rollouts stop there.
     Alive,
 }
 
-/// The paper's weights on (x, x_dot, theta, theta_dot).
-pub const PAPER_Q: [f64; 4] = [2.0, 1.0, 8.0, 1.0];
+/// The paper's weights on the cart-pole's (x, x_dot, theta, theta_dot).
+pub const PAPER_Q: Coords = Coords::of([2.0, 1.0, 8.0, 1.0]);
 
 impl Cost {
     /// g for the step that lands in `next` (the weights apply to its coordinates in order,
@@ -23,7 +25,7 @@ impl Cost {
     #[inline]
     pub fn stage(&self, next: &[f64]) -> f64 {
         match self {
-            Cost::Quadratic { q } => Self::quadratic(q, next),
+            Cost::Quadratic { q } => Self::quadratic(&q.to_array::<MAX_DIM>()[..next.len()], next),
             Cost::Alive => Self::ALIVE,
         }
     }
@@ -31,11 +33,13 @@ impl Cost {
     /// The alive cost's stage cost.
     pub const ALIVE: f64 = -1.0;
 
-    /// x^T diag(q) x, the terms summed left to right.
+    /// x^T diag(q) x, the terms summed left to right; `q` has a weight for each
+    /// coordinate of `next`.
     #[inline]
-    pub fn quadratic(q: &[f64; 4], next: &[f64]) -> f64 {
-        match next {
-            [a, b, c, d] => q[0] * a * a + q[1] * b * b + q[2] * c * c + q[3] * d * d,
+    pub fn quadratic(q: &[f64], next: &[f64]) -> f64 {
+        debug_assert_eq!(q.len(), next.len(), "a weight for every coordinate");
+        match (q, next) {
+            ([p, q, r, s], [a, b, c, d]) => p * a * a + q * b * b + r * c * c + s * d * d,
             _ => {
                 let mut terms = q.iter().zip(next).map(|(w, x)| w * x * x);
                 let first = terms.next().unwrap_or(0.0);

@@ -2,36 +2,37 @@
 //! system's step limit, 500 for the cart-pole).
 
 use crate::control::{Controller, Decision};
+use crate::coords::Coords;
+use crate::model::Model;
 use crate::poly::FitError;
-use crate::score::ScoreLife;
-use crate::system::System;
-use crate::systems::cartpole::{CartPole, State};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// One step taken: the state before it, the action, its stage cost, and whether it ended
 /// the episode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Transition<X = State> {
+pub struct Transition {
     pub step: usize,
-    pub state: X,
+    pub state: Coords,
     /// The digit: an index into the system's actions.
     pub action: u8,
     pub cost: f64,
     pub terminated: bool,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct Episode<S: System = CartPole> {
-    pub model: ScoreLife<S>,
-    pub initial: S::State,
-    pub state: S::State,
-    pub trajectory: Vec<Transition<S::State>>,
+/// An episode of whichever system the model is of.
+#[derive(Debug, Clone)]
+pub struct Episode {
+    pub model: Arc<dyn Model>,
+    pub initial: Coords,
+    pub state: Coords,
+    pub trajectory: Vec<Transition>,
     pub decisions: Vec<Decision>,
     pub terminated: bool,
 }
 
-impl<S: System> Episode<S> {
-    pub fn new(model: ScoreLife<S>, initial: S::State) -> Self {
+impl Episode {
+    pub fn new(model: Arc<dyn Model>, initial: Coords) -> Self {
         Self {
             model,
             initial,
@@ -49,20 +50,27 @@ impl<S: System> Episode<S> {
     /// gymnasium's TimeLimit: the episode stops after the system's step limit (500 for
     /// the cart-pole) without terminating.
     pub fn truncated(&self) -> bool {
-        !self.terminated && self.steps() >= self.model.system.max_episode_steps()
+        !self.terminated && self.steps() >= self.model.max_episode_steps()
     }
 
     pub fn done(&self) -> bool {
         self.terminated || self.truncated()
     }
 
-    /// gymnasium's reward: +1 for every step taken, the terminating one included.
+    /// The rewards the environment gave, summed in step order (the cart-pole's: +1 for
+    /// every step taken, the terminating one included).
     pub fn reward(&self) -> f64 {
-        self.steps() as f64
+        let next = self.states().skip(1);
+        self.trajectory
+            .iter()
+            .zip(next)
+            .fold(0.0, |sum, (t, next)| {
+                sum + self.model.reward(&t.state, t.action, next)
+            })
     }
 
     /// Every state visited so far, the initial one first and the current one last.
-    pub fn states(&self) -> impl Iterator<Item = &S::State> {
+    pub fn states(&self) -> impl Iterator<Item = &Coords> {
         self.trajectory
             .iter()
             .map(|t| &t.state)
@@ -70,10 +78,7 @@ impl<S: System> Episode<S> {
     }
 
     /// Takes the action the controller decides; nothing once the episode is done.
-    pub fn step(
-        &mut self,
-        controller: &mut dyn Controller<S>,
-    ) -> Result<Option<&Decision>, FitError> {
+    pub fn step(&mut self, controller: &mut dyn Controller) -> Result<Option<&Decision>, FitError> {
         if self.done() {
             return Ok(None);
         }
@@ -85,7 +90,7 @@ impl<S: System> Episode<S> {
     /// Applies a decision made elsewhere (the explorer decides off its UI thread).
     pub fn apply(&mut self, decision: Decision) {
         let (cost, next) = self.model.step(&self.state, decision.action);
-        self.terminated = self.model.system.terminated(&next);
+        self.terminated = self.model.terminated(&next);
         self.trajectory.push(Transition {
             step: self.steps(),
             state: self.state,
@@ -98,11 +103,7 @@ impl<S: System> Episode<S> {
     }
 
     /// Steps until done or `limit` steps have been taken in all.
-    pub fn run(
-        &mut self,
-        controller: &mut dyn Controller<S>,
-        limit: usize,
-    ) -> Result<(), FitError> {
+    pub fn run(&mut self, controller: &mut dyn Controller, limit: usize) -> Result<(), FitError> {
         while self.steps() < limit && self.step(controller)?.is_some() {}
         Ok(())
     }

@@ -3,6 +3,7 @@
 //! registers. Each lane does exactly the operations of [`ScoreLife::score`] in its order, so
 //! every value is the one a lone rollout gives.
 
+use crate::coords::MAX_DIM;
 use crate::cost::Cost;
 use crate::score::ScoreLife;
 use crate::system::System;
@@ -63,7 +64,13 @@ impl<S: System> ScoreLife<S> {
     ) {
         match self.cost {
             Cost::Quadratic { q } => {
-                self.finish_in_step(out, start, digit, |x| Cost::quadratic(&q, x.as_ref()))
+                // the weights as an array cut to the state's length, which the compiler
+                // knows for the system: the cost's form is chosen once, not at each step
+                let w = q.to_array::<MAX_DIM>();
+                self.finish_in_step(out, start, digit, |x| {
+                    let x = x.as_ref();
+                    Cost::quadratic(&w[..x.len()], x)
+                })
             }
             Cost::Alive => self.finish_refilled(out, start, digit, |_| Cost::ALIVE),
         }

@@ -11,13 +11,16 @@
 //! representations), `curve` (both at one state), `control` and `episode` (the controllers
 //! and what they do), `params` (a session's parameters and presets).
 
+pub mod actions;
 pub mod control;
+pub mod coords;
 pub mod cost;
 pub mod curve;
 pub mod episode;
 pub mod faber;
 mod lanes;
 pub mod life;
+pub mod model;
 pub mod params;
 pub mod poly;
 pub mod real;

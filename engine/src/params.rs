@@ -1,14 +1,17 @@
 //! Every parameter of a session, the paper's presets, and their validation.
 
-use crate::control::{Approx, Controller, Exact, Optimizer};
-use crate::cost::{Cost, PAPER_Q};
+use crate::actions::ActionSet;
+use crate::control::{Controller, Optimizer};
+use crate::coords::Coords;
+use crate::cost::Cost;
 use crate::episode::Episode;
+use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
-use crate::score::ScoreLife;
-use crate::systems::cartpole::{CartPole, Forces, State};
+use crate::systems::SystemId;
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use std::sync::Arc;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -42,14 +45,21 @@ pub const PRESET_NODES_LOG2: u32 = 10;
 pub const PRESET_REPLAN: usize = 10;
 pub const MAX_HORIZON: usize = 100_000;
 
-/// One session's parameters; serialised by flag name into `--json`'s `params`.
+/// One session's parameters: those every system shares, and the system's own (its action
+/// set, the cost weights and the initial state, of its dimension). Serialised by flag name
+/// into `--json`'s `params`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
+    /// The system controlled; every other parameter is read against it.
+    #[serde(skip)]
+    pub system: SystemId,
     pub preset: Preset,
-    /// The action set: the cart forces in newtons, in digit order.
-    pub actions: Forces,
+    /// The action set: the system's action values (the cart forces in newtons), in digit
+    /// order.
+    pub actions: ActionSet,
     pub cost: CostKind,
-    pub q: [f64; 4],
+    /// The quadratic cost's weights, one per coordinate of the state.
+    pub q: Coords,
     pub gamma: f64,
     pub horizon: usize,
     pub order: u32,
@@ -59,7 +69,7 @@ pub struct Params {
     pub optimizer: Optimizer,
     pub replan: usize,
     /// The initial state given on the command line; it wins over `seed`.
-    pub state: Option<State>,
+    pub state: Option<Coords>,
     pub seed: u64,
 }
 
@@ -89,9 +99,103 @@ pub enum ParamError {
         order: u32,
     },
     /// A weight of `q` that is negative or not finite.
-    Q(f64),
+    Q(f64, SystemId),
     /// A coordinate of the initial state that is not finite.
-    State(f64),
+    State(f64, SystemId),
+    /// `q`, `state` or `actions` (the parameter named) given as a list the system does not
+    /// allow (another number of coordinates, a value that is no number or out of range);
+    /// the value is the list as given.
+    List {
+        parameter: &'static str,
+        value: String,
+        system: SystemId,
+    },
+    /// An action set the system does not allow (as `--actions` writes it).
+    Actions(String, SystemId),
+}
+
+/// The numbers of a comma-separated list, if each is a finite number.
+fn numbers(text: &str) -> Option<Vec<f64>> {
+    text.split(',')
+        .map(|part| part.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect()
+}
+
+impl SystemId {
+    /// `--q` as typed: one finite non-negative weight per coordinate.
+    pub fn parse_q(self, text: &str) -> Result<Coords, ParamError> {
+        let error = || ParamError::List {
+            parameter: "q",
+            value: text.into(),
+            system: self,
+        };
+        let q = numbers(text).ok_or_else(error)?;
+        if q.len() != self.spec().dim() || q.iter().any(|w| *w < 0.0) {
+            return Err(error());
+        }
+        Coords::new(&q).ok_or_else(error)
+    }
+
+    /// `--state` as typed: one finite number per coordinate.
+    pub fn parse_state(self, text: &str) -> Result<Coords, ParamError> {
+        let error = || ParamError::List {
+            parameter: "state",
+            value: text.into(),
+            system: self,
+        };
+        let x = numbers(text).ok_or_else(error)?;
+        if x.len() != self.spec().dim() {
+            return Err(error());
+        }
+        Coords::new(&x).ok_or_else(error)
+    }
+
+    /// `--actions` as typed: the system's action values.
+    pub fn parse_actions(self, text: &str) -> Result<ActionSet, ParamError> {
+        let error = || ParamError::List {
+            parameter: "actions",
+            value: text.into(),
+            system: self,
+        };
+        let values: Vec<f64> = text
+            .split(',')
+            .map(|part| part.trim().parse::<f64>().ok())
+            .collect::<Option<_>>()
+            .ok_or_else(error)?;
+        ActionSet::new(&values, &self.action_rules()).map_err(|_| error())
+    }
+}
+
+/// The number as a word, for what a list must hold ("four finite numbers").
+fn count_word(n: usize) -> String {
+    const WORDS: [&str; 5] = ["no", "one", "two", "three", "four"];
+    WORDS
+        .get(n)
+        .map_or_else(|| n.to_string(), |w| (*w).to_string())
+}
+
+/// What `q` allows on a system: `four finite non-negative weights a,b,c,d`.
+pub fn q_allowed(system: SystemId) -> String {
+    let dim = system.spec().dim();
+    let letters: Vec<String> = (b'a'..)
+        .take(dim)
+        .map(|c| char::from(c).to_string())
+        .collect();
+    format!(
+        "{} finite non-negative weights {}",
+        count_word(dim),
+        letters.join(",")
+    )
+}
+
+/// What `state` allows on a system: `four finite numbers x,xd,th,thd`.
+pub fn state_allowed(system: SystemId) -> String {
+    let spec = system.spec();
+    format!(
+        "{} finite numbers {}",
+        count_word(spec.dim()),
+        spec.shorts()
+    )
 }
 
 impl ParamError {
@@ -104,15 +208,19 @@ impl ParamError {
             ParamError::Degree(_) => "degree",
             ParamError::Samples { .. } => "samples",
             ParamError::Replan { .. } => "replan",
-            ParamError::Q(_) => "q",
-            ParamError::State(_) => "state",
+            ParamError::Q(..) => "q",
+            ParamError::State(..) => "state",
+            ParamError::List { parameter, .. } => parameter,
+            ParamError::Actions(..) => "actions",
         }
     }
 
     /// The bad value, as written.
     pub fn value(&self) -> String {
         match self {
-            ParamError::Gamma(v) | ParamError::Q(v) | ParamError::State(v) => v.to_string(),
+            ParamError::Gamma(v) | ParamError::Q(v, _) | ParamError::State(v, _) => v.to_string(),
+            ParamError::List { value, .. } => value.clone(),
+            ParamError::Actions(actions, _) => actions.clone(),
             ParamError::Order { order, .. } => order.to_string(),
             ParamError::Horizon(v) | ParamError::Degree(v) => v.to_string(),
             ParamError::Samples { samples, .. } => samples.to_string(),
@@ -138,8 +246,21 @@ impl ParamError {
             ParamError::Replan { order, .. } => {
                 format!("an integer in 1..={order} (at most the order)")
             }
-            ParamError::Q(_) => "four finite non-negative weights a,b,c,d".into(),
-            ParamError::State(_) => "four finite numbers x,xd,th,thd".into(),
+            ParamError::Q(_, system)
+            | ParamError::List {
+                parameter: "q",
+                system,
+                ..
+            } => q_allowed(*system),
+            ParamError::Actions(_, system)
+            | ParamError::List {
+                parameter: "actions",
+                system,
+                ..
+            } => system.action_rules().allowed(),
+            ParamError::State(_, system) | ParamError::List { system, .. } => {
+                state_allowed(*system)
+            }
         }
     }
 }
@@ -166,11 +287,13 @@ impl Preset {
 
     /// The paper's settings for its two experiments.
     pub fn params(self) -> Params {
+        let system = SystemId::CartPole;
         let approx = Params {
+            system,
             preset: self,
-            actions: Forces::GYMNASIUM,
+            actions: system.default_actions(),
             cost: CostKind::Alive,
-            q: PAPER_Q,
+            q: system.default_q(),
             gamma: 0.8,
             horizon: 200,
             order: PRESET_NODES_LOG2,
@@ -216,7 +339,7 @@ impl Params {
     /// These parameters with another action set, the order and replanning interval set as
     /// a preset would for it: the largest n with M^n <= 2^10 (10, 6, 5 for M = 2, 3, 4),
     /// replanning every min(10, n) steps.
-    pub fn with_actions(&self, actions: Forces) -> Params {
+    pub fn with_actions(&self, actions: ActionSet) -> Params {
         let order = largest_order(actions.len(), PRESET_NODES_LOG2);
         Params {
             actions,
@@ -249,10 +372,6 @@ impl Params {
         largest_order(self.base(), MAX_NODES_LOG2)
     }
 
-    pub fn system(&self) -> CartPole {
-        CartPole::new(self.actions)
-    }
-
     pub fn cost_fn(&self) -> Cost {
         match self.cost {
             CostKind::Quadratic => Cost::Quadratic { q: self.q },
@@ -260,31 +379,23 @@ impl Params {
         }
     }
 
-    pub fn model(&self) -> ScoreLife {
-        ScoreLife::of(self.system(), self.cost_fn(), self.gamma, self.horizon)
+    /// S(l, x) of the system with these parameters.
+    pub fn model(&self) -> Arc<dyn Model> {
+        self.system
+            .model(self.actions, self.cost_fn(), self.gamma, self.horizon)
     }
 
-    pub fn initial_state(&self) -> State {
-        self.state.unwrap_or_else(|| CartPole::reset(self.seed))
+    pub fn initial_state(&self) -> Coords {
+        self.state.unwrap_or_else(|| self.model().reset(self.seed))
     }
 
     /// A fresh controller of the chosen kind, drawing from the seed's controller stream.
     pub fn controller(&self) -> Box<dyn Controller> {
         let rng = stream(self.seed, Stream::Controller);
+        let model = self.model();
         match self.controller {
-            ControllerKind::Approx => Box::new(Approx {
-                model: self.model(),
-                degree: self.degree,
-                samples: self.samples,
-                rng,
-            }),
-            ControllerKind::Exact => Box::new(Exact::new(
-                self.model(),
-                self.order,
-                self.replan,
-                self.optimizer,
-                rng,
-            )),
+            ControllerKind::Approx => model.approx(self.degree, self.samples, rng),
+            ControllerKind::Exact => model.exact(self.order, self.replan, self.optimizer, rng),
         }
     }
 
@@ -344,13 +455,37 @@ impl Params {
                 order: self.order,
             });
         }
-        if let Some(&bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
-            return Err(ParamError::Q(bad));
+        let system = self.system;
+        let rules = system.action_rules();
+        if ActionSet::new(self.actions.as_slice(), &rules).is_err() {
+            return Err(ParamError::Actions(self.actions.to_string(), system));
         }
-        if let Some(state) = self.state
-            && let Some(&bad) = state.iter().find(|v| !v.is_finite())
-        {
-            return Err(ParamError::State(bad));
+        let dim = system.spec().dim();
+        let list = |values: &[f64]| {
+            let parts: Vec<String> = values.iter().map(ToString::to_string).collect();
+            parts.join(",")
+        };
+        if self.q.len() != dim {
+            return Err(ParamError::List {
+                parameter: "q",
+                value: list(&self.q),
+                system,
+            });
+        }
+        if let Some(&bad) = self.q.iter().find(|q| !(q.is_finite() && **q >= 0.0)) {
+            return Err(ParamError::Q(bad, system));
+        }
+        if let Some(state) = self.state {
+            if state.len() != dim {
+                return Err(ParamError::List {
+                    parameter: "state",
+                    value: list(&state),
+                    system,
+                });
+            }
+            if let Some(&bad) = state.iter().find(|v| !v.is_finite()) {
+                return Err(ParamError::State(bad, system));
+            }
         }
         Ok(())
     }
@@ -368,8 +503,9 @@ mod tests {
             // the seed, the initial state and the action set (with its order) are not a preset's
             let kept = Params {
                 seed: 7,
-                state: Some([0.0, 0.1, 0.0, 0.0]),
-                ..params.with_actions(Forces::new(&[-10.0, 0.0, 10.0]).unwrap())
+                state: Some([0.0, 0.1, 0.0, 0.0].into()),
+                ..params
+                    .with_actions(crate::systems::cartpole::forces(&[-10.0, 0.0, 10.0]).unwrap())
             };
             assert!(!kept.modifies_preset());
             for changed in [
@@ -383,7 +519,7 @@ mod tests {
                     ..params.clone()
                 },
                 Params {
-                    q: [1.0; 4],
+                    q: [1.0; 4].into(),
                     ..params.clone()
                 },
                 Params {

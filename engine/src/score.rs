@@ -7,7 +7,6 @@ use crate::cost::Cost;
 use crate::lanes::Rollout;
 use crate::life::{Digits, Life};
 use crate::system::System;
-use crate::systems::cartpole::CartPole;
 use rayon::prelude::*;
 use std::cell::RefCell;
 use std::panic::{self, AssertUnwindSafe};
@@ -59,7 +58,7 @@ fn stop_check() -> impl Fn() -> bool + Sync {
 /// Everything S depends on besides (l, x): the system (its actions are the digits of l),
 /// the stage cost, the discount and the horizon.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ScoreLife<S: System = CartPole> {
+pub struct ScoreLife<S: System> {
     pub system: S,
     pub cost: Cost,
     pub gamma: f64,
@@ -73,13 +72,6 @@ pub struct Step<X> {
     pub action: u8,
     pub cost: f64,
     pub next: X,
-}
-
-impl ScoreLife<CartPole> {
-    /// S for gymnasium's cart-pole (forces -10 N and +10 N).
-    pub fn new(cost: Cost, gamma: f64, horizon: usize) -> Self {
-        Self::of(CartPole::default(), cost, gamma, horizon)
-    }
 }
 
 impl<S: System> ScoreLife<S> {

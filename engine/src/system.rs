@@ -1,16 +1,23 @@
-//! What the Score-life machinery needs of a controlled system.
+//! What the Score-life machinery needs of a controlled system, and what people need to
+//! know of it (its coordinates, their units and limits, its time step).
 //!
-//! Everything above this trait (`ScoreLife`, the controllers, `Episode`) is generic over it
-//! and monomorphised, so a rollout step of a concrete system is a direct, inlinable call.
+//! The rollouts (`ScoreLife`, its lanes, the controllers' inner loops) are generic over
+//! [`System`] and monomorphised, so a step of a concrete system is a direct, inlinable
+//! call. Above them a system chosen at run time is one [`crate::model::Model`].
 
+use crate::coords::Coords;
 use serde::Serialize;
 use std::fmt::Debug;
 
 /// A deterministic system whose M actions are numbered 0..M-1 (κ is the identity), so an
 /// action is a base-M digit of a life value.
-pub trait System: Copy + Debug + PartialEq + Send + Sync {
+pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// A state; its coordinates are what a quadratic stage cost weighs.
     type State: Copy + Debug + PartialEq + Send + Sync + Serialize + AsRef<[f64]>;
+    /// Its id, coordinates and time step.
+    fn spec(&self) -> &'static Spec;
+    /// The typed state of these coordinates (as many as the spec has).
+    fn state(&self, coords: &Coords) -> Self::State;
     /// M, the number of actions (2..=16): the base of the life-value digits.
     fn actions(&self) -> u8;
     /// x_{k+1} = f(x_k, u_k).
@@ -26,10 +33,63 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync {
     }
     /// Whether the episode ends in this state.
     fn terminated(&self, state: &Self::State) -> bool;
+    /// The reward the environment gives for the transition `state --action--> next`.
+    fn reward(&self, state: &Self::State, action: u8, next: &Self::State) -> f64;
     /// The steps after which an episode is cut off without terminating.
     fn max_episode_steps(&self) -> usize;
     /// The initial state an episode with this seed starts from.
     fn reset(&self, seed: u64) -> Self::State;
     /// A short name for an action, for people (the cart-pole's force in newtons).
     fn action_label(&self, action: u8) -> String;
+}
+
+/// One coordinate of a state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coordinate {
+    /// Its name in JSON and on the command line (`theta_dot`).
+    pub name: &'static str,
+    /// Its name in a comma-separated list of values (`thd`).
+    pub short: &'static str,
+    /// Its symbol, for labels (`θ̇`).
+    pub symbol: &'static str,
+    /// Its unit (`rad/s`).
+    pub unit: &'static str,
+    /// |value| beyond this ends the episode, where it does.
+    pub limit: Option<f64>,
+}
+
+impl Coordinate {
+    /// An axis label: the symbol and the unit, `θ̇ (rad/s)`.
+    pub fn label(&self) -> String {
+        format!("{} ({})", self.symbol, self.unit)
+    }
+}
+
+/// What people are told of a system.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spec {
+    /// gymnasium's id (`CartPole-v1`).
+    pub id: &'static str,
+    /// The coordinates of a state, in order.
+    pub coordinates: &'static [Coordinate],
+    /// Seconds a step stands for.
+    pub tau: f64,
+}
+
+impl Spec {
+    /// The number of coordinates of a state.
+    pub fn dim(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// The index of the coordinate with this name.
+    pub fn coordinate(&self, name: &str) -> Option<usize> {
+        self.coordinates.iter().position(|c| c.name == name)
+    }
+
+    /// The coordinates' short names joined by commas, as `--state` lists them.
+    pub fn shorts(&self) -> String {
+        let names: Vec<&str> = self.coordinates.iter().map(|c| c.short).collect();
+        names.join(",")
+    }
 }

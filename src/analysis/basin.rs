@@ -9,59 +9,60 @@
 //! What a basin map is, and its JSON: docs/design.md §13.
 
 use crate::analysis::{Sheet, exact_counterpart};
+use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
-use crate::engine::systems::cartpole::{MAX_EPISODE_STEPS, State};
+use crate::engine::system::Coordinate;
+use crate::engine::systems::SystemId;
 use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Serialize, Serializer};
 use serde_json::{Value, json};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// A state coordinate a grid axis can vary.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Var {
-    X,
-    XDot,
-    Theta,
-    ThetaDot,
+/// A state coordinate a grid axis can vary: one of the system's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Var {
+    pub system: SystemId,
+    /// Its index in a state.
+    pub index: usize,
 }
 
-pub const VARS: [Var; 4] = [Var::X, Var::XDot, Var::Theta, Var::ThetaDot];
-
 impl Var {
-    /// Its name on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            Var::X => "x",
-            Var::XDot => "x_dot",
-            Var::Theta => "theta",
-            Var::ThetaDot => "theta_dot",
-        }
+    /// The coordinate with this name on the system.
+    pub fn parse(system: SystemId, text: &str) -> Option<Self> {
+        let index = system.spec().coordinate(text)?;
+        Some(Self { system, index })
     }
 
-    /// Its index in a state (x, x_dot, theta, theta_dot).
+    /// Every coordinate of the system.
+    pub fn all(system: SystemId) -> impl Iterator<Item = Var> {
+        (0..system.spec().dim()).map(move |index| Var { system, index })
+    }
+
+    fn coordinate(self) -> &'static Coordinate {
+        &self.system.spec().coordinates[self.index]
+    }
+
+    /// Its name on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        self.coordinate().name
+    }
+
+    /// Its index in a state.
     pub fn index(self) -> usize {
-        match self {
-            Var::X => 0,
-            Var::XDot => 1,
-            Var::Theta => 2,
-            Var::ThetaDot => 3,
-        }
+        self.index
     }
 
     /// An axis label with the unit.
-    pub fn label(self) -> &'static str {
-        match self {
-            Var::X => "x (m)",
-            Var::XDot => "ẋ (m/s)",
-            Var::Theta => "θ (rad)",
-            Var::ThetaDot => "θ̇ (rad/s)",
-        }
+    pub fn label(self) -> String {
+        self.coordinate().label()
     }
+}
 
-    pub fn parse(text: &str) -> Option<Self> {
-        VARS.into_iter().find(|v| v.name() == text)
+/// By its name.
+impl Serialize for Var {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name())
     }
 }
 
@@ -88,18 +89,23 @@ impl GridAxis {
             .collect()
     }
 
-    /// What `--basin-x`/`--basin-y` accept, for error messages.
-    pub const ALLOWED: &'static str =
-        "VAR:LO:HI with VAR one of x, x_dot, theta, theta_dot and finite numbers LO < HI";
+    /// What `--basin-x`/`--basin-y` accept on a system, for error messages.
+    pub fn allowed(system: SystemId) -> String {
+        let names: Vec<&str> = Var::all(system).map(Var::name).collect();
+        format!(
+            "VAR:LO:HI with VAR one of {} and finite numbers LO < HI",
+            names.join(", ")
+        )
+    }
 
     /// `VAR:LO:HI` (the cell count comes from `--cells`).
-    pub fn parse_range(text: &str) -> Result<(Var, f64, f64), String> {
-        let allowed = || format!("expected {}", Self::ALLOWED);
+    pub fn parse_range(system: SystemId, text: &str) -> Result<(Var, f64, f64), String> {
+        let allowed = || format!("expected {}", Self::allowed(system));
         let parts: Vec<&str> = text.split(':').collect();
         let [var, lo, hi] = parts[..] else {
             return Err(allowed());
         };
-        let var = Var::parse(var.trim()).ok_or_else(allowed)?;
+        let var = Var::parse(system, var.trim()).ok_or_else(allowed)?;
         let number = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         match (number(lo), number(hi)) {
             (Some(lo), Some(hi)) if lo < hi => Ok((var, lo, hi)),
@@ -113,7 +119,7 @@ impl GridAxis {
 pub struct Grid {
     pub x: GridAxis,
     pub y: GridAxis,
-    pub base: State,
+    pub base: Coords,
 }
 
 impl Default for Grid {
@@ -121,18 +127,24 @@ impl Default for Grid {
     fn default() -> Self {
         Self {
             x: GridAxis {
-                var: Var::Theta,
+                var: Var {
+                    system: SystemId::CartPole,
+                    index: 2,
+                },
                 lo: -0.2,
                 hi: 0.2,
                 cells: 21,
             },
             y: GridAxis {
-                var: Var::ThetaDot,
+                var: Var {
+                    system: SystemId::CartPole,
+                    index: 3,
+                },
                 lo: -2.0,
                 hi: 2.0,
                 cells: 21,
             },
-            base: [0.0; 4],
+            base: Coords::zeros(4),
         }
     }
 }
@@ -140,8 +152,10 @@ impl Default for Grid {
 impl Grid {
     /// The base state for a session: the given `--state`, or zeros (not the seed's reset
     /// state, so a map does not move when only the seed changes).
-    pub fn base_of(params: &Params) -> State {
-        params.state.unwrap_or([0.0; 4])
+    pub fn base_of(params: &Params) -> Coords {
+        params
+            .state
+            .unwrap_or_else(|| Coords::zeros(params.system.spec().dim()))
     }
 
     pub fn cells(&self) -> usize {
@@ -149,23 +163,21 @@ impl Grid {
     }
 
     /// The initial state of the cell in column `col` (x value) and row `row` (y value).
-    pub fn state(&self, col: usize, row: usize) -> State {
-        let mut state = self.base;
-        state[self.x.var.index()] = self.x.values()[col];
-        state[self.y.var.index()] = self.y.values()[row];
-        state
+    pub fn state(&self, col: usize, row: usize) -> Coords {
+        self.base
+            .with(self.x.var.index(), self.x.values()[col])
+            .with(self.y.var.index(), self.y.values()[row])
     }
 
     /// Every cell's state, row by row (y outer, x inner).
-    pub fn states(&self) -> Vec<State> {
+    pub fn states(&self) -> Vec<Coords> {
         let (xs, ys) = (self.x.values(), self.y.values());
         ys.iter()
             .flat_map(|&y| {
                 xs.iter().map(move |&x| {
-                    let mut state = self.base;
-                    state[self.x.var.index()] = x;
-                    state[self.y.var.index()] = y;
-                    state
+                    self.base
+                        .with(self.x.var.index(), x)
+                        .with(self.y.var.index(), y)
                 })
             })
             .collect()
@@ -173,7 +185,7 @@ impl Grid {
 
     /// Row and column of the cell nearest `state`, if it lies within the grid (half a cell
     /// around its outer values).
-    pub fn cell_of(&self, state: &State) -> Option<(usize, usize)> {
+    pub fn cell_of(&self, state: &[f64]) -> Option<(usize, usize)> {
         let nearest = |axis: &GridAxis, v: f64| {
             let step = (axis.hi - axis.lo) / (axis.cells - 1) as f64;
             let i = ((v - axis.lo) / step).round();
@@ -201,7 +213,7 @@ pub fn controllers(params: &Params) -> [(&'static str, Params); 2] {
 }
 
 /// The episode length from `state`: `steps` steps at most (and gymnasium's 500).
-pub fn cell(params: &Params, state: State, steps: usize) -> Result<usize, String> {
+pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<usize, String> {
     let params = Params {
         state: Some(state),
         ..params.clone()
@@ -232,20 +244,20 @@ pub fn row(
     steps: usize,
     cancel: Cancel,
 ) -> Result<[Vec<usize>; 2], String> {
-    let states: Vec<State> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
+    let states: Vec<Coords> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
     let runs = controllers(params);
-    let jobs: Vec<(&Params, State)> = runs
+    let jobs: Vec<(&Params, Coords)> = runs
         .iter()
         .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
         .collect();
-    let all = run_cells(&jobs, episode_steps(steps), &|_, _| {}, cancel)?;
+    let all = run_cells(&jobs, episode_steps(params, steps), &|_, _| {}, cancel)?;
     let (approx, exact) = all.split_at(states.len());
     Ok([approx.to_vec(), exact.to_vec()])
 }
 
 /// One episode per job on rayon, results in job order.
 fn run_cells(
-    jobs: &[(&Params, State)],
+    jobs: &[(&Params, Coords)],
     steps: usize,
     progress: Progress,
     cancel: Cancel,
@@ -320,10 +332,10 @@ impl Basin {
         progress: Progress,
         cancel: Cancel,
     ) -> Result<Self, String> {
-        let steps = episode_steps(steps);
+        let steps = episode_steps(params, steps);
         let states = grid.states();
         let runs = controllers(params);
-        let jobs: Vec<(&Params, State)> = runs
+        let jobs: Vec<(&Params, Coords)> = runs
             .iter()
             .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
             .collect();
@@ -367,8 +379,7 @@ impl Basin {
     pub fn sheet(&self) -> Sheet {
         let g = &self.grid;
         let base = g.base;
-        let fixed: Vec<String> = VARS
-            .into_iter()
+        let fixed: Vec<String> = Var::all(g.x.var.system)
             .filter(|v| *v != g.x.var && *v != g.y.var)
             .map(|v| format!("{} = {}", v.name(), base[v.index()]))
             .collect();
@@ -399,13 +410,11 @@ impl Basin {
     }
 }
 
-/// `--steps` 0 (not given) is gymnasium's 500; more is capped at 500 by the time limit.
-pub fn episode_steps(steps: usize) -> usize {
-    if steps == 0 {
-        MAX_EPISODE_STEPS
-    } else {
-        steps.min(MAX_EPISODE_STEPS)
-    }
+/// `--steps` 0 (not given) is the system's time limit (gymnasium's 500 for the
+/// cart-pole); more is capped at that limit.
+pub fn episode_steps(params: &Params, steps: usize) -> usize {
+    let limit = params.model().max_episode_steps();
+    if steps == 0 { limit } else { steps.min(limit) }
 }
 
 fn controller_title(name: &str) -> &'static str {
@@ -418,7 +427,7 @@ fn controller_title(name: &str) -> &'static str {
 
 /// One controller's heatmap panel. `lengths` rows may be missing or short (the explorer
 /// fills them in as they finish); `marker` is a state to mark (the explorer's current one).
-pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<State>) -> Panel {
+pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -> Panel {
     let (xs, ys) = (grid.x.values(), grid.y.values());
     let values: Vec<Vec<Option<f64>>> = (0..ys.len())
         .map(|r| {
@@ -469,11 +478,11 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<State>) ->
     Panel {
         title,
         x: Axis {
-            label: grid.x.var.label().into(),
+            label: grid.x.var.label(),
             bounds: xb,
         },
         y: Axis {
-            label: grid.y.var.label().into(),
+            label: grid.y.var.label(),
             bounds: yb,
         },
         series,

@@ -14,8 +14,8 @@ pub use selfsim::SelfSimilarity;
 pub use spectrum::Spectrum;
 
 use crate::engine::control::Optimizer;
+use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
-use crate::engine::systems::cartpole::{Forces, State};
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
 use serde::Serialize;
 
@@ -117,7 +117,7 @@ impl FigureName {
     /// figures start where their episode did (the seed or the state given) and keep their
     /// own rules for the exact run ([`exact_counterpart`]). What defines a figure stays its
     /// own: `gammas`' four γ, `quadratic`'s degree 2.
-    pub fn yours(self, params: &Params, at: State) -> Params {
+    pub fn yours(self, params: &Params, at: Coords) -> Params {
         match self {
             FigureName::Episodes | FigureName::Selfsim | FigureName::Basin => params.clone(),
             FigureName::Quadratic => Params {
@@ -211,20 +211,31 @@ pub fn build_with(
 
 // ---- pieces the sheets share ----------------------------------------------------------
 
-/// A state as the mathematics has it (radians); [`STATE_UNITS`] says so in each title.
-fn fmt_state(x: &State) -> String {
-    format!("({:.4}, {:.4}, {:.4}, {:.4})", x[0], x[1], x[2], x[3])
+/// A state as the mathematics has it (radians); [`state_units`] says so in each title.
+fn fmt_state(x: &Coords) -> String {
+    let parts: Vec<String> = x.iter().map(|v| format!("{v:.4}")).collect();
+    format!("({})", parts.join(", "))
 }
 
-/// The units of a state vector, for the titles that show one.
-const STATE_UNITS: &str = "state (x m, ẋ m/s, θ rad, θ̇ rad/s)";
+/// The units of a state vector, for the titles that show one:
+/// `state (x m, ẋ m/s, θ rad, θ̇ rad/s)`.
+fn state_units(params: &Params) -> String {
+    let parts: Vec<String> = params
+        .system
+        .spec()
+        .coordinates
+        .iter()
+        .map(|c| format!("{} {}", c.symbol, c.unit))
+        .collect();
+    format!("state ({})", parts.join(", "))
+}
 
 /// The stage cost, and the action set when it is not gymnasium's.
 fn cost_label(params: &Params) -> String {
     let cost = match params.cost {
         CostKind::Quadratic => {
-            let q = params.q;
-            format!("quadratic q=({},{},{},{})", q[0], q[1], q[2], q[3])
+            let q: Vec<String> = params.q.iter().map(ToString::to_string).collect();
+            format!("quadratic q=({})", q.join(","))
         }
         CostKind::Alive => "alive".into(),
     };
@@ -234,9 +245,11 @@ fn cost_label(params: &Params) -> String {
     }
 }
 
-/// "forces -10,-5,5,10 N" for an action set other than gymnasium's two.
+/// "forces -10,-5,5,10 N" for an action set other than gymnasium's.
 pub fn actions_label(params: &Params) -> Option<String> {
-    (params.actions != Forces::GYMNASIUM).then(|| format!("forces {} N", params.actions))
+    let rules = params.system.action_rules();
+    (params.actions != params.system.default_actions())
+        .then(|| format!("{} {} {}", rules.plural, params.actions, rules.unit))
 }
 
 /// M^-n, the width of the life values sharing n first digits (exact for M = 2).

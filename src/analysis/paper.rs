@@ -2,26 +2,25 @@
 //! (the Faber–Schauder partial sums), Figs. 3 and 7 (polynomial fits), Fig. 5 (several γ),
 //! Figs. 4 and 6 (both controllers' episodes).
 
-use super::{FigureName, STATE_UNITS, Sheet, basin, cost_label, fmt_state, node_line, panel};
+use super::{FigureName, Sheet, basin, cost_label, fmt_state, node_line, panel, state_units};
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
-use crate::engine::system::System;
-use crate::engine::systems::cartpole::State;
 use crate::present::figure::{
     Axis, Kind, Panel, Role, STEP_LABEL, Series, Window, padded_bounds, score_panel,
     trajectory_panels,
 };
 
 /// The state of the paper's Fig. 3.
-pub const FIG3_STATE: State = [-0.0039, -0.3902, 0.0058, 0.5853];
+pub const FIG3_STATE: Coords = Coords::of([-0.0039, -0.3902, 0.0058, 0.5853]);
 /// The gammas of the paper's Fig. 5.
 pub const FIG5_GAMMAS: [f64; 4] = [0.5, 0.6, 0.7, 0.8];
 /// The state of Figs. 1, 2 and 5.
-pub(super) const ORIGIN: State = [0.0; 4];
+pub(super) const ORIGIN: Coords = Coords::of([0.0; 4]);
 
-fn function_panel(params: &Params, state: &State, title: &str) -> Panel {
+fn function_panel(params: &Params, state: &Coords, title: &str) -> Panel {
     let values = params.model().node_values(state, params.order);
     let min = Faber::global_min(&values).1;
     panel(
@@ -52,7 +51,11 @@ pub(super) fn origin(params: &Params) -> Sheet {
     let neighbour_title = |a: u8| match (m, a) {
         (2, 0) => "f(x, 0) (push left)".to_string(),
         (2, _) => "f(x, 1) (push right)".to_string(),
-        _ => format!("f(x, {a}) (push {} N)", model.system.action_label(a)),
+        _ => format!(
+            "f(x, {a}) (push {} {})",
+            model.action_label(a),
+            params.system.action_rules().unit
+        ),
     };
     let mut panels = vec![function_panel(params, &x, "S(l, x)")];
     panels.extend(
@@ -64,11 +67,12 @@ pub(super) fn origin(params: &Params) -> Sheet {
     };
     Sheet {
         title: format!(
-            "{} · {} · γ {} · H {} · {STATE_UNITS}",
+            "{} · {} · γ {} · H {} · {units}",
             FigureName::Origin.heading(&what),
             cost_label(params),
             params.gamma,
-            params.horizon
+            params.horizon,
+            units = state_units(params)
         ),
         columns: if m <= 3 { 2 } else { 3 },
         panels,
@@ -95,12 +99,13 @@ pub(super) fn faber(params: &Params) -> Sheet {
     ));
     Sheet {
         title: format!(
-            "{} · x = {} · {} · γ {} · {STATE_UNITS}",
+            "{} · x = {} · {} · γ {} · {units}",
             FigureName::Faber
                 .heading("the Faber–Schauder series' partial sums converge on S(l, x)"),
             fmt_state(&x),
             cost_label(params),
-            params.gamma
+            params.gamma,
+            units = state_units(params)
         ),
         columns: 1,
         panels: vec![panel(
@@ -118,7 +123,7 @@ pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet
     let panel = score_panel(params, &curve, Window::default(), None);
     Ok(Sheet {
         title: format!(
-            "{} · x = {} · {} · γ {} · H {} · {} samples · {STATE_UNITS}",
+            "{} · x = {} · {} · γ {} · H {} · {} samples · {units}",
             name.heading(&format!(
                 "{what} of degree {} against the fractal S(l, x)",
                 params.degree
@@ -127,7 +132,8 @@ pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet
             cost_label(params),
             params.gamma,
             params.horizon,
-            params.samples
+            params.samples,
+            units = state_units(params)
         ),
         columns: 1,
         panels: vec![panel],
@@ -139,11 +145,12 @@ pub(super) fn gammas(params: &Params) -> Sheet {
     let x = params.initial_state();
     Sheet {
         title: format!(
-            "{} · x = {} · {} · H {} · {STATE_UNITS}",
+            "{} · x = {} · {} · H {} · {units}",
             FigureName::Gammas.heading("S(l, x) for four discount factors γ"),
             fmt_state(&x),
             cost_label(params),
-            params.horizon
+            params.horizon,
+            units = state_units(params)
         ),
         columns: 2,
         panels: FIG5_GAMMAS
@@ -227,7 +234,7 @@ pub(super) fn episodes(
     };
     Ok(Sheet {
         title: format!(
-            "{} · x_0 = {} (seed {}) · {STATE_UNITS} · approximate: {}, degree {} · exact: {}, replan {}",
+            "{} · x_0 = {} (seed {}) · {units} · approximate: {}, degree {} · exact: {}, replan {}",
             FigureName::Episodes.heading("both controllers from one initial state"),
             fmt_state(&x0),
             params.seed,
@@ -235,6 +242,7 @@ pub(super) fn episodes(
             approximate.degree,
             setting(&exact),
             exact.replan,
+            units = state_units(params)
         ),
         columns: 2,
         panels: rows.into_iter().flatten().collect(),

@@ -4,12 +4,12 @@
 //! The theorem as stated for this program: docs/design.md §3.
 
 use super::{
-    FigureName, STATE_UNITS, Sheet, cost_label, fmt_state, node_line, panel, window_width,
+    FigureName, Sheet, cost_label, fmt_state, node_line, panel, state_units, window_width,
 };
 use crate::engine::episode::Episode;
 use crate::engine::life::Life;
+use crate::engine::model::Model;
 use crate::engine::params::Params;
-use crate::engine::score::ScoreLife;
 use crate::present::figure::{Kind, Panel, Role, Series};
 use serde::Serialize;
 
@@ -30,9 +30,9 @@ pub struct SelfSimilarity {
 
 impl SelfSimilarity {
     /// At the state the episode's actions reached. None when N = 0 or N >= H.
-    pub fn compute(model: &ScoreLife, episode: &Episode, order: u32) -> Option<Self> {
+    pub fn compute(model: &dyn Model, episode: &Episode, order: u32) -> Option<Self> {
         let n = episode.steps();
-        if n == 0 || n >= model.horizon {
+        if n == 0 || n >= model.horizon() {
             return None;
         }
         let actions: Vec<u8> = episode.trajectory.iter().map(|t| t.action).collect();
@@ -50,9 +50,9 @@ impl SelfSimilarity {
                 if k == count - 1 { m - 1 } else { 0 },
             )
         };
-        let scale = model.gamma.powi(n as i32);
-        let from_x0 = model.batch(count, |k| (within(k), episode.initial));
-        let shorter = model.with_horizon(model.horizon - n);
+        let scale = model.gamma().powi(n as i32);
+        let from_x0 = model.scores_with(count, &episode.initial, &within);
+        let shorter = model.with_horizon(model.horizon() - n);
         let direct = shorter.node_values(&x_n, order);
         let l = |k: usize| k as f64 / (count - 1) as f64;
         let rescaled: Vec<[f64; 2]> = from_x0
@@ -105,7 +105,7 @@ impl SelfSimilarity {
 pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
     let episode = run(params, steps)?;
     let model = params.model();
-    let sim = SelfSimilarity::compute(&model, &episode, params.order).ok_or_else(|| {
+    let sim = SelfSimilarity::compute(model.as_ref(), &episode, params.order).ok_or_else(|| {
         format!(
             "--steps {steps}: expected 1..{} steps (below the horizon) for Theorem 2",
             params.horizon
@@ -130,7 +130,7 @@ pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
     }
     Ok(Sheet {
         title: format!(
-            "{} · N = {} steps, φ_N = {:.6}, ψ_N = {:.4} · x_0 = {} · {} · γ {} · H {} · {STATE_UNITS}",
+            "{} · N = {} steps, φ_N = {:.6}, ψ_N = {:.4} · x_0 = {} · {} · γ {} · H {} · {units}",
             FigureName::Selfsim.heading("Theorem 2, x_N's function inside x_0's"),
             sim.steps,
             sim.phi,
@@ -138,7 +138,8 @@ pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
             fmt_state(&episode.initial),
             cost_label(params),
             params.gamma,
-            params.horizon
+            params.horizon,
+            units = state_units(params)
         ),
         columns: 2,
         panels: vec![whole, sim.panel()],

@@ -3,7 +3,7 @@
 //!
 //! The expansion and its coefficients: docs/design.md §4.
 
-use super::{FigureName, STATE_UNITS, Sheet, cost_label, fmt_state};
+use super::{FigureName, Sheet, cost_label, fmt_state, state_units};
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
@@ -119,12 +119,13 @@ pub(super) fn sheet(params: &Params) -> Sheet {
     let faber = Faber::from_nodes(params.base(), &params.model().node_values(&x, params.order));
     Sheet {
         title: format!(
-            "{} · x = {} · {} · γ {} · {STATE_UNITS}",
+            "{} · x = {} · {} · γ {} · {units}",
             FigureName::Spectrum
                 .heading("the Faber–Schauder coefficients' decay per level against γ^j"),
             fmt_state(&x),
             cost_label(params),
-            params.gamma
+            params.gamma,
+            units = state_units(params)
         ),
         columns: 1,
         panels: vec![Spectrum::of(&faber, params.gamma).panel(params.gamma)],

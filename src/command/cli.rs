@@ -1,7 +1,7 @@
 //! The command line: flags, their parsing, and one-line errors (the flags are listed in the README).
 
 use crate::analysis::FigureName;
-use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis, Var};
+use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis};
 use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
     Mode, ScriptOptions, Size, Start,
@@ -13,7 +13,7 @@ use crate::engine::params::{
     Params, Preset,
 };
 use crate::engine::poly::MAX_DEGREE;
-use crate::engine::systems::cartpole::{FORCES_ALLOWED, Forces, State};
+use crate::engine::systems::SystemId;
 use crate::present::theme::Theme;
 use clap::error::{ContextKind, ContextValue, ErrorKind};
 use clap::{CommandFactory, Parser, ValueHint};
@@ -35,8 +35,8 @@ pub struct Cli {
     pub preset: Option<Preset>,
     /// Action set: the cart forces in newtons, action i pushing with the i-th; 2 to 16
     /// distinct values in -100..=100 [default: -10,10, gymnasium's].
-    #[arg(long, value_name = "u0,u1,...", value_parser = parse_actions, allow_hyphen_values = true)]
-    pub actions: Option<Forces>,
+    #[arg(long, value_name = "u0,u1,...", allow_hyphen_values = true)]
+    pub actions: Option<String>,
     /// Discount factor, in (0, 1).
     #[arg(long, value_name = "F", value_parser = parse_gamma, allow_hyphen_values = true)]
     pub gamma: Option<f64>,
@@ -47,8 +47,8 @@ pub struct Cli {
     #[arg(long, value_name = "COST", value_parser = parse_cost)]
     pub cost: Option<CostKind>,
     /// Quadratic weights on x, x_dot, theta, theta_dot.
-    #[arg(long, value_name = "a,b,c,d", value_parser = parse_q, allow_hyphen_values = true)]
-    pub q: Option<[f64; 4]>,
+    #[arg(long, value_name = "a,b,c,d", allow_hyphen_values = true)]
+    pub q: Option<String>,
     /// Faber–Schauder order n (M^n + 1 nodes for M actions), M^n <= 2^24 [default: the
     /// largest n with M^n <= 2^10: 10 for two actions].
     #[arg(long, value_name = "N", value_parser = parse_order, allow_hyphen_values = true)]
@@ -69,8 +69,8 @@ pub struct Cli {
     #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
     pub replan: Option<usize>,
     /// Initial state x,xd,th,thd (wins over --seed).
-    #[arg(long, value_name = "x,xd,th,thd", value_parser = parse_state, allow_hyphen_values = true)]
-    pub state: Option<State>,
+    #[arg(long, value_name = "x,xd,th,thd", allow_hyphen_values = true)]
+    pub state: Option<String>,
     /// Seed: the initial state of gymnasium's env.reset(seed=S), and all random draws.
     #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
     pub seed: Option<u64>,
@@ -94,11 +94,11 @@ pub struct Cli {
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)
     /// [default: theta:-0.2:0.2].
-    #[arg(long = "basin-x", value_name = "VAR:LO:HI", value_parser = parse_basin_axis, allow_hyphen_values = true)]
-    pub basin_x: Option<(Var, f64, f64)>,
+    #[arg(long = "basin-x", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
+    pub basin_x: Option<String>,
     /// --figure basin: the grid's y axis, VAR:LO:HI [default: theta_dot:-2:2].
-    #[arg(long = "basin-y", value_name = "VAR:LO:HI", value_parser = parse_basin_axis, allow_hyphen_values = true)]
-    pub basin_y: Option<(Var, f64, f64)>,
+    #[arg(long = "basin-y", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
+    pub basin_y: Option<String>,
     /// --figure basin: cells along x and y, each 2..=200 [default: 21x21].
     #[arg(long, value_name = "WxH", value_parser = parse_cells, allow_hyphen_values = true)]
     pub cells: Option<(usize, usize)>,
@@ -132,6 +132,23 @@ pub struct Cli {
 impl Cli {
     /// The preset's parameters with every given flag on top, validated.
     pub fn params(&self) -> Result<Params, ParamError> {
+        // the lists of numbers are read against the system's coordinates and actions
+        let system = SystemId::default();
+        let actions = self
+            .actions
+            .as_deref()
+            .map(|text| system.parse_actions(text))
+            .transpose()?;
+        let q = self
+            .q
+            .as_deref()
+            .map(|text| system.parse_q(text))
+            .transpose()?;
+        let state = self
+            .state
+            .as_deref()
+            .map(|text| system.parse_state(text))
+            .transpose()?;
         // a figure brings the paper's parameters for it; an explicit preset replaces them
         let base = match (self.preset, self.figure) {
             (Some(preset), _) => preset.params(),
@@ -139,15 +156,16 @@ impl Cli {
             (None, None) => Preset::ApproxPaper.params(),
         };
         // another action set brings its own order and replanning interval
-        let base = match self.actions {
+        let base = match actions {
             Some(actions) => base.with_actions(actions),
             None => base,
         };
         let params = Params {
+            system: base.system,
             preset: base.preset,
             actions: base.actions,
             cost: self.cost.unwrap_or(base.cost),
-            q: self.q.unwrap_or(base.q),
+            q: q.unwrap_or(base.q),
             gamma: self.gamma.unwrap_or(base.gamma),
             horizon: self.horizon.unwrap_or(base.horizon),
             order: self.order.unwrap_or(base.order),
@@ -159,7 +177,7 @@ impl Cli {
             replan: self
                 .replan
                 .unwrap_or(base.replan.min(self.order.unwrap_or(base.order) as usize)),
-            state: self.state.or(base.state),
+            state: state.or(base.state),
             seed: self.seed.unwrap_or(base.seed),
         };
         params.validate()?;
@@ -328,12 +346,10 @@ impl Cli {
 
     /// The `--basin-x`/`--basin-y`/`--cells` flags given, by name and value, in that order.
     fn basin_flags(&self) -> Vec<String> {
-        let axis = |flag: &str, a: Option<(Var, f64, f64)>| {
-            a.map(|(v, lo, hi)| format!("--{flag} {}:{lo}:{hi}", v.name()))
-        };
+        let axis = |flag: &str, a: &Option<String>| a.as_ref().map(|t| format!("--{flag} {t}"));
         [
-            axis("basin-x", self.basin_x),
-            axis("basin-y", self.basin_y),
+            axis("basin-x", &self.basin_x),
+            axis("basin-y", &self.basin_y),
             self.cells.map(|(w, h)| format!("--cells {w}x{h}")),
         ]
         .into_iter()
@@ -357,6 +373,19 @@ impl Cli {
     /// The basin grid of `--figure basin`: the flags on top of the default grid, around
     /// the given `--state` (zeros if none). The flags without `--figure basin` are an error.
     pub fn basin_grid(&self, params: &Params) -> Result<Grid, String> {
+        // the axes name the system's coordinates
+        let range = |flag: &str, text: &Option<String>| {
+            text.as_deref()
+                .map(|text| {
+                    GridAxis::parse_range(params.system, text)
+                        .map_err(|e| format!("--{flag} {text}: {e}"))
+                })
+                .transpose()
+        };
+        let (x, y) = (
+            range("basin-x", &self.basin_x)?,
+            range("basin-y", &self.basin_y)?,
+        );
         if self.figure != Some(FigureName::Basin) {
             return match self.basin_flags().first() {
                 Some(flag) => Err(format!("{flag}: expected --figure basin beside it")),
@@ -367,7 +396,7 @@ impl Cli {
             base: Grid::base_of(params),
             ..Grid::default()
         };
-        if let Some((var, lo, hi)) = self.basin_x {
+        if let Some((var, lo, hi)) = x {
             grid.x = GridAxis {
                 var,
                 lo,
@@ -375,7 +404,7 @@ impl Cli {
                 ..grid.x
             };
         }
-        if let Some((var, lo, hi)) = self.basin_y {
+        if let Some((var, lo, hi)) = y {
             grid.y = GridAxis {
                 var,
                 lo,
@@ -526,15 +555,6 @@ fn parse_optimizer(text: &str) -> Result<Optimizer, String> {
     )
 }
 
-fn parse_actions(text: &str) -> Result<Forces, String> {
-    let allowed = || format!("expected {FORCES_ALLOWED}");
-    let forces: Vec<f64> = text
-        .split(',')
-        .map(|part| part.trim().parse::<f64>().map_err(|_| allowed()))
-        .collect::<Result<_, _>>()?;
-    Forces::new(&forces).map_err(|e| e.to_string())
-}
-
 fn parse_gamma(text: &str) -> Result<f64, String> {
     let gamma: f64 = number(text, GAMMA_RANGE)?;
     if gamma > 0.0 && gamma < 1.0 {
@@ -606,45 +626,8 @@ fn parse_steps(text: &str) -> Result<usize, String> {
     number(text, "a non-negative integer")
 }
 
-fn four(text: &str, allowed: &str) -> Result<[f64; 4], String> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|part| {
-            part.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("expected {allowed}"))
-        })
-        .collect::<Result<_, _>>()?;
-    let values: [f64; 4] = values
-        .try_into()
-        .map_err(|_| format!("expected {allowed}"))?;
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(values)
-    } else {
-        Err(format!("expected {allowed}"))
-    }
-}
-
-fn parse_q(text: &str) -> Result<[f64; 4], String> {
-    let allowed = "four finite non-negative weights a,b,c,d";
-    let q = four(text, allowed)?;
-    if q.iter().all(|w| *w >= 0.0) {
-        Ok(q)
-    } else {
-        Err(format!("expected {allowed}"))
-    }
-}
-
-fn parse_state(text: &str) -> Result<State, String> {
-    four(text, "four finite numbers x,xd,th,thd")
-}
-
 fn parse_terminal_size(text: &str) -> Result<Size, String> {
     Size::parse(text)
-}
-
-fn parse_basin_axis(text: &str) -> Result<(Var, f64, f64), String> {
-    GridAxis::parse_range(text)
 }
 
 fn parse_cells(text: &str) -> Result<(usize, usize), String> {

@@ -6,6 +6,7 @@ use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptio
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
 use crate::command::report;
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
@@ -49,7 +50,7 @@ fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(),
     };
     // the weights are at fault if unit weights give finite values from the same state
     let unit = Params {
-        q: [1.0; 4],
+        q: Coords::new(&vec![1.0; params.q.len()]).unwrap_or(params.q),
         ..params.clone()
     };
     let first = crate::engine::life::Life::node(params.base(), 0, params.order);

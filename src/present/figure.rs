@@ -1,10 +1,11 @@
 //! What is drawn, independent of the medium: the explorer (ratatui) and the SVG exporter
 //! (plotters) both render these panels, so the screen and the file show the same numbers.
 
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
-use crate::engine::systems::cartpole::{State, THETA_LIMIT, X_LIMIT};
+use crate::engine::systems::cartpole::{THETA_LIMIT, X_LIMIT};
 use serde::Serialize;
 
 /// How a series is drawn.
@@ -273,7 +274,7 @@ pub const STEP_LABEL: &str = "step (0.02 s each)";
 /// with its ±12° limits (on one shared axis θ would look flat). With `velocities` each
 /// panel also shows the matching velocity (m/s, °/s).
 pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
-    let states: Vec<State> = episode.states().copied().collect();
+    let states: Vec<Coords> = episode.states().copied().collect();
     let column = |i: usize, scale: f64| -> Vec<[f64; 2]> {
         states
             .iter()
@@ -380,9 +381,9 @@ pub const CART_WIDTH: f64 = 0.4;
 pub const CART_HEIGHT: f64 = 0.24;
 pub const POLE_LENGTH: f64 = 2.0 * crate::engine::systems::cartpole::HALF_LENGTH;
 
-pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
+pub fn cartpole_drawing(state: &Coords) -> CartPoleDrawing {
     use crate::engine::system::System;
-    let [x, _, theta, _] = *state;
+    let [x, _, theta, _] = state.to_array();
     let pivot = [x, CART_HEIGHT];
     CartPoleDrawing {
         track: [-X_LIMIT - 0.3, X_LIMIT + 0.3],
@@ -395,7 +396,8 @@ pub fn cartpole_drawing(state: &State) -> CartPoleDrawing {
                 pivot[1] + POLE_LENGTH * theta.cos(),
             ],
         ],
-        terminated: crate::engine::systems::cartpole::CartPole::default().terminated(state),
+        terminated: crate::engine::systems::cartpole::CartPole::default()
+            .terminated(&state.to_array()),
     }
 }
 

@@ -776,7 +776,7 @@ fn draw_cartpole(
         &style.bold(14.5, style.fg()),
         (style.tx(10.0), gap),
     )?;
-    let [x, _, theta, _] = episode.state;
+    let [x, _, theta, _] = episode.state.to_array();
     let status = if drawing.terminated {
         "  (terminated)"
     } else if episode.truncated() {

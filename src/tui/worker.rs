@@ -10,12 +10,13 @@
 use crate::analysis::basin::{self, Grid};
 use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::engine::control::{Controller, Decision};
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
+use crate::engine::model::Model;
 use crate::engine::params::Params;
-use crate::engine::score::{self, ScoreLife};
-use crate::engine::systems::cartpole::State;
+use crate::engine::score;
 use crate::present::figure::envelope;
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -78,13 +79,13 @@ pub enum Job {
     Curve {
         generation: u64,
         params: Box<Params>,
-        state: State,
+        state: Coords,
     },
     /// S at the nodes k / 2^order, k in first..=last (the zoomed window).
     Fine {
         generation: u64,
         params: Box<Params>,
-        state: State,
+        state: Coords,
         order: u32,
         first: u64,
         last: u64,
@@ -93,12 +94,12 @@ pub enum Job {
     Decide {
         generation: u64,
         controller: Box<dyn Controller>,
-        state: State,
+        state: Coords,
     },
     /// Theorem 2 at the episode's current step: S(., x_N) directly and x_0's window rescaled.
     SelfSim {
         generation: u64,
-        model: Box<ScoreLife>,
+        model: Arc<dyn Model>,
         episode: Box<Episode>,
         order: u32,
     },
@@ -412,7 +413,7 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             episode,
             order,
         } => {
-            let result = SelfSimilarity::compute(&model, &episode, order).map(|mut sim| {
+            let result = SelfSimilarity::compute(model.as_ref(), &episode, order).map(|mut sim| {
                 sim.direct = envelope(&sim.direct, [0.0, 1.0], DISPLAY_COLUMNS);
                 sim.rescaled = envelope(&sim.rescaled, [0.0, 1.0], DISPLAY_COLUMNS);
                 Box::new(sim)
@@ -420,7 +421,7 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             Outcome::SelfSim {
                 generation,
                 steps: episode.steps(),
-                horizon: model.horizon,
+                horizon: model.horizon(),
                 result,
                 elapsed: start.elapsed(),
             }

@@ -3,12 +3,14 @@
 //!
 //! The constants and rules: docs/design.md §9.
 
+use crate::actions::{ActionRules, ActionSet, ActionsError};
+use crate::coords::Coords;
+use crate::cost::Cost;
 use crate::life::MAX_BASE;
 use crate::real::{Lanes, Real};
 use crate::rng::{numpy_pcg64, uniform};
-use crate::system::System;
-use serde::{Serialize, Serializer};
-use std::fmt;
+use crate::score::ScoreLife;
+use crate::system::{Coordinate, Spec, System};
 
 /// (x, x_dot, theta, theta_dot).
 pub type State = [f64; 4];
@@ -31,106 +33,60 @@ pub const MAX_FORCE: f64 = 100.0;
 const TOTAL_MASS: f64 = MASS_POLE + MASS_CART;
 const POLEMASS_LENGTH: f64 = MASS_POLE * HALF_LENGTH;
 
-/// The action set U: 2..=16 distinct finite forces in newtons, |u| <= 100; action i (the
-/// digit i of a life value) pushes with the i-th.
-#[derive(Clone, Copy)]
-pub struct Forces {
-    values: [f64; MAX_BASE as usize],
-    len: u8,
+/// The cart-pole's action set: cart forces in newtons.
+pub type Forces = ActionSet;
+
+/// What the cart-pole's actions are: forces, |u| <= 100 N.
+pub const FORCE_RULES: ActionRules = ActionRules {
+    what: "forces in newtons",
+    plural: "forces",
+    unit: "N",
+    bound: MAX_FORCE,
+};
+
+/// gymnasium's CartPole-v1: push left or right with 10 N.
+pub const GYMNASIUM_FORCES: Forces = ActionSet::pair(-FORCE, FORCE);
+
+/// The forces if they make a cart-pole action set.
+pub fn forces(values: &[f64]) -> Result<Forces, ActionsError> {
+    ActionSet::new(values, &FORCE_RULES)
 }
 
-/// Why a list of forces is not an action set (the text says what is allowed).
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("expected {0}")]
-pub struct ForcesError(pub String);
-
-/// What an action set may be, for error messages.
-pub const FORCES_ALLOWED: &str =
-    "2 to 16 distinct finite forces in newtons, each in -100..=100, separated by commas";
-
-impl Forces {
-    /// gymnasium's CartPole-v1: push left or right with 10 N.
-    pub const GYMNASIUM: Forces = Forces::from_pair(-FORCE, FORCE);
-
-    const fn from_pair(left: f64, right: f64) -> Self {
-        let mut values = [0.0; MAX_BASE as usize];
-        values[0] = left;
-        values[1] = right;
-        Self { values, len: 2 }
-    }
-
-    pub fn new(forces: &[f64]) -> Result<Self, ForcesError> {
-        let allowed = || ForcesError(FORCES_ALLOWED.into());
-        if !(2..=usize::from(MAX_BASE)).contains(&forces.len()) {
-            return Err(allowed());
-        }
-        if forces
-            .iter()
-            .any(|u| !(u.is_finite() && u.abs() <= MAX_FORCE))
-        {
-            return Err(allowed());
-        }
-        if forces
-            .iter()
-            .enumerate()
-            .any(|(i, u)| forces[..i].contains(u))
-        {
-            return Err(allowed());
-        }
-        let mut values = [0.0; MAX_BASE as usize];
-        values[..forces.len()].copy_from_slice(forces);
-        Ok(Self {
-            values,
-            len: forces.len() as u8,
-        })
-    }
-
-    /// The forces, in action order.
-    pub fn as_slice(&self) -> &[f64] {
-        &self.values[..usize::from(self.len)]
-    }
-
-    /// M.
-    pub fn len(&self) -> u8 {
-        self.len
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-}
-
-impl Default for Forces {
-    fn default() -> Self {
-        Self::GYMNASIUM
-    }
-}
-
-impl PartialEq for Forces {
-    fn eq(&self, other: &Self) -> bool {
-        self.as_slice() == other.as_slice()
-    }
-}
-
-impl fmt::Debug for Forces {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_list().entries(self.as_slice()).finish()
-    }
-}
-
-/// The forces joined by commas, as `--actions` takes them.
-impl fmt::Display for Forces {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let parts: Vec<String> = self.as_slice().iter().map(ToString::to_string).collect();
-        f.write_str(&parts.join(","))
-    }
-}
-
-impl Serialize for Forces {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        self.as_slice().serialize(serializer)
-    }
-}
+/// The state's coordinates.
+pub static SPEC: Spec = Spec {
+    id: "CartPole-v1",
+    coordinates: &[
+        Coordinate {
+            name: "x",
+            short: "x",
+            symbol: "x",
+            unit: "m",
+            limit: Some(X_LIMIT),
+        },
+        Coordinate {
+            name: "x_dot",
+            short: "xd",
+            symbol: "ẋ",
+            unit: "m/s",
+            limit: None,
+        },
+        Coordinate {
+            name: "theta",
+            short: "th",
+            symbol: "θ",
+            unit: "rad",
+            limit: Some(THETA_LIMIT),
+        },
+        Coordinate {
+            name: "theta_dot",
+            short: "thd",
+            symbol: "θ̇",
+            unit: "rad/s",
+            limit: None,
+        },
+    ],
+    tau: TAU,
+};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CartPole {
@@ -143,7 +99,14 @@ pub struct CartPole {
 
 impl Default for CartPole {
     fn default() -> Self {
-        Self::new(Forces::GYMNASIUM)
+        Self::new(GYMNASIUM_FORCES)
+    }
+}
+
+impl ScoreLife<CartPole> {
+    /// S for gymnasium's cart-pole (forces -10 N and +10 N).
+    pub fn new(cost: Cost, gamma: f64, horizon: usize) -> Self {
+        Self::of(CartPole::default(), cost, gamma, horizon)
     }
 }
 
@@ -188,6 +151,21 @@ fn euler<T: Real>(state: [T; 4], force: T, sin_theta: T, cos_theta: T) -> [T; 4]
 
 impl System for CartPole {
     type State = State;
+
+    fn spec(&self) -> &'static Spec {
+        &SPEC
+    }
+
+    #[inline]
+    fn state(&self, coords: &Coords) -> State {
+        coords.to_array()
+    }
+
+    /// +1 for every step, the terminating one included.
+    #[inline]
+    fn reward(&self, _: &State, _: u8, _: &State) -> f64 {
+        1.0
+    }
 
     #[inline]
     fn actions(&self) -> u8 {

@@ -1,12 +1,13 @@
 //! Parameter editing: one parameter changed by one notch, checked, and what it invalidates.
 
 use super::{ACTION_SETS, App, Param};
+use crate::engine::actions::ActionSet;
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, MAX_HORIZON, PRESET_REPLAN, PRESETS, Params,
 };
 use crate::engine::poly::MAX_DEGREE;
-use crate::engine::systems::cartpole::Forces;
+use crate::engine::systems::cartpole;
 use std::ops::RangeInclusive;
 
 /// A change of one parameter and what it invalidates.
@@ -200,7 +201,7 @@ fn next_preset(params: &Params, up: bool) -> Params {
 }
 
 /// The next action set of the cycle (or the one before).
-fn next_actions(params: &Params, up: bool) -> Forces {
+fn next_actions(params: &Params, up: bool) -> ActionSet {
     // a set not in the cycle (given by --actions) steps to its first or last
     let n = ACTION_SETS.len();
     let at = ACTION_SETS
@@ -212,5 +213,5 @@ fn next_actions(params: &Params, up: bool) -> Forces {
         (None, true) => 0,
         (None, false) => n - 1,
     };
-    Forces::new(ACTION_SETS[i]).expect("the cycle's sets are valid")
+    cartpole::forces(ACTION_SETS[i]).expect("the cycle's sets are valid")
 }

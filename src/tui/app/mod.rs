@@ -302,7 +302,7 @@ impl Default for BasinSetup {
     fn default() -> Self {
         Self {
             grid: Grid::default(),
-            steps: basin::episode_steps(0),
+            steps: basin::episode_steps(&Params::default(), 0),
         }
     }
 }

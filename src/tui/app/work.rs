@@ -61,7 +61,7 @@ impl App {
         if !self.screen.selfsim_open() {
             return;
         }
-        let model = Box::new(self.params.model());
+        let model = self.params.model();
         let episode = Box::new(self.episode.clone());
         let order = self.params.order;
         self.send(Kind::SelfSim, |generation| Job::SelfSim {

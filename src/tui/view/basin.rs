@@ -41,8 +41,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         return;
     };
     let grid = &view.grid;
-    let fixed: Vec<String> = crate::analysis::basin::VARS
-        .into_iter()
+    let fixed: Vec<String> = crate::analysis::basin::Var::all(grid.x.var.system)
         .filter(|v| *v != grid.x.var && *v != grid.y.var)
         .map(|v| format!("{} {}", short_name(v.name()), num(grid.base[v.index()], 3)))
         .collect();

@@ -5,8 +5,7 @@
 
 use crate::engine::control::Optimizer;
 use crate::engine::params::{ControllerKind, CostKind, Params};
-use crate::engine::system::System;
-use crate::engine::systems::cartpole::Forces;
+use crate::engine::systems::cartpole;
 use crate::tui::app::{App, BasinView, ChartMarker, FigureParams, Param};
 
 impl Param {
@@ -36,7 +35,15 @@ impl Param {
             Param::Cost => match params.cost {
                 CostKind::Alive => "alive".into(),
                 CostKind::Quadratic => {
-                    format!("quadratic q={}", params.q.map(|v| v.to_string()).join(","))
+                    format!(
+                        "quadratic q={}",
+                        params
+                            .q
+                            .iter()
+                            .map(|v| v.to_string())
+                            .collect::<Vec<_>>()
+                            .join(",")
+                    )
                 }
             },
             Param::Gamma => format!("{}", params.gamma),
@@ -105,17 +112,17 @@ impl FigureParams {
 impl App {
     /// An action for people: L or R for gymnasium's two forces, else its force.
     pub fn action_name(&self, action: u8) -> String {
-        if self.params().actions == Forces::GYMNASIUM {
+        if self.params().actions == cartpole::GYMNASIUM_FORCES {
             actions(&[action])
         } else {
-            self.params().system().action_label(action)
+            self.episode().model.action_label(action)
         }
     }
 
     /// A digit sequence for people: L and R for gymnasium's two forces, else the digits
     /// 0..M-1 (a to f above 9).
     pub fn digits_text(&self, digits: &[u8]) -> String {
-        if self.params().actions == Forces::GYMNASIUM {
+        if self.params().actions == cartpole::GYMNASIUM_FORCES {
             actions(digits)
         } else {
             digits

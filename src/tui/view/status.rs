@@ -4,7 +4,6 @@ use super::names::controller_name;
 use super::palette::{Palette, fit_line};
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
-use crate::engine::systems::cartpole::MAX_EPISODE_STEPS;
 use crate::tui::app::{App, Prompt};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
@@ -39,7 +38,11 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     };
     let mut spans = vec![
         Span::styled("step ", palette.muted()),
-        Span::raw(format!("{}/{MAX_EPISODE_STEPS}", episode.steps())),
+        Span::raw(format!(
+            "{}/{}",
+            episode.steps(),
+            episode.model.max_episode_steps()
+        )),
         sep(),
         Span::styled("reward ", palette.muted()),
         Span::raw(num(episode.reward(), 6)),
