@@ -69,6 +69,18 @@ impl Episode {
             })
     }
 
+    /// The rewards summed after each step, from 0 before the first (the cumulative reward).
+    pub fn cumulative_rewards(&self) -> Vec<f64> {
+        let mut sum = 0.0;
+        let steps = self.trajectory.iter().zip(self.states().skip(1));
+        std::iter::once(0.0)
+            .chain(steps.map(|(t, next)| {
+                sum += self.model.reward(&t.state, t.action, next);
+                sum
+            }))
+            .collect()
+    }
+
     /// Every state visited so far, the initial one first and the current one last.
     pub fn states(&self) -> impl Iterator<Item = &Coords> {
         self.trajectory

@@ -9,9 +9,9 @@ use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
 use crate::present::figure::{
-    Axis, Kind, Panel, Role, STEP_LABEL, Series, Window, padded_bounds, score_panel,
-    trajectory_panels,
+    Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel, trajectory_panels,
 };
+use crate::present::systems;
 
 /// The state of the paper's Fig. 3.
 pub const FIG3_STATE: Coords = Coords::of([-0.0039, -0.3902, 0.0058, 0.5853]);
@@ -192,16 +192,20 @@ pub(super) fn episodes(
     for (name, episode) in &episodes {
         let last = episode.steps().max(1) as f64;
         // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
-        let reward: Vec<[f64; 2]> = (0..=episode.steps())
-            .map(|k| [k as f64, k as f64])
+        let reward: Vec<[f64; 2]> = episode
+            .cumulative_rewards()
+            .into_iter()
+            .enumerate()
+            .map(|(k, r)| [k as f64, r])
             .collect();
         rows[0].push(Panel {
             title: format!(
-                "{name} controller: cumulative reward (+1 a step) · {} steps",
+                "{name} controller: cumulative reward ({}) · {} steps",
+                systems::reward_rule(params.system),
                 episode.steps()
             ),
             x: Axis {
-                label: STEP_LABEL.into(),
+                label: systems::step_label(params.system),
                 bounds: [0.0, last],
             },
             y: Axis {
@@ -216,7 +220,7 @@ pub(super) fn episodes(
             )],
             heatmap: None,
         });
-        let [mut x, mut theta] = trajectory_panels(episode, false);
+        let [mut x, mut theta] = trajectory_panels(params.system, episode, false);
         x.title = format!("{name} controller: cart position x");
         theta.title = format!("{name} controller: pole angle θ");
         rows[1].push(x);

@@ -5,7 +5,8 @@ use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
-use crate::engine::systems::cartpole::{THETA_LIMIT, X_LIMIT};
+use crate::engine::systems::SystemId;
+use crate::present::systems::{self, Quantity};
 use serde::Serialize;
 
 /// How a series is drawn.
@@ -266,14 +267,11 @@ pub fn cursor_series(panel: &Panel, l: f64) -> Series {
     Series::new("cursor", Role::Cursor, Kind::Line, vec![[l, lo], [l, hi]])
 }
 
-/// The x axis of a plot over an episode's steps, with its unit of time.
-pub const STEP_LABEL: &str = "step (0.02 s each)";
-
-/// The trajectory as two panels with their own y scales: x in metres with its ±2.4 m
-/// limits, and θ in degrees (read by people; the state and the mathematics keep radians)
-/// with its ±12° limits (on one shared axis θ would look flat). With `velocities` each
-/// panel also shows the matching velocity (m/s, °/s).
-pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
+/// The trajectory as the system's panels ([`systems::quantities`]), each with its own y
+/// scale and its termination limits; the cart-pole's are x in metres and θ in degrees (read
+/// by people; the state and the mathematics keep radians). With `velocities` each panel
+/// also shows the matching velocity.
+pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) -> [Panel; 2] {
     let states: Vec<Coords> = episode.states().copied().collect();
     let column = |i: usize, scale: f64| -> Vec<[f64; 2]> {
         states
@@ -284,19 +282,6 @@ pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
     };
     let last = (states.len().saturating_sub(1)).max(1) as f64;
     let limit = |v: f64| vec![[0.0, v], [last, v]];
-    struct Quantity {
-        title: &'static str,
-        name: &'static str,
-        label: &'static str,
-        role: Role,
-        index: usize,
-        velocity: &'static str,
-        velocity_role: Role,
-        limit_name: &'static str,
-        limit: f64,
-        /// From the state's unit to the plotted one.
-        scale: f64,
-    }
     let panel = |q: Quantity| {
         let bound = q.limit * q.scale;
         let mut series = vec![
@@ -321,7 +306,7 @@ pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
         Panel {
             title: format!("{} · step {}", q.title, episode.steps()),
             x: Axis {
-                label: STEP_LABEL.into(),
+                label: systems::step_label(system),
                 bounds: [0.0, last],
             },
             y: Axis {
@@ -332,73 +317,7 @@ pub fn trajectory_panels(episode: &Episode, velocities: bool) -> [Panel; 2] {
             heatmap: None,
         }
     };
-    [
-        panel(Quantity {
-            title: "cart position",
-            name: "x",
-            label: "x (m)",
-            role: Role::Position,
-            index: 0,
-            velocity: "ẋ (m/s)",
-            velocity_role: Role::Velocity,
-            limit_name: "±2.4 m",
-            limit: X_LIMIT,
-            scale: 1.0,
-        }),
-        panel(Quantity {
-            title: "pole angle",
-            name: "θ",
-            label: "θ (°)",
-            role: Role::Angle,
-            index: 2,
-            velocity: "θ̇ (°/s)",
-            velocity_role: Role::AngularVelocity,
-            limit_name: "±12°",
-            limit: THETA_LIMIT,
-            scale: 180.0 / std::f64::consts::PI,
-        }),
-    ]
-}
-
-/// The cart-pole at a state, in metres, for any medium: the track along y = 0 with the
-/// ±2.4 limits, the cart (gymnasium's proportions: 0.4 × 0.24 for a 4.8 m wide world) and
-/// the pole (its full length 1 m) from the top of the cart, leaning right for θ > 0.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct CartPoleDrawing {
-    /// x from, x to of the track line.
-    pub track: [f64; 2],
-    /// x of the two termination limits.
-    pub limits: [f64; 2],
-    /// Lower-left corner and size of the cart.
-    pub cart: [f64; 4],
-    /// Pivot and tip of the pole.
-    pub pole: [[f64; 2]; 2],
-    /// Whether the state has terminated (outside a limit).
-    pub terminated: bool,
-}
-
-pub const CART_WIDTH: f64 = 0.4;
-pub const CART_HEIGHT: f64 = 0.24;
-pub const POLE_LENGTH: f64 = 2.0 * crate::engine::systems::cartpole::HALF_LENGTH;
-
-pub fn cartpole_drawing(state: &Coords) -> CartPoleDrawing {
-    use crate::engine::system::System;
-    let [x, _, theta, _] = state.to_array();
-    let pivot = [x, CART_HEIGHT];
-    CartPoleDrawing {
-        track: [-X_LIMIT - 0.3, X_LIMIT + 0.3],
-        limits: [-X_LIMIT, X_LIMIT],
-        cart: [x - CART_WIDTH / 2.0, 0.0, CART_WIDTH, CART_HEIGHT],
-        pole: [
-            pivot,
-            [
-                pivot[0] + POLE_LENGTH * theta.sin(),
-                pivot[1] + POLE_LENGTH * theta.cos(),
-            ],
-        ],
-        terminated: crate::engine::systems::cartpole::CartPole::default()
-            .terminated(&state.to_array()),
-    }
+    systems::quantities(system).map(panel)
 }
 
 /// A line of many points reduced to what `buckets` columns across `bounds` can show: per

@@ -1,9 +1,11 @@
 //! Presentation for any medium: the figure model both the terminal and SVG draw, themes,
-//! how series are told apart, the SVG renderer, and how numbers are written.
+//! how series are told apart, the SVG renderer, how numbers are written, and how each
+//! system is shown.
 
 mod dashes;
 pub mod figure;
 pub mod format;
 pub mod look;
 pub mod svg;
+pub mod systems;
 pub mod theme;

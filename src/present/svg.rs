@@ -12,11 +12,11 @@ use crate::analysis::Sheet;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::{ControllerKind, Params};
-use crate::engine::systems::cartpole::X_LIMIT;
 use crate::present::dashes::{DashedSvg, Dashes, SharedDashes};
 use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Window};
 use crate::present::format;
 use crate::present::look::{self, Dash, Look};
+use crate::present::systems::{self, CartPoleDrawing, Drawing};
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -39,8 +39,8 @@ pub fn render(
 ) -> Result<String, String> {
     check_size(width, height)?;
     let score = figure::score_panel(params, curve, window, None);
-    let [position, angle] = figure::trajectory_panels(episode, false);
-    let drawing = figure::cartpole_drawing(&episode.state);
+    let [position, angle] = figure::trajectory_panels(params.system, episode, false);
+    let drawing = systems::drawing(params.system, &episode.state);
     document(theme, width, height, |root, style| {
         draw_figure(
             root,
@@ -258,7 +258,7 @@ fn draw_figure(
     episode: &Episode,
     score: &Panel,
     trajectory: [&Panel; 2],
-    drawing: &figure::CartPoleDrawing,
+    drawing: &Drawing,
 ) -> DrawResult {
     root.fill(&style.rgb(style.theme.background))?;
     let (width, _) = root.dim_in_pixel();
@@ -266,7 +266,8 @@ fn draw_figure(
 
     // title: what is shown, then every parameter
     let title = format!(
-        "Score-life function S(l, x) of the cart-pole after {} step{}",
+        "Score-life function S(l, x) of the {} after {} step{}",
+        systems::name(params.system),
         episode.steps(),
         if episode.steps() == 1 { "" } else { "s" }
     );
@@ -284,7 +285,9 @@ fn draw_figure(
     let (middle, right) = rest.split_horizontally((third.round() as i32 - pad / 2).max(1) as u32);
     draw_panel(&left, style, trajectory[0], false)?;
     draw_panel(&middle, style, trajectory[1], false)?;
-    draw_cartpole(&right, style, episode, drawing)?;
+    match drawing {
+        Drawing::CartPole(cartpole) => draw_cartpole(&right, style, episode, cartpole)?,
+    }
     Ok(())
 }
 
@@ -768,7 +771,7 @@ fn draw_cartpole(
     area: &Area,
     style: &Style,
     episode: &Episode,
-    drawing: &figure::CartPoleDrawing,
+    drawing: &CartPoleDrawing,
 ) -> DrawResult {
     let gap = style.tx(8.0);
     area.draw_text(
@@ -780,7 +783,7 @@ fn draw_cartpole(
     let status = if drawing.terminated {
         "  (terminated)"
     } else if episode.truncated() {
-        "  (truncated at 500)"
+        &format!("  (truncated at {})", episode.model.max_episode_steps())
     } else {
         ""
     };
@@ -815,7 +818,7 @@ fn draw_cartpole(
     let lo = track_lo.min(x - 0.3).min(drawing.pole[1][0] - 0.1);
     let hi = track_hi.max(x + 0.3).max(drawing.pole[1][0] + 0.1);
     let mut xr = [lo, hi];
-    let needed_y = [-0.35, drawing.pole[0][1] + figure::POLE_LENGTH + 0.2];
+    let needed_y = [-0.35, drawing.pole[0][1] + systems::POLE_LENGTH + 0.2];
     let mut yr = [needed_y[0], needed_y[0] + (xr[1] - xr[0]) * plot_h / plot_w];
     if yr[1] < needed_y[1] {
         // too flat a box: widen x instead of squashing the pole
@@ -863,9 +866,9 @@ fn draw_cartpole(
         ))?;
         style.dash(Dash::Solid);
         let label = if i == 0 {
-            format!("−{}", number(X_LIMIT))
+            format!("−{}", number(-lx))
         } else {
-            format!("+{}", number(X_LIMIT))
+            format!("+{}", number(lx))
         };
         let anchor = if i == 0 { HPos::Left } else { HPos::Right };
         let dx = if i == 0 { 0.08 } else { -0.08 };

@@ -1,13 +1,13 @@
 //! Parameter editing: one parameter changed by one notch, checked, and what it invalidates.
 
-use super::{ACTION_SETS, App, Param};
+use super::{App, Param};
 use crate::engine::actions::ActionSet;
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, MAX_HORIZON, PRESET_REPLAN, PRESETS, Params,
 };
 use crate::engine::poly::MAX_DEGREE;
-use crate::engine::systems::cartpole;
+use crate::present::systems;
 use std::ops::RangeInclusive;
 
 /// A change of one parameter and what it invalidates.
@@ -203,15 +203,15 @@ fn next_preset(params: &Params, up: bool) -> Params {
 /// The next action set of the cycle (or the one before).
 fn next_actions(params: &Params, up: bool) -> ActionSet {
     // a set not in the cycle (given by --actions) steps to its first or last
-    let n = ACTION_SETS.len();
-    let at = ACTION_SETS
-        .iter()
-        .position(|u| *u == params.actions.as_slice());
+    let sets = systems::action_sets(params.system);
+    let n = sets.len();
+    let at = sets.iter().position(|u| *u == params.actions.as_slice());
     let i = match (at, up) {
         (Some(i), true) => (i + 1) % n,
         (Some(i), false) => (i + n - 1) % n,
         (None, true) => 0,
         (None, false) => n - 1,
     };
-    cartpole::forces(ACTION_SETS[i]).expect("the cycle's sets are valid")
+    let system = params.system;
+    ActionSet::new(sets[i], &system.action_rules()).expect("the cycle's sets are valid")
 }

@@ -96,14 +96,6 @@ pub const PARAMS: [Param; 12] = [
     Param::Seed,
 ];
 
-/// The action sets the `actions` row cycles through: gymnasium's two forces, three with a
-/// zero push, the paper's four (its §3).
-pub const ACTION_SETS: [&[f64]; 3] = [
-    &[-10.0, 10.0],
-    &[-10.0, 0.0, 10.0],
-    &[-10.0, -5.0, 5.0, 10.0],
-];
-
 /// The chart marker (`m`): braille by default, dot and half-block for fonts without braille.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum ChartMarker {

@@ -3,8 +3,7 @@
 use super::num;
 use super::palette::Palette;
 use super::plot::marker;
-use crate::engine::systems::cartpole::X_LIMIT;
-use crate::present::figure;
+use crate::present::systems::{self, CartPoleDrawing, Drawing};
 use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -12,9 +11,21 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 
+/// The system at the episode's state.
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
+    match systems::drawing(app.params().system, &app.episode().state) {
+        Drawing::CartPole(drawing) => draw_cartpole(app, frame, area, palette, drawing),
+    }
+}
+
+fn draw_cartpole(
+    app: &App,
+    frame: &mut Frame,
+    area: Rect,
+    palette: &Palette,
+    drawing: CartPoleDrawing,
+) {
     let state = app.episode().state;
-    let drawing = figure::cartpole_drawing(&state);
     let mut title = vec![
         Span::styled(" cart-pole ", palette.highlight()),
         Span::styled(
@@ -66,15 +77,16 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             ctx.layer();
             let [[px, py], [tx, ty]] = drawing.pole;
             ctx.draw(&CanvasLine::new(px, py, tx, ty, pole));
+            let [left, right] = drawing.limits;
             ctx.print(
-                -X_LIMIT,
+                left,
                 0.75,
-                Span::styled(format!("-{X_LIMIT}"), Style::new().fg(limit)),
+                Span::styled(format!("{left}"), Style::new().fg(limit)),
             );
             ctx.print(
-                X_LIMIT - 0.3,
+                right - 0.3,
                 0.75,
-                Span::styled(format!("{X_LIMIT}"), Style::new().fg(limit)),
+                Span::styled(format!("{right}"), Style::new().fg(limit)),
             );
         });
     frame.render_widget(canvas, area);

@@ -164,7 +164,7 @@ pub fn render(app: &App, frame: &mut Frame) {
     details::draw(app, frame, areas.info, &palette);
     cartpole::draw(app, frame, areas.cart, &palette);
     if !matches!(app.screen(), Screen::Basin { .. }) {
-        let [x, theta] = figure::trajectory_panels(app.episode(), false);
+        let [x, theta] = figure::trajectory_panels(app.params().system, app.episode(), false);
         trajectory::draw(app, frame, areas.x_panel, &palette, &x);
         trajectory::draw(app, frame, areas.theta_panel, &palette, &theta);
     }

@@ -5,7 +5,8 @@
 
 use crate::engine::control::Optimizer;
 use crate::engine::params::{ControllerKind, CostKind, Params};
-use crate::engine::systems::cartpole;
+use crate::engine::systems::SystemId;
+use crate::present::systems;
 use crate::tui::app::{App, BasinView, ChartMarker, FigureParams, Param};
 
 impl Param {
@@ -110,20 +111,28 @@ impl FigureParams {
 }
 
 impl App {
-    /// An action for people: L or R for gymnasium's two forces, else its force.
+    /// The letters of the actions, where the system names its own set by letters and that set
+    /// is in use (L and R for gymnasium's two pushes).
+    fn letters(&self) -> Option<&'static [char]> {
+        let params = self.params();
+        (params.actions == params.system.default_actions())
+            .then(|| systems::action_letters(params.system))
+            .flatten()
+    }
+
+    /// An action for people: its letter (L or R for gymnasium's two forces), else its value.
     pub fn action_name(&self, action: u8) -> String {
-        if self.params().actions == cartpole::GYMNASIUM_FORCES {
-            actions(&[action])
-        } else {
-            self.episode().model.action_label(action)
+        match self.letters() {
+            Some(letters) => letters[usize::from(action)].to_string(),
+            None => self.episode().model.action_label(action),
         }
     }
 
     /// A digit sequence for people: L and R for gymnasium's two forces, else the digits
     /// 0..M-1 (a to f above 9).
     pub fn digits_text(&self, digits: &[u8]) -> String {
-        if self.params().actions == cartpole::GYMNASIUM_FORCES {
-            actions(digits)
+        if let Some(letters) = self.letters() {
+            digits.iter().map(|&d| letters[usize::from(d)]).collect()
         } else {
             digits
                 .iter()
@@ -145,10 +154,11 @@ pub fn basin_summary(view: &BasinView) -> String {
         + &format!(" reach {}", view.steps)
 }
 
-/// Actions as letters: 0 pushes left, 1 pushes right.
+/// The cart-pole's two actions as letters: 0 pushes left, 1 pushes right.
 pub fn actions(digits: &[u8]) -> String {
+    let letters = systems::action_letters(SystemId::CartPole).unwrap_or_default();
     digits
         .iter()
-        .map(|&d| if d == 0 { 'L' } else { 'R' })
+        .map(|&d| letters.get(usize::from(d)).copied().unwrap_or('?'))
         .collect()
 }
