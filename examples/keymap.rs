@@ -1,5 +1,5 @@
 //! Prints the keymap table of docs/keys.md (and the README) as Markdown:
-//! `cargo run --example keymap`. A test in tests/tui.rs checks that docs/keys.md holds it.
+//! `cargo run --example keymap`. A test in tests/it/tui.rs checks that docs/keys.md holds it.
 
 fn main() {
     print!("{}", scorelife::tui::keymap::markdown());

@@ -6,7 +6,7 @@
 //! into the file as `<text>` elements (`font-family="sans-serif"`) for the viewer to set.
 //! Every series is drawn in its theme role's colour (distinct hues and dashes where a
 //! role repeats, [`crate::present::look`]) and named in a legend above its chart, so the
-//! file can be read back series by series (tests/export.rs does) and printed in grey.
+//! file can be read back series by series (tests/it/export.rs does) and printed in grey.
 
 use crate::analysis::Sheet;
 use crate::engine::curve::Curve;

@@ -1,20 +1,20 @@
 //! M-ary action sets: base-M life values, the M-adic Faber–Schauder expansion, the preset
 //! orders and the controllers over M actions, against references computed independently.
 
-mod common;
+use crate::common;
 
 use num_bigint::BigUint;
 use rand_core::Rng;
-use scorelife::engine::control::{Approx, Diagnostics, Exact, Optimizer};
-use scorelife::engine::cost::{Cost, PAPER_Q};
-use scorelife::engine::faber::Faber;
-use scorelife::engine::life::Life;
-use scorelife::engine::params::{Params, Preset, largest_order};
-use scorelife::engine::rng::{Pcg64, numpy_pcg64, uniform01};
-use scorelife::engine::score::ScoreLife;
-use scorelife::engine::system::System;
-use scorelife::engine::systems::cartpole;
-use scorelife::engine::systems::cartpole::{CartPole, Forces, State};
+use scorelife_engine::control::{Approx, Diagnostics, Exact, Optimizer};
+use scorelife_engine::cost::{Cost, PAPER_Q};
+use scorelife_engine::faber::Faber;
+use scorelife_engine::life::Life;
+use scorelife_engine::params::{Params, Preset, largest_order};
+use scorelife_engine::rng::{Pcg64, numpy_pcg64, uniform01};
+use scorelife_engine::score::ScoreLife;
+use scorelife_engine::system::System;
+use scorelife_engine::systems::cartpole;
+use scorelife_engine::systems::cartpole::{CartPole, Forces, State};
 
 const TWO: &[f64] = &[-10.0, 10.0];
 const THREE: &[f64] = &[-10.0, 0.0, 10.0];
@@ -567,7 +567,7 @@ fn serde_json_list(f: Forces) -> String {
 #[test]
 fn a_zero_force_pushes_as_gymnasium_does() {
     // gymnasium computes -force_mag for action 0, so a zero push is -0.0; the steps agree
-    // with a push of +0.0 in value, and with gymnasium's to the bit (tests/golden.rs)
+    // with a push of +0.0 in value, and with gymnasium's to the bit (golden.rs)
     let system = CartPole::new(forces(THREE));
     assert_eq!(system.actions(), 3);
     assert_eq!(system.action_label(1), "0");

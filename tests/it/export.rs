@@ -2,7 +2,7 @@
 //! reads series by series and a real SVG renderer (resvg) turns into a non-blank image; bad
 //! paths fail before any work with one line and exit 2, leaving no file behind.
 //!
-//! `SCORELIFE_PREVIEW=/tmp/fig.png cargo test --test export preview` also writes a PNG
+//! `SCORELIFE_PREVIEW=/tmp/fig.png cargo test --test it export::preview` also writes a PNG
 //! of the figure to look at.
 
 use assert_cmd::Command;

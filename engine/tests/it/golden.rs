@@ -2,14 +2,14 @@
 //! (tests/golden/generate.py).
 
 use rand_core::Rng;
-use scorelife::engine::rng::SeedSequence;
-use scorelife::engine::system::System;
-use scorelife::engine::systems::cartpole;
-use scorelife::engine::systems::cartpole::{CartPole, State};
+use scorelife_engine::rng::SeedSequence;
+use scorelife_engine::system::System;
+use scorelife_engine::systems::cartpole;
+use scorelife_engine::systems::cartpole::{CartPole, State};
 use serde_json::Value;
 
 fn golden(name: &str) -> Value {
-    let path = format!("{}/tests/golden/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../tests/golden/{name}", env!("CARGO_MANIFEST_DIR"));
     serde_json::from_str(&std::fs::read_to_string(path).expect("golden file")).expect("golden json")
 }
 
@@ -139,7 +139,7 @@ fn gymnasium_truncates_cartpole_v1_at_500_steps() {
     let data = golden("trajectories.json");
     assert_eq!(
         data["truncation_step"].as_u64(),
-        Some(scorelife::engine::systems::cartpole::MAX_EPISODE_STEPS as u64)
+        Some(scorelife_engine::systems::cartpole::MAX_EPISODE_STEPS as u64)
     );
 }
 

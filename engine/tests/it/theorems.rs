@@ -2,15 +2,15 @@
 //! on random states, life values, discounts, horizons, both stage costs and action sets of
 //! M = 2, 3 and 4 cart forces.
 
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
-use scorelife::engine::cost::Cost;
-use scorelife::engine::life::Life;
-use scorelife::engine::rng::numpy_pcg64;
-use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole;
-use scorelife::engine::systems::cartpole::{CartPole, State};
+use scorelife_engine::cost::Cost;
+use scorelife_engine::life::Life;
+use scorelife_engine::rng::numpy_pcg64;
+use scorelife_engine::score::ScoreLife;
+use scorelife_engine::systems::cartpole;
+use scorelife_engine::systems::cartpole::{CartPole, State};
 
 /// States in a box around upright; |theta| > 12 degrees (0.209) already terminates, so some
 /// of these start absorbed under the alive cost.

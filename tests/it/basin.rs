@@ -494,7 +494,7 @@ fn the_heat_scale_comes_from_the_theme() {
     assert_eq!(ansi.heat(1.0), Color::Ansi(Ansi::LightGreen));
     assert!(ansi.heat.contains(&ansi.heat(0.37)));
     // a theme file without `heat` gets viridis; one stop is an error naming the key
-    let text = include_str!("../themes/light.toml");
+    let text = include_str!("../../themes/light.toml");
     let without: String = text
         .lines()
         .filter(|l| !l.starts_with("heat"))

@@ -1,6 +1,7 @@
 //! The explorer without a terminal: keys in, state out, and the screen rendered on
 //! ratatui's TestBackend (insta snapshots of the buffer as text).
 
+use crate::common::assert_snapshot;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
@@ -47,14 +48,14 @@ fn press(app: &mut App, actions: &[Action]) {
 #[test]
 fn start_screen() {
     let app = app(small(Preset::ApproxPaper));
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
 fn help_overlay() {
     let mut app = app(small(Preset::ApproxPaper));
     press(&mut app, &[Action::Help]);
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
@@ -65,7 +66,7 @@ fn approx_after_steps() {
         &[Action::Step, Action::Step, Action::Step, Action::Step],
     );
     assert_eq!(app.episode().steps(), 4);
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
@@ -77,13 +78,13 @@ fn exact_after_steps() {
         &[Action::Step, Action::Step, Action::Step, Action::Step],
     );
     assert_eq!(app.episode().steps(), 4);
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
 fn tiny_terminal() {
     let app = app(small(Preset::ApproxPaper));
-    insta::assert_snapshot!(screen(&app, 60, 16));
+    assert_snapshot!(screen(&app, 60, 16));
 }
 
 #[test]
@@ -419,7 +420,7 @@ fn zoomed_screen() {
     let mut app = app(small(Preset::ApproxPaper));
     press(&mut app, &[Action::CursorRight; 8]);
     press(&mut app, &[Action::ZoomIn, Action::ZoomIn, Action::ZoomIn]);
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
@@ -592,7 +593,7 @@ fn event_loop_runs_on_a_test_backend() {
 fn smallest_layout_with_help() {
     let mut app = app(small(Preset::ExactPaper));
     press(&mut app, &[Action::Step, Action::Help]);
-    insta::assert_snapshot!(screen(&app, 80, 24));
+    assert_snapshot!(screen(&app, 80, 24));
 }
 
 #[test]
@@ -741,7 +742,7 @@ fn selfsim_screen() {
             Action::Step,
         ],
     );
-    insta::assert_snapshot!(screen(&app, 120, 40));
+    assert_snapshot!(screen(&app, 120, 40));
 }
 
 #[test]
@@ -771,7 +772,7 @@ fn figures_cycle_and_export() {
         sheet,
         scorelife::analysis::build(FigureName::Origin, &params, steps).unwrap()
     );
-    insta::assert_snapshot!("figure_origin", screen(&app, 120, 40));
+    assert_snapshot!("figure_origin", screen(&app, 120, 40));
     // e exports the figure shown, as a sheet
     let dir = tempfile::tempdir().unwrap();
     app.set_export_dir(dir.path().to_path_buf());
@@ -934,7 +935,7 @@ fn every_parameter_is_reachable_and_visible_at_80x24() {
         assert!(selected[0].contains(name), "step {i}: {name} in {rows:?}");
         assert!(rows.len() < PARAMS.len(), "80x24 shows a part of the list");
     }
-    insta::assert_snapshot!("params_80x24_last", {
+    assert_snapshot!("params_80x24_last", {
         press(&mut app, &[Action::SelectPrev]);
         screen(&app, 80, 24)
     });
@@ -1161,8 +1162,8 @@ fn export_prompt_screen() {
     app.set_export_prompt(true);
     let e = Event::Key(KeyEvent::new(KeyCode::Char('e'), KeyModifiers::NONE));
     handle(&mut app, &e, area);
-    insta::assert_snapshot!(screen(&app, 80, 24));
+    assert_snapshot!(screen(&app, 80, 24));
     handle(&mut app, &Event::Key(KeyEvent::from(KeyCode::Enter)), area);
     assert_eq!(app.status().text, "no folder figures");
-    insta::assert_snapshot!("export_prompt_refused", screen(&app, 80, 24));
+    assert_snapshot!("export_prompt_refused", screen(&app, 80, 24));
 }

@@ -3,6 +3,7 @@
 //! `# args:` comment holds its flags (the replay itself ignores comments). Every run happens
 //! in a fresh temporary folder, so `e` never writes into the repository.
 
+use crate::common::assert_snapshot;
 use assert_cmd::Command;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -80,7 +81,7 @@ macro_rules! scripted {
     ($($name:ident),* $(,)?) => {$(
         #[test]
         fn $name() {
-            insta::assert_snapshot!(stringify!($name), replay(stringify!($name)));
+            assert_snapshot!(stringify!($name), replay(stringify!($name)));
         }
     )*};
 }
@@ -136,7 +137,7 @@ fn keys_after_quit_are_not_replayed() {
 fn export_key_writes_a_valid_svg_in_the_current_folder() {
     let dir = tempfile::tempdir().expect("temp dir");
     let screen = replay_in(dir.path(), "export", &[]);
-    insta::assert_snapshot!("export", screen);
+    assert_snapshot!("export", screen);
     assert!(
         screen.contains("exported ./scorelife-step1.svg"),
         "{screen}"

@@ -2,9 +2,9 @@
 //! numbers, so their episode lengths are exact; the approximate controller must balance the
 //! full 500 steps from at least 16 of the seeds 0..19 (issue 2).
 
-use scorelife::engine::control::Optimizer;
-use scorelife::engine::params::{Params, Preset};
-use scorelife::engine::systems::cartpole;
+use scorelife_engine::control::Optimizer;
+use scorelife_engine::params::{Params, Preset};
+use scorelife_engine::systems::cartpole;
 
 fn lengths(base: &Params) -> Vec<usize> {
     (0..20)

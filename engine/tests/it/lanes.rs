@@ -2,12 +2,12 @@
 //! prefixes, batches run side by side in lanes, and random lives drawn into one buffer,
 //! against one sequential `score` per life value, for M = 2, 3, 4 and 16.
 
-use scorelife::engine::cost::{Cost, PAPER_Q};
-use scorelife::engine::life::{Life, Lives};
-use scorelife::engine::rng::numpy_pcg64;
-use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole;
-use scorelife::engine::systems::cartpole::{CartPole, State};
+use scorelife_engine::cost::{Cost, PAPER_Q};
+use scorelife_engine::life::{Life, Lives};
+use scorelife_engine::rng::numpy_pcg64;
+use scorelife_engine::score::ScoreLife;
+use scorelife_engine::systems::cartpole;
+use scorelife_engine::systems::cartpole::{CartPole, State};
 
 fn action_sets() -> Vec<(Vec<f64>, u32)> {
     vec![

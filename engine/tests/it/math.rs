@@ -1,17 +1,17 @@
 //! The numerical building blocks against independent references: the Faber–Schauder
 //! expansion, the polynomial fit and its minimum, life values, and thread-count determinism.
 
-use scorelife::engine::control::Diagnostics;
-use scorelife::engine::cost::{Cost, PAPER_Q};
-use scorelife::engine::curve::Curve;
-use scorelife::engine::episode::Episode;
-use scorelife::engine::faber::Faber;
-use scorelife::engine::life::Life;
-use scorelife::engine::params::{Params, Preset};
-use scorelife::engine::poly::{FitError, MAX_DEGREE, Poly};
-use scorelife::engine::rng::{Pcg64, numpy_pcg64, uniform, uniform01};
-use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole::{CartPole, State};
+use scorelife_engine::control::Diagnostics;
+use scorelife_engine::cost::{Cost, PAPER_Q};
+use scorelife_engine::curve::Curve;
+use scorelife_engine::episode::Episode;
+use scorelife_engine::faber::Faber;
+use scorelife_engine::life::Life;
+use scorelife_engine::params::{Params, Preset};
+use scorelife_engine::poly::{FitError, MAX_DEGREE, Poly};
+use scorelife_engine::rng::{Pcg64, numpy_pcg64, uniform, uniform01};
+use scorelife_engine::score::ScoreLife;
+use scorelife_engine::systems::cartpole::{CartPole, State};
 
 // ---------------------------------------------------------------- helpers
 

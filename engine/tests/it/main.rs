@@ -1,0 +1,15 @@
+//! The engine's tests, in one binary (`cargo test -p scorelife-engine`): the mathematics,
+//! the cart-pole against gymnasium's own data, the fast paths against the plain ones, M-ary
+//! action sets, the paper's theorems, the README's results table and a toy system through
+//! every generic path. They use the engine alone; the tests that need the app are in the
+//! workspace root's `tests/`.
+
+mod common;
+
+mod golden;
+mod lanes;
+mod mary;
+mod math;
+mod results;
+mod theorems;
+mod toy_system;
