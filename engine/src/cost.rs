@@ -3,6 +3,7 @@
 //! The two costs as decided: docs/design.md §2.
 
 use crate::coords::{Coords, MAX_DIM};
+use crate::system::System;
 use serde::Serialize;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -14,19 +15,32 @@ pub enum Cost {
     /// -1 for every step taken (the terminating one included); a terminated state is
     /// absorbing with cost 0, so rollouts stop there.
     Alive,
+    /// -r, the negative of the reward the environment gives for the transition (the
+    /// terminating one included); a terminated state is absorbing with cost 0.
+    Reward,
 }
 
 /// The paper's weights on the cart-pole's (x, x_dot, theta, theta_dot).
 pub const PAPER_Q: Coords = Coords::of([2.0, 1.0, 8.0, 1.0]);
 
 impl Cost {
-    /// g for the step that lands in `next` (the weights apply to its coordinates in order,
-    /// summed left to right).
+    /// g for the step `state --action--> next` of `system` (the weights apply to the
+    /// coordinates of `next` in order, summed left to right).
     #[inline]
-    pub fn stage(&self, next: &[f64]) -> f64 {
+    pub fn stage<S: System>(
+        &self,
+        system: &S,
+        state: &S::State,
+        action: u8,
+        next: &S::State,
+    ) -> f64 {
         match self {
-            Cost::Quadratic { q } => Self::quadratic(&q.to_array::<MAX_DIM>()[..next.len()], next),
+            Cost::Quadratic { q } => {
+                let next = next.as_ref();
+                Self::quadratic(&q.to_array::<MAX_DIM>()[..next.len()], next)
+            }
             Cost::Alive => Self::ALIVE,
+            Cost::Reward => -system.reward(state, action, next),
         }
     }
 
@@ -51,13 +65,14 @@ impl Cost {
     /// Whether a terminated state ends the rollout (cost 0 from there on).
     #[inline]
     pub fn stops_at_termination(&self) -> bool {
-        matches!(self, Cost::Alive)
+        matches!(self, Cost::Alive | Cost::Reward)
     }
 
     pub fn name(&self) -> &'static str {
         match self {
             Cost::Quadratic { .. } => "quadratic",
             Cost::Alive => "alive",
+            Cost::Reward => "reward",
         }
     }
 }

@@ -67,12 +67,15 @@ impl<S: System> ScoreLife<S> {
                 // the weights as an array cut to the state's length, which the compiler
                 // knows for the system: the cost's form is chosen once, not at each step
                 let w = q.to_array::<MAX_DIM>();
-                self.finish_in_step(out, start, digit, |x| {
+                self.finish_in_step(out, start, digit, |_, _, x| {
                     let x = x.as_ref();
                     Cost::quadratic(&w[..x.len()], x)
                 })
             }
-            Cost::Alive => self.finish_refilled(out, start, digit, |_| Cost::ALIVE),
+            Cost::Alive => self.finish_refilled(out, start, digit, |_, _, _| Cost::ALIVE),
+            Cost::Reward => self.finish_refilled(out, start, digit, |x, a, next| {
+                -self.system.reward(x, a, next)
+            }),
         }
     }
 
@@ -83,7 +86,7 @@ impl<S: System> ScoreLife<S> {
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
-        stage: impl Fn(&S::State) -> f64,
+        stage: impl Fn(&S::State, u8, &S::State) -> f64,
     ) {
         for (group, out) in out.chunks_mut(LANES).enumerate() {
             let first = group * LANES;
@@ -110,10 +113,11 @@ impl<S: System> ScoreLife<S> {
             let mut totals = rollouts.map(|r| r.total);
             let mut discount = lead.discount;
             for k in lead.k..self.horizon {
-                let actions = std::array::from_fn(|i| digit(first + i.min(n - 1), k));
+                let actions: [u8; LANES] = std::array::from_fn(|i| digit(first + i.min(n - 1), k));
+                let before = states;
                 self.system.step_lanes(&mut states, &actions);
-                for (total, state) in totals.iter_mut().zip(&states) {
-                    *total += discount * stage(state);
+                for i in 0..LANES {
+                    totals[i] += discount * stage(&before[i], actions[i], &states[i]);
                 }
                 discount *= self.gamma;
             }
@@ -128,7 +132,7 @@ impl<S: System> ScoreLife<S> {
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
-        stage: impl Fn(&S::State) -> f64,
+        stage: impl Fn(&S::State, u8, &S::State) -> f64,
     ) {
         const IDLE: usize = usize::MAX;
         let count = out.len();
@@ -175,9 +179,10 @@ impl<S: System> ScoreLife<S> {
                         digit(job[i], ks[i])
                     }
                 });
+                let before = states;
                 self.system.step_lanes(&mut states, &actions);
                 for i in 0..REFILLED_LANES {
-                    totals[i] += discounts[i] * stage(&states[i]);
+                    totals[i] += discounts[i] * stage(&before[i], actions[i], &states[i]);
                     discounts[i] *= self.gamma;
                     ks[i] += 1;
                 }

@@ -25,6 +25,18 @@ pub enum Preset {
 pub enum CostKind {
     Quadratic,
     Alive,
+    /// -r, the environment's own reward negated.
+    Reward,
+}
+
+impl CostKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            CostKind::Quadratic => "quadratic",
+            CostKind::Alive => "alive",
+            CostKind::Reward => "reward",
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -51,7 +63,6 @@ pub const MAX_HORIZON: usize = 100_000;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Params {
     /// The system controlled; every other parameter is read against it.
-    #[serde(skip)]
     pub system: SystemId,
     pub preset: Preset,
     /// The action set: the system's action values (the cart forces in newtons), in digit
@@ -319,6 +330,15 @@ impl Preset {
     }
 }
 
+impl Preset {
+    /// The preset's numbers on a system: its gamma, horizon, order rule, degree, samples,
+    /// controller, optimizer and replanning; the system's own action set and weights; the
+    /// cost `reward` on every system but the cart-pole (where the preset's cost stays).
+    pub fn params_on(self, system: SystemId) -> Params {
+        self.params().on(system)
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         Preset::ApproxPaper.params()
@@ -349,6 +369,29 @@ impl Params {
         }
     }
 
+    /// These parameters on another system: its action set (with the order and replanning a
+    /// preset gives it), its default weights, no initial state, and the cost `reward` where
+    /// the cost was the cart-pole's `alive`. The same parameters on the same system.
+    pub fn on(&self, system: SystemId) -> Params {
+        if system == self.system {
+            return self.clone();
+        }
+        let moved = Params {
+            system,
+            q: system.default_q(),
+            state: None,
+            cost: if system != SystemId::CartPole {
+                CostKind::Reward
+            } else if self.cost == CostKind::Reward {
+                CostKind::Alive
+            } else {
+                self.cost
+            },
+            ..self.clone()
+        };
+        moved.with_actions(system.default_actions())
+    }
+
     /// Whether a parameter its preset sets differs from the preset's. A preset sets every
     /// parameter but the action set (whose order and replanning it follows, as
     /// [`Params::with_actions`] does), the seed and the initial state: those stay when the
@@ -357,7 +400,10 @@ impl Params {
         let preset = Params {
             state: self.state,
             seed: self.seed,
-            ..self.preset.params().with_actions(self.actions)
+            ..self
+                .preset
+                .params_on(self.system)
+                .with_actions(self.actions)
         };
         *self != preset
     }
@@ -376,6 +422,7 @@ impl Params {
         match self.cost {
             CostKind::Quadratic => Cost::Quadratic { q: self.q },
             CostKind::Alive => Cost::Alive,
+            CostKind::Reward => Cost::Reward,
         }
     }
 

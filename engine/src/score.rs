@@ -99,7 +99,7 @@ impl<S: System> ScoreLife<S> {
     #[inline]
     pub fn step(&self, state: &S::State, action: u8) -> (f64, S::State) {
         let next = self.system.step(state, action);
-        (self.cost.stage(next.as_ref()), next)
+        (self.cost.stage(&self.system, state, action, &next), next)
     }
 
     /// Whether the rollout from `state` contributes nothing more.

@@ -237,7 +237,7 @@ fn cost_label(params: &Params) -> String {
             let q: Vec<String> = params.q.iter().map(ToString::to_string).collect();
             format!("quadratic q=({})", q.join(","))
         }
-        CostKind::Alive => "alive".into(),
+        CostKind::Alive | CostKind::Reward => params.cost.name().into(),
     };
     match actions_label(params) {
         Some(actions) => format!("{cost} · {actions}"),

@@ -30,6 +30,9 @@ use std::path::{Path, PathBuf};
     after_long_help = help::long_help()
 )]
 pub struct Cli {
+    /// The system controlled, by its gymnasium id [default: CartPole-v1].
+    #[arg(long, value_name = "ID", value_parser = parse_system)]
+    pub system: Option<SystemId>,
     /// Base settings: approx-paper or exact-paper; other flags override it.
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
@@ -43,7 +46,8 @@ pub struct Cli {
     /// Rollout length H (steps), 1..=100000.
     #[arg(long, value_name = "N", value_parser = parse_horizon, allow_hyphen_values = true)]
     pub horizon: Option<usize>,
-    /// Stage cost: quadratic or alive.
+    /// Stage cost: quadratic, alive (the cart-pole's -1 a step) or reward (the negated
+    /// reward of the system).
     #[arg(long, value_name = "COST", value_parser = parse_cost)]
     pub cost: Option<CostKind>,
     /// Quadratic weights on x, x_dot, theta, theta_dot.
@@ -133,7 +137,7 @@ impl Cli {
     /// The preset's parameters with every given flag on top, validated.
     pub fn params(&self) -> Result<Params, ParamError> {
         // the lists of numbers are read against the system's coordinates and actions
-        let system = SystemId::default();
+        let system = self.system.unwrap_or_default();
         let actions = self
             .actions
             .as_deref()
@@ -154,7 +158,8 @@ impl Cli {
             (Some(preset), _) => preset.params(),
             (None, Some(figure)) => figure.defaults(),
             (None, None) => Preset::ApproxPaper.params(),
-        };
+        }
+        .on(system);
         // another action set brings its own order and replanning interval
         let base = match actions {
             Some(actions) => base.with_actions(actions),
@@ -514,6 +519,13 @@ fn one_of<T: Copy>(text: &str, choices: &[(&str, T)]) -> Result<T, String> {
         })
 }
 
+fn parse_system(text: &str) -> Result<SystemId, String> {
+    SystemId::parse(text).ok_or_else(|| {
+        let ids: Vec<&str> = SystemId::ALL.iter().map(|s| s.id()).collect();
+        format!("expected one of {}", ids.join(", "))
+    })
+}
+
 fn parse_preset(text: &str) -> Result<Preset, String> {
     one_of(
         text,
@@ -534,6 +546,7 @@ fn parse_cost(text: &str) -> Result<CostKind, String> {
         &[
             ("quadratic", CostKind::Quadratic),
             ("alive", CostKind::Alive),
+            ("reward", CostKind::Reward),
         ],
     )
 }

@@ -22,6 +22,7 @@ fn state() -> impl Strategy<Value = State> {
 fn cost() -> impl Strategy<Value = Cost> {
     prop_oneof![
         Just(Cost::Alive),
+        Just(Cost::Reward),
         prop::array::uniform4(0.0..10.0f64).prop_map(|q| Cost::Quadratic { q: q.into() }),
     ]
 }
@@ -74,8 +75,8 @@ proptest! {
     fn theorem_1_one_step_recursion((model, life) in model_and_life(), x in state()) {
         let lhs = model.score(&life, &x);
         if model.absorbed(&x) {
-            // a terminated state under the alive cost contributes nothing
-            prop_assert!(matches!(model.cost, Cost::Alive));
+            // a terminated state under the alive or reward cost contributes nothing
+            prop_assert!(matches!(model.cost, Cost::Alive | Cost::Reward));
             prop_assert_eq!(lhs, 0.0);
             return Ok(());
         }
@@ -86,9 +87,9 @@ proptest! {
             close(lhs, rhs, g.abs() + model.gamma * rest.abs() + lhs.abs()),
             "S_H = {lhs} but g + gamma S_(H-1) = {g} + {} * {rest} = {rhs}", model.gamma
         );
-        // both costs have one sign, so nothing cancels
+        // every cost has one sign (the cart-pole's reward is +1 a step), so nothing cancels
         match model.cost {
-            Cost::Alive => prop_assert!(lhs <= -1.0 && rhs <= -1.0),
+            Cost::Alive | Cost::Reward => prop_assert!(lhs <= -1.0 && rhs <= -1.0),
             Cost::Quadratic { .. } => prop_assert!(lhs >= 0.0 && g >= 0.0 && rest >= 0.0),
         }
     }

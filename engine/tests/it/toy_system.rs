@@ -94,18 +94,25 @@ fn alive() -> ScoreLife<Rail> {
     ScoreLife::of(Rail, Cost::Alive, 0.8, 60)
 }
 
+/// The negated reward: -2 a step on the left half, -1 on the right.
+fn reward() -> ScoreLife<Rail> {
+    ScoreLife::of(Rail, Cost::Reward, 0.85, 60)
+}
+
 /// S by a plain loop: the stage cost of each step, the rollout stopping at termination only
-/// under the alive cost.
+/// under the alive and reward costs.
 fn reference(model: &ScoreLife<Rail>, digit: impl Fn(usize) -> u8, x: [f64; 2]) -> f64 {
     let (mut x, mut total, mut discount) = (x, 0.0, 1.0);
     for k in 0..model.horizon {
-        if matches!(model.cost, Cost::Alive) && Rail.terminated(&x) {
+        if !matches!(model.cost, Cost::Quadratic { .. }) && Rail.terminated(&x) {
             break;
         }
-        let next = Rail.step(&x, digit(k));
+        let action = digit(k);
+        let next = Rail.step(&x, action);
         let g = match model.cost {
             Cost::Quadratic { q } => q[0] * next[0] * next[0] + q[1] * next[1] * next[1],
             Cost::Alive => -1.0,
+            Cost::Reward => -Rail.reward(&x, action, &next),
         };
         total += discount * g;
         discount *= model.gamma;
@@ -132,7 +139,7 @@ const STARTS: [[f64; 2]; 3] = [[0.0, 0.0], [-0.4, 0.3], [0.9, 0.2]];
 
 #[test]
 fn node_values_are_the_plain_rollouts_bit_for_bit() {
-    for model in [quadratic(), alive()] {
+    for model in [quadratic(), alive(), reward()] {
         for x in STARTS {
             let order = 5;
             let values = model.node_values(&x, order);
@@ -147,7 +154,7 @@ fn node_values_are_the_plain_rollouts_bit_for_bit() {
 
 #[test]
 fn random_samples_in_lanes_are_the_plain_rollouts_bit_for_bit() {
-    for model in [quadratic(), alive()] {
+    for model in [quadratic(), alive(), reward()] {
         let lives = Lives::random(3, model.horizon, 301, &mut numpy_pcg64(5, &[]));
         for x in STARTS {
             let batch = Model::sample_scores(&model, &lives, &Coords::from(x));

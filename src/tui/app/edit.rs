@@ -7,6 +7,7 @@ use crate::engine::params::{
     ControllerKind, CostKind, MAX_HORIZON, PRESET_REPLAN, PRESETS, Params,
 };
 use crate::engine::poly::MAX_DEGREE;
+use crate::engine::systems::SystemId;
 use crate::present::systems;
 use std::ops::RangeInclusive;
 
@@ -57,9 +58,11 @@ impl App {
                 Effect::Reset
             }
             Param::Cost => {
+                // the cart-pole's own cost is alive, every other system's reward
                 next.cost = match next.cost {
-                    CostKind::Alive => CostKind::Quadratic,
-                    CostKind::Quadratic => CostKind::Alive,
+                    CostKind::Alive | CostKind::Reward => CostKind::Quadratic,
+                    CostKind::Quadratic if next.system == SystemId::CartPole => CostKind::Alive,
+                    CostKind::Quadratic => CostKind::Reward,
                 };
                 Effect::Curve
             }

@@ -34,7 +34,7 @@ impl Param {
             Param::Preset if params.modifies_preset() => format!("{}*", params.preset.name()),
             Param::Preset => params.preset.name().into(),
             Param::Cost => match params.cost {
-                CostKind::Alive => "alive".into(),
+                CostKind::Alive | CostKind::Reward => params.cost.name().into(),
                 CostKind::Quadratic => {
                     format!(
                         "quadratic q={}",
