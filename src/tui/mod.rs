@@ -7,6 +7,7 @@ pub mod export;
 pub mod keymap;
 pub mod picture;
 pub mod script;
+pub mod slot;
 pub mod terminal;
 pub mod view;
 pub mod worker;

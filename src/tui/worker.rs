@@ -1,7 +1,7 @@
 //! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
 //! decisions, Theorem 2's self-similarity, the paper's figures, rows of the basin map. One std::thread takes jobs
-//! from a channel and sends outcomes back; every job carries the generation of its kind at
-//! the time it was asked for. The app tells the worker each kind's current generation:
+//! from a channel and sends outcomes back; every job carries the [`Ticket`] of its kind's
+//! slot (`tui::slot`), the generation it was asked for in beside the slot's current one:
 //! waiting jobs that are no longer current are skipped, and a running one stops between
 //! chunks of its rollouts (`score::cancellable`), so a superseded order-24 curve gives way
 //! in a fraction of a second. The app also drops any outcome whose generation is no longer
@@ -18,9 +18,10 @@ use crate::engine::model::Model;
 use crate::engine::params::Params;
 use crate::engine::score;
 use crate::present::figure::envelope;
+use crate::tui::slot::Ticket;
 use std::collections::VecDeque;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -47,7 +48,8 @@ fn screen_copy(curve: &Curve) -> Curve {
     }
 }
 
-/// The kinds of work; each has its own generation counter.
+/// The kinds of work, a name for each slot of the app's (what is in flight, what a skipped
+/// job was).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
     Curve,
@@ -58,32 +60,16 @@ pub enum Kind {
     Basin,
 }
 
-/// How many kinds of work there are.
-const KINDS: usize = 6;
-
-impl Kind {
-    fn index(self) -> usize {
-        match self {
-            Kind::Curve => 0,
-            Kind::Fine => 1,
-            Kind::Decide => 2,
-            Kind::SelfSim => 3,
-            Kind::Figure => 4,
-            Kind::Basin => 5,
-        }
-    }
-}
-
 pub enum Job {
     /// Nodes, samples and fit at a state.
     Curve {
-        generation: u64,
+        ticket: Ticket,
         params: Box<Params>,
         state: Coords,
     },
     /// S at the nodes k / 2^order, k in first..=last (the zoomed window).
     Fine {
-        generation: u64,
+        ticket: Ticket,
         params: Box<Params>,
         state: Coords,
         order: u32,
@@ -92,20 +78,20 @@ pub enum Job {
     },
     /// The controller's next decision; the controller travels with the job and comes back.
     Decide {
-        generation: u64,
+        ticket: Ticket,
         controller: Box<dyn Controller>,
         state: Coords,
     },
     /// Theorem 2 at the episode's current step: S(., x_N) directly and x_0's window rescaled.
     SelfSim {
-        generation: u64,
+        ticket: Ticket,
         model: Arc<dyn Model>,
         episode: Box<Episode>,
         order: u32,
     },
     /// One of the paper's figures, with its parameters and steps.
     Figure {
-        generation: u64,
+        ticket: Ticket,
         name: FigureName,
         params: Box<Params>,
         steps: usize,
@@ -113,7 +99,7 @@ pub enum Job {
     /// One row of the basin map (both controllers), episodes of `steps` steps at most. The
     /// app asks for the next row when one arrives, so other work runs between rows.
     BasinRow {
-        generation: u64,
+        ticket: Ticket,
         params: Box<Params>,
         grid: Box<Grid>,
         row: usize,
@@ -133,14 +119,15 @@ impl Job {
         }
     }
 
-    pub fn generation(&self) -> u64 {
+    /// The ticket of the slot the job was asked for by.
+    pub fn ticket(&self) -> &Ticket {
         match self {
-            Job::Curve { generation, .. }
-            | Job::Fine { generation, .. }
-            | Job::Decide { generation, .. }
-            | Job::SelfSim { generation, .. }
-            | Job::Figure { generation, .. }
-            | Job::BasinRow { generation, .. } => *generation,
+            Job::Curve { ticket, .. }
+            | Job::Fine { ticket, .. }
+            | Job::Decide { ticket, .. }
+            | Job::SelfSim { ticket, .. }
+            | Job::Figure { ticket, .. }
+            | Job::BasinRow { ticket, .. } => ticket,
         }
     }
 }
@@ -221,19 +208,18 @@ pub struct Worker {
     shared: Arc<Shared>,
 }
 
-/// What the app and the worker thread both see.
+/// What the app and the worker thread both see besides the jobs' tickets.
 #[derive(Default)]
 struct Shared {
-    /// The current generation of each kind: other work of that kind is stale.
-    current: [AtomicU64; KINDS],
     /// Set when the worker is dropped: everything stops.
     closing: AtomicBool,
 }
 
 impl Shared {
-    fn stale(&self, kind: Kind, generation: u64) -> bool {
-        self.closing.load(Ordering::Relaxed)
-            || self.current[kind.index()].load(Ordering::Relaxed) != generation
+    /// Whether the job of `ticket` is no longer wanted: its slot has moved on, or the
+    /// worker is closing.
+    fn stale(&self, ticket: &Ticket) -> bool {
+        self.closing.load(Ordering::Relaxed) || ticket.is_stale()
     }
 }
 
@@ -264,12 +250,6 @@ impl Worker {
             thread: Some(thread),
             shared,
         }
-    }
-
-    /// From now on `generation` is the current one of `kind`: other work of that kind
-    /// is skipped, or stopped between chunks if it is running.
-    pub fn set_current(&self, kind: Kind, generation: u64) {
-        self.shared.current[kind.index()].store(generation, Ordering::Relaxed);
     }
 
     pub fn send(&self, job: Job) {
@@ -331,15 +311,18 @@ fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>)
         let Some(job) = queue.pop_front() else {
             continue;
         };
-        let (kind, generation) = (job.kind(), job.generation());
-        let skipped = Outcome::Skipped { kind, generation };
+        let (kind, ticket) = (job.kind(), job.ticket().clone());
+        let skipped = Outcome::Skipped {
+            kind,
+            generation: ticket.generation(),
+        };
         let superseded = queue.iter().any(|later| later.kind() == kind);
-        let outcome = if superseded || shared.stale(kind, generation) {
+        let outcome = if superseded || shared.stale(&ticket) {
             skipped
         } else {
-            let watched = Arc::clone(shared);
-            let stale = || shared.stale(kind, generation);
-            score::cancellable(move || watched.stale(kind, generation), || run(job, &stale))
+            let (watched, watched_ticket) = (Arc::clone(shared), ticket.clone());
+            let stale = || shared.stale(&ticket);
+            score::cancellable(move || watched.stale(&watched_ticket), || run(job, &stale))
                 .unwrap_or(skipped)
         };
         if outcomes.send(outcome).is_err() {
@@ -352,12 +335,9 @@ fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>)
 /// threads, where `score::cancellable` does not reach, asks it between its parts).
 fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
     let start = Instant::now();
+    let generation = job.ticket().generation();
     match job {
-        Job::Curve {
-            generation,
-            params,
-            state,
-        } => {
+        Job::Curve { params, state, .. } => {
             let result = Curve::compute(&params, &state)
                 .map(|curve| {
                     let display = screen_copy(&curve);
@@ -373,12 +353,12 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             }
         }
         Job::Fine {
-            generation,
             params,
             state,
             order,
             first,
             last,
+            ..
         } => {
             let nodes = params
                 .model()
@@ -395,9 +375,9 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             }
         }
         Job::Decide {
-            generation,
             mut controller,
             state,
+            ..
         } => {
             let result = controller.decide(&state).map_err(|e| e.to_string());
             Outcome::Decision {
@@ -408,10 +388,10 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             }
         }
         Job::SelfSim {
-            generation,
             model,
             episode,
             order,
+            ..
         } => {
             let result = SelfSimilarity::compute(model.as_ref(), &episode, order).map(|mut sim| {
                 sim.direct = envelope(&sim.direct, [0.0, 1.0], DISPLAY_COLUMNS);
@@ -427,10 +407,10 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             }
         }
         Job::Figure {
-            generation,
             name,
             params,
             steps,
+            ..
         } => {
             let result = analysis::build(name, &params, steps).map(Box::new);
             Outcome::Figure {
@@ -441,11 +421,11 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             }
         }
         Job::BasinRow {
-            generation,
             params,
             grid,
             row,
             steps,
+            ..
         } => match basin::row(&params, &grid, row, steps, stale) {
             Err(e) if e == basin::CANCELLED => Outcome::Skipped {
                 kind: Kind::Basin,
@@ -458,5 +438,68 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
                 elapsed: start.elapsed(),
             },
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::params::Preset;
+    use crate::tui::slot::Slot;
+
+    fn curve_job(ticket: Ticket) -> Job {
+        let mut params = Preset::ApproxPaper.params();
+        params.order = 4;
+        params.samples = 20;
+        params.horizon = 20;
+        let state = params.initial_state();
+        Job::Curve {
+            ticket,
+            params: Box::new(params),
+            state,
+        }
+    }
+
+    fn answer(worker: &Worker) -> Outcome {
+        worker
+            .recv_timeout(Duration::from_secs(60))
+            .expect("the worker runs")
+            .expect("an answer")
+    }
+
+    #[test]
+    fn stale_jobs_are_skipped_and_the_current_one_answered() {
+        let worker = Worker::spawn();
+        let mut slot = Slot::<()>::default();
+        // a job whose slot has moved on before it starts (a later request, a supersede)
+        let first = slot.request();
+        let second = slot.request();
+        worker.send(curve_job(first));
+        worker.send(curve_job(second));
+        assert!(matches!(
+            answer(&worker),
+            Outcome::Skipped {
+                kind: Kind::Curve,
+                generation: 1
+            }
+        ));
+        assert!(matches!(
+            answer(&worker),
+            Outcome::Curve {
+                generation: 2,
+                result: Ok(_),
+                ..
+            }
+        ));
+        let third = slot.request();
+        slot.supersede();
+        worker.send(curve_job(third));
+        assert!(matches!(
+            answer(&worker),
+            Outcome::Skipped {
+                kind: Kind::Curve,
+                generation: 3
+            }
+        ));
     }
 }

@@ -2,7 +2,7 @@
 
 use super::{
     App, BasinSetup, ChartMarker, FigureParams, FigureSetup, Latest, Lens, Options, PARAMS, Param,
-    Prompt, Screen, Status, slot,
+    Prompt, Screen, Status,
 };
 use crate::engine::control::Decision;
 use crate::engine::episode::Episode;
@@ -29,8 +29,9 @@ impl App {
         &self.episode
     }
 
-    pub fn latest(&self) -> &Latest {
-        &self.latest
+    /// The latest result of each kind of work.
+    pub fn latest(&self) -> Latest<'_> {
+        self.work.latest()
     }
 
     pub fn lens(&self) -> &Lens {
@@ -135,13 +136,13 @@ impl App {
     pub fn busy_with(&self, kind: Kind) -> bool {
         match kind {
             Kind::Decide => self.controller.is_none(),
-            _ => self.work.pending[slot(kind)] > 0,
+            _ => self.work.busy_with(kind),
         }
     }
 
     /// Whether any work is in flight (stale work included).
     pub fn busy(&self) -> bool {
-        self.work.pending.iter().any(|&n| n > 0)
+        self.work.busy()
     }
 
     /// Whether `--steps K` is still being taken.
@@ -151,7 +152,12 @@ impl App {
 
     /// The curve's expansion, if one has arrived.
     pub fn faber(&self) -> Option<&Faber> {
-        self.latest.curve.as_ref().map(|(c, _)| &c.faber)
+        self.work
+            .curve
+            .latest()
+            .curve
+            .as_ref()
+            .map(|(c, _)| &c.faber)
     }
 
     pub(super) fn say(&mut self, text: impl Into<String>) {

@@ -86,7 +86,7 @@ impl App {
     /// (linear between them: the finer expansion) or else the curve's own. With its order.
     pub fn cursor_value(&self) -> Option<(f64, u32)> {
         let l = self.lens.cursor;
-        if let Some(fine) = &self.latest.fine
+        if let Some(fine) = &self.work.fine.latest().fine
             && let (Some(first), Some(last)) = (fine.nodes.first(), fine.nodes.last())
             && (first[0]..=last[0]).contains(&l)
         {
@@ -100,7 +100,7 @@ impl App {
             };
             return Some((value, fine.order));
         }
-        let (curve, params) = self.latest.curve.as_ref()?;
+        let (curve, params) = self.work.curve.latest().curve.as_ref()?;
         Some((curve.faber.eval(l), params.order))
     }
 

@@ -21,7 +21,8 @@ mod work;
 pub use super::view::names::actions;
 
 use super::colors::Colors;
-use super::worker::{Kind, Worker};
+use super::slot::Slot;
+use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FigureName, SelfSimilarity, Sheet, Spectrum};
 use crate::command::mode::Start;
@@ -226,26 +227,43 @@ impl Screen {
     }
 }
 
-/// The latest result of each kind of work (a superseded request's outcome never lands here).
-#[derive(Default)]
-pub struct Latest {
+/// The latest result of each kind of work, as its slot keeps it (a superseded request's
+/// outcome never lands here).
+#[derive(Clone, Copy)]
+pub struct Latest<'a> {
     /// The curve and the parameters it was computed with.
-    pub curve: Option<(Curve, Params)>,
+    pub curve: &'a Option<(Curve, Params)>,
     /// The same curve for the screen: nodes reduced to their envelope, no coefficients.
-    pub display: Option<Curve>,
+    pub display: &'a Option<Curve>,
     pub curve_time: Option<Duration>,
     /// The coefficient spectrum of the curve (computed with it on the worker).
-    pub spectrum: Option<Spectrum>,
+    pub spectrum: &'a Option<Spectrum>,
     /// The finer nodes of the zoomed window (None at zoom 0).
-    pub fine: Option<Fine>,
+    pub fine: &'a Option<Fine>,
     pub fine_time: Option<Duration>,
     /// Theorem 2 at the current step, while its view is open.
-    pub selfsim: Option<SelfSimView>,
+    pub selfsim: &'a Option<SelfSimView>,
     /// The latest figure built: its name and its sheet, or why it could not be built.
-    pub sheet: Option<(FigureName, Result<Sheet, String>)>,
+    pub sheet: &'a Option<(FigureName, Result<Sheet, String>)>,
     /// The basin map of the current parameters, as far as it is computed (kept when
     /// finished until a parameter changes).
-    pub basin: Option<BasinView>,
+    pub basin: &'a Option<BasinView>,
+}
+
+/// The latest curve and what comes with it (all of it from one outcome).
+#[derive(Default)]
+struct CurveResult {
+    curve: Option<(Curve, Params)>,
+    display: Option<Curve>,
+    spectrum: Option<Spectrum>,
+    time: Option<Duration>,
+}
+
+/// The latest finer nodes of the zoomed window, and the time they took.
+#[derive(Default)]
+struct FineResult {
+    fine: Option<Fine>,
+    time: Option<Duration>,
 }
 
 /// The basin map (`b`): both controllers' episode lengths over a grid of initial states,
@@ -341,10 +359,17 @@ struct Setup {
     basin_setup: BasinSetup,
 }
 
-/// The work in flight: one generation counter and one count of pending jobs per kind.
+/// The work in flight and its latest results, one slot per kind of work, and the worker
+/// doing it.
+#[derive(Default)]
 struct Work {
-    generations: [u64; SLOTS],
-    pending: [usize; SLOTS],
+    curve: Slot<CurveResult>,
+    fine: Slot<FineResult>,
+    /// Its result is the episode's step (and the controller back, in `App::controller`).
+    decide: Slot<()>,
+    selfsim: Slot<Option<SelfSimView>>,
+    figure: Slot<Option<(FigureName, Result<Sheet, String>)>>,
+    basin: Slot<Option<BasinView>>,
     worker: Worker,
 }
 
@@ -355,7 +380,6 @@ pub struct App {
     episode: Episode,
     /// None while the worker holds it for a decision.
     controller: Option<Box<dyn Controller>>,
-    latest: Latest,
     lens: Lens,
     screen: Screen,
     help: bool,
@@ -382,20 +406,6 @@ pub struct App {
     ticks: u64,
     setup: Setup,
     work: Work,
-}
-
-/// One generation counter per kind of work.
-const SLOTS: usize = 6;
-
-fn slot(kind: Kind) -> usize {
-    match kind {
-        Kind::Curve => 0,
-        Kind::Fine => 1,
-        Kind::Decide => 2,
-        Kind::SelfSim => 3,
-        Kind::Figure => 4,
-        Kind::Basin => 5,
-    }
 }
 
 /// The replan the parameters were chosen with, as far as they tell: the presets' default
@@ -430,7 +440,6 @@ impl App {
             params,
             episode,
             controller,
-            latest: Latest::default(),
             lens: Lens {
                 zoom: 0,
                 window: Window::default(),
@@ -463,11 +472,7 @@ impl App {
                 figure_setup: paper_setup,
                 basin_setup: BasinSetup::default(),
             },
-            work: Work {
-                generations: [0; SLOTS],
-                pending: [0; SLOTS],
-                worker: Worker::spawn(),
-            },
+            work: Work::default(),
         };
         app.request_curve();
         app

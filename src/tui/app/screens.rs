@@ -5,7 +5,6 @@ use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen};
 use crate::analysis::basin::{Grid, Map};
 use crate::analysis::{FIGURES, Sheet};
 use crate::tui::view::names::basin_summary;
-use crate::tui::worker::Kind;
 
 impl App {
     pub(super) fn toggle_selfsim(&mut self) {
@@ -17,12 +16,12 @@ impl App {
             Screen::Figure { name, .. } => Screen::Figure { name, over: live },
             _ => Screen::of(live),
         };
-        self.latest.selfsim = None;
+        self.work.selfsim.clear();
         if self.screen.selfsim_open() {
             self.request_selfsim();
             self.say("self-similarity (Theorem 2): S(·, x_N) against x_0's window · s closes");
         } else {
-            self.supersede(Kind::SelfSim);
+            self.work.selfsim.supersede();
             self.say("self-similarity view closed");
         }
     }
@@ -66,7 +65,7 @@ impl App {
             return;
         };
         self.figure_params = self.figure_params.other();
-        self.latest.sheet = None;
+        self.work.figure.clear();
         self.request_figure(name);
         self.say(format!(
             "figure {} with {} · {}",
@@ -85,14 +84,14 @@ impl App {
 
     pub(super) fn close_figure(&mut self) {
         self.screen = Screen::of(self.screen.live());
-        self.latest.sheet = None;
-        self.supersede(Kind::Figure);
+        self.work.figure.clear();
+        self.work.figure.supersede();
         self.say("back to the live chart");
     }
 
     /// The sheet of the figure shown, once it has been built.
     pub fn shown_sheet(&self) -> Option<&Sheet> {
-        match (self.screen.figure(), &self.latest.sheet) {
+        match (self.screen.figure(), self.work.figure.latest()) {
             (Some(name), Some((built, Ok(sheet)))) if name == *built => Some(sheet),
             _ => None,
         }
@@ -105,12 +104,12 @@ impl App {
             self.close_basin();
             return;
         }
-        self.latest.sheet = None;
-        self.supersede(Kind::Figure);
+        self.work.figure.clear();
+        self.work.figure.supersede();
         self.screen = Screen::Basin {
             over: self.screen.live(),
         };
-        match &self.latest.basin {
+        match self.work.basin.latest() {
             Some(view) if view.finished() => {
                 let text = basin_summary(view);
                 self.say(format!("basin map (kept): {text} · b or Esc back"));
@@ -126,7 +125,7 @@ impl App {
             base: Grid::base_of(&self.params),
             ..grid
         };
-        self.latest.basin = Some(BasinView {
+        *self.work.basin.latest_mut() = Some(BasinView {
             grid,
             steps,
             maps: Map::empty_pair(&self.params),
@@ -148,9 +147,15 @@ impl App {
     /// After the basin view closed (Esc, `b`, or another view opened): an unfinished map is
     /// cancelled and dropped, a finished one kept.
     pub(super) fn left_basin(&mut self) {
-        if self.latest.basin.as_ref().is_some_and(|v| !v.finished()) {
-            self.supersede(Kind::Basin);
-            self.latest.basin = None;
+        if self
+            .work
+            .basin
+            .latest()
+            .as_ref()
+            .is_some_and(|v| !v.finished())
+        {
+            self.work.basin.supersede();
+            self.work.basin.clear();
             self.say("basin map cancelled");
         }
     }
@@ -159,15 +164,16 @@ impl App {
     /// if its view is open).
     pub(super) fn basin_follows_params(&mut self) {
         if self
-            .latest
+            .work
             .basin
+            .latest()
             .as_ref()
             .is_none_or(|view| view.is_for(&self.params))
         {
             return;
         }
-        self.supersede(Kind::Basin);
-        self.latest.basin = None;
+        self.work.basin.supersede();
+        self.work.basin.clear();
         if matches!(self.screen, Screen::Basin { .. }) {
             self.start_basin();
         }

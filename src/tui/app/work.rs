@@ -1,7 +1,7 @@
 //! Background work: the requests sent to the worker, the episode's steps taken through it,
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
-use super::{App, FigureParams, Fine, PreSteps, SLOTS, SelfSimView, Status, slot};
+use super::{App, CurveResult, FigureParams, Fine, Latest, PreSteps, SelfSimView, Status, Work};
 use crate::analysis::{FigureName, Sheet, Spectrum};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::curve::Curve;
@@ -12,22 +12,6 @@ use crate::tui::worker::{Job, Kind, Outcome};
 use std::time::Duration;
 
 impl App {
-    fn send(&mut self, kind: Kind, job: impl FnOnce(u64) -> Job) {
-        let s = slot(kind);
-        self.work.generations[s] += 1;
-        self.work.pending[s] += 1;
-        self.work.worker.set_current(kind, self.work.generations[s]);
-        self.work.worker.send(job(self.work.generations[s]));
-    }
-
-    /// Invalidates work of a kind in flight, without asking for new work.
-    pub(super) fn supersede(&mut self, kind: Kind) {
-        self.work.generations[slot(kind)] += 1;
-        self.work
-            .worker
-            .set_current(kind, self.work.generations[slot(kind)]);
-    }
-
     pub(super) fn request_curve(&mut self) {
         let estimate = crate::command::guard::Estimate::curve(&self.params);
         if estimate.is_heavy() {
@@ -46,8 +30,9 @@ impl App {
         }
         let params = Box::new(self.params.clone());
         let state = self.episode.state;
-        self.send(Kind::Curve, |generation| Job::Curve {
-            generation,
+        let ticket = self.work.curve.request();
+        self.work.worker.send(Job::Curve {
+            ticket,
             params,
             state,
         });
@@ -64,8 +49,9 @@ impl App {
         let model = self.params.model();
         let episode = Box::new(self.episode.clone());
         let order = self.params.order;
-        self.send(Kind::SelfSim, |generation| Job::SelfSim {
-            generation,
+        let ticket = self.work.selfsim.request();
+        self.work.worker.send(Job::SelfSim {
+            ticket,
             model,
             episode,
             order,
@@ -81,8 +67,9 @@ impl App {
             FigureParams::Paper => paper.with_actions(self.params.actions),
         };
         let params = Box::new(params);
-        self.send(Kind::Figure, |generation| Job::Figure {
-            generation,
+        let ticket = self.work.figure.request();
+        self.work.worker.send(Job::Figure {
+            ticket,
             name,
             params,
             steps,
@@ -91,8 +78,8 @@ impl App {
 
     pub(super) fn request_fine(&mut self) {
         if self.lens.zoom == 0 {
-            self.latest.fine = None;
-            self.supersede(Kind::Fine);
+            self.work.fine.latest_mut().fine = None;
+            self.work.fine.supersede();
             return;
         }
         let order = self.fine_order();
@@ -104,8 +91,9 @@ impl App {
         let last = ((self.lens.window.hi * scale + 1e-6).floor() as u64).min(count);
         let params = Box::new(self.params.clone());
         let state = self.episode.state;
-        self.send(Kind::Fine, |generation| Job::Fine {
-            generation,
+        let ticket = self.work.fine.request();
+        self.work.worker.send(Job::Fine {
+            ticket,
             params,
             state,
             order,
@@ -119,15 +107,16 @@ impl App {
             return;
         };
         let state = self.episode.state;
-        self.send(Kind::Decide, |generation| Job::Decide {
-            generation,
+        let ticket = self.work.decide.request();
+        self.work.worker.send(Job::Decide {
+            ticket,
             controller,
             state,
         });
     }
 
     pub(super) fn request_basin_row(&mut self) {
-        let Some(view) = &self.latest.basin else {
+        let Some(view) = self.work.basin.latest() else {
             return;
         };
         if view.finished() || view.error.is_some() {
@@ -135,8 +124,9 @@ impl App {
         }
         let (grid, row, steps) = (Box::new(view.grid), view.rows_done(), view.steps);
         let params = Box::new(self.params.clone());
-        self.send(Kind::Basin, |generation| Job::BasinRow {
-            generation,
+        let ticket = self.work.basin.request();
+        self.work.worker.send(Job::BasinRow {
+            ticket,
             params,
             grid,
             row,
@@ -156,7 +146,7 @@ impl App {
     }
 
     pub(super) fn rebuild_controller(&mut self) {
-        self.supersede(Kind::Decide);
+        self.work.decide.supersede();
         self.controller = Some(self.params.controller());
         if self.pre_steps.take().is_some() {
             // stopped part-way (a change, a reset): the chart catches up with the state
@@ -230,7 +220,7 @@ impl App {
                 Err(e) => {
                     // nothing more will come back: say so once instead of spinning forever
                     if self.busy() {
-                        self.work.pending = [0; SLOTS];
+                        self.work.abandon();
                         self.running = false;
                         self.complain(e);
                         return true;
@@ -260,7 +250,7 @@ impl App {
                 false
             }
             Err(e) => {
-                self.work.pending = [0; SLOTS];
+                self.work.abandon();
                 self.complain(e);
                 false
             }
@@ -277,63 +267,65 @@ impl App {
         }
     }
 
+    /// An outcome back from the worker: one job of its kind fewer pending, and its result
+    /// taken if it is of the current generation (an older one is dropped, a stale
+    /// controller with it).
     fn apply(&mut self, outcome: Outcome) {
-        let s = slot(outcome.kind());
-        self.work.pending[s] = self.work.pending[s].saturating_sub(1);
-        let current = self.work.generations[s];
         match outcome {
-            Outcome::Skipped { .. } => {}
+            Outcome::Skipped { kind, .. } => self.work.skipped(kind),
             Outcome::Curve {
                 generation,
                 params,
                 result,
                 elapsed,
-            } if generation == current => self.take_curve(*params, result, elapsed),
+            } => self.take_curve(generation, *params, result, elapsed),
             Outcome::Fine {
                 generation,
                 order,
                 nodes,
                 display,
                 elapsed,
-            } if generation == current => {
-                self.latest.fine = Some(Fine {
-                    order,
-                    nodes,
-                    display,
-                });
-                self.latest.fine_time = Some(elapsed);
+            } => {
+                if let Some(latest) = self.work.fine.land(generation) {
+                    latest.fine = Some(Fine {
+                        order,
+                        nodes,
+                        display,
+                    });
+                    latest.time = Some(elapsed);
+                }
             }
             Outcome::Decision {
                 generation,
                 controller,
                 result,
                 ..
-            } if generation == current => self.take_decision(controller, result),
+            } => self.take_decision(generation, controller, result),
             Outcome::SelfSim {
                 generation,
                 steps,
                 horizon,
                 result,
                 elapsed,
-            } if generation == current => {
-                self.latest.selfsim = Some(SelfSimView {
-                    steps,
-                    horizon,
-                    result: result.map(|r| *r),
-                    elapsed,
-                });
+            } => {
+                if let Some(latest) = self.work.selfsim.land(generation) {
+                    *latest = Some(SelfSimView {
+                        steps,
+                        horizon,
+                        result: result.map(|r| *r),
+                        elapsed,
+                    });
+                }
             }
             Outcome::Figure {
                 generation,
                 name,
                 result,
                 ..
-            } if generation == current => self.take_sheet(name, result),
+            } => self.take_sheet(generation, name, result),
             Outcome::BasinRow {
                 generation, result, ..
-            } if generation == current => self.take_basin_row(result),
-            // an older generation: superseded, dropped (a stale controller with it)
-            _ => {}
+            } => self.take_basin_row(generation, result),
         }
     }
 
@@ -341,24 +333,38 @@ impl App {
     /// (an error is said, and the last curve stays).
     fn take_curve(
         &mut self,
+        generation: u64,
         params: Params,
         result: Result<Box<(Curve, Curve, Spectrum)>, String>,
         elapsed: Duration,
     ) {
+        let Some(latest) = self.work.curve.land(generation) else {
+            return;
+        };
         match result {
             Ok(pair) => {
                 let (curve, display, spectrum) = *pair;
-                self.latest.spectrum = Some(spectrum);
-                self.latest.curve = Some((curve, params));
-                self.latest.display = Some(display);
-                self.latest.curve_time = Some(elapsed);
+                *latest = CurveResult {
+                    curve: Some((curve, params)),
+                    display: Some(display),
+                    spectrum: Some(spectrum),
+                    time: Some(elapsed),
+                };
             }
             Err(e) => self.complain(format!("curve: {e}")),
         }
     }
 
     /// The controller back from a decision, and the decision taken (or why there is none).
-    fn take_decision(&mut self, controller: Box<dyn Controller>, result: Result<Decision, String>) {
+    fn take_decision(
+        &mut self,
+        generation: u64,
+        controller: Box<dyn Controller>,
+        result: Result<Decision, String>,
+    ) {
+        if self.work.decide.land(generation).is_none() {
+            return;
+        }
         self.controller = Some(controller);
         match result {
             Ok(decision) => {
@@ -388,15 +394,25 @@ impl App {
     }
 
     /// A figure built, or why it could not be (said as well).
-    fn take_sheet(&mut self, name: FigureName, result: Result<Box<Sheet>, String>) {
+    fn take_sheet(
+        &mut self,
+        generation: u64,
+        name: FigureName,
+        result: Result<Box<Sheet>, String>,
+    ) {
+        if self.work.figure.land(generation).is_none() {
+            return;
+        }
         if let Err(e) = &result {
             self.complain(format!("figure {}: {e}", name.name()));
         }
-        self.latest.sheet = Some((name, result.map(|s| *s)));
+        *self.work.figure.latest_mut() = Some((name, result.map(|s| *s)));
     }
 
-    fn take_basin_row(&mut self, result: Result<[Vec<usize>; 2], String>) {
-        let Some(view) = &mut self.latest.basin else {
+    /// A row of the basin map: the next one asked for, or the map done (or why the row
+    /// could not be computed).
+    fn take_basin_row(&mut self, generation: u64, result: Result<[Vec<usize>; 2], String>) {
+        let Some(Some(view)) = self.work.basin.land(generation) else {
             return;
         };
         match result {
@@ -415,6 +431,69 @@ impl App {
                 view.error = Some(e.clone());
                 self.complain(format!("basin map: {e}"));
             }
+        }
+    }
+}
+
+impl Work {
+    /// Whether jobs of `kind` are pending, stale ones included.
+    pub(super) fn busy_with(&self, kind: Kind) -> bool {
+        match kind {
+            Kind::Curve => self.curve.busy(),
+            Kind::Fine => self.fine.busy(),
+            Kind::Decide => self.decide.busy(),
+            Kind::SelfSim => self.selfsim.busy(),
+            Kind::Figure => self.figure.busy(),
+            Kind::Basin => self.basin.busy(),
+        }
+    }
+
+    /// Whether any job is pending.
+    pub(super) fn busy(&self) -> bool {
+        self.curve.busy()
+            || self.fine.busy()
+            || self.decide.busy()
+            || self.selfsim.busy()
+            || self.figure.busy()
+            || self.basin.busy()
+    }
+
+    /// A job of `kind` skipped before it started or stopped part-way: nothing of it came
+    /// back.
+    fn skipped(&mut self, kind: Kind) {
+        match kind {
+            Kind::Curve => self.curve.skipped(),
+            Kind::Fine => self.fine.skipped(),
+            Kind::Decide => self.decide.skipped(),
+            Kind::SelfSim => self.selfsim.skipped(),
+            Kind::Figure => self.figure.skipped(),
+            Kind::Basin => self.basin.skipped(),
+        }
+    }
+
+    /// The worker is gone: nothing pending will be answered.
+    fn abandon(&mut self) {
+        self.curve.abandon();
+        self.fine.abandon();
+        self.decide.abandon();
+        self.selfsim.abandon();
+        self.figure.abandon();
+        self.basin.abandon();
+    }
+
+    /// The latest result of each kind, as the slots keep them.
+    pub(super) fn latest(&self) -> Latest<'_> {
+        let (curve, fine) = (self.curve.latest(), self.fine.latest());
+        Latest {
+            curve: &curve.curve,
+            display: &curve.display,
+            curve_time: curve.time,
+            spectrum: &curve.spectrum,
+            fine: &fine.fine,
+            fine_time: fine.time,
+            selfsim: self.selfsim.latest(),
+            sheet: self.figure.latest(),
+            basin: self.basin.latest(),
         }
     }
 }
