@@ -8,7 +8,8 @@ use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Action {
     Quit,
-    /// Close what is open over the live chart (the help, a figure, the self-similarity view).
+    /// Close what is open over the live chart (the help, a figure, the basin map, the
+    /// self-similarity view).
     Back,
     Help,
     Step,

@@ -1,11 +1,11 @@
 //! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
-//! decisions, Theorem 2's self-similarity, the paper's figures, rows of the basin map. One std::thread takes jobs
-//! from a channel and sends outcomes back; every job carries the [`Ticket`] of its kind's
-//! slot (`tui::slot`), the generation it was asked for in beside the slot's current one:
-//! waiting jobs that are no longer current are skipped, and a running one stops between
-//! chunks of its rollouts (`score::cancellable`), so a superseded order-24 curve gives way
-//! in a fraction of a second. The app also drops any outcome whose generation is no longer
-//! current, so a stale result is never drawn.
+//! decisions, Theorem 2's self-similarity, the paper's figures, rows of the basin map. One
+//! std::thread takes jobs from a channel and sends outcomes back; every job carries the
+//! [`Ticket`] of its kind's slot (`tui::slot`): the generation it was asked for in beside
+//! the slot's current one. Waiting jobs that are no longer current are skipped, and a
+//! running one stops between chunks of its rollouts (`score::cancellable`), so a superseded
+//! order-24 curve gives way in a fraction of a second. The app also drops any outcome whose
+//! generation is no longer current, so a stale result is never drawn.
 
 use crate::analysis::basin::{self, Grid};
 use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
@@ -67,7 +67,7 @@ pub enum Job {
         params: Box<Params>,
         state: Coords,
     },
-    /// S at the nodes k / 2^order, k in first..=last (the zoomed window).
+    /// S at the nodes k / M^order (M actions), k in first..=last (the zoomed window).
     Fine {
         ticket: Ticket,
         params: Box<Params>,

@@ -154,8 +154,8 @@ impl App {
         }
     }
 
-    /// Whether something is open to go back from (the help, a figure, the self-similarity
-    /// view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
+    /// Whether something is open to go back from (the help, a figure, the basin map, the
+    /// self-similarity view): there the keymap gives Esc its `Back` meaning instead of `Quit`.
     pub fn can_go_back(&self) -> bool {
         self.help || self.screen != Screen::Chart
     }
@@ -172,7 +172,7 @@ impl App {
         }
     }
 
-    /// Closes the help, else the figure, else the self-similarity view.
+    /// Closes the help, else the figure, the basin map or the self-similarity view shown.
     fn back(&mut self) {
         if self.help {
             self.help = false;

@@ -320,7 +320,7 @@ impl Default for BasinSetup {
 /// The part of [0, 1] the chart shows, and the cursor in it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Lens {
-    /// Zoom depth: the window is 2^-zoom wide.
+    /// Zoom depth: the window is M^-zoom wide for M actions (2^-zoom for two).
     pub zoom: u32,
     pub window: Window,
     pub cursor: f64,
