@@ -2,12 +2,15 @@
 //! are linked once, not once per file (issue 17). Each file here is a module named as the
 //! binary it was (`tests/tui.rs` is `tui`, so `cargo test --test it tui::` runs its
 //! tests); the engine's own tests are in `engine/tests/`.
+//!
+//! `tests/cancel.rs` stays a binary of its own: its tests time how soon superseded work
+//! gives way (within 500 ms and 1 s), and in this one they would share rayon's threads with
+//! the tests running beside them.
 
 mod common;
 
 mod basin;
 mod basin_view;
-mod cancel;
 mod cli;
 mod export;
 mod figures;
