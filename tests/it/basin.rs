@@ -2,7 +2,7 @@
 //! (for both controllers), the same maps on 1 and 4 threads, the SVG, and the bad inputs.
 //! Grids are small and episodes short so the suite stays quick in the dev profile.
 
-use assert_cmd::Command;
+use crate::common::bin;
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::engine::coords::Coords;
 use scorelife::engine::systems::SystemId;
@@ -24,10 +24,6 @@ use scorelife::engine::params::{ControllerKind, Params};
 use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use serde_json::Value;
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
 
 /// Cheap approximate-controller flags (the exact one always takes the exact-paper preset).
 const QUICK: [&str; 4] = ["--samples", "24", "--horizon", "40"];

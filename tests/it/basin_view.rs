@@ -2,8 +2,7 @@
 //! row, Esc cancels, a finished map is kept until a parameter changes, cells in the theme's
 //! heat colours, the current state marked.
 
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
+use crate::common::{OPTIONS, buffer};
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::engine::coords::Coords;
 use scorelife::engine::systems::SystemId;
@@ -22,12 +21,7 @@ use scorelife::tui::app::{BasinSetup, Screen};
 use scorelife::tui::colors::Colors;
 
 use scorelife::tui::worker::Kind;
-use scorelife::tui::{Action, App, Options, view};
-
-const OPTIONS: Options = Options {
-    deterministic: true,
-    colors: Colors::TrueColor,
-};
+use scorelife::tui::{Action, App, Options};
 
 /// A 5 × 4 grid of short episodes, so each test takes a moment.
 const SETUP: BasinSetup = BasinSetup {
@@ -64,12 +58,6 @@ fn app() -> App {
     app.set_basin_setup(SETUP);
     app.wait_idle();
     app
-}
-
-fn buffer(app: &App, width: u16, height: u16) -> ratatui::buffer::Buffer {
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|frame| view::render(app, frame)).unwrap();
-    terminal.backend().buffer().clone()
 }
 
 #[test]

@@ -1,13 +1,9 @@
 //! The command line as other programs meet it: `--json`'s document, the one-line errors,
 //! clap's own words for unknown flags and missing values, the help, completions and man page.
 
-use assert_cmd::Command;
+use crate::common::bin;
 use predicates::prelude::*;
 use serde_json::Value;
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
 
 fn json(args: &[&str]) -> Value {
     let out = bin()

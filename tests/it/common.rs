@@ -1,4 +1,110 @@
-//! What the test modules share.
+//! What the test modules share: the program to run, the explorer on a virtual terminal,
+//! files in a folder, the snapshot macro.
+
+use assert_cmd::Command;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use resvg::usvg;
+use scorelife::engine::params::{Params, Preset};
+use scorelife::present::theme::Theme;
+use scorelife::tui::colors::Colors;
+use scorelife::tui::{Action, App, Options, buffer_text, view};
+use std::path::Path;
+use std::time::Duration;
+
+// ---- the program
+
+/// `scorelife-tui`, as users run it.
+pub fn bin() -> Command {
+    Command::cargo_bin("scorelife-tui").expect("binary")
+}
+
+/// `scorelife-tui`, stopped (and the test failed) if it runs two minutes.
+pub fn bin_with_timeout() -> Command {
+    let mut cmd = bin();
+    cmd.timeout(Duration::from_secs(120));
+    cmd
+}
+
+/// Names in `dir`, sorted (temporary files would show up here).
+pub fn names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+// ---- the explorer
+
+/// A worker that answers in order, true colour.
+pub const OPTIONS: Options = Options {
+    deterministic: true,
+    colors: Colors::TrueColor,
+};
+
+/// Small, fast settings (order 7 = 129 nodes, 60 samples).
+pub fn small(preset: Preset) -> Params {
+    let mut params = preset.params();
+    params.order = 7;
+    params.replan = params.replan.min(7);
+    params.samples = 60;
+    params.horizon = params.horizon.min(60);
+    params
+}
+
+/// The explorer on `params` in the default theme, its first work done.
+pub fn app(params: Params) -> App {
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
+    app.wait_idle();
+    app
+}
+
+/// The app drawn on a virtual terminal of `width` × `height`.
+pub fn buffer(app: &App, width: u16, height: u16) -> Buffer {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal.draw(|frame| view::render(app, frame)).unwrap();
+    terminal.backend().buffer().clone()
+}
+
+/// The app drawn on a virtual terminal of `width` × `height`, as text.
+pub fn screen(app: &App, width: u16, height: u16) -> String {
+    buffer_text(&buffer(app, width, height))
+}
+
+/// `actions` one after another, each one's command performed and its work done.
+pub fn press(app: &mut App, actions: &[Action]) {
+    for &action in actions {
+        if let Some(command) = app.update(action) {
+            scorelife::tui::terminal::perform(app, command);
+        }
+        app.wait_idle();
+    }
+}
+
+// ---- SVG
+
+/// The built-in light theme.
+pub fn light() -> Theme {
+    Theme::builtin("light").expect("light theme")
+}
+
+/// The fonts to render with: DejaVu Sans, where it is installed.
+pub fn fontdb() -> usvg::fontdb::Database {
+    let mut db = usvg::fontdb::Database::new();
+    for file in ["DejaVuSans.ttf", "DejaVuSans-Bold.ttf"] {
+        let path = Path::new("/usr/share/fonts/truetype/dejavu").join(file);
+        if let Ok(data) = std::fs::read(path) {
+            db.load_font_data(data);
+        }
+    }
+    db.set_sans_serif_family("DejaVu Sans");
+    db
+}
+
+// ---- snapshots
 
 /// `insta::assert_snapshot!`, with the snapshot files these tests had when each file was a
 /// binary of its own: `tests/snapshots/<module>__<name>.snap`, `<module>` the file's module

@@ -5,20 +5,13 @@
 //! `SCORELIFE_PREVIEW=/tmp/fig.png cargo test --test it export::preview` also writes a PNG
 //! of the figure to look at.
 
-use assert_cmd::Command;
+use crate::common::{bin_with_timeout as bin, fontdb, light};
 use resvg::{tiny_skia, usvg};
 use scorelife::present::theme::Theme;
 use std::path::{Path, PathBuf};
-use std::time::Duration;
 
 /// Small settings so each run takes a moment.
 const QUICK: [&str; 6] = ["--order", "6", "--samples", "80", "--seed", "3"];
-
-fn bin() -> Command {
-    let mut cmd = Command::cargo_bin("scorelife-tui").expect("binary");
-    cmd.timeout(Duration::from_secs(120));
-    cmd
-}
 
 /// Runs an export that must succeed; returns the SVG text.
 fn export(dir: &Path, name: &str, args: &[&str]) -> String {
@@ -70,10 +63,6 @@ fn hex((r, g, b): (u8, u8, u8)) -> String {
     format!("#{r:02x}{g:02x}{b:02x}")
 }
 
-fn light() -> Theme {
-    Theme::builtin("light").expect("light theme")
-}
-
 /// Every `<text>` of the document.
 fn texts(doc: &roxmltree::Document) -> Vec<String> {
     doc.descendants()
@@ -115,18 +104,6 @@ fn rings(doc: &roxmltree::Document, color: &str) -> Vec<usize> {
         })
         .map(|(i, _)| i)
         .collect()
-}
-
-fn fontdb() -> usvg::fontdb::Database {
-    let mut db = usvg::fontdb::Database::new();
-    for file in ["DejaVuSans.ttf", "DejaVuSans-Bold.ttf"] {
-        let path = Path::new("/usr/share/fonts/truetype/dejavu").join(file);
-        if let Ok(data) = std::fs::read(path) {
-            db.load_font_data(data);
-        }
-    }
-    db.set_sans_serif_family("DejaVu Sans");
-    db
 }
 
 /// The SVG rendered by resvg.

@@ -3,7 +3,7 @@
 //! text at small sizes), and the two new views report what they claim (Theorem 2 holds;
 //! the spectrum decays like gamma^j).
 
-use assert_cmd::Command;
+use crate::common::{bin, fontdb, light};
 use resvg::usvg;
 use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::engine::params::Params;
@@ -143,13 +143,7 @@ fn spectrum_of_a_known_expansion() {
 
 #[test]
 fn figure_flag_needs_export_and_a_known_name() {
-    let run = |args: &[&str]| {
-        Command::cargo_bin("scorelife-tui")
-            .expect("binary")
-            .args(args)
-            .output()
-            .expect("run")
-    };
+    let run = |args: &[&str]| bin().args(args).output().expect("run");
     let out = run(&["--figure", "nope"]);
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -182,10 +176,6 @@ fn figure_flag_needs_export_and_a_known_name() {
         texts(&svg).join(" ").contains("γ^j (γ = 0.8)"),
         "the override reached the figure"
     );
-}
-
-fn light() -> Theme {
-    Theme::builtin("light").expect("light theme")
 }
 
 fn sheet_svg(name: FigureName, width: u32, height: u32) -> String {
@@ -313,18 +303,6 @@ fn tick_labels_are_dark_enough_to_print() {
             tick.text()
         );
     }
-}
-
-fn fontdb() -> usvg::fontdb::Database {
-    let mut db = usvg::fontdb::Database::new();
-    for file in ["DejaVuSans.ttf", "DejaVuSans-Bold.ttf"] {
-        let path = std::path::Path::new("/usr/share/fonts/truetype/dejavu").join(file);
-        if let Ok(data) = std::fs::read(path) {
-            db.load_font_data(data);
-        }
-    }
-    db.set_sans_serif_family("DejaVu Sans");
-    db
 }
 
 /// Every text of a rendered SVG with its inked bounds (x0, y0, x1, y1).

@@ -2,16 +2,11 @@
 //! stderr, and on the explorer's status line), SVG exports hold no more points than their
 //! pixels show, theme and script errors point at the right place.
 
-use assert_cmd::Command;
+use crate::common::{OPTIONS, bin};
 use scorelife::engine::params::Preset;
 use scorelife::present::theme::{Color, Theme};
-use scorelife::tui::colors::Colors;
 use scorelife::tui::script;
-use scorelife::tui::{Action, App, Options};
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
+use scorelife::tui::{Action, App};
 
 #[test]
 fn heavy_headless_work_says_so_before_it_starts() {
@@ -63,11 +58,7 @@ fn heavy_explorer_work_is_named_on_the_status_line() {
     let mut params = Preset::ExactPaper.params();
     params.order = 19;
     params.horizon = 100_000;
-    let options = Options {
-        deterministic: true,
-        colors: Colors::TrueColor,
-    };
-    let mut app = App::new(params, Theme::builtin("default").unwrap(), options);
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
     app.update(Action::OrderUp);
     let status = &app.status().text;
     assert!(

@@ -3,6 +3,7 @@
 //! where the chart then draws it), the wheel zooms around the pointer, a click on a
 //! parameter row selects it (also scrolled, at 80x24), and clicks anywhere else do nothing.
 
+use crate::common::{self, buffer, small};
 use crossterm::event::{
     Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
@@ -10,20 +11,13 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use ratatui::style::Color;
-use scorelife::engine::params::{Params, Preset};
-use scorelife::present::theme::Theme;
+use scorelife::engine::params::Preset;
 use scorelife::tui::app::PARAMS;
-use scorelife::tui::colors::Colors;
 use scorelife::tui::terminal::{Events, event_loop};
-use scorelife::tui::{App, Options, buffer_text, view};
+use scorelife::tui::{App, buffer_text};
 use std::collections::VecDeque;
 use std::ops::RangeInclusive;
 use std::time::Duration;
-
-const OPTIONS: Options = Options {
-    deterministic: true,
-    colors: Colors::TrueColor,
-};
 
 /// What the scripted events say when they run out (the loop returns it as its error, so
 /// the same app can be driven again).
@@ -39,20 +33,9 @@ impl Events for Script {
     }
 }
 
-/// Small, fast settings (order 7 = 129 nodes, 60 samples).
-fn small() -> Params {
-    let mut params = Preset::ApproxPaper.params();
-    params.order = 7;
-    params.replan = 7;
-    params.samples = 60;
-    params.horizon = 60;
-    params
-}
-
+/// The explorer on small approx-paper settings, its first curve drawn.
 fn app() -> App {
-    let mut app = App::new(small(), Theme::builtin("default").unwrap(), OPTIONS);
-    app.wait_idle();
-    app
+    common::app(small(Preset::ApproxPaper))
 }
 
 /// Drives `events` through `event_loop` on a virtual terminal of `size`, then lets the
@@ -100,9 +83,7 @@ fn key(c: char) -> Event {
 }
 
 fn frame(app: &App, (width, height): (u16, u16)) -> Buffer {
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|frame| view::render(app, frame)).unwrap();
-    terminal.backend().buffer().clone()
+    buffer(app, width, height)
 }
 
 fn row_text(buffer: &Buffer, y: u16) -> String {

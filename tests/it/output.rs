@@ -2,6 +2,7 @@
 //! the replaced file's), symlinks followed, FIFOs written in place, `-` for stdout, a broken
 //! or closed stdout. Everything happens inside temporary folders made here.
 
+use crate::common::names;
 use assert_cmd::cargo::cargo_bin;
 use std::ffi::CString;
 use std::fs;
@@ -44,16 +45,6 @@ fn mode(path: &Path) -> u32 {
 
 fn is_json(bytes: &[u8]) -> bool {
     serde_json::from_slice::<serde_json::Value>(bytes).is_ok_and(|doc| doc["nodes"].is_array())
-}
-
-/// Names in `dir`, sorted (temporary files would show up here).
-fn names(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
 }
 
 fn success(out: &Output) {

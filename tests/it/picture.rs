@@ -1,7 +1,7 @@
 //! The README's picture of the explorer (docs/explorer.svg) is what the key script next to it
 //! gives today, and a well-formed SVG a renderer can draw.
 
-use assert_cmd::Command;
+use crate::common::bin;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const MAKE: &str = "scorelife-tui --steps 20 --script docs/explorer.keys --snapshot docs/explorer.svg --size 132x40";
@@ -18,11 +18,7 @@ fn the_readme_picture_is_current() {
     let mut args: Vec<String> = MAKE.split(' ').skip(1).map(String::from).collect();
     args[3] = format!("{ROOT}/docs/explorer.keys");
     args[5] = made.display().to_string();
-    Command::cargo_bin("scorelife-tui")
-        .unwrap()
-        .args(&args)
-        .assert()
-        .success();
+    bin().args(&args).assert().success();
     let made = std::fs::read_to_string(made).unwrap();
     let committed = std::fs::read_to_string(format!("{ROOT}/docs/explorer.svg")).unwrap();
     assert!(

@@ -3,16 +3,8 @@
 //! `# args:` comment holds its flags (the replay itself ignores comments). Every run happens
 //! in a fresh temporary folder, so `e` never writes into the repository.
 
-use crate::common::assert_snapshot;
-use assert_cmd::Command;
+use crate::common::{assert_snapshot, bin_with_timeout as bin};
 use std::path::{Path, PathBuf};
-use std::time::Duration;
-
-fn bin() -> Command {
-    let mut cmd = Command::cargo_bin("scorelife-tui").expect("binary");
-    cmd.timeout(Duration::from_secs(120));
-    cmd
-}
 
 fn script_path(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -1,49 +1,13 @@
 //! The explorer without a terminal: keys in, state out, and the screen rendered on
 //! ratatui's TestBackend (insta snapshots of the buffer as text).
 
-use crate::common::assert_snapshot;
+use crate::common::{OPTIONS, app, assert_snapshot, press, screen, small};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
 use scorelife::present::theme::Theme;
 use scorelife::tui::colors::Colors;
 use scorelife::tui::{Action, App, Options, buffer_text, view};
-
-const OPTIONS: Options = Options {
-    deterministic: true,
-    colors: Colors::TrueColor,
-};
-
-/// Small, fast settings (order 7 = 129 nodes, 60 samples).
-fn small(preset: Preset) -> Params {
-    let mut params = preset.params();
-    params.order = 7;
-    params.replan = params.replan.min(7);
-    params.samples = 60;
-    params.horizon = params.horizon.min(60);
-    params
-}
-
-fn app(params: Params) -> App {
-    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
-    app.wait_idle();
-    app
-}
-
-fn screen(app: &App, width: u16, height: u16) -> String {
-    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
-    terminal.draw(|frame| view::render(app, frame)).unwrap();
-    buffer_text(terminal.backend().buffer())
-}
-
-fn press(app: &mut App, actions: &[Action]) {
-    for &action in actions {
-        if let Some(command) = app.update(action) {
-            scorelife::tui::terminal::perform(app, command);
-        }
-        app.wait_idle();
-    }
-}
 
 #[test]
 fn start_screen() {

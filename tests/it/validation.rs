@@ -1,13 +1,9 @@
 //! Every flag is checked in every mode, before any work, and every requested output is
 //! written or the run fails with one line and exit 2, leaving no file.
 
-use assert_cmd::Command;
+use crate::common::{bin, names};
 use std::fs;
 use std::path::Path;
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
 
 /// Runs in `dir`; expects exit 2 with one line on stderr containing `message`.
 fn fails(dir: &Path, args: &[&str], message: &str) {
@@ -17,15 +13,6 @@ fn fails(dir: &Path, args: &[&str], message: &str) {
     assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
     assert!(stderr.contains(message), "{args:?}: {stderr}");
     assert!(out.stdout.is_empty(), "{args:?}");
-}
-
-fn names(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
 }
 
 #[test]

@@ -1,6 +1,18 @@
-//! References shared by the test files, computed independently of the engine.
+//! What the test modules share: a reference computed independently of the engine, and
+//! small helpers.
 
 use num_bigint::BigUint;
+use scorelife_engine::rng::{Pcg64, numpy_pcg64};
+
+/// numpy's `PCG64(SeedSequence(seed))`.
+pub fn rng(seed: u64) -> Pcg64 {
+    numpy_pcg64(seed, &[])
+}
+
+/// The largest absolute value (0 for none).
+pub fn max_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
 
 /// The real number of the base-M `digits` followed by `tail` forever, correctly rounded to
 /// f64 (to nearest, ties to even), without `Life`: the value is the fraction

@@ -1,7 +1,7 @@
 //! M-ary action sets: base-M life values, the M-adic Faber–Schauder expansion, the preset
 //! orders and the controllers over M actions, against references computed independently.
 
-use crate::common;
+use crate::common::{self, max_abs, rng};
 
 use num_bigint::BigUint;
 use rand_core::Rng;
@@ -10,7 +10,7 @@ use scorelife_engine::cost::{Cost, PAPER_Q};
 use scorelife_engine::faber::Faber;
 use scorelife_engine::life::Life;
 use scorelife_engine::params::{Params, Preset, largest_order};
-use scorelife_engine::rng::{Pcg64, numpy_pcg64, uniform01};
+use scorelife_engine::rng::{Pcg64, uniform01};
 use scorelife_engine::score::ScoreLife;
 use scorelife_engine::system::System;
 use scorelife_engine::systems::cartpole;
@@ -22,10 +22,6 @@ const FOUR: &[f64] = &[-10.0, -5.0, 5.0, 10.0];
 
 fn forces(u: &[f64]) -> Forces {
     cartpole::forces(u).expect("a valid force set")
-}
-
-fn rng(seed: u64) -> Pcg64 {
-    numpy_pcg64(seed, &[])
 }
 
 fn below(r: &mut Pcg64, n: u64) -> u64 {
@@ -51,10 +47,6 @@ fn states() -> Vec<State> {
         [0.3, -0.8, 0.05, 0.6],
         [-0.1, 0.4, 0.18, 1.2],
     ]
-}
-
-fn max_abs(values: &[f64]) -> f64 {
-    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
 // ---------------------------------------------------------------- life values

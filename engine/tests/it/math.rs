@@ -1,6 +1,7 @@
 //! The numerical building blocks against independent references: the Faber–Schauder
 //! expansion, the polynomial fit and its minimum, life values, and thread-count determinism.
 
+use crate::common::{max_abs, rng};
 use scorelife_engine::control::Diagnostics;
 use scorelife_engine::cost::{Cost, PAPER_Q};
 use scorelife_engine::curve::Curve;
@@ -9,15 +10,11 @@ use scorelife_engine::faber::Faber;
 use scorelife_engine::life::Life;
 use scorelife_engine::params::{Params, Preset};
 use scorelife_engine::poly::{FitError, MAX_DEGREE, Poly};
-use scorelife_engine::rng::{Pcg64, numpy_pcg64, uniform, uniform01};
+use scorelife_engine::rng::{Pcg64, uniform, uniform01};
 use scorelife_engine::score::ScoreLife;
 use scorelife_engine::systems::cartpole::{CartPole, State};
 
 // ---------------------------------------------------------------- helpers
-
-fn rng(seed: u64) -> Pcg64 {
-    numpy_pcg64(seed, &[])
-}
 
 fn quadratic() -> ScoreLife<CartPole> {
     ScoreLife::new(Cost::Quadratic { q: PAPER_Q }, 0.5, 100)
@@ -40,10 +37,6 @@ fn states() -> Vec<State> {
 
 fn models() -> Vec<ScoreLife<CartPole>> {
     vec![quadratic(), alive()]
-}
-
-fn max_abs(values: &[f64]) -> f64 {
-    values.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
 fn close(a: f64, b: f64, tolerance: f64) -> bool {
