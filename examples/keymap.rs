@@ -2,5 +2,5 @@
 //! `cargo run --example keymap`. A test in tests/it/tui.rs checks that docs/keys.md holds it.
 
 fn main() {
-    print!("{}", scorelife::tui::keymap::markdown());
+    print!("{}", scorelife::command::keymap::markdown());
 }

@@ -1,11 +1,17 @@
 //! `scorelife`: the Score-life engine and everything around it.
 //!
-//! Layers, each depending only on those above it:
+//! Layers, bottom up: each uses only itself and the layers listed before it (this list is
+//! the one place the order is written; `tests/it/layers.rs` reads it and checks every
+//! `crate::` path in `src/` against it):
 //! - [`engine`]: the pure core (the `scorelife-engine` crate: mathematics and simulation,
 //!   no terminal, no files, no command line);
-//! - [`analysis`]: the paper's figures, Theorem 2 and the coefficient spectrum, as data;
-//! - [`present`]: what is drawn, for any medium (figure model, themes, SVG, number format);
-//! - [`command`]: the command line, the headless modes and the files they write;
+//! - [`present`]: what is drawn, for any medium (the figure model and its sheets, themes,
+//!   SVG, number format, how each system is shown); it knows the engine's types, not the
+//!   analyses that fill its panels;
+//! - [`analysis`]: the paper's figures, Theorem 2, the coefficient spectrum and the basin
+//!   maps, as sheets of `present`'s panels;
+//! - [`command`]: the command line, the headless modes, the files they write, and the
+//!   explorer's key table (`--help` lists it);
 //! - [`tui`]: the interactive explorer.
 
 pub use scorelife_engine as engine;

@@ -3,7 +3,7 @@
 use crate::coords::Coords;
 use crate::faber::{Faber, Minimum};
 use crate::life::Lives;
-use crate::params::Params;
+use crate::model::Model;
 use crate::poly::{FitError, Poly};
 use crate::rng::{Stream, stream};
 use serde::Serialize;
@@ -22,12 +22,23 @@ pub struct Curve {
     pub samples: Vec<[f64; 2]>,
 }
 
+/// What a curve takes besides S(l, x) itself (its system, cost, γ, horizon and action set are
+/// the [`Model`]'s): the expansion's order, the fit's degree and samples, and the seed whose
+/// curve stream draws the samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CurveSpec {
+    pub order: u32,
+    pub degree: usize,
+    pub samples: usize,
+    pub seed: u64,
+}
+
 impl Curve {
-    /// Nodes, expansion, samples and fit at `state`. The samples come from the seed's curve
-    /// stream drawn afresh, so a curve depends only on the parameters and the state.
-    pub fn compute(params: &Params, state: &Coords) -> Result<Self, FitError> {
-        let model = params.model();
-        let values = model.node_values(state, params.order);
+    /// Nodes, expansion, samples and fit of `model` at `state`. The samples come from the
+    /// seed's curve stream drawn afresh, so a curve depends only on the parameters and the
+    /// state ([`crate::params::Params::curve`] takes them from a session's parameters).
+    pub fn compute(model: &dyn Model, spec: CurveSpec, state: &Coords) -> Result<Self, FitError> {
+        let values = model.node_values(state, spec.order);
         let intervals = (values.len() - 1) as f64;
         let nodes = values
             .iter()
@@ -36,12 +47,12 @@ impl Curve {
             .collect();
         let (_, exact_min) = Faber::global_min(&values);
 
-        let m = params.base();
-        let mut rng = stream(params.seed, Stream::Curve);
-        let lives = Lives::random(m, params.horizon, params.samples, &mut rng);
+        let m = model.actions();
+        let mut rng = stream(spec.seed, Stream::Curve);
+        let lives = Lives::random(m, model.horizon(), spec.samples, &mut rng);
         let ls: Vec<f64> = lives.iter().map(|life| life.value()).collect();
         let ys = model.sample_scores(&lives, state);
-        let poly = Poly::fit(&ls, &ys, params.degree)?;
+        let poly = Poly::fit(&ls, &ys, spec.degree)?;
         let samples = ls.iter().zip(&ys).map(|(&l, &y)| [l, y]).collect();
 
         Ok(Self {

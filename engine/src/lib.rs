@@ -8,8 +8,10 @@
 //! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `real` (f64
 //! formulas for one value or for lanes), `system` and `systems` (what is controlled), `cost`
 //! and `score` (S(l, x), its rollouts side by side in `lanes`), `faber` and `poly` (its two
-//! representations), `curve` (both at one state), `control` and `episode` (the controllers
-//! and what they do), `params` (a session's parameters and presets).
+//! representations), `control` (the controllers), `model` (S(l, x) and the controllers of a
+//! system chosen at run time, behind one trait), `curve` (both representations at one state,
+//! of a model), `episode` (what a controller does), `params` (a session's parameters and
+//! presets: the one layer that knows them).
 
 pub mod actions;
 pub mod control;

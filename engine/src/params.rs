@@ -4,6 +4,7 @@ use crate::actions::ActionSet;
 use crate::control::{Controller, Optimizer};
 use crate::coords::Coords;
 use crate::cost::Cost;
+use crate::curve::{Curve, CurveSpec};
 use crate::episode::Episode;
 use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
@@ -430,6 +431,17 @@ impl Params {
     pub fn model(&self) -> Arc<dyn Model> {
         self.system
             .model(self.actions, self.cost_fn(), self.gamma, self.horizon)
+    }
+
+    /// The curve of `state` under these parameters ([`Curve::compute`]).
+    pub fn curve(&self, state: &Coords) -> Result<Curve, FitError> {
+        let spec = CurveSpec {
+            order: self.order,
+            degree: self.degree,
+            samples: self.samples,
+            seed: self.seed,
+        };
+        Curve::compute(self.model().as_ref(), spec, state)
     }
 
     pub fn initial_state(&self) -> Coords {

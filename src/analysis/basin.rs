@@ -8,12 +8,12 @@
 //!
 //! What a basin map is, and its JSON: docs/design.md §13.
 
-use crate::analysis::{Sheet, exact_counterpart};
+use crate::analysis::exact_counterpart;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::system::Coordinate;
 use crate::engine::systems::SystemId;
-use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series};
+use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series, Sheet};
 use rayon::prelude::*;
 use serde::{Serialize, Serializer};
 use serde_json::{Value, json};

@@ -16,16 +16,9 @@ pub use spectrum::Spectrum;
 use crate::engine::control::Optimizer;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
-use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
+use crate::present::systems::actions_label;
 use serde::Serialize;
-
-/// A figure: panels in a grid of `columns`, under one title.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Sheet {
-    pub title: String,
-    pub columns: usize,
-    pub panels: Vec<Panel>,
-}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -243,13 +236,6 @@ fn cost_label(params: &Params) -> String {
         Some(actions) => format!("{cost} · {actions}"),
         None => cost,
     }
-}
-
-/// "forces -10,-5,5,10 N" for an action set other than gymnasium's.
-pub fn actions_label(params: &Params) -> Option<String> {
-    let rules = params.system.action_rules();
-    (params.actions != params.system.default_actions())
-        .then(|| format!("{} {} {}", rules.plural, params.actions, rules.unit))
 }
 
 /// M^-n, the width of the life values sharing n first digits (exact for M = 2).

@@ -2,14 +2,13 @@
 //! (the Faber–Schauder partial sums), Figs. 3 and 7 (polynomial fits), Fig. 5 (several γ),
 //! Figs. 4 and 6 (both controllers' episodes).
 
-use super::{FigureName, Sheet, basin, cost_label, fmt_state, node_line, panel, state_units};
+use super::{FigureName, basin, cost_label, fmt_state, node_line, panel, state_units};
 use crate::engine::coords::Coords;
-use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
 use crate::present::figure::{
-    Axis, Kind, Panel, Role, Series, Window, padded_bounds, score_panel, trajectory_panels,
+    Axis, Kind, Panel, Role, Series, Sheet, Window, padded_bounds, score_panel, trajectory_panels,
 };
 use crate::present::systems;
 
@@ -119,7 +118,7 @@ pub(super) fn faber(params: &Params) -> Sheet {
 /// Figs. 3 and 7: the polynomial fit against the fractal.
 pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet, String> {
     let x = params.initial_state();
-    let curve = Curve::compute(params, &x).map_err(|e| e.to_string())?;
+    let curve = params.curve(&x).map_err(|e| e.to_string())?;
     let panel = score_panel(params, &curve, Window::default(), None);
     Ok(Sheet {
         title: format!(

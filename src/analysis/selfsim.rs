@@ -3,14 +3,12 @@
 //!
 //! The theorem as stated for this program: docs/design.md §3.
 
-use super::{
-    FigureName, Sheet, cost_label, fmt_state, node_line, panel, state_units, window_width,
-};
+use super::{FigureName, cost_label, fmt_state, node_line, panel, state_units, window_width};
 use crate::engine::episode::Episode;
 use crate::engine::life::Life;
 use crate::engine::model::Model;
 use crate::engine::params::Params;
-use crate::present::figure::{Kind, Panel, Role, Series};
+use crate::present::figure::{Kind, Panel, Role, Series, Sheet};
 use serde::Serialize;
 
 /// Theorem 2 at step N of an episode: the window [φ_N, φ_N + M^-N] of S_H(., x_0), rescaled,

@@ -3,10 +3,10 @@
 //!
 //! The expansion and its coefficients: docs/design.md §4.
 
-use super::{FigureName, Sheet, cost_label, fmt_state, state_units};
+use super::{FigureName, cost_label, fmt_state, state_units};
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
-use crate::present::figure::{Axis, Kind, Panel, Role, Series, padded_bounds};
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use serde::Serialize;
 
 /// The coefficient spectrum of one expansion: per level j, max_i |alpha_ij|. Level j's hats

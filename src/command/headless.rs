@@ -21,7 +21,7 @@ pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), St
         .run_episode_observed(steps, |k| progress.update(k, steps))
         .map_err(|e| e.to_string())?;
     progress.finish();
-    let curve = Curve::compute(params, &episode.state).map_err(|e| e.to_string())?;
+    let curve = params.curve(&episode.state).map_err(|e| e.to_string())?;
     Ok((episode, curve))
 }
 

@@ -2,7 +2,7 @@
 //! (from the keymap table itself), key scripts, the environment and the exit status. Written
 //! once here, as plain text for `--help` and as roff for `--man`.
 
-use crate::tui::keymap::{KEYMAP, MOUSE, keys_label};
+use super::keymap::{KEYMAP, MOUSE, keys_label};
 use clap::CommandFactory;
 use std::io::{self, Write};
 

@@ -1,10 +1,11 @@
 //! The command line and the headless modes: flags, JSON, SVG export, and the files they
-//! write.
+//! write; the explorer's key table, which `--help` lists.
 
 pub mod cli;
 pub mod guard;
 pub mod headless;
 pub mod help;
+pub mod keymap;
 pub mod mode;
 pub mod output;
 pub mod progress;

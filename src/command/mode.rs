@@ -5,7 +5,7 @@
 
 use crate::analysis::FigureName;
 use crate::analysis::basin::Grid;
-use crate::engine::params::Params;
+use crate::engine::params::{PRESET_REPLAN, Params};
 use std::path::PathBuf;
 
 /// The six things the program can do.
@@ -61,11 +61,22 @@ impl Start {
     /// At these parameters, no steps taken, the replan chosen as the parameters tell.
     pub fn at(params: Params) -> Self {
         Self {
-            replan_choice: crate::tui::app::default_replan_choice(&params),
+            replan_choice: default_replan_choice(&params),
             params,
             steps: 0,
             export_dir: PathBuf::from("."),
         }
+    }
+}
+
+/// The replan the parameters were chosen with, as far as they tell: the presets' default
+/// (replanning every min(10, order) steps) reads as the presets' 10, anything else as itself.
+/// An explicit `--replan` says it exactly ([`Start::replan_choice`]).
+pub fn default_replan_choice(params: &Params) -> usize {
+    if params.replan == PRESET_REPLAN.min(params.order as usize) {
+        PRESET_REPLAN
+    } else {
+        params.replan
     }
 }
 

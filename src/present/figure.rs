@@ -63,6 +63,14 @@ pub struct Panel {
     pub heatmap: Option<Heatmap>,
 }
 
+/// A figure: panels in a grid of `columns`, under one title.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sheet {
+    pub title: String,
+    pub columns: usize,
+    pub panels: Vec<Panel>,
+}
+
 /// A grid of values drawn as coloured cells centred on `x` × `y`, with a colour bar over
 /// `range` (values outside it take the end colours).
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -8,12 +8,11 @@
 //! role repeats, [`crate::present::look`]) and named in a legend above its chart, so the
 //! file can be read back series by series (tests/it/export.rs does) and printed in grey.
 
-use crate::analysis::Sheet;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::{ControllerKind, Params};
 use crate::present::dashes::{DashedSvg, Dashes, SharedDashes};
-use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Window};
+use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Sheet, Window};
 use crate::present::format;
 use crate::present::look::{self, Dash, Look};
 use crate::present::systems::{self, CartPoleDrawing, Drawing};
@@ -378,7 +377,7 @@ fn parameter_items(params: &Params) -> Vec<String> {
         None => format!("seed {}", params.seed),
     };
     let mut items = vec![format!("preset {}", params.preset.name())];
-    if let Some(actions) = crate::analysis::actions_label(params) {
+    if let Some(actions) = systems::actions_label(params) {
         items.push(actions);
     }
     items.extend([

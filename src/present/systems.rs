@@ -4,6 +4,7 @@
 //! constants, so a new system is shown by adding its arms below.
 
 use crate::engine::coords::Coords;
+use crate::engine::params::Params;
 use crate::engine::system::System;
 use crate::engine::systems::SystemId;
 use crate::engine::systems::cartpole::{CartPole, HALF_LENGTH, THETA_LIMIT, X_LIMIT};
@@ -15,6 +16,14 @@ pub fn name(system: SystemId) -> &'static str {
     match system {
         SystemId::CartPole => "cart-pole",
     }
+}
+
+/// "forces -10,-5,5,10 N" for an action set other than the system's own (gymnasium's for
+/// the cart-pole); None for that one.
+pub fn actions_label(params: &Params) -> Option<String> {
+    let rules = params.system.action_rules();
+    (params.actions != params.system.default_actions())
+        .then(|| format!("{} {} {}", rules.plural, params.actions, rules.unit))
 }
 
 /// The action sets the explorer's `actions` row cycles through, gymnasium's first (the

@@ -6,8 +6,8 @@
 //! ([`export_to`], never over an existing file).
 
 use super::app::{App, Screen, SelfSimView};
-use crate::analysis::Sheet;
 use crate::analysis::basin::Basin;
+use crate::present::figure::Sheet;
 use std::path::{Path, PathBuf};
 
 /// The size of an exported view, in pixels.

@@ -1,234 +1,29 @@
-//! The default keymap: ONE table of (keys, action, description, scope). The event handler
-//! looks keys up in it and the help overlay (and docs/keys.md) are generated from it, so what
-//! the screen says is what the keys do.
+//! Key presses looked up in the explorer's key table ([`crate::command::keymap`]): which
+//! crossterm key event is which [`Key`] of the table, and the action of a press given what is
+//! open over the live chart.
 
+use crate::command::keymap::{Action, Binding, KEYMAP, Key, Scope};
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
-/// Everything a key can ask the explorer to do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Action {
-    Quit,
-    /// Close what is open over the live chart (the help, a figure, the basin map, the
-    /// self-similarity view).
-    Back,
-    Help,
-    Step,
-    RunPause,
-    Reset,
-    SwitchController,
-    SwitchOptimizer,
-    GammaDown,
-    GammaUp,
-    DegreeDown,
-    DegreeUp,
-    OrderDown,
-    OrderUp,
-    HorizonDown,
-    HorizonUp,
-    SelectPrev,
-    SelectNext,
-    Increase,
-    Decrease,
-    CursorLeft,
-    CursorRight,
-    ZoomIn,
-    ZoomOut,
-    NextPreset,
-    NextActions,
-    NextTheme,
-    NextMarker,
-    ToggleSpectrum,
-    SelfSimilarity,
-    NextFigure,
-    /// While a figure is shown: build it with the paper's parameters or the explorer's.
-    FigureParams,
-    Basin,
-    Export,
-}
-
-/// A key as the table names it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Key {
-    Char(char),
-    Ctrl(char),
-    Esc,
-    Space,
-    Up,
-    Down,
-    Left,
-    Right,
-}
-
-impl Key {
-    /// How the help overlay writes the key.
-    pub fn label(self) -> String {
-        match self {
-            Key::Char(c) => c.to_string(),
-            Key::Ctrl(c) => format!("Ctrl-{}", c.to_ascii_uppercase()),
-            Key::Esc => "Esc".into(),
-            Key::Space => "space".into(),
-            Key::Up => "↑".into(),
-            Key::Down => "↓".into(),
-            Key::Left => "←".into(),
-            Key::Right => "→".into(),
+/// Whether `event` is a press of `key`.
+fn matches(key: Key, event: &KeyEvent) -> bool {
+    let ctrl = event.modifiers.contains(KeyModifiers::CONTROL);
+    match (key, event.code) {
+        (Key::Ctrl(c), KeyCode::Char(k)) => ctrl && k.eq_ignore_ascii_case(&c),
+        // shifted characters arrive as themselves ('G', '+', '?'); Shift is not a modifier
+        // the table cares about, Ctrl and Alt are
+        (Key::Char(c), KeyCode::Char(k)) => {
+            !ctrl && !event.modifiers.contains(KeyModifiers::ALT) && k == c
         }
-    }
-
-    fn matches(self, event: &KeyEvent) -> bool {
-        let ctrl = event.modifiers.contains(KeyModifiers::CONTROL);
-        match (self, event.code) {
-            (Key::Ctrl(c), KeyCode::Char(k)) => ctrl && k.eq_ignore_ascii_case(&c),
-            // shifted characters arrive as themselves ('G', '+', '?'); Shift is not a modifier
-            // the table cares about, Ctrl and Alt are
-            (Key::Char(c), KeyCode::Char(k)) => {
-                !ctrl && !event.modifiers.contains(KeyModifiers::ALT) && k == c
-            }
-            (Key::Space, KeyCode::Char(' ')) => !ctrl,
-            (Key::Esc, KeyCode::Esc) => true,
-            (Key::Up, KeyCode::Up) => true,
-            (Key::Down, KeyCode::Down) => true,
-            (Key::Left, KeyCode::Left) => true,
-            (Key::Right, KeyCode::Right) => true,
-            _ => false,
-        }
+        (Key::Space, KeyCode::Char(' ')) => !ctrl,
+        (Key::Esc, KeyCode::Esc) => true,
+        (Key::Up, KeyCode::Up) => true,
+        (Key::Down, KeyCode::Down) => true,
+        (Key::Left, KeyCode::Left) => true,
+        (Key::Right, KeyCode::Right) => true,
+        _ => false,
     }
 }
-
-/// Where a binding holds.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Scope {
-    /// Everywhere (the help overlay lists these rows).
-    Always,
-    /// Only while something is open over the live chart (the help, a figure, the
-    /// self-similarity view); there these rows are looked up before the others.
-    Open,
-    /// Only while a figure (`F`) is shown; there these rows are looked up first.
-    Figure,
-}
-
-/// One row of the keymap.
-#[derive(Debug, Clone, Copy)]
-pub struct Binding {
-    pub keys: &'static [Key],
-    pub action: Action,
-    pub description: &'static str,
-    pub scope: Scope,
-}
-
-const fn bind(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
-    Binding {
-        keys,
-        action,
-        description,
-        scope: Scope::Always,
-    }
-}
-
-const fn bind_open(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
-    Binding {
-        scope: Scope::Open,
-        ..bind(keys, action, description)
-    }
-}
-
-const fn bind_figure(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
-    Binding {
-        scope: Scope::Figure,
-        ..bind(keys, action, description)
-    }
-}
-
-use Key::{Char, Ctrl};
-
-/// The default keymap, in the order the help lists it.
-pub const KEYMAP: &[Binding] = &[
-    bind(&[Char('q'), Key::Esc, Ctrl('c')], Action::Quit, "quit"),
-    bind_open(
-        &[Key::Esc],
-        Action::Back,
-        "back, while the help, a figure, the basin map or the self-similarity view is open",
-    ),
-    bind(&[Char('?')], Action::Help, "show / hide this help"),
-    bind(&[Key::Space], Action::Step, "one controller step"),
-    bind(&[Char('r')], Action::RunPause, "run / pause stepping"),
-    bind(&[Char('R')], Action::Reset, "reset the episode"),
-    bind(&[Char('c')], Action::SwitchController, "switch controller"),
-    bind(&[Char('o')], Action::SwitchOptimizer, "switch optimizer"),
-    bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),
-    bind(&[Char('G')], Action::GammaUp, "gamma + 0.05"),
-    bind(&[Char('d')], Action::DegreeDown, "polynomial degree - 1"),
-    bind(&[Char('D')], Action::DegreeUp, "polynomial degree + 1"),
-    bind(&[Char('n')], Action::OrderDown, "Faber–Schauder order - 1"),
-    bind(&[Char('N')], Action::OrderUp, "Faber–Schauder order + 1"),
-    bind(&[Char('h')], Action::HorizonDown, "horizon - 10"),
-    bind(&[Char('H')], Action::HorizonUp, "horizon + 10"),
-    bind(
-        &[Key::Up],
-        Action::SelectPrev,
-        "select the previous parameter",
-    ),
-    bind(
-        &[Key::Down],
-        Action::SelectNext,
-        "select the next parameter",
-    ),
-    bind(
-        &[Char('+')],
-        Action::Increase,
-        "increase the selected parameter",
-    ),
-    bind(
-        &[Char('-')],
-        Action::Decrease,
-        "decrease the selected parameter",
-    ),
-    bind(&[Key::Left], Action::CursorLeft, "move the l cursor left"),
-    bind(
-        &[Key::Right],
-        Action::CursorRight,
-        "move the l cursor right",
-    ),
-    bind(&[Char('z')], Action::ZoomIn, "zoom in around the cursor"),
-    bind(&[Char('Z')], Action::ZoomOut, "zoom out"),
-    bind(&[Char('p')], Action::NextPreset, "next preset (resets)"),
-    bind(
-        &[Char('a')],
-        Action::NextActions,
-        "next action set (resets)",
-    ),
-    bind(&[Char('t')], Action::NextTheme, "next theme"),
-    bind(
-        &[Char('m')],
-        Action::NextMarker,
-        "marker: braille, dot, half-block",
-    ),
-    bind(
-        &[Char('f')],
-        Action::ToggleSpectrum,
-        "spectrum panel on / off",
-    ),
-    bind(
-        &[Char('s')],
-        Action::SelfSimilarity,
-        "Theorem 2 self-similarity view",
-    ),
-    bind(
-        &[Char('F')],
-        Action::NextFigure,
-        "next paper figure (Esc: back)",
-    ),
-    bind_figure(
-        &[Char('P')],
-        Action::FigureParams,
-        "in a figure: yours / the paper's",
-    ),
-    bind(&[Char('b')], Action::Basin, "basin map of both controllers"),
-    bind(&[Char('e')], Action::Export, "export the view as SVG"),
-];
-
-/// What the mouse does, as the table's listings (the overlay, docs/keys.md, --help) end:
-/// no key, so no binding (`terminal::handle` maps clicks and the wheel through the view).
-pub const MOUSE: (&str, &str) = ("mouse", "click: l cursor or parameter · wheel: zoom");
 
 /// The action of a key press on the live chart with nothing open over it (releases are
 /// ignored).
@@ -242,7 +37,7 @@ pub fn action_in(event: &KeyEvent, open: &[Scope]) -> Option<Action> {
     if event.kind == KeyEventKind::Release {
         return None;
     }
-    let matching = |b: &&Binding| b.keys.iter().any(|k| k.matches(event));
+    let matching = |b: &&Binding| b.keys.iter().any(|&k| matches(k, event));
     let open_rows = open
         .iter()
         .flat_map(|&scope| KEYMAP.iter().filter(move |b| b.scope == scope));
@@ -250,57 +45,13 @@ pub fn action_in(event: &KeyEvent, open: &[Scope]) -> Option<Action> {
     open_rows.chain(rows).find(matching).map(|b| b.action)
 }
 
-/// The rows the help overlay lists: those that hold everywhere, and those of a figure
-/// (their description says so); its footer says what Esc does while it is open.
-pub fn help_rows() -> Vec<&'static Binding> {
-    KEYMAP.iter().filter(|b| b.scope != Scope::Open).collect()
-}
-
-/// The keys of a binding as one label, e.g. "q Esc Ctrl-C".
-pub fn keys_label(binding: &Binding) -> String {
-    binding
-        .keys
-        .iter()
-        .map(|k| k.label())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-/// The keymap as a markdown table, the mouse's row last (docs/keys.md is this text).
-pub fn markdown() -> String {
-    let mut text = String::from("| key | action |\n|---|---|\n");
-    for binding in KEYMAP {
-        let keys: Vec<String> = binding
-            .keys
-            .iter()
-            .map(|k| format!("`{}`", k.label()))
-            .collect();
-        text.push_str(&format!(
-            "| {} | {} |\n",
-            keys.join(" "),
-            binding.description
-        ));
-    }
-    let (mouse, description) = MOUSE;
-    text.push_str(&format!("| {mouse} | {description} |\n"));
-    text
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::command::keymap::help_rows;
 
     fn press(code: KeyCode, modifiers: KeyModifiers) -> KeyEvent {
         KeyEvent::new(code, modifiers)
-    }
-
-    #[test]
-    fn every_action_has_exactly_one_row() {
-        for (i, a) in KEYMAP.iter().enumerate() {
-            for b in &KEYMAP[i + 1..] {
-                assert_ne!(a.action, b.action);
-            }
-        }
     }
 
     #[test]

@@ -12,8 +12,9 @@ pub mod terminal;
 pub mod view;
 pub mod worker;
 
+pub use crate::command::keymap::Action;
 pub use app::{App, Command, Options};
-pub use keymap::{Action, KEYMAP, action_for};
+pub use keymap::action_for;
 pub use terminal::run;
 
 use ratatui::buffer::Buffer;

@@ -7,8 +7,9 @@
 use super::app::{App, Command, Options};
 use super::colors::Colors;
 use super::export;
-use super::keymap::{Action, action_in};
+use super::keymap::action_in;
 use super::view::{self, Spot};
+use crate::command::keymap::Action;
 use crate::command::mode::Start;
 use crate::present::theme::Theme;
 use crossterm::event::{

@@ -8,7 +8,7 @@
 //! generation is no longer current, so a stale result is never drawn.
 
 use crate::analysis::basin::{self, Grid};
-use crate::analysis::{self, FigureName, SelfSimilarity, Sheet, Spectrum};
+use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
@@ -17,7 +17,7 @@ use crate::engine::faber::Faber;
 use crate::engine::model::Model;
 use crate::engine::params::Params;
 use crate::engine::score;
-use crate::present::figure::envelope;
+use crate::present::figure::{Sheet, envelope};
 use crate::tui::slot::Ticket;
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -338,7 +338,8 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
     let generation = job.ticket().generation();
     match job {
         Job::Curve { params, state, .. } => {
-            let result = Curve::compute(&params, &state)
+            let result = params
+                .curve(&state)
                 .map(|curve| {
                     let display = screen_copy(&curve);
                     let spectrum = Spectrum::of(&curve.faber, params.gamma);

@@ -353,7 +353,7 @@ fn long_help_has_examples_keys_key_scripts_and_the_environment() {
     }
     // every row of the keymap, from the table itself (wrapped to the width)
     let flat = help.split_whitespace().collect::<Vec<_>>().join(" ");
-    for binding in scorelife::tui::keymap::KEYMAP {
+    for binding in scorelife::command::keymap::KEYMAP {
         assert!(
             flat.contains(binding.description),
             "{}",

@@ -64,8 +64,7 @@ fn gamma_key_lowers_gamma_and_recomputes_the_curve() {
     );
     assert_ne!(curve.nodes, before.nodes);
     // the same curve the engine gives for those parameters
-    let expected =
-        scorelife::engine::curve::Curve::compute(app.params(), &app.episode().state).unwrap();
+    let expected = app.params().curve(&app.episode().state).unwrap();
     assert_eq!(curve, expected);
     press(&mut app, &[Action::GammaUp]);
     assert!((app.params().gamma - 0.8).abs() < 1e-12);
@@ -261,7 +260,7 @@ fn steps_flag_pre_steps_the_explorer_as_headless_does() {
     assert_eq!(app.episode().trajectory, episode.trajectory);
     // the curve of the state reached, and the status line free again
     let (curve, _) = app.latest().curve.clone().unwrap();
-    let expected = scorelife::engine::curve::Curve::compute(&params, &app.episode().state).unwrap();
+    let expected = params.curve(&app.episode().state).unwrap();
     assert_eq!(curve, expected);
     assert_eq!(app.status().text, "");
     // the same screen as five steps taken by hand
@@ -285,8 +284,7 @@ fn steps_flag_stops_where_the_episode_ends_or_at_a_change() {
     assert!(app.episode().steps() < 400);
     let (curve, used) = app.latest().curve.clone().unwrap();
     assert_eq!(used.gamma, 0.75);
-    let expected =
-        scorelife::engine::curve::Curve::compute(app.params(), &app.episode().state).unwrap();
+    let expected = app.params().curve(&app.episode().state).unwrap();
     assert_eq!(curve, expected);
 }
 
@@ -518,7 +516,7 @@ fn keymap_doc_is_current() {
     let doc =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/keys.md")).unwrap();
     assert!(
-        doc.contains(&scorelife::tui::keymap::markdown()),
+        doc.contains(&scorelife::command::keymap::markdown()),
         "docs/keys.md is out of date: paste in the table of `cargo run --example keymap`"
     );
 }
@@ -562,7 +560,7 @@ fn smallest_layout_with_help() {
 
 #[test]
 fn every_key_of_the_help_is_in_sight_at_80x24() {
-    use scorelife::tui::keymap::{help_rows, keys_label};
+    use scorelife::command::keymap::{help_rows, keys_label};
     let mut app = app(small(Preset::ApproxPaper));
     press(&mut app, &[Action::Help]);
     let text = screen(&app, 80, 24);

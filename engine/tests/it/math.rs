@@ -764,9 +764,8 @@ fn scores_and_curves_do_not_depend_on_the_thread_count() {
     }
     for params in [Params::default(), Preset::ExactPaper.params()] {
         let state = params.initial_state();
-        let run = |p: &rayon::ThreadPool| {
-            p.install(|| curve_bits(&Curve::compute(&params, &state).expect("curve")))
-        };
+        let run =
+            |p: &rayon::ThreadPool| p.install(|| curve_bits(&params.curve(&state).expect("curve")));
         let (a, b) = (run(&one), run(&four));
         assert!(!a.is_empty());
         assert_eq!(a, b, "{:?}", params.preset);

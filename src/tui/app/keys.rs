@@ -1,7 +1,7 @@
 //! Keys in: `update`, the action table's effects, the prompt line of `e`, going back.
 
 use super::{App, Command, PARAMS, Param, Prompt, Screen};
-use crate::tui::keymap::{Action, Scope};
+use crate::command::keymap::{Action, Scope};
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use std::path::{Path, PathBuf};
 

@@ -24,13 +24,13 @@ use super::colors::Colors;
 use super::slot::Slot;
 use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
-use crate::analysis::{FigureName, SelfSimilarity, Sheet, Spectrum};
-use crate::command::mode::Start;
+use crate::analysis::{FigureName, SelfSimilarity, Spectrum};
+use crate::command::mode::{Start, default_replan_choice};
 use crate::engine::control::Controller;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
-use crate::engine::params::{PRESET_REPLAN, Params};
-use crate::present::figure::Window;
+use crate::engine::params::Params;
+use crate::present::figure::{Sheet, Window};
 use crate::present::theme::{BUILTIN, Theme};
 use std::path::PathBuf;
 use std::time::Duration;
@@ -406,17 +406,6 @@ pub struct App {
     ticks: u64,
     setup: Setup,
     work: Work,
-}
-
-/// The replan the parameters were chosen with, as far as they tell: the presets' default
-/// (replanning every min(10, order) steps) reads as the presets' 10, anything else as itself.
-/// [`App::set_replan_choice`] says it exactly (an explicit `--replan`).
-pub fn default_replan_choice(params: &Params) -> usize {
-    if params.replan == PRESET_REPLAN.min(params.order as usize) {
-        PRESET_REPLAN
-    } else {
-        params.replan
-    }
 }
 
 impl App {

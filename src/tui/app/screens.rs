@@ -2,8 +2,9 @@
 //! and the basin map.
 
 use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen};
+use crate::analysis::FIGURES;
 use crate::analysis::basin::{Grid, Map};
-use crate::analysis::{FIGURES, Sheet};
+use crate::present::figure::Sheet;
 use crate::tui::view::names::basin_summary;
 
 impl App {

@@ -2,11 +2,12 @@
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
 use super::{App, CurveResult, FigureParams, Fine, Latest, PreSteps, SelfSimView, Status, Work};
-use crate::analysis::{FigureName, Sheet, Spectrum};
+use crate::analysis::{FigureName, Spectrum};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
+use crate::present::figure::Sheet;
 use crate::tui::view::names::basin_summary;
 use crate::tui::worker::{Job, Kind, Outcome};
 use std::time::Duration;

@@ -1,7 +1,7 @@
 //! The help overlay (`?`), generated from the keymap.
 
 use super::palette::{Palette, fit_line};
-use crate::tui::keymap::{Binding, MOUSE, help_rows, keys_label};
+use crate::command::keymap::{Binding, MOUSE, help_rows, keys_label};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
