@@ -16,6 +16,7 @@ mod export;
 mod figures;
 mod fuzz;
 mod guards;
+mod layers;
 mod mouse;
 mod output;
 mod picture;
