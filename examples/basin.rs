@@ -16,7 +16,8 @@ fn main() -> Result<(), String> {
     let params = cli.params().map_err(|e| flag_error(&e))?;
     let grid = cli.basin_grid(&params)?;
     let start = Instant::now();
-    let map = Basin::compute(&params, grid, cli.steps, &|_, _| {}, &basin::never)?;
+    let map = Basin::compute(&params, grid, cli.steps, &|_, _| {}, &basin::never)
+        .map_err(|e| e.to_string())?;
     let elapsed = start.elapsed();
     println!(
         "{} x {} cells ({} vs {}), {} threads: {:.1} s",
@@ -30,7 +31,7 @@ fn main() -> Result<(), String> {
     for m in &map.maps {
         println!(
             "{:>6}: {}/{} cells reach {} ({:.1}%)",
-            m.name,
+            m.name(),
             m.reaching(map.steps),
             grid.cells(),
             map.steps,

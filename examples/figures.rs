@@ -17,7 +17,8 @@ fn main() -> Result<(), String> {
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let theme = Theme::builtin("light").ok_or("the light theme is built in")?;
     for (name, figure) in FIGURES {
-        let sheet = analysis::build(figure, &figure.defaults(), figure.default_steps())?;
+        let sheet = analysis::build(figure, &figure.defaults(), figure.default_steps())
+            .map_err(|e| e.to_string())?;
         let svg = svg::render_sheet(&sheet, &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_file("export", &path, svg.as_bytes())?;
@@ -40,7 +41,8 @@ fn main() -> Result<(), String> {
     };
     for (name, grid) in [("basin", Grid::default()), ("basin-x-theta", x_theta)] {
         let params = FigureName::Basin.defaults();
-        let map = Basin::compute(&params, grid, 0, &|_, _| {}, &basin::never)?;
+        let map = Basin::compute(&params, grid, 0, &|_, _| {}, &basin::never)
+            .map_err(|e| e.to_string())?;
         let svg = svg::render_sheet(&map.sheet(), &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_file("export", &path, svg.as_bytes())?;

@@ -47,6 +47,16 @@ pub enum ControllerKind {
     Exact,
 }
 
+impl ControllerKind {
+    /// Its name on the command line and in `--json` (`approx`, `exact`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Approx => "approx",
+            ControllerKind::Exact => "exact",
+        }
+    }
+}
+
 pub const PRESETS: [Preset; 2] = [Preset::ApproxPaper, Preset::ExactPaper];
 pub const GAMMA_RANGE: &str = "a number in (0, 1)";
 pub const MAX_ORDER: u32 = 24;

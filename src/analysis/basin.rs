@@ -8,7 +8,7 @@
 //!
 //! What a basin map is, and its JSON: docs/design.md §13.
 
-use crate::analysis::exact_counterpart;
+use crate::analysis::{Error, exact_counterpart};
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::system::Coordinate;
@@ -197,43 +197,39 @@ impl Grid {
     }
 }
 
-/// The two controllers of the map: the approximate one with the flags given, the exact one
-/// by the `episodes` figure's rules.
-pub fn controllers(params: &Params) -> [(&'static str, Params); 2] {
+/// The two controllers of the map, `[approx, exact]`: the approximate one with the flags
+/// given, the exact one by the `episodes` figure's rules.
+pub fn controllers(params: &Params) -> [Params; 2] {
     [
-        (
-            "approx",
-            Params {
-                controller: ControllerKind::Approx,
-                ..params.clone()
-            },
-        ),
-        ("exact", exact_counterpart(params)),
+        Params {
+            controller: ControllerKind::Approx,
+            ..params.clone()
+        },
+        exact_counterpart(params),
     ]
 }
 
 /// The episode length from `state`: `steps` steps at most (and gymnasium's 500).
-pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<usize, String> {
+pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<usize, Error> {
     let params = Params {
         state: Some(state),
         ..params.clone()
     };
-    let episode = params.run_episode(steps).map_err(|e| e.to_string())?;
+    let episode = params.run_episode(steps)?;
     Ok(episode.steps())
 }
 
 /// Called from any thread with (cells done, cells in all).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
-/// Asked between cells whether to stop (the computation then ends with [`CANCELLED`]).
+/// Asked between cells whether to stop (the computation then ends with
+/// [`Error::Cancelled`]).
 pub type Cancel<'a> = &'a (dyn Fn() -> bool + Sync);
 
 /// A [`Cancel`] that never stops.
 pub fn never() -> bool {
     false
 }
-
-pub const CANCELLED: &str = "cancelled";
 
 /// Row `row` (one y value) of both controllers' maps, `[approx, exact]`, in parallel: the
 /// explorer streams a map in row by row.
@@ -243,12 +239,12 @@ pub fn row(
     row: usize,
     steps: usize,
     cancel: Cancel,
-) -> Result<[Vec<usize>; 2], String> {
+) -> Result<[Vec<usize>; 2], Error> {
     let states: Vec<Coords> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
     let runs = controllers(params);
     let jobs: Vec<(&Params, Coords)> = runs
         .iter()
-        .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
+        .flat_map(|p| states.iter().map(move |s| (p, *s)))
         .collect();
     let all = run_cells(&jobs, episode_steps(params, steps), &|_, _| {}, cancel)?;
     let (approx, exact) = all.split_at(states.len());
@@ -261,12 +257,12 @@ fn run_cells(
     steps: usize,
     progress: Progress,
     cancel: Cancel,
-) -> Result<Vec<usize>, String> {
+) -> Result<Vec<usize>, Error> {
     let done = AtomicUsize::new(0);
     jobs.par_iter()
         .map(|(params, state)| {
             if cancel() {
-                return Err(CANCELLED.to_string());
+                return Err(Error::Cancelled);
             }
             let length = cell(params, *state, steps)?;
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
@@ -278,8 +274,7 @@ fn run_cells(
 /// One controller's map.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Map {
-    /// `approx` or `exact`.
-    pub name: &'static str,
+    /// The controller's parameters (its kind among them).
     pub params: Params,
     /// One row per y value, one entry per x value.
     pub lengths: Vec<Vec<usize>>,
@@ -290,12 +285,16 @@ impl Map {
     pub fn empty_pair(params: &Params) -> Vec<Map> {
         controllers(params)
             .into_iter()
-            .map(|(name, params)| Map {
-                name,
+            .map(|params| Map {
                 params,
                 lengths: Vec::new(),
             })
             .collect()
+    }
+
+    /// The controller's name, `approx` or `exact` (the JSON's `name`).
+    pub fn name(&self) -> &'static str {
+        self.params.controller.name()
     }
 
     /// How many cells last the whole `steps`.
@@ -331,20 +330,19 @@ impl Basin {
         steps: usize,
         progress: Progress,
         cancel: Cancel,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         let steps = episode_steps(params, steps);
         let states = grid.states();
         let runs = controllers(params);
         let jobs: Vec<(&Params, Coords)> = runs
             .iter()
-            .flat_map(|(_, p)| states.iter().map(move |s| (p, *s)))
+            .flat_map(|p| states.iter().map(move |s| (p, *s)))
             .collect();
         let all = run_cells(&jobs, steps, progress, cancel)?;
         let maps = runs
             .into_iter()
             .zip(all.chunks(states.len()))
-            .map(|((name, params), lengths)| Map {
-                name,
+            .map(|(params, lengths)| Map {
                 params,
                 lengths: lengths
                     .chunks(grid.x.cells)
@@ -364,7 +362,7 @@ impl Basin {
             .map(|m| {
                 let mut params = json!(m.params);
                 params["steps"] = json!(self.steps);
-                json!({"name": m.name, "params": params, "lengths": m.lengths})
+                json!({"name": m.name(), "params": params, "lengths": m.lengths})
             })
             .collect();
         json!({
@@ -417,11 +415,10 @@ pub fn episode_steps(params: &Params, steps: usize) -> usize {
     if steps == 0 { limit } else { steps.min(limit) }
 }
 
-fn controller_title(name: &str) -> &'static str {
-    if name == "approx" {
-        "approximate controller"
-    } else {
-        "exact controller"
+fn controller_title(kind: ControllerKind) -> &'static str {
+    match kind {
+        ControllerKind::Approx => "approximate controller",
+        ControllerKind::Exact => "exact controller",
     }
 }
 
@@ -446,14 +443,14 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
     let title = if computed == grid.cells() {
         format!(
             "{}: {reaching}/{} cells reach {steps} ({:.1}%)",
-            controller_title(map.name),
+            controller_title(map.params.controller),
             grid.cells(),
             100.0 * reaching as f64 / grid.cells() as f64
         )
     } else {
         format!(
             "{}: {computed}/{} cells done, {reaching} reach {steps}",
-            controller_title(map.name),
+            controller_title(map.params.controller),
             grid.cells()
         )
     };

@@ -16,9 +16,25 @@ pub use spectrum::Spectrum;
 use crate::engine::control::Optimizer;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
+use crate::engine::poly::FitError;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use crate::present::systems::actions_label;
 use serde::Serialize;
+
+/// What can stop a figure or a basin map; each message is the one the command line and the
+/// explorer show.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// Asked to stop between cells ([`basin::Cancel`]): the explorer drops the work quietly.
+    #[error("cancelled")]
+    Cancelled,
+    /// A polynomial fit that cannot be made (a figure's, or the approximate controller's).
+    #[error(transparent)]
+    Fit(#[from] FitError),
+    /// Theorem 2's view needs 1..horizon steps.
+    #[error("--steps {steps}: expected 1..{horizon} steps (below the horizon) for Theorem 2")]
+    SelfsimSteps { steps: usize, horizon: usize },
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -171,7 +187,7 @@ pub fn exact_counterpart(params: &Params) -> Params {
 }
 
 /// The sheet of a figure for these parameters (`steps` only matters for the episode views).
-pub fn build(name: FigureName, params: &Params, steps: usize) -> Result<Sheet, String> {
+pub fn build(name: FigureName, params: &Params, steps: usize) -> Result<Sheet, Error> {
     build_with(name, params, steps, &|_, _| {})
 }
 
@@ -182,7 +198,7 @@ pub fn build_with(
     params: &Params,
     steps: usize,
     progress: basin::Progress,
-) -> Result<Sheet, String> {
+) -> Result<Sheet, Error> {
     match name {
         FigureName::Origin => Ok(paper::origin(params)),
         FigureName::Faber => Ok(paper::faber(params)),

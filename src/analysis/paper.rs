@@ -2,7 +2,7 @@
 //! (the Faber–Schauder partial sums), Figs. 3 and 7 (polynomial fits), Fig. 5 (several γ),
 //! Figs. 4 and 6 (both controllers' episodes).
 
-use super::{FigureName, basin, cost_label, fmt_state, node_line, panel, state_units};
+use super::{Error, FigureName, basin, cost_label, fmt_state, node_line, panel, state_units};
 use crate::engine::coords::Coords;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
@@ -116,9 +116,9 @@ pub(super) fn faber(params: &Params) -> Sheet {
 }
 
 /// Figs. 3 and 7: the polynomial fit against the fractal.
-pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet, String> {
+pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet, Error> {
     let x = params.initial_state();
-    let curve = params.curve(&x).map_err(|e| e.to_string())?;
+    let curve = params.curve(&x)?;
     let panel = score_panel(params, &curve, Window::default(), None);
     Ok(Sheet {
         title: format!(
@@ -173,18 +173,16 @@ pub(super) fn episodes(
     params: &Params,
     steps: usize,
     progress: basin::Progress,
-) -> Result<Sheet, String> {
-    let [approximate, exact] = basin::controllers(params).map(|(_, p)| p);
+) -> Result<Sheet, Error> {
+    let [approximate, exact] = basin::controllers(params);
     let runs = [("approximate", &approximate), ("exact", &exact)];
     let mut taken = [0; 2];
     let mut episodes: Vec<(&str, Episode)> = Vec::new();
     for (i, (name, p)) in runs.iter().enumerate() {
-        let episode = p
-            .run_episode_observed(steps, |k| {
-                taken[i] = k;
-                progress(taken[0] + taken[1], 2 * steps);
-            })
-            .map_err(|e| e.to_string())?;
+        let episode = p.run_episode_observed(steps, |k| {
+            taken[i] = k;
+            progress(taken[0] + taken[1], 2 * steps);
+        })?;
         episodes.push((*name, episode));
     }
     let mut rows: [Vec<Panel>; 3] = Default::default();

@@ -3,7 +3,9 @@
 //!
 //! The theorem as stated for this program: docs/design.md §3.
 
-use super::{FigureName, cost_label, fmt_state, node_line, panel, state_units, window_width};
+use super::{
+    Error, FigureName, cost_label, fmt_state, node_line, panel, state_units, window_width,
+};
 use crate::engine::episode::Episode;
 use crate::engine::life::Life;
 use crate::engine::model::Model;
@@ -100,15 +102,15 @@ impl SelfSimilarity {
 }
 
 /// The `selfsim` figure: S(., x_0) with the window marked, beside the two series.
-pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
+pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, Error> {
     let episode = run(params, steps)?;
     let model = params.model();
-    let sim = SelfSimilarity::compute(model.as_ref(), &episode, params.order).ok_or_else(|| {
-        format!(
-            "--steps {steps}: expected 1..{} steps (below the horizon) for Theorem 2",
-            params.horizon
-        )
-    })?;
+    let sim = SelfSimilarity::compute(model.as_ref(), &episode, params.order).ok_or(
+        Error::SelfsimSteps {
+            steps,
+            horizon: params.horizon,
+        },
+    )?;
     let values = model.node_values(&episode.initial, params.order);
     let m = params.base();
     let width = window_width(m, sim.steps);
@@ -144,6 +146,6 @@ pub(super) fn sheet(params: &Params, steps: usize) -> Result<Sheet, String> {
     })
 }
 
-fn run(params: &Params, steps: usize) -> Result<Episode, String> {
-    params.run_episode(steps).map_err(|e| e.to_string())
+fn run(params: &Params, steps: usize) -> Result<Episode, Error> {
+    Ok(params.run_episode(steps)?)
 }

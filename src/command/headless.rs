@@ -133,7 +133,8 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let progress = Progress::new("steps");
     let sheet = analysis::build_with(*name, &options.params, steps, &|done, total| {
         progress.update(done, total)
-    })?;
+    })
+    .map_err(|e| e.to_string())?;
     progress.finish();
     let svg = svg::render_sheet(
         &sheet,
@@ -166,7 +167,8 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         options.steps,
         &|done, total| progress.update(done, total),
         &basin::never,
-    )?;
+    )
+    .map_err(|e| e.to_string())?;
     progress.finish();
     let svg = match (&options.export, &export) {
         (Some(path), Some((_, theme))) => Some(

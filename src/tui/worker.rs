@@ -413,7 +413,9 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             steps,
             ..
         } => {
-            let result = analysis::build(name, &params, steps).map(Box::new);
+            let result = analysis::build(name, &params, steps)
+                .map(Box::new)
+                .map_err(|e| e.to_string());
             Outcome::Figure {
                 generation,
                 name,
@@ -428,14 +430,14 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             steps,
             ..
         } => match basin::row(&params, &grid, row, steps, stale) {
-            Err(e) if e == basin::CANCELLED => Outcome::Skipped {
+            Err(analysis::Error::Cancelled) => Outcome::Skipped {
                 kind: Kind::Basin,
                 generation,
             },
             result => Outcome::BasinRow {
                 generation,
                 row,
-                result,
+                result: result.map_err(|e| e.to_string()),
                 elapsed: start.elapsed(),
             },
         },

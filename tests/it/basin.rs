@@ -288,7 +288,7 @@ fn progress_counts_every_cell_and_cancel_stops() {
     let expected: Vec<(usize, usize)> = (1..=12).map(|d| (d, 12)).collect();
     assert_eq!(seen, expected, "both controllers' 6 cells, each once");
     let result = Basin::compute(&params, grid, 3, &|_, _| {}, &|| true);
-    assert_eq!(result, Err(basin::CANCELLED.to_string()));
+    assert_eq!(result, Err(scorelife::analysis::Error::Cancelled));
 }
 
 #[test]

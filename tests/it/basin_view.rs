@@ -150,7 +150,7 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
         .collect();
     assert!(text.contains("basin map 10×20"), "{text}");
     for map in &view.maps {
-        let title = format!("{} {}/200", map.name, map.reaching(setup.steps));
+        let title = format!("{} {}/200", map.name(), map.reaching(setup.steps));
         assert!(text.contains(&title), "{title} in {text}");
     }
     let heat = |length: usize| {
@@ -170,8 +170,8 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
     assert_eq!(corners.len(), 2, "{corners:?} in {text}");
     for (map, corner) in view.maps.iter().zip(&corners) {
         let cell = &screen[*corner];
-        assert_eq!(cell.fg, heat(map.lengths[19][0]), "{}", map.name);
-        assert_eq!(cell.bg, heat(map.lengths[18][0]), "{}", map.name);
+        assert_eq!(cell.fg, heat(map.lengths[19][0]), "{}", map.name());
+        assert_eq!(cell.bg, heat(map.lengths[18][0]), "{}", map.name());
     }
     // the current state (the seed-0 reset state, near the origin) is marked in both maps,
     // in the cursor colour, and named in the legend

@@ -489,7 +489,7 @@ fn every_figure_follows_an_m_ary_action_set() {
 #[test]
 fn both_controllers_of_the_episodes_figure_use_the_action_set() {
     let params = four_forces(FigureName::Episodes);
-    let [approx, exact] = analysis::basin::controllers(&params).map(|(_, p)| p);
+    let [approx, exact] = analysis::basin::controllers(&params);
     assert_eq!(approx.actions, params.actions);
     assert_eq!(exact.actions, params.actions);
     // the exact-paper preset for four actions: order 5, replanning every 5 steps

@@ -292,11 +292,7 @@ impl BasinView {
     fn is_for(&self, params: &Params) -> bool {
         let wanted = basin::controllers(params);
         self.maps.len() == wanted.len()
-            && self
-                .maps
-                .iter()
-                .zip(&wanted)
-                .all(|(m, (_, p))| m.params == *p)
+            && self.maps.iter().zip(&wanted).all(|(m, p)| m.params == *p)
     }
 }
 

@@ -184,14 +184,14 @@ fn map_title(view: &BasinView, map: &Map) -> String {
     if view.finished() {
         format!(
             "{} {}/{}",
-            map.name,
+            map.name(),
             map.reaching(view.steps),
             view.grid.cells()
         )
     } else {
         format!(
             "{} {}/{} rows",
-            map.name,
+            map.name(),
             map.lengths.len(),
             view.grid.y.cells
         )

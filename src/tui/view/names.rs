@@ -69,10 +69,7 @@ impl Param {
 }
 
 pub fn controller_name(kind: ControllerKind) -> &'static str {
-    match kind {
-        ControllerKind::Approx => "approx",
-        ControllerKind::Exact => "exact",
-    }
+    kind.name()
 }
 
 pub fn optimizer_name(kind: Optimizer) -> &'static str {
@@ -148,7 +145,7 @@ pub fn basin_summary(view: &BasinView) -> String {
     let cells = view.grid.cells();
     view.maps
         .iter()
-        .map(|m| format!("{} {}/{cells}", m.name, m.reaching(view.steps)))
+        .map(|m| format!("{} {}/{cells}", m.name(), m.reaching(view.steps)))
         .collect::<Vec<_>>()
         .join(", ")
         + &format!(" reach {}", view.steps)
