@@ -122,7 +122,8 @@ pub enum ParamError {
     },
     /// A weight of `q` that is negative or not finite.
     Q(f64, SystemId),
-    /// A coordinate of the initial state that is not finite.
+    /// A coordinate of the initial state that is not finite, or outside the range the
+    /// environment keeps it in.
     State(f64, SystemId),
     /// `q`, `state` or `actions` (the parameter named) given as a list the system does not
     /// allow (another number of coordinates, a value that is no number or out of range);
@@ -166,7 +167,7 @@ impl SystemId {
             system: self,
         };
         let x = numbers(text).ok_or_else(error)?;
-        if x.len() != self.spec().dim() {
+        if x.len() != self.spec().dim() || self.out_of_bounds(&x).is_some() {
             return Err(error());
         }
         Coords::new(&x).ok_or_else(error)
@@ -179,12 +180,26 @@ impl SystemId {
             value: text.into(),
             system: self,
         };
+        if self.fixed_actions().is_some() {
+            return Err(error());
+        }
         let values: Vec<f64> = text
             .split(',')
             .map(|part| part.trim().parse::<f64>().ok())
             .collect::<Option<_>>()
             .ok_or_else(error)?;
         ActionSet::new(&values, &self.action_rules()).map_err(|_| error())
+    }
+}
+
+impl SystemId {
+    /// The first coordinate outside the range the environment keeps it in, if any.
+    pub fn out_of_bounds(self, state: &[f64]) -> Option<f64> {
+        state
+            .iter()
+            .zip(self.state_bounds())
+            .find(|(v, range)| range.is_some_and(|r| !r.contains(**v)))
+            .map(|(v, _)| *v)
     }
 }
 
@@ -213,11 +228,33 @@ pub fn q_allowed(system: SystemId) -> String {
 /// What `state` allows on a system: `four finite numbers x,xd,th,thd`.
 pub fn state_allowed(system: SystemId) -> String {
     let spec = system.spec();
+    let ranges: Vec<String> = spec
+        .coordinates
+        .iter()
+        .zip(system.state_bounds())
+        .filter_map(|(c, range)| range.map(|r| format!("{} in {}", c.short, r.text)))
+        .collect();
+    let ranges = if ranges.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", ranges.join(", "))
+    };
     format!(
-        "{} finite numbers {}",
+        "{} finite numbers {}{ranges}",
         count_word(spec.dim()),
         spec.shorts()
     )
+}
+
+/// What `actions` allows on a system: its rules, or nothing where the actions are fixed.
+pub fn actions_allowed(system: SystemId) -> String {
+    match system.fixed_actions() {
+        Some(fixed) => format!(
+            "no action set: {}'s actions are fixed ({fixed})",
+            system.id()
+        ),
+        None => system.action_rules().allowed(),
+    }
 }
 
 impl ParamError {
@@ -279,7 +316,7 @@ impl ParamError {
                 parameter: "actions",
                 system,
                 ..
-            } => system.action_rules().allowed(),
+            } => actions_allowed(*system),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
                 state_allowed(*system)
             }
@@ -526,7 +563,9 @@ impl Params {
         }
         let system = self.system;
         let rules = system.action_rules();
-        if ActionSet::new(self.actions.as_slice(), &rules).is_err() {
+        if ActionSet::new(self.actions.as_slice(), &rules).is_err()
+            || (system.fixed_actions().is_some() && self.actions != system.default_actions())
+        {
             return Err(ParamError::Actions(self.actions.to_string(), system));
         }
         let dim = system.spec().dim();
@@ -553,6 +592,9 @@ impl Params {
                 });
             }
             if let Some(&bad) = state.iter().find(|v| !v.is_finite()) {
+                return Err(ParamError::State(bad, system));
+            }
+            if let Some(bad) = system.out_of_bounds(&state) {
                 return Err(ParamError::State(bad, system));
             }
         }

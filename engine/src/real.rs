@@ -51,3 +51,11 @@ lanewise!(Add, add);
 lanewise!(Sub, sub);
 lanewise!(Mul, mul);
 lanewise!(Div, div);
+
+/// `x ** 2` as numpy computes it for a float64 scalar: libm's `pow(x, 2.0)`, which is not
+/// always the correctly rounded `x * x` (the gymnasium systems square numpy scalars). The
+/// exponent is hidden from the optimiser, which would otherwise turn the call into `x * x`.
+#[inline(always)]
+pub fn numpy_square(x: f64) -> f64 {
+    x.powf(std::hint::black_box(2.0))
+}

@@ -93,3 +93,19 @@ impl Spec {
         names.join(",")
     }
 }
+
+/// The values a coordinate of a state may take where the environment bounds it (its clip,
+/// its wrap, its track), for checking a state given by hand.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub lo: f64,
+    pub hi: f64,
+    /// The range for people (`-8..=8`, `-π..=π`).
+    pub text: &'static str,
+}
+
+impl Range {
+    pub fn contains(&self, value: f64) -> bool {
+        (self.lo..=self.hi).contains(&value)
+    }
+}

@@ -182,7 +182,9 @@ pub fn exact_counterpart(params: &Params) -> Params {
         controller: ControllerKind::Exact,
         seed: params.seed,
         state: params.state,
-        ..Preset::ExactPaper.params().with_actions(params.actions)
+        ..Preset::ExactPaper
+            .params_on(params.system)
+            .with_actions(params.actions)
     }
 }
 

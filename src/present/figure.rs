@@ -292,11 +292,16 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
     let limit = |v: f64| vec![[0.0, v], [last, v]];
     let panel = |q: Quantity| {
         let bound = q.limit * q.scale;
-        let mut series = vec![
-            Series::new(q.limit_name, Role::Limit, Kind::Line, limit(bound)),
-            Series::new("", Role::Limit, Kind::Line, limit(-bound)),
-        ];
-        if velocities {
+        let mut series = vec![Series::new(
+            q.limit_name,
+            Role::Limit,
+            Kind::Line,
+            limit(bound),
+        )];
+        if q.limit_name.starts_with('±') {
+            series.push(Series::new("", Role::Limit, Kind::Line, limit(-bound)));
+        }
+        if velocities && !q.velocity.is_empty() {
             series.push(Series::new(
                 q.velocity,
                 q.velocity_role,

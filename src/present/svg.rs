@@ -15,7 +15,7 @@ use crate::present::dashes::{DashedSvg, Dashes, SharedDashes};
 use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Sheet, Window};
 use crate::present::format;
 use crate::present::look::{self, Dash, Look};
-use crate::present::systems::{self, CartPoleDrawing, Drawing};
+use crate::present::systems::{self, CartPoleDrawing, Drawing, Part, Sketch};
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -286,6 +286,9 @@ fn draw_figure(
     draw_panel(&middle, style, trajectory[1], false)?;
     match drawing {
         Drawing::CartPole(cartpole) => draw_cartpole(&right, style, episode, cartpole)?,
+        Drawing::Sketch(sketch) => {
+            draw_sketch(&right, style, systems::name(params.system), episode, sketch)?
+        }
     }
     Ok(())
 }
@@ -902,6 +905,105 @@ fn draw_cartpole(
         px(0.03),
         style.rgb(style.theme.background).filled(),
     )))?;
+    Ok(())
+}
+
+/// A classic-control system's sketch (the pendulum, the mountain car, the acrobot) with equal
+/// scales: the ranges it must show, widened along the axis the area has room in.
+fn draw_sketch(
+    area: &Area,
+    style: &Style,
+    name: &str,
+    episode: &Episode,
+    sketch: &Sketch,
+) -> DrawResult {
+    let gap = style.tx(8.0);
+    area.draw_text(
+        &format!("{name} · step {}", episode.steps()),
+        &style.bold(14.5, style.fg()),
+        (style.tx(10.0), gap),
+    )?;
+    let status = if sketch.terminated {
+        "  (goal reached)"
+    } else if episode.truncated() {
+        &format!("  (truncated at {})", episode.model.max_episode_steps())
+    } else {
+        ""
+    };
+    let info_top = gap + style.tx(24.5);
+    area.draw_text(
+        &format!("{}{status}", sketch.info),
+        &style
+            .font(13.0, style.fg())
+            .pos(Pos::new(HPos::Left, VPos::Center)),
+        (style.tx(12.0), info_top + style.tx(10.0)),
+    )?;
+    let header = info_top + style.tx(28.0);
+    let x_label = if sketch.x_label.is_some() {
+        style.tx(46.0)
+    } else {
+        0
+    };
+    let (margin_top, margin_right, margin_bottom, margin_left) =
+        (header, style.px(10.0), style.px(10.0), style.px(18.0));
+    let (w, h) = area.dim_in_pixel();
+    let plot_w = (w as i32 - margin_left - margin_right).max(1) as f64;
+    let plot_h = (h as i32 - margin_top - margin_bottom - x_label).max(1) as f64;
+    let ([x0, x1], [y0, y1]) = (sketch.x, sketch.y);
+    let unit = ((x1 - x0) / plot_w).max((y1 - y0) / plot_h);
+    let (mx, my) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let xr = [mx - unit * plot_w / 2.0, mx + unit * plot_w / 2.0];
+    let yr = [my - unit * plot_h / 2.0, my + unit * plot_h / 2.0];
+    let mut chart =
+        ChartBuilder::on(&area.margin(margin_top, margin_right, margin_bottom, margin_left))
+            .x_label_area_size(x_label)
+            .build_cartesian_2d(range(xr), range(yr))?;
+    if let Some(label) = sketch.x_label {
+        let fmt = tick_format(xr);
+        chart
+            .configure_mesh()
+            .disable_y_axis()
+            .disable_mesh()
+            .x_desc(label)
+            .x_labels(7)
+            .x_label_formatter(&fmt)
+            .label_style(style.font(12.5, style.ink()))
+            .axis_desc_style(style.font(14.0, style.fg()))
+            .axis_style(ShapeStyle::from(style.ink()).stroke_width(1))
+            .set_all_tick_mark_size(style.tx(5.0))
+            .draw()?;
+    }
+    let px = |m: f64| (m / unit).round().max(1.0) as u32;
+    let color = |part: Part| match part {
+        Part::Track => style.rgb(style.theme.track),
+        Part::Limit => style.role(Role::Limit),
+        Part::Cart => style.rgb(style.theme.cart),
+        Part::Pole => style.rgb(style.theme.pole),
+    };
+    for stroke in &sketch.strokes {
+        let width = if stroke.thick {
+            px(0.05)
+        } else {
+            style.tx(2.0) as u32
+        };
+        if stroke.part == Part::Limit {
+            style.dash(Dash::Dashed);
+        }
+        chart.draw_series(LineSeries::new(
+            stroke.points.iter().map(|p| (p[0], p[1])),
+            ShapeStyle::from(color(stroke.part)).stroke_width(width),
+        ))?;
+        style.dash(Dash::Solid);
+    }
+    for ([x, y], text) in &sketch.labels {
+        chart.draw_series(std::iter::once(Text::new(
+            text.clone(),
+            (*x, *y),
+            style
+                .font(12.5, color(Part::Limit))
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        )))?;
+    }
     Ok(())
 }
 

@@ -7,7 +7,10 @@ use crate::engine::coords::Coords;
 use crate::engine::params::Params;
 use crate::engine::system::System;
 use crate::engine::systems::SystemId;
+use crate::engine::systems::acrobot::{self, Acrobot};
 use crate::engine::systems::cartpole::{CartPole, HALF_LENGTH, THETA_LIMIT, X_LIMIT};
+use crate::engine::systems::mountaincar::{self, MountainCar};
+use crate::engine::systems::pendulum;
 use crate::present::figure::Role;
 use serde::Serialize;
 
@@ -15,6 +18,9 @@ use serde::Serialize;
 pub fn name(system: SystemId) -> &'static str {
     match system {
         SystemId::CartPole => "cart-pole",
+        SystemId::Pendulum => "pendulum",
+        SystemId::MountainCar => "mountain car",
+        SystemId::Acrobot => "acrobot",
     }
 }
 
@@ -35,6 +41,10 @@ pub fn action_sets(system: SystemId) -> &'static [&'static [f64]] {
             &[-10.0, 0.0, 10.0],
             &[-10.0, -5.0, 5.0, 10.0],
         ],
+        SystemId::Pendulum => &[&[-2.0, 2.0], &[-2.0, 0.0, 2.0], &[-2.0, -1.0, 1.0, 2.0]],
+        // fixed actions: the one set
+        SystemId::MountainCar => &[&[0.0, 1.0, 2.0]],
+        SystemId::Acrobot => &[&[-1.0, 0.0, 1.0]],
     }
 }
 
@@ -43,6 +53,8 @@ pub fn action_sets(system: SystemId) -> &'static [&'static [f64]] {
 pub fn action_letters(system: SystemId) -> Option<&'static [char]> {
     match system {
         SystemId::CartPole => Some(&['L', 'R']),
+        SystemId::MountainCar => Some(&['L', 'N', 'R']),
+        SystemId::Pendulum | SystemId::Acrobot => None,
     }
 }
 
@@ -50,13 +62,20 @@ pub fn action_letters(system: SystemId) -> Option<&'static [char]> {
 pub fn reward_rule(system: SystemId) -> &'static str {
     match system {
         SystemId::CartPole => "+1 a step",
+        SystemId::Pendulum => "-(θ² + 0.1 θ̇² + 0.001 u²) a step",
+        SystemId::MountainCar => "-1 a step until the flag",
+        SystemId::Acrobot => "-1 a step until the tip is above the line",
     }
 }
 
 /// The x axis of a plot over an episode's steps, with its unit of time:
 /// `step (0.02 s each)`.
 pub fn step_label(system: SystemId) -> String {
-    format!("step ({} s each)", system.spec().tau)
+    match system {
+        // gymnasium gives the car no time step; it renders 30 frames a second
+        SystemId::MountainCar => "step (1/30 s each)".into(),
+        _ => format!("step ({} s each)", system.spec().tau),
+    }
 }
 
 /// One trajectory panel: a coordinate, the velocity beside it, its termination limit, and the
@@ -68,8 +87,11 @@ pub struct Quantity {
     pub role: Role,
     /// The coordinate plotted; its velocity is the next one.
     pub index: usize,
+    /// The velocity's name; empty where the next coordinate is not this one's velocity.
     pub velocity: &'static str,
     pub velocity_role: Role,
+    /// The limit's name: one starting with ± has lines at ±limit, any other the one line
+    /// at +limit (the mountain car's flag).
     pub limit_name: &'static str,
     pub limit: f64,
     /// From the state's unit to the plotted one.
@@ -105,19 +127,102 @@ pub fn quantities(system: SystemId) -> [Quantity; 2] {
                 scale: 180.0 / std::f64::consts::PI,
             },
         ],
+        SystemId::Pendulum => [
+            Quantity {
+                title: "pendulum angle",
+                name: "θ",
+                label: "θ (°)",
+                role: Role::Angle,
+                index: 0,
+                velocity: "θ̇ (°/s)",
+                velocity_role: Role::AngularVelocity,
+                limit_name: "±180° (hanging)",
+                limit: std::f64::consts::PI,
+                scale: 180.0 / std::f64::consts::PI,
+            },
+            Quantity {
+                title: "angular velocity",
+                name: "θ̇",
+                label: "θ̇ (rad/s)",
+                role: Role::AngularVelocity,
+                index: 1,
+                velocity: "",
+                velocity_role: Role::AngularVelocity,
+                limit_name: "±8 rad/s (clip)",
+                limit: pendulum::MAX_SPEED,
+                scale: 1.0,
+            },
+        ],
+        SystemId::MountainCar => [
+            Quantity {
+                title: "car position",
+                name: "x",
+                label: "x (m)",
+                role: Role::Position,
+                index: 0,
+                velocity: "",
+                velocity_role: Role::Velocity,
+                limit_name: "flag 0.5 m",
+                limit: mountaincar::GOAL_POSITION,
+                scale: 1.0,
+            },
+            Quantity {
+                title: "car velocity",
+                name: "v",
+                label: "v (m/step)",
+                role: Role::Velocity,
+                index: 1,
+                velocity: "",
+                velocity_role: Role::Velocity,
+                limit_name: "±0.07 (clip)",
+                limit: mountaincar::MAX_SPEED,
+                scale: 1.0,
+            },
+        ],
+        SystemId::Acrobot => [
+            Quantity {
+                title: "link 1 angle",
+                name: "θ1",
+                label: "θ1 (°)",
+                role: Role::Angle,
+                index: 0,
+                velocity: "",
+                velocity_role: Role::AngularVelocity,
+                limit_name: "±180° (wrap)",
+                limit: std::f64::consts::PI,
+                scale: 180.0 / std::f64::consts::PI,
+            },
+            Quantity {
+                title: "link 2 angle",
+                name: "θ2",
+                label: "θ2 (°)",
+                role: Role::Position,
+                index: 1,
+                velocity: "",
+                velocity_role: Role::AngularVelocity,
+                limit_name: "±180° (wrap)",
+                limit: std::f64::consts::PI,
+                scale: 180.0 / std::f64::consts::PI,
+            },
+        ],
     }
 }
 
 /// A system at a state, in its own units, for any medium to draw.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub enum Drawing {
     CartPole(CartPoleDrawing),
+    /// The classic-control systems: strokes in the system's own plane.
+    Sketch(Sketch),
 }
 
 /// The drawing of `system` at `state`.
 pub fn drawing(system: SystemId, state: &Coords) -> Drawing {
     match system {
         SystemId::CartPole => Drawing::CartPole(cartpole_drawing(state)),
+        SystemId::Pendulum => Drawing::Sketch(pendulum_drawing(state)),
+        SystemId::MountainCar => Drawing::Sketch(mountaincar_drawing(state)),
+        SystemId::Acrobot => Drawing::Sketch(acrobot_drawing(state)),
     }
 }
 
@@ -157,5 +262,190 @@ pub fn cartpole_drawing(state: &Coords) -> CartPoleDrawing {
             ],
         ],
         terminated: CartPole::default().terminated(&state.to_array()),
+    }
+}
+
+/// A part of a sketch, drawn in the theme's colour of the same name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Part {
+    /// The ground, the hill, the pendulum's circle.
+    Track,
+    /// A goal or a bound (the flag, the line the acrobot's tip must pass).
+    Limit,
+    /// The body moved (the car, a pivot).
+    Cart,
+    /// A rod or a link.
+    Pole,
+}
+
+/// One polyline of a sketch.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stroke {
+    pub part: Part,
+    pub points: Vec<[f64; 2]>,
+    /// A stroke drawn thick (a rod, a link).
+    pub thick: bool,
+}
+
+/// A system drawn as strokes in its own plane, with equal scales on both axes, for any
+/// medium: the pendulum, the mountain car on its hill, the acrobot's two links.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sketch {
+    /// The x and y ranges the sketch must show.
+    pub x: [f64; 2],
+    pub y: [f64; 2],
+    /// Strokes, back to front.
+    pub strokes: Vec<Stroke>,
+    /// Words at places: the flag's, the goal line's.
+    pub labels: Vec<([f64; 2], String)>,
+    /// The state in people's units (`θ 12.3° · θ̇ 1.2 rad/s`).
+    pub info: String,
+    /// The axis under the sketch, if it means something (`x (m)`).
+    pub x_label: Option<&'static str>,
+    pub terminated: bool,
+}
+
+fn stroke(part: Part, points: Vec<[f64; 2]>, thick: bool) -> Stroke {
+    Stroke {
+        part,
+        points,
+        thick,
+    }
+}
+
+fn short(v: f64) -> String {
+    crate::present::format::number(v, 3, crate::present::format::SCREEN)
+}
+
+/// The pendulum: its circle, the rod from the pivot to the tip (θ = 0 upright, positive
+/// counter-clockwise, as gymnasium draws it) and the pivot.
+pub fn pendulum_drawing(state: &Coords) -> Sketch {
+    let [theta, theta_dot] = state.to_array();
+    let circle = (0..=48)
+        .map(|i| {
+            let a = f64::from(i) * std::f64::consts::TAU / 48.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    let tip = [-theta.sin(), theta.cos()];
+    let upright = pendulum::angle_normalize(theta);
+    Sketch {
+        x: [-1.3, 1.3],
+        y: [-1.3, 1.3],
+        strokes: vec![
+            stroke(Part::Track, circle, false),
+            stroke(Part::Limit, vec![[0.0, 1.0], [0.0, 1.25]], false),
+            stroke(Part::Pole, vec![[0.0, 0.0], tip], true),
+            stroke(Part::Cart, vec![[-0.06, 0.0], [0.06, 0.0]], true),
+        ],
+        labels: vec![([0.08, 1.2], "up".into())],
+        info: format!(
+            "θ {}° · θ̇ {} rad/s",
+            short(upright.to_degrees()),
+            short(theta_dot)
+        ),
+        x_label: None,
+        terminated: false,
+    }
+}
+
+/// The hill's height at a position, as gymnasium draws it: sin(3x) · 0.45 + 0.55.
+pub fn hill(x: f64) -> f64 {
+    (3.0 * x).sin() * 0.45 + 0.55
+}
+
+/// The mountain car: the hill from the wall to the right end, the flag at 0.5, the car a
+/// box on the slope.
+pub fn mountaincar_drawing(state: &Coords) -> Sketch {
+    let [position, velocity] = state.to_array();
+    let (lo, hi) = (mountaincar::MIN_POSITION, mountaincar::MAX_POSITION);
+    let ground = (0..=90)
+        .map(|i| {
+            let x = lo + (hi - lo) * f64::from(i) / 90.0;
+            [x, hill(x)]
+        })
+        .collect();
+    let flag_x = mountaincar::GOAL_POSITION;
+    let flag_y = hill(flag_x);
+    let slope = (3.0 * position).cos() * 1.35;
+    let (along, up) = {
+        let n = (1.0 + slope * slope).sqrt();
+        ([1.0 / n, slope / n], [-slope / n, 1.0 / n])
+    };
+    let base = [position, hill(position)];
+    let corner = |a: f64, u: f64| {
+        [
+            base[0] + a * along[0] + u * up[0],
+            base[1] + a * along[1] + u * up[1],
+        ]
+    };
+    let (w, h) = (0.06, 0.05);
+    let body = vec![
+        corner(-w, 0.01),
+        corner(w, 0.01),
+        corner(w, h),
+        corner(-w, h),
+        corner(-w, 0.01),
+    ];
+    let terminated = MountainCar.terminated(&[position, velocity]);
+    Sketch {
+        x: [lo - 0.05, hi + 0.05],
+        y: [0.0, 1.15],
+        strokes: vec![
+            stroke(Part::Track, ground, false),
+            stroke(Part::Track, vec![[lo, hill(lo)], [lo, 1.1]], false),
+            stroke(
+                Part::Limit,
+                vec![[flag_x, flag_y], [flag_x, flag_y + 0.15]],
+                false,
+            ),
+            stroke(
+                Part::Limit,
+                vec![
+                    [flag_x, flag_y + 0.15],
+                    [flag_x + 0.08, flag_y + 0.125],
+                    [flag_x, flag_y + 0.1],
+                ],
+                false,
+            ),
+            stroke(Part::Cart, body, true),
+        ],
+        labels: vec![([flag_x - 0.12, flag_y + 0.22], "flag".into())],
+        info: format!("x {} m · v {}", short(position), short(velocity)),
+        x_label: Some("x (m)"),
+        terminated,
+    }
+}
+
+/// The acrobot: the line its tip must pass (one link length above the pivot), the two
+/// links from the pivot (θ1 = θ2 = 0 hanging down, as gymnasium draws them).
+pub fn acrobot_drawing(state: &Coords) -> Sketch {
+    let s: [f64; 4] = state.to_array();
+    let l1 = acrobot::LINK_LENGTH_1;
+    let l2 = acrobot::LINK_LENGTH_2;
+    let p1 = [l1 * s[0].sin(), -l1 * s[0].cos()];
+    let p2 = [
+        p1[0] + l2 * (s[0] + s[1]).sin(),
+        p1[1] - l2 * (s[0] + s[1]).cos(),
+    ];
+    let goal = acrobot::GOAL_HEIGHT;
+    Sketch {
+        x: [-2.2, 2.2],
+        y: [-2.2, 2.2],
+        strokes: vec![
+            stroke(Part::Limit, vec![[-2.2, goal], [2.2, goal]], false),
+            stroke(Part::Pole, vec![[0.0, 0.0], p1], true),
+            stroke(Part::Pole, vec![p1, p2], true),
+            stroke(Part::Cart, vec![[-0.06, 0.0], [0.06, 0.0]], true),
+        ],
+        labels: vec![([-2.1, goal + 0.25], "goal".into())],
+        info: format!(
+            "θ1 {}° · θ2 {}° · tip {}",
+            short(s[0].to_degrees()),
+            short(s[1].to_degrees()),
+            short(Acrobot::height(&s))
+        ),
+        x_label: None,
+        terminated: Acrobot.terminated(&s),
     }
 }

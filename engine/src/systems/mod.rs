@@ -4,15 +4,21 @@
 //! Adding a system: its file here (the `System` impl, its `Spec`, its reset), a variant of
 //! `SystemId` with an arm in each method below, and its drawing in the front end.
 
+pub mod acrobot;
 pub mod cartpole;
+pub mod mountaincar;
+pub mod pendulum;
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
 use crate::cost::{Cost, PAPER_Q};
 use crate::model::Model;
 use crate::score::ScoreLife;
-use crate::system::{Spec, System};
+use crate::system::{Range, Spec, System};
+use acrobot::Acrobot;
 use cartpole::CartPole;
+use mountaincar::MountainCar;
+use pendulum::Pendulum;
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
@@ -21,15 +27,26 @@ use std::sync::Arc;
 pub enum SystemId {
     #[default]
     CartPole,
+    Pendulum,
+    MountainCar,
+    Acrobot,
 }
 
 impl SystemId {
-    pub const ALL: [SystemId; 1] = [SystemId::CartPole];
+    pub const ALL: [SystemId; 4] = [
+        SystemId::CartPole,
+        SystemId::Pendulum,
+        SystemId::MountainCar,
+        SystemId::Acrobot,
+    ];
 
     /// Its coordinates, time step and id.
     pub fn spec(self) -> &'static Spec {
         match self {
             SystemId::CartPole => &cartpole::SPEC,
+            SystemId::Pendulum => &pendulum::SPEC,
+            SystemId::MountainCar => &mountaincar::SPEC,
+            SystemId::Acrobot => &acrobot::SPEC,
         }
     }
 
@@ -47,6 +64,9 @@ impl SystemId {
     pub fn action_rules(self) -> ActionRules {
         match self {
             SystemId::CartPole => cartpole::FORCE_RULES,
+            SystemId::Pendulum => pendulum::TORQUE_RULES,
+            SystemId::MountainCar => mountaincar::ACTION_RULES,
+            SystemId::Acrobot => acrobot::ACTION_RULES,
         }
     }
 
@@ -54,6 +74,9 @@ impl SystemId {
     pub fn default_actions(self) -> ActionSet {
         match self {
             SystemId::CartPole => cartpole::GYMNASIUM_FORCES,
+            SystemId::Pendulum => pendulum::EXTREME_TORQUES,
+            SystemId::MountainCar => mountaincar::actions(),
+            SystemId::Acrobot => acrobot::actions(),
         }
     }
 
@@ -61,6 +84,29 @@ impl SystemId {
     pub fn default_q(self) -> Coords {
         match self {
             SystemId::CartPole => PAPER_Q,
+            SystemId::Pendulum | SystemId::MountainCar | SystemId::Acrobot => {
+                Coords::new(&[1.0; 4][..self.spec().dim()]).unwrap_or_default()
+            }
+        }
+    }
+
+    /// Where the actions cannot be chosen (`--actions` is refused), what they are.
+    pub fn fixed_actions(self) -> Option<&'static str> {
+        match self {
+            SystemId::MountainCar => Some("0 push left, 1 no push, 2 push right"),
+            SystemId::Acrobot => Some("torques -1, 0, +1 N·m"),
+            _ => None,
+        }
+    }
+
+    /// The range of each coordinate a state given by hand must keep to, where the
+    /// environment bounds it (None: any finite number).
+    pub fn state_bounds(self) -> &'static [Option<Range>] {
+        match self {
+            SystemId::Pendulum => &pendulum::BOUNDS,
+            SystemId::MountainCar => &mountaincar::BOUNDS,
+            SystemId::Acrobot => &acrobot::BOUNDS,
+            _ => &[],
         }
     }
 
@@ -75,6 +121,9 @@ impl SystemId {
     ) -> Arc<dyn Model> {
         match self {
             SystemId::CartPole => typed(CartPole::new(actions), cost, gamma, horizon),
+            SystemId::Pendulum => typed(Pendulum::new(actions), cost, gamma, horizon),
+            SystemId::MountainCar => typed(MountainCar, cost, gamma, horizon),
+            SystemId::Acrobot => typed(Acrobot, cost, gamma, horizon),
         }
     }
 }

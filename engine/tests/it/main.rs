@@ -6,6 +6,7 @@
 
 mod common;
 
+mod classic_control;
 mod golden;
 mod lanes;
 mod mary;

@@ -199,7 +199,7 @@ fn next_preset(params: &Params, up: bool) -> Params {
     Params {
         state: params.state,
         seed: params.seed,
-        ..preset.params().with_actions(params.actions)
+        ..preset.params_on(params.system).with_actions(params.actions)
     }
 }
 

@@ -1,9 +1,10 @@
-//! The cart-pole as it stands, drawn to scale on a canvas.
+//! The system as it stands, drawn to scale on a canvas: the cart-pole, or the sketch of a
+//! classic-control system (the pendulum, the mountain car, the acrobot).
 
 use super::num;
 use super::palette::Palette;
 use super::plot::marker;
-use crate::present::systems::{self, CartPoleDrawing, Drawing};
+use crate::present::systems::{self, CartPoleDrawing, Drawing, Part, Sketch};
 use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -15,7 +16,64 @@ use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) {
     match systems::drawing(app.params().system, &app.episode().state) {
         Drawing::CartPole(drawing) => draw_cartpole(app, frame, area, palette, drawing),
+        Drawing::Sketch(sketch) => draw_sketch(app, frame, area, palette, &sketch),
     }
+}
+
+/// A sketch with equal scales where the panel's shape allows (a cell is about twice as tall
+/// as wide): the ranges it must show, widened along the axis with room to spare.
+fn draw_sketch(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, sketch: &Sketch) {
+    let mut title = vec![
+        Span::styled(
+            format!(" {} ", systems::name(app.params().system)),
+            palette.highlight(),
+        ),
+        Span::styled(format!("{} ", sketch.info), palette.muted()),
+    ];
+    if sketch.terminated {
+        title.push(Span::styled("reached ", palette.error()));
+    }
+    let block = palette.block_fit(Line::from(title), area);
+    let inner = block.inner(area);
+    let ([x0, x1], [y0, y1]) = (sketch.x, sketch.y);
+    let (w, h) = (x1 - x0, y1 - y0);
+    // units per cell column and per cell row, the row twice the column
+    let cols = f64::from(inner.width.max(1));
+    let rows = f64::from(inner.height.max(1));
+    let unit = (w / cols).max(h / (2.0 * rows));
+    let (half_w, half_h) = (unit * cols / 2.0, unit * 2.0 * rows / 2.0);
+    let (mx, my) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    let theme = app.theme();
+    let color = move |part: Part| {
+        palette.paint(match part {
+            Part::Track => theme.track,
+            Part::Limit => theme.limit,
+            Part::Cart => theme.cart,
+            Part::Pole => theme.pole,
+        })
+    };
+    let limit = color(Part::Limit);
+    let canvas = Canvas::default()
+        .block(block)
+        .background_color(palette.paint(theme.background))
+        .marker(marker(app))
+        .x_bounds([mx - half_w, mx + half_w])
+        .y_bounds([my - half_h, my + half_h])
+        .paint(move |ctx| {
+            for stroke in &sketch.strokes {
+                if stroke.thick {
+                    ctx.layer();
+                }
+                for pair in stroke.points.windows(2) {
+                    let ([ax, ay], [bx, by]) = (pair[0], pair[1]);
+                    ctx.draw(&CanvasLine::new(ax, ay, bx, by, color(stroke.part)));
+                }
+            }
+            for ([x, y], text) in &sketch.labels {
+                ctx.print(*x, *y, Span::styled(text.clone(), Style::new().fg(limit)));
+            }
+        });
+    frame.render_widget(canvas, area);
 }
 
 fn draw_cartpole(

@@ -1,0 +1,157 @@
+//! gymnasium's MountainCar-v0, operation for operation, so that every f64 of its internal
+//! state (position, velocity) agrees bit for bit. Its three actions are fixed: 0 pushes
+//! left, 1 does not push, 2 pushes right.
+//!
+//! The constants and rules: docs/design.md §15.
+
+use crate::actions::{ActionRules, ActionSet};
+use crate::coords::Coords;
+use crate::rng::{numpy_pcg64, uniform};
+use crate::system::{Coordinate, Range, Spec, System};
+
+/// (position, velocity).
+pub type State = [f64; 2];
+
+pub const MIN_POSITION: f64 = -1.2;
+pub const MAX_POSITION: f64 = 0.6;
+pub const MAX_SPEED: f64 = 0.07;
+/// The flag: reaching it (at a velocity >= 0) ends the episode.
+pub const GOAL_POSITION: f64 = 0.5;
+pub const GOAL_VELOCITY: f64 = 0.0;
+pub const FORCE: f64 = 0.001;
+pub const GRAVITY: f64 = 0.0025;
+/// gymnasium's TimeLimit for MountainCar-v0.
+pub const MAX_EPISODE_STEPS: usize = 200;
+/// gymnasium has no time step; a step is one frame of its 30 frames a second.
+pub const FRAME: f64 = 1.0 / 30.0;
+
+/// The action values are gymnasium's action numbers, 0, 1, 2 (fixed).
+pub const ACTION_RULES: ActionRules = ActionRules {
+    what: "action numbers",
+    plural: "actions",
+    unit: "",
+    bound: 2.0,
+};
+
+/// 0 left, 1 none, 2 right.
+pub fn actions() -> ActionSet {
+    ActionSet::new(&[0.0, 1.0, 2.0], &ACTION_RULES).unwrap_or(ActionSet::pair(0.0, 1.0))
+}
+
+/// The actions in words, in digit order.
+pub const ACTION_NAMES: [&str; 3] = ["left", "none", "right"];
+
+/// A state given by hand: on the track, within the speed clip.
+pub static BOUNDS: [Option<Range>; 2] = [
+    Some(Range {
+        lo: MIN_POSITION,
+        hi: MAX_POSITION,
+        text: "-1.2..=0.6",
+    }),
+    Some(Range {
+        lo: -MAX_SPEED,
+        hi: MAX_SPEED,
+        text: "-0.07..=0.07",
+    }),
+];
+
+pub static SPEC: Spec = Spec {
+    id: "MountainCar-v0",
+    coordinates: &[
+        Coordinate {
+            name: "position",
+            short: "pos",
+            symbol: "x",
+            unit: "m",
+            limit: None,
+        },
+        Coordinate {
+            name: "velocity",
+            short: "vel",
+            symbol: "v",
+            unit: "m/step",
+            limit: None,
+        },
+    ],
+    tau: FRAME,
+};
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MountainCar;
+
+impl MountainCar {
+    /// The state of `env.reset(seed=seed)`: the position uniform in [-0.6, -0.4), at rest.
+    pub fn reset(seed: u64) -> State {
+        let mut rng = numpy_pcg64(seed, &[]);
+        [uniform(&mut rng, -0.6, -0.4), 0.0]
+    }
+}
+
+/// numpy's clip of a float: `min(max(x, lo), hi)`.
+#[inline(always)]
+fn clip(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x > lo { x } else { lo };
+    if x < hi { x } else { hi }
+}
+
+impl System for MountainCar {
+    type State = State;
+
+    fn spec(&self) -> &'static Spec {
+        &SPEC
+    }
+
+    #[inline]
+    fn state(&self, coords: &Coords) -> State {
+        coords.to_array()
+    }
+
+    #[inline]
+    fn actions(&self) -> u8 {
+        3
+    }
+
+    #[inline]
+    fn step(&self, state: &State, action: u8) -> State {
+        let [position, velocity] = *state;
+        // (action - 1) * force, an integer times a float: -0.001, 0.0 or 0.001
+        let push = f64::from(i32::from(action.min(2)) - 1) * FORCE;
+        let velocity = velocity + (push + (3.0 * position).cos() * (-GRAVITY));
+        let velocity = clip(velocity, -MAX_SPEED, MAX_SPEED);
+        let position = position + velocity;
+        let position = clip(position, MIN_POSITION, MAX_POSITION);
+        // the wall: hitting the left end stops the car
+        let velocity = if position == MIN_POSITION && velocity < 0.0 {
+            0.0
+        } else {
+            velocity
+        };
+        [position, velocity]
+    }
+
+    /// At the flag, not moving back.
+    #[inline]
+    fn terminated(&self, state: &State) -> bool {
+        state[0] >= GOAL_POSITION && state[1] >= GOAL_VELOCITY
+    }
+
+    /// -1 for every step, the one reaching the flag included.
+    #[inline]
+    fn reward(&self, _: &State, _: u8, _: &State) -> f64 {
+        -1.0
+    }
+
+    fn max_episode_steps(&self) -> usize {
+        MAX_EPISODE_STEPS
+    }
+
+    fn reset(&self, seed: u64) -> State {
+        MountainCar::reset(seed)
+    }
+
+    fn action_label(&self, action: u8) -> String {
+        ACTION_NAMES
+            .get(usize::from(action))
+            .map_or_else(|| action.to_string(), |n| (*n).to_string())
+    }
+}

@@ -1,0 +1,198 @@
+//! gymnasium's Pendulum-v1, operation for operation, so that every f64 of its internal
+//! state (θ, θ̇) agrees bit for bit; its action set is a list of torques in [-2, 2] N·m
+//! (digit d applies the d-th as `np.array([u_d])`), by default -2 and 2.
+//!
+//! The constants and rules: docs/design.md §15.
+
+use crate::actions::{ActionRules, ActionSet, ActionsError};
+use crate::coords::Coords;
+use crate::life::MAX_BASE;
+use crate::real::numpy_square;
+use crate::rng::{numpy_pcg64, uniform};
+use crate::system::{Coordinate, Range, Spec, System};
+use std::f64::consts::PI;
+
+/// (theta, theta_dot): the angle from upright (not wrapped) and its rate.
+pub type State = [f64; 2];
+
+pub const GRAVITY: f64 = 10.0;
+pub const MASS: f64 = 1.0;
+pub const LENGTH: f64 = 1.0;
+pub const DT: f64 = 0.05;
+/// |theta_dot| is clipped to this after every step.
+pub const MAX_SPEED: f64 = 8.0;
+/// The largest |torque|.
+pub const MAX_TORQUE: f64 = 2.0;
+/// gymnasium's TimeLimit for Pendulum-v1.
+pub const MAX_EPISODE_STEPS: usize = 200;
+
+/// What the pendulum's actions are: torques, |u| <= 2 N·m.
+pub const TORQUE_RULES: ActionRules = ActionRules {
+    what: "torques in newton-metres",
+    plural: "torques",
+    unit: "N·m",
+    bound: MAX_TORQUE,
+};
+
+/// The two extreme torques, the default set.
+pub const EXTREME_TORQUES: ActionSet = ActionSet::pair(-MAX_TORQUE, MAX_TORQUE);
+
+/// The torques if they make a pendulum action set.
+pub fn torques(values: &[f64]) -> Result<ActionSet, ActionsError> {
+    ActionSet::new(values, &TORQUE_RULES)
+}
+
+/// A state given by hand: any angle, a speed within the clip.
+pub static BOUNDS: [Option<Range>; 2] = [
+    None,
+    Some(Range {
+        lo: -MAX_SPEED,
+        hi: MAX_SPEED,
+        text: "-8..=8",
+    }),
+];
+
+pub static SPEC: Spec = Spec {
+    id: "Pendulum-v1",
+    coordinates: &[
+        Coordinate {
+            name: "theta",
+            short: "th",
+            symbol: "θ",
+            unit: "rad",
+            limit: None,
+        },
+        Coordinate {
+            name: "theta_dot",
+            short: "thd",
+            symbol: "θ̇",
+            unit: "rad/s",
+            limit: None,
+        },
+    ],
+    tau: DT,
+};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pendulum {
+    torques: ActionSet,
+    /// The torque of each digit (the set's values, clipped to ±2 as gymnasium clips them).
+    applied: [f64; MAX_BASE as usize],
+}
+
+impl Default for Pendulum {
+    fn default() -> Self {
+        Self::new(EXTREME_TORQUES)
+    }
+}
+
+/// gymnasium's `angle_normalize`: `((x + pi) % (2 * pi)) - pi`, numpy's `%` being Python's
+/// (fmod, moved to the sign of the divisor; an exact zero is +0).
+#[inline]
+pub fn angle_normalize(x: f64) -> f64 {
+    let b = 2.0 * PI;
+    let mut r = (x + PI) % b;
+    if r != 0.0 {
+        if (b < 0.0) != (r < 0.0) {
+            r += b;
+        }
+    } else {
+        r = 0.0f64.copysign(b);
+    }
+    r - PI
+}
+
+impl Pendulum {
+    pub fn new(torques: ActionSet) -> Self {
+        let mut applied = [0.0; MAX_BASE as usize];
+        for (a, &u) in applied.iter_mut().zip(torques.as_slice()) {
+            *a = clip(u, -MAX_TORQUE, MAX_TORQUE);
+        }
+        Self { torques, applied }
+    }
+
+    pub fn torques(&self) -> ActionSet {
+        self.torques
+    }
+
+    #[inline]
+    fn torque(&self, action: u8) -> f64 {
+        self.applied[usize::from(action) & (MAX_BASE as usize - 1)]
+    }
+
+    /// The state of `env.reset(seed=seed)`: uniform in [-π, π) × [-1, 1).
+    pub fn reset(seed: u64) -> State {
+        let mut rng = numpy_pcg64(seed, &[]);
+        let theta = uniform(&mut rng, -PI, PI);
+        let theta_dot = uniform(&mut rng, -1.0, 1.0);
+        [theta, theta_dot]
+    }
+
+    /// gymnasium's `costs`: θ_n² + 0.1 θ̇² + 0.001 u² (the reward is its negative).
+    #[inline]
+    pub fn costs(state: &State, u: f64) -> f64 {
+        let [th, thdot] = *state;
+        numpy_square(angle_normalize(th)) + 0.1 * numpy_square(thdot) + 0.001 * numpy_square(u)
+    }
+}
+
+/// numpy's clip of a float: `min(max(x, lo), hi)`.
+#[inline(always)]
+fn clip(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x > lo { x } else { lo };
+    if x < hi { x } else { hi }
+}
+
+impl System for Pendulum {
+    type State = State;
+
+    fn spec(&self) -> &'static Spec {
+        &SPEC
+    }
+
+    #[inline]
+    fn state(&self, coords: &Coords) -> State {
+        coords.to_array()
+    }
+
+    #[inline]
+    fn actions(&self) -> u8 {
+        self.torques.len()
+    }
+
+    #[inline]
+    fn step(&self, state: &State, action: u8) -> State {
+        let [th, thdot] = *state;
+        let u = self.torque(action);
+        let newthdot = thdot
+            + (3.0 * GRAVITY / (2.0 * LENGTH) * th.sin() + 3.0 / (MASS * (LENGTH * LENGTH)) * u)
+                * DT;
+        let newthdot = clip(newthdot, -MAX_SPEED, MAX_SPEED);
+        let newth = th + newthdot * DT;
+        [newth, newthdot]
+    }
+
+    /// Never: the episode ends at its time limit.
+    #[inline]
+    fn terminated(&self, _: &State) -> bool {
+        false
+    }
+
+    /// -(θ_n² + 0.1 θ̇² + 0.001 u²) of the state the step starts from.
+    #[inline]
+    fn reward(&self, state: &State, action: u8, _: &State) -> f64 {
+        -Self::costs(state, self.torque(action))
+    }
+
+    fn max_episode_steps(&self) -> usize {
+        MAX_EPISODE_STEPS
+    }
+
+    fn reset(&self, seed: u64) -> State {
+        Pendulum::reset(seed)
+    }
+
+    fn action_label(&self, action: u8) -> String {
+        self.torques.as_slice()[usize::from(action)].to_string()
+    }
+}
