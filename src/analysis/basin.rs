@@ -150,6 +150,33 @@ impl Default for Grid {
 }
 
 impl Grid {
+    /// A system's default grid: the cart-pole's θ × θ̇ above; elsewhere its first two
+    /// coordinates over the ranges the environment keeps them in (an angle it leaves free
+    /// over [-π, π]), 21 × 21, from the origin.
+    pub fn of(system: SystemId) -> Self {
+        if system == SystemId::CartPole {
+            return Self::default();
+        }
+        let bounds = system.state_bounds();
+        let axis = |index: usize| {
+            let (lo, hi) = match bounds.get(index).copied().flatten() {
+                Some(range) => (range.lo, range.hi),
+                None => (-std::f64::consts::PI, std::f64::consts::PI),
+            };
+            GridAxis {
+                var: Var { system, index },
+                lo,
+                hi,
+                cells: 21,
+            }
+        };
+        Self {
+            x: axis(0),
+            y: axis(1),
+            base: Coords::zeros(system.spec().dim()),
+        }
+    }
+
     /// The base state for a session: the given `--state`, or zeros (not the seed's reset
     /// state, so a map does not move when only the seed changes).
     pub fn base_of(params: &Params) -> Coords {

@@ -213,7 +213,7 @@ pub fn build_with(
         FigureName::Basin => {
             let grid = basin::Grid {
                 base: basin::Grid::base_of(params),
-                ..basin::Grid::default()
+                ..basin::Grid::of(params.system)
             };
             Ok(basin::Basin::compute(params, grid, steps, progress, &basin::never)?.sheet())
         }

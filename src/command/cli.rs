@@ -394,12 +394,12 @@ impl Cli {
         if self.figure != Some(FigureName::Basin) {
             return match self.basin_flags().first() {
                 Some(flag) => Err(format!("{flag}: expected --figure basin beside it")),
-                None => Ok(Grid::default()),
+                None => Ok(Grid::of(params.system)),
             };
         }
         let mut grid = Grid {
             base: Grid::base_of(params),
-            ..Grid::default()
+            ..Grid::of(params.system)
         };
         if let Some((var, lo, hi)) = x {
             grid.x = GridAxis {

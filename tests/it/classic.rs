@@ -235,3 +235,85 @@ fn the_figures_and_the_export_follow_the_system() {
         assert!(svg.contains(name), "{id}");
     }
 }
+
+/// The explorer on a system: its first screen after two steps, and its basin map, small
+/// (order 5, 40 samples, horizon 40) so that the test runs fast.
+fn explorer_on(id: &str) -> scorelife::tui::App {
+    use scorelife::engine::params::Preset;
+    use scorelife::engine::systems::SystemId;
+    let system = SystemId::parse(id).expect("an id");
+    let mut params = Preset::ApproxPaper.params_on(system);
+    params.order = 5;
+    params.replan = 5;
+    params.samples = 40;
+    params.horizon = 40;
+    let mut app = crate::common::app(params);
+    crate::common::press(
+        &mut app,
+        &[scorelife::tui::Action::Step, scorelife::tui::Action::Step],
+    );
+    app
+}
+
+#[test]
+fn pendulum_explorer_screen() {
+    let app = explorer_on("Pendulum-v1");
+    assert_eq!(app.episode().steps(), 2);
+    crate::common::assert_snapshot!(crate::common::screen(&app, 120, 40));
+}
+
+#[test]
+fn mountaincar_explorer_screen() {
+    let app = explorer_on("MountainCar-v0");
+    assert_eq!(app.episode().steps(), 2);
+    crate::common::assert_snapshot!(crate::common::screen(&app, 120, 40));
+}
+
+#[test]
+fn acrobot_explorer_screen() {
+    let app = explorer_on("Acrobot-v1");
+    assert_eq!(app.episode().steps(), 2);
+    crate::common::assert_snapshot!(crate::common::screen(&app, 120, 40));
+}
+
+#[test]
+fn the_basin_figure_follows_the_system_s_coordinates() {
+    let out = bin()
+        .args([
+            "--system",
+            "MountainCar-v0",
+            "--figure",
+            "basin",
+            "--cells",
+            "3x3",
+        ])
+        .args([
+            "--order",
+            "2",
+            "--samples",
+            "10",
+            "--horizon",
+            "10",
+            "--steps",
+            "5",
+        ])
+        .args(["--json", "-"])
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(doc["axes"][0]["var"], "position");
+    assert_eq!(doc["axes"][1]["var"], "velocity");
+    let values = numbers(&doc["axes"][0]["values"]);
+    // values[i] = lo + (hi - lo) i / (n - 1), in f64
+    let (lo, hi) = (-1.2f64, 0.6f64);
+    let want: Vec<f64> = (0..3)
+        .map(|i| lo + (hi - lo) * f64::from(i) / 2.0)
+        .collect();
+    assert_eq!(values, want);
+    assert_eq!(numbers(&doc["base_state"]).len(), 2);
+}

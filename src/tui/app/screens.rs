@@ -122,6 +122,12 @@ impl App {
     /// A new map of the current parameters, its first row asked for.
     fn start_basin(&mut self) {
         let BasinSetup { grid, steps } = self.setup.basin_setup;
+        // a grid of another system's coordinates gives way to this system's own
+        let grid = if grid.x.var.system == self.params.system {
+            grid
+        } else {
+            Grid::of(self.params.system)
+        };
         let grid = Grid {
             base: Grid::base_of(&self.params),
             ..grid

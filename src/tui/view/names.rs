@@ -63,7 +63,10 @@ impl Param {
                 Some(_) => format!("{} (state given)", params.seed),
                 None => params.seed.to_string(),
             },
-            Param::Actions => format!("{} N", params.actions),
+            Param::Actions => match params.system.action_rules().unit {
+                "" => params.actions.to_string(),
+                unit => format!("{} {unit}", params.actions),
+            },
         }
     }
 }
