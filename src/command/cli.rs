@@ -93,7 +93,8 @@ pub struct Cli {
     #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
-    /// (selfsim, spectrum), with its parameters as defaults; with --export, written as SVG.
+    /// (selfsim, spectrum, basin), with its parameters as defaults; with --export, written as
+    /// SVG.
     #[arg(long, value_name = "NAME", value_parser = parse_figure)]
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)

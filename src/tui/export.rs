@@ -1,9 +1,9 @@
-//! `e`: export the current view as SVG with the exporter (`scorelife::svg::render`), from
-//! the same curve, episode, window and theme the screen shows; a paper figure or the
-//! self-similarity view or the basin map, when shown, as a sheet
-//! (`scorelife::svg::render_sheet`). Written through `command::output`: at once to a free
-//! default name ([`export`], scripts), or to the path the prompt line was given
-//! ([`export_to`], never over an existing file).
+//! `e`: export the current view as SVG with the exporter
+//! (`scorelife::present::svg::render`), from the same curve, episode, window and theme the
+//! screen shows; a paper figure or the self-similarity view or the basin map, when shown, as
+//! a sheet (`scorelife::present::svg::render_sheet`). Written through `command::output`: at
+//! once to a free default name ([`export`], scripts), or to the path the prompt line was
+//! given ([`export_to`], never over an existing file).
 
 use super::app::{App, Screen, SelfSimView};
 use crate::analysis::basin::Basin;
