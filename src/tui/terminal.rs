@@ -29,6 +29,10 @@ use std::time::{Duration, Instant};
 pub const TICK: Duration = Duration::from_millis(40);
 /// How often outcomes are looked for while work is in flight.
 const BUSY_POLL: Duration = Duration::from_millis(8);
+/// How long the loop waits for more input before it draws what it took in: a burst or a
+/// paste is read to its end first (crossterm's reader gives nothing on a zero timeout
+/// beyond what it parsed already), so it costs one frame, not one per key.
+const DRAIN: Duration = Duration::from_millis(1);
 
 /// Where events come from: the terminal, or a script.
 pub trait Events {
@@ -91,9 +95,32 @@ impl Crossterm {
     }
 }
 
+/// Whether the terminal we read has hung up (its window closed, the ssh connection or the
+/// tmux server gone): then no key can come again. A process that ignores SIGHUP (nohup)
+/// learns it here; one that does not is ended by the signal first.
+fn hung_up() -> bool {
+    // crossterm reads standard input when it is a terminal (else /dev/tty, which a closed
+    // window takes with it too)
+    // SAFETY: isatty and poll only read the descriptor's state; `fds` lives across the call.
+    unsafe {
+        if libc::isatty(libc::STDIN_FILENO) != 1 {
+            return false;
+        }
+        let mut fds = libc::pollfd {
+            fd: libc::STDIN_FILENO,
+            events: 0,
+            revents: 0,
+        };
+        libc::poll(&mut fds, 1, 0) == 1 && fds.revents & (libc::POLLHUP | libc::POLLERR) != 0
+    }
+}
+
 impl Events for Crossterm {
     fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String> {
         self.take_signals();
+        if hung_up() {
+            return Err("the terminal hung up".into());
+        }
         if !event::poll(timeout).map_err(|e| format!("terminal: {e}"))? {
             return Ok(None);
         }
@@ -289,7 +316,7 @@ pub fn event_loop<B: Backend>(
         if let Some(event) = events.next(timeout)? {
             dirty |= handle(app, &event, area);
             // take in everything already typed before drawing again
-            while let Some(event) = events.next(Duration::ZERO)? {
+            while let Some(event) = events.next(DRAIN)? {
                 dirty |= handle(app, &event, area);
             }
         }
