@@ -6,6 +6,7 @@
 //! The fit and its minimum as decided: docs/design.md §7.
 
 use crate::faber::Minimum;
+use nalgebra::linalg::Schur;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -30,7 +31,15 @@ pub enum FitError {
     DegreeTooHigh(usize),
     #[error("the samples do not determine a polynomial of degree {0}")]
     Singular(usize),
+    /// The critical points of the fit could not be found: its coefficients are too large
+    /// (or not finite) for the eigenvalues of its companion matrix to converge.
+    #[error("the minimum of the degree-{0} fit cannot be found: its coefficients are too large")]
+    Unsolvable(usize),
 }
+
+/// QR sweeps the companion matrix's eigenvalues may take (each a few n^2 operations); far
+/// more than any well-scaled polynomial of degree <= 12 needs, and a bound on any other.
+const MAX_SWEEPS: usize = 10_000;
 
 /// P_0(t) .. P_d(t) by Bonnet's recurrence.
 fn legendre_values(t: f64, degree: usize, out: &mut [f64]) {
@@ -74,8 +83,9 @@ fn combine(basis: &[Vec<f64>], weights: &[f64]) -> Vec<f64> {
     out
 }
 
-/// Real roots in [lo, hi] of a power-basis polynomial, from its companion matrix.
-fn real_roots(coefficients: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+/// Real roots in [lo, hi] of a power-basis polynomial, from its companion matrix; None if
+/// its eigenvalues do not converge (coefficients too large or not finite).
+fn real_roots(coefficients: &[f64], lo: f64, hi: f64) -> Option<Vec<f64>> {
     let scale = coefficients.iter().fold(0.0f64, |m, c| m.max(c.abs()));
     let mut c = coefficients.to_vec();
     while c.len() > 1 && c.last().is_some_and(|&top| top.abs() <= 1e-14 * scale) {
@@ -83,7 +93,7 @@ fn real_roots(coefficients: &[f64], lo: f64, hi: f64) -> Vec<f64> {
     }
     let n = c.len() - 1;
     if n == 0 {
-        return Vec::new();
+        return Some(Vec::new());
     }
     let lead = c[n];
     let companion = DMatrix::from_fn(n, n, |row, col| {
@@ -95,14 +105,19 @@ fn real_roots(coefficients: &[f64], lo: f64, hi: f64) -> Vec<f64> {
             0.0
         }
     });
-    companion
+    if companion.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let schur = Schur::try_new(companion, f64::EPSILON, MAX_SWEEPS)?;
+    let roots = schur
         .complex_eigenvalues()
         .iter()
         .filter(|z| z.im.abs() <= 1e-7 * (1.0 + z.re.abs()))
         .map(|z| z.re)
         .filter(|&r| (lo - 1e-9..=hi + 1e-9).contains(&r))
         .map(|r| r.clamp(lo, hi))
-        .collect()
+        .collect();
+    Some(roots)
 }
 
 impl Poly {
@@ -134,11 +149,11 @@ impl Poly {
         let solution = svd
             .solve(&rhs, 0.0)
             .map_err(|_| FitError::Singular(degree))?;
-        Ok(Self::from_legendre(solution.as_slice().to_vec()))
+        Self::from_legendre(solution.as_slice().to_vec())
     }
 
     /// The polynomial with these Legendre coefficients, its power form and its minimum.
-    pub fn from_legendre(legendre: Vec<f64>) -> Self {
+    pub fn from_legendre(legendre: Vec<f64>) -> Result<Self, FitError> {
         let degree = legendre.len() - 1;
         let coefficients = combine(&legendre_in_power_basis(degree, -1.0, 2.0), &legendre);
         let mut poly = Self {
@@ -147,8 +162,8 @@ impl Poly {
             coefficients,
             min: Minimum { l: 0.0, value: 0.0 },
         };
-        poly.min = poly.minimum();
-        poly
+        poly.min = poly.minimum().ok_or(FitError::Unsolvable(degree))?;
+        Ok(poly)
     }
 
     /// S_poly(l), evaluated in the Legendre form.
@@ -158,8 +173,9 @@ impl Poly {
         self.legendre.iter().zip(&values).map(|(c, p)| c * p).sum()
     }
 
-    /// The exact minimum over [0, 1]: the endpoints and the real critical points.
-    fn minimum(&self) -> Minimum {
+    /// The exact minimum over [0, 1]: the endpoints and the real critical points (None if
+    /// those cannot be found).
+    fn minimum(&self) -> Option<Minimum> {
         let mut candidates = vec![0.0, 1.0];
         match self.degree {
             0 | 1 => {}
@@ -182,13 +198,13 @@ impl Poly {
                     .map(|(n, c)| n as f64 * c)
                     .collect();
                 candidates.extend(
-                    real_roots(&derivative, -1.0, 1.0)
+                    real_roots(&derivative, -1.0, 1.0)?
                         .into_iter()
                         .map(|t| (t + 1.0) / 2.0),
                 );
             }
         }
-        candidates
+        let min = candidates
             .into_iter()
             .map(|l| Minimum {
                 l,
@@ -206,6 +222,7 @@ impl Poly {
                         best
                     }
                 },
-            )
+            );
+        Some(min)
     }
 }

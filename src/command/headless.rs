@@ -10,6 +10,7 @@ use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
+use crate::engine::poly::FitError;
 use crate::present::figure::Window;
 use crate::present::svg;
 use crate::present::theme::Theme;
@@ -17,11 +18,19 @@ use crate::present::theme::Theme;
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
     let progress = Progress::new("steps");
+    let fit_error = |e: FitError| match e {
+        // values too large for a fit are the state's or the weights' doing
+        FitError::Unsolvable(degree) => blame(
+            params,
+            &format!("the Score-life values are too large to fit a degree-{degree} polynomial"),
+        ),
+        e => e.to_string(),
+    };
     let episode = params
         .run_episode_observed(steps, |k| progress.update(k, steps))
-        .map_err(|e| e.to_string())?;
+        .map_err(fit_error)?;
     progress.finish();
-    let curve = params.curve(&episode.state).map_err(|e| e.to_string())?;
+    let curve = params.curve(&episode.state).map_err(fit_error)?;
     Ok((episode, curve))
 }
 
@@ -44,6 +53,15 @@ fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(),
     {
         return Ok(());
     }
+    Err(blame(
+        params,
+        "the Score-life values overflow (are not finite)",
+    ))
+}
+
+/// `problem` as the fault of `--q` (if unit weights give finite values from the same
+/// state) or else of `--state`.
+fn blame(params: &Params, problem: &str) -> String {
     let list = |values: &[f64]| {
         let shown: Vec<String> = values.iter().map(|v| short(*v)).collect();
         shown.join(",")
@@ -57,18 +75,17 @@ fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(),
     let state = params.initial_state();
     let weights_at_fault = params.cost == crate::engine::params::CostKind::Quadratic
         && unit.model().score(&first, &state).is_finite();
-    Err(if weights_at_fault {
+    if weights_at_fault {
         format!(
-            "--q {}: the Score-life values overflow (are not finite); expected smaller weights",
+            "--q {}: {problem}; expected smaller weights",
             list(&params.q)
         )
     } else {
         format!(
-            "--state {}: the Score-life values overflow (are not finite); expected a state \
-             nearer the origin",
+            "--state {}: {problem}; expected a state nearer the origin",
             list(&state)
         )
-    })
+    }
 }
 
 /// A number as a person would type it: 1e200, not two hundred digits.

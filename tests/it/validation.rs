@@ -152,3 +152,67 @@ fn overflowing_values_are_an_error_naming_the_parameter() {
     );
     assert!(names(dir.path()).is_empty());
 }
+
+/// Values too large for a fit of degree 4 and more (whose minimum needs the eigenvalues of
+/// a companion matrix) end at once with a line naming the parameter at fault, in every mode
+/// (they used to spin in the eigenvalue iteration for good).
+#[test]
+fn values_too_large_to_fit_end_at_once_naming_the_parameter() {
+    let dir = tempfile::tempdir().unwrap();
+    let small = ["--order", "3", "--samples", "30", "--cost", "quadratic"];
+    for (args, message) in [
+        (
+            vec![
+                "--state",
+                "1e200,0,0,0",
+                "--degree",
+                "4",
+                "--json",
+                "j.json",
+            ],
+            "--state 1e200,0,0,0: the Score-life values are too large to fit a degree-4 polynomial",
+        ),
+        (
+            vec!["--state", "1e154,0,0,0", "--degree", "12", "--json", "-"],
+            "--state 1e154,0,0,0: the Score-life values are too large to fit a degree-12",
+        ),
+        (
+            vec![
+                "--q",
+                "1e308,1e308,1e308,1e308",
+                "--degree",
+                "4",
+                "--json",
+                "j.json",
+            ],
+            "--q 1e308,1e308,1e308,1e308: the Score-life values are too large to fit",
+        ),
+        (
+            vec![
+                "--state",
+                "1e200,0,0,0",
+                "--degree",
+                "5",
+                "--steps",
+                "2",
+                "--export",
+                "f.svg",
+            ],
+            "--state 1e200,0,0,0: the Score-life values are too large to fit a degree-5",
+        ),
+        (
+            vec![
+                "--figure",
+                "poly",
+                "--state",
+                "1e200,0,0,0",
+                "--export",
+                "f.svg",
+            ],
+            "the minimum of the degree-5 fit cannot be found",
+        ),
+    ] {
+        fails(dir.path(), &[&small[..], &args].concat(), message);
+    }
+    assert!(names(dir.path()).is_empty());
+}

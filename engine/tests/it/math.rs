@@ -470,7 +470,7 @@ fn poly_minimum_agrees_with_a_dense_grid() {
         for trial in 0..4 {
             // random Legendre coefficients: wiggly, often with interior minima
             let legendre: Vec<f64> = (0..=degree).map(|_| uniform(&mut r, -1.0, 1.0)).collect();
-            let poly = Poly::from_legendre(legendre);
+            let poly = Poly::from_legendre(legendre).expect("a well-scaled polynomial");
             interior += usize::from(check_minimum(
                 &poly,
                 &format!("legendre degree {degree} trial {trial}"),
@@ -839,4 +839,29 @@ fn faber_sup_norm_distance_shrinks_for_a_continuous_function() {
         assert!(pair[1] <= pair[0] * 1.0001, "{distances:?}");
     }
     assert!(distances[11] < 1e-3 * distances[0], "{distances:?}");
+}
+
+/// A fit whose values are too large (or not finite) for its critical points to be found is
+/// an error, not an endless eigenvalue iteration.
+#[test]
+fn a_fit_of_values_too_large_is_an_error() {
+    let ls: Vec<f64> = (0..40).map(|i| f64::from(i) / 39.0).collect();
+    for (scale, degree) in [(f64::INFINITY, 4), (f64::NAN, 6), (f64::NEG_INFINITY, 12)] {
+        let ys: Vec<f64> = ls.iter().map(|l| scale * (l - 0.3) * (l - 0.7)).collect();
+        assert_eq!(
+            Poly::fit(&ls, &ys, degree),
+            Err(FitError::Unsolvable(degree)),
+            "scale {scale}, degree {degree}"
+        );
+    }
+    // the same shape, large but finite, is fitted, its minimum inside
+    for scale in [1.0, 1e300] {
+        let ys: Vec<f64> = ls.iter().map(|l| scale * (l - 0.3) * (l - 0.7)).collect();
+        let fit = Poly::fit(&ls, &ys, 4).expect("a fit");
+        assert!(
+            (fit.min.l - 0.5).abs() < 1e-6,
+            "scale {scale}: {:?}",
+            fit.min
+        );
+    }
 }
