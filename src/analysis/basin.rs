@@ -108,7 +108,8 @@ impl GridAxis {
         let var = Var::parse(system, var.trim()).ok_or_else(allowed)?;
         let number = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         match (number(lo), number(hi)) {
-            (Some(lo), Some(hi)) if lo < hi => Ok((var, lo, hi)),
+            // the grid's values lo + (hi - lo) i / (n - 1) must be finite too
+            (Some(lo), Some(hi)) if lo < hi && (hi - lo).is_finite() => Ok((var, lo, hi)),
             _ => Err(allowed()),
         }
     }

@@ -347,6 +347,18 @@ impl Cli {
                 .filter(|(_, path)| path != Path::new("-"))
                 .collect()
         };
+        // stdout holds one document: --json - and --export - would run into each other
+        // (--snapshot joins neither: --script refuses them, and says so)
+        let on_stdout: Vec<&str> = outputs
+            .iter()
+            .filter(|(flag, path)| *flag != "snapshot" && *path == Some(Path::new("-")))
+            .map(|(flag, _)| *flag)
+            .collect();
+        if let [first, second, ..] = on_stdout[..] {
+            return Err(format!(
+                "--{second} -: expected a file, stdout (-) is --{first}'s already"
+            ));
+        }
         output::check_distinct(&present(&inputs), &present(&outputs))
     }
 

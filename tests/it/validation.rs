@@ -216,3 +216,43 @@ fn values_too_large_to_fit_end_at_once_naming_the_parameter() {
     }
     assert!(names(dir.path()).is_empty());
 }
+
+/// A basin axis whose span overflows (its grid values would not be finite) is refused at
+/// once, in every mode (it used to panic drawing the map, and write nulls as JSON).
+#[test]
+fn a_basin_axis_whose_span_overflows_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let axis = [
+        "--figure",
+        "basin",
+        "--basin-x",
+        "theta:-1e308:1e308",
+        "--cells",
+        "2x2",
+    ];
+    let message = "--basin-x theta:-1e308:1e308: expected VAR:LO:HI";
+    fails(
+        dir.path(),
+        &[&axis[..], &["--steps", "2", "--export", "o.svg"]].concat(),
+        message,
+    );
+    fails(
+        dir.path(),
+        &[&axis[..], &["--steps", "2", "--json", "-"]].concat(),
+        message,
+    );
+    assert!(names(dir.path()).is_empty());
+}
+
+/// Standard output takes one document: a second output on `-` is refused before any work
+/// (it used to write both documents one after the other).
+#[test]
+fn two_outputs_on_stdout_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    fails(
+        dir.path(),
+        &["--order", "3", "--export", "-", "--json", "-"],
+        "--export -: expected a file, stdout (-) is --json's already",
+    );
+    assert!(names(dir.path()).is_empty());
+}
