@@ -135,6 +135,8 @@ pub enum ParamError {
     },
     /// An action set the system does not allow (as `--actions` writes it).
     Actions(String, SystemId),
+    /// A cost the system does not have (a quadratic cost on a finite system's index).
+    Cost(CostKind, SystemId),
 }
 
 /// The numbers of a comma-separated list, if each is a finite number.
@@ -152,6 +154,9 @@ impl SystemId {
             value: text.into(),
             system: self,
         };
+        if self.is_finite() {
+            return Err(error());
+        }
         let q = numbers(text).ok_or_else(error)?;
         if q.len() != self.spec().dim() || q.iter().any(|w| *w < 0.0) {
             return Err(error());
@@ -166,6 +171,13 @@ impl SystemId {
             value: text.into(),
             system: self,
         };
+        if let Some(table) = self.table() {
+            let s = text.trim().parse::<usize>().ok();
+            return match s.filter(|&s| s < table.states()) {
+                Some(s) => Ok(Coords::of([s as f64])),
+                None => Err(error()),
+            };
+        }
         let x = numbers(text).ok_or_else(error)?;
         if x.len() != self.spec().dim() || self.out_of_bounds(&x).is_some() {
             return Err(error());
@@ -213,6 +225,12 @@ fn count_word(n: usize) -> String {
 
 /// What `q` allows on a system: `four finite non-negative weights a,b,c,d`.
 pub fn q_allowed(system: SystemId) -> String {
+    if system.is_finite() {
+        return format!(
+            "no weights on {}: its state is one index, which a quadratic cost cannot weigh",
+            system.id()
+        );
+    }
     let dim = system.spec().dim();
     let letters: Vec<String> = (b'a'..)
         .take(dim)
@@ -225,8 +243,23 @@ pub fn q_allowed(system: SystemId) -> String {
     )
 }
 
+/// What `cost` allows on a system.
+pub fn cost_allowed(system: SystemId) -> String {
+    if system.is_finite() {
+        format!(
+            "reward or alive on {} (its state is one index, which a quadratic cost cannot weigh)",
+            system.id()
+        )
+    } else {
+        "quadratic, alive or reward".into()
+    }
+}
+
 /// What `state` allows on a system: `four finite numbers x,xd,th,thd`.
 pub fn state_allowed(system: SystemId) -> String {
+    if let Some(table) = system.table() {
+        return format!("one integer state index in 0..={}", table.states() - 1);
+    }
     let spec = system.spec();
     let ranges: Vec<String> = spec
         .coordinates
@@ -271,6 +304,7 @@ impl ParamError {
             ParamError::State(..) => "state",
             ParamError::List { parameter, .. } => parameter,
             ParamError::Actions(..) => "actions",
+            ParamError::Cost(..) => "cost",
         }
     }
 
@@ -280,6 +314,7 @@ impl ParamError {
             ParamError::Gamma(v) | ParamError::Q(v, _) | ParamError::State(v, _) => v.to_string(),
             ParamError::List { value, .. } => value.clone(),
             ParamError::Actions(actions, _) => actions.clone(),
+            ParamError::Cost(cost, _) => cost.name().into(),
             ParamError::Order { order, .. } => order.to_string(),
             ParamError::Horizon(v) | ParamError::Degree(v) => v.to_string(),
             ParamError::Samples { samples, .. } => samples.to_string(),
@@ -317,6 +352,7 @@ impl ParamError {
                 system,
                 ..
             } => actions_allowed(*system),
+            ParamError::Cost(_, system) => cost_allowed(*system),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
                 state_allowed(*system)
             }
@@ -568,6 +604,11 @@ impl Params {
         {
             return Err(ParamError::Actions(self.actions.to_string(), system));
         }
+        if system.is_finite() {
+            if self.cost == CostKind::Quadratic {
+                return Err(ParamError::Cost(self.cost, system));
+            }
+        }
         let dim = system.spec().dim();
         let list = |values: &[f64]| {
             let parts: Vec<String> = values.iter().map(ToString::to_string).collect();
@@ -596,6 +637,16 @@ impl Params {
             }
             if let Some(bad) = system.out_of_bounds(&state) {
                 return Err(ParamError::State(bad, system));
+            }
+            if let Some(table) = system.table() {
+                let s = state[0];
+                if !(s >= 0.0 && s.fract() == 0.0 && s < table.states() as f64) {
+                    return Err(ParamError::List {
+                        parameter: "state",
+                        value: list(&state),
+                        system,
+                    });
+                }
             }
         }
         Ok(())

@@ -410,6 +410,13 @@ impl Cli {
                 None => Ok(Grid::of(params.system)),
             };
         }
+        if params.system.is_finite() {
+            // a basin map varies two coordinates; a finite state is one index
+            return Err(format!(
+                "--figure basin: expected a system with two coordinates to vary, not {} (its state is one index)",
+                params.system.id()
+            ));
+        }
         let mut grid = Grid {
             base: Grid::base_of(params),
             ..Grid::of(params.system)

@@ -292,15 +292,20 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
     let limit = |v: f64| vec![[0.0, v], [last, v]];
     let panel = |q: Quantity| {
         let bound = q.limit * q.scale;
-        let mut series = vec![Series::new(
-            q.limit_name,
-            Role::Limit,
-            Kind::Line,
-            limit(bound),
-        )];
+        // a quantity without a limit (a finite system's index) draws none
+        let mut series = Vec::new();
+        if !q.limit_name.is_empty() {
+            series.push(Series::new(
+                q.limit_name,
+                Role::Limit,
+                Kind::Line,
+                limit(bound),
+            ));
+        }
         if q.limit_name.starts_with('±') {
             series.push(Series::new("", Role::Limit, Kind::Line, limit(-bound)));
         }
+        // a coordinate with no velocity beside it (a finite system's index) has none
         if velocities && !q.velocity.is_empty() {
             series.push(Series::new(
                 q.velocity,

@@ -15,7 +15,7 @@ use crate::present::dashes::{DashedSvg, Dashes, SharedDashes};
 use crate::present::figure::{self, Heatmap, Kind, Panel, Role, Series, Sheet, Window};
 use crate::present::format;
 use crate::present::look::{self, Dash, Look};
-use crate::present::systems::{self, CartPoleDrawing, Drawing, Part, Sketch};
+use crate::present::systems::{self, BoardDrawing, CartPoleDrawing, Drawing, Mark, Part, Sketch};
 use crate::present::theme::{Color as ThemeColor, Theme};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -289,6 +289,7 @@ fn draw_figure(
         Drawing::Sketch(sketch) => {
             draw_sketch(&right, style, systems::name(params.system), episode, sketch)?
         }
+        Drawing::Board(board) => draw_board(&right, style, episode, board)?,
     }
     Ok(())
 }
@@ -769,6 +770,81 @@ fn draw_legend(
 }
 
 /// The cart on its track at the current state, to scale (equal units on both axes).
+/// A finite system's board: one square cell a character of [`systems::board`]'s text,
+/// filled in its mark's colour, the character centred in it; what it shows under it.
+fn draw_board(area: &Area, style: &Style, episode: &Episode, drawing: &BoardDrawing) -> DrawResult {
+    let gap = style.tx(8.0);
+    let status = if drawing.terminated {
+        "  (terminated)"
+    } else if episode.truncated() {
+        &format!("  (truncated at {})", episode.model.max_episode_steps())
+    } else {
+        ""
+    };
+    area.draw_text(
+        &format!(
+            "{} · step {} · s = {}{status}",
+            systems::name(drawing.system),
+            episode.steps(),
+            drawing.state
+        ),
+        &style.bold(14.5, style.fg()),
+        (style.tx(10.0), gap),
+    )?;
+    let (rows, caption) = systems::board(drawing);
+    let columns = rows
+        .iter()
+        .map(|row| row.iter().map(|(t, _)| t.chars().count()).sum::<usize>())
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let (w, h) = area.dim_in_pixel();
+    let top = gap + style.tx(30.0);
+    let room_w = (w as i32 - style.px(20.0)).max(1) as f64 / columns as f64;
+    let room_h = (h as i32 - top - style.tx(40.0)).max(1) as f64 / rows.len().max(1) as f64;
+    let cell = room_w.min(room_h).max(1.0);
+    let left = (w as f64 - cell * columns as f64) / 2.0;
+    let color = |mark: Mark| match mark {
+        Mark::Plain => None,
+        Mark::Wall => Some(style.rgb(style.theme.track)),
+        Mark::Cliff => Some(style.rgb(style.theme.error)),
+        Mark::Start => Some(style.ink()),
+        Mark::Goal => Some(style.rgb(style.theme.limit)),
+        Mark::Passenger => Some(style.rgb(style.theme.pole)),
+        Mark::Agent => Some(style.rgb(style.theme.cart)),
+    };
+    let text = style
+        .font(cell * 0.45, style.fg())
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    for (r, row) in rows.iter().enumerate() {
+        let mut c = 0usize;
+        for (piece, mark) in row {
+            for ch in piece.chars() {
+                let x0 = (left + cell * c as f64) as i32;
+                let y0 = (top as f64 + cell * r as f64) as i32;
+                let (x1, y1) = (x0 + cell as i32, y0 + cell as i32);
+                if let Some(fill) = color(*mark) {
+                    area.draw(&Rectangle::new(
+                        [(x0, y0), (x1, y1)],
+                        fill.mix(0.35).filled(),
+                    ))?;
+                }
+                if !ch.is_whitespace() {
+                    area.draw_text(&ch.to_string(), &text, ((x0 + x1) / 2, (y0 + y1) / 2))?;
+                }
+                c += 1;
+            }
+        }
+    }
+    let bottom = top + (cell * rows.len() as f64) as i32 + style.tx(16.0);
+    area.draw_text(
+        &caption,
+        &style.font(13.0, style.fg()),
+        (style.tx(12.0), bottom),
+    )?;
+    Ok(())
+}
+
 fn draw_cartpole(
     area: &Area,
     style: &Style,

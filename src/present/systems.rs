@@ -21,6 +21,8 @@ pub fn name(system: SystemId) -> &'static str {
         SystemId::Pendulum => "pendulum",
         SystemId::MountainCar => "mountain car",
         SystemId::Acrobot => "acrobot",
+        SystemId::CliffWalking => "cliff walk",
+        SystemId::Taxi => "taxi",
     }
 }
 
@@ -45,6 +47,9 @@ pub fn action_sets(system: SystemId) -> &'static [&'static [f64]] {
         // fixed actions: the one set
         SystemId::MountainCar => &[&[0.0, 1.0, 2.0]],
         SystemId::Acrobot => &[&[-1.0, 0.0, 1.0]],
+        // fixed: the one set of digits
+        SystemId::CliffWalking => &[&[0.0, 1.0, 2.0, 3.0]],
+        SystemId::Taxi => &[&[0.0, 1.0, 2.0, 3.0, 4.0, 5.0]],
     }
 }
 
@@ -55,6 +60,10 @@ pub fn action_letters(system: SystemId) -> Option<&'static [char]> {
         SystemId::CartPole => Some(&['L', 'R']),
         SystemId::MountainCar => Some(&['L', 'N', 'R']),
         SystemId::Pendulum | SystemId::Acrobot => None,
+        // up, right, down, left
+        SystemId::CliffWalking => Some(&['U', 'R', 'D', 'L']),
+        // south, north, east, west, pickup, dropoff
+        SystemId::Taxi => Some(&['S', 'N', 'E', 'W', 'P', 'D']),
     }
 }
 
@@ -65,6 +74,8 @@ pub fn reward_rule(system: SystemId) -> &'static str {
         SystemId::Pendulum => "-(θ² + 0.1 θ̇² + 0.001 u²) a step",
         SystemId::MountainCar => "-1 a step until the flag",
         SystemId::Acrobot => "-1 a step until the tip is above the line",
+        SystemId::CliffWalking => "-1 a step, -100 into the cliff",
+        SystemId::Taxi => "-1 a step, -10 a wrong pickup or dropoff, +20 the delivery",
     }
 }
 
@@ -74,6 +85,8 @@ pub fn step_label(system: SystemId) -> String {
     match system {
         // gymnasium gives the car no time step; it renders 30 frames a second
         SystemId::MountainCar => "step (1/30 s each)".into(),
+        // a finite system's steps stand for no time
+        SystemId::CliffWalking | SystemId::Taxi => "step".into(),
         _ => format!("step ({} s each)", system.spec().tau),
     }
 }
@@ -205,7 +218,26 @@ pub fn quantities(system: SystemId) -> [Quantity; 2] {
                 scale: 180.0 / std::f64::consts::PI,
             },
         ],
+        SystemId::CliffWalking | SystemId::Taxi => finite_quantities(system),
     }
+}
+
+/// A finite system's panels: the state index (no velocity beside it), then the same index.
+fn finite_quantities(system: SystemId) -> [Quantity; 2] {
+    let last = system.table().map_or(0, |t| t.states() - 1) as f64;
+    let index = |title| Quantity {
+        title,
+        name: "s",
+        label: "s (index)",
+        role: Role::Position,
+        index: 0,
+        velocity: "",
+        velocity_role: Role::Velocity,
+        limit_name: "",
+        limit: last,
+        scale: 1.0,
+    };
+    [index("state index"), index("state index")]
 }
 
 /// A system at a state, in its own units, for any medium to draw.
@@ -214,6 +246,7 @@ pub enum Drawing {
     CartPole(CartPoleDrawing),
     /// The classic-control systems: strokes in the system's own plane.
     Sketch(Sketch),
+    Board(BoardDrawing),
 }
 
 /// The drawing of `system` at `state`.
@@ -223,6 +256,7 @@ pub fn drawing(system: SystemId, state: &Coords) -> Drawing {
         SystemId::Pendulum => Drawing::Sketch(pendulum_drawing(state)),
         SystemId::MountainCar => Drawing::Sketch(mountaincar_drawing(state)),
         SystemId::Acrobot => Drawing::Sketch(acrobot_drawing(state)),
+        SystemId::CliffWalking | SystemId::Taxi => Drawing::Board(board_drawing(system, state)),
     }
 }
 
@@ -448,4 +482,125 @@ pub fn acrobot_drawing(state: &Coords) -> Sketch {
         x_label: None,
         terminated: Acrobot.terminated(&s),
     }
+}
+
+/// A finite system's board at a state: which system, the state's index, whether it is
+/// terminal. [`board`] lays it out as marked text for any medium.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BoardDrawing {
+    pub system: SystemId,
+    pub state: usize,
+    pub terminated: bool,
+}
+
+pub fn board_drawing(system: SystemId, state: &Coords) -> BoardDrawing {
+    let states = system.table().map_or(1, |t| t.states());
+    let s = (state.first().copied().unwrap_or(0.0).max(0.0) as usize).min(states - 1);
+    BoardDrawing {
+        system,
+        state: s,
+        terminated: system.table().is_some_and(|t| t.terminal[s]),
+    }
+}
+
+/// What a piece of a board is, for its colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Mark {
+    /// Open ground.
+    Plain,
+    /// A wall or the board's frame.
+    Wall,
+    /// CliffWalking's cliff.
+    Cliff,
+    /// CliffWalking's start.
+    Start,
+    /// CliffWalking's goal, Taxi's destination.
+    Goal,
+    /// Taxi's passenger waiting at a stand.
+    Passenger,
+    /// The agent: the walker, the taxi.
+    Agent,
+}
+
+/// A board as lines of marked pieces of text, the same width each (one character a piece's
+/// column on a terminal, a fixed-width font elsewhere), then a line saying what it shows.
+pub fn board(drawing: &BoardDrawing) -> (Vec<Vec<(String, Mark)>>, String) {
+    match drawing.system {
+        SystemId::Taxi => taxi_board(drawing.state),
+        _ => cliff_board(drawing.state),
+    }
+}
+
+fn cliff_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
+    use crate::engine::systems::cliffwalking::{COLS, GOAL, ROWS, START, cliff};
+    let lines = (0..ROWS)
+        .map(|row| {
+            (0..COLS)
+                .map(|col| {
+                    let s = row * COLS + col;
+                    let (text, mark) = if s == state {
+                        ("[@]", Mark::Agent)
+                    } else if cliff(row, col) {
+                        ("~~~", Mark::Cliff)
+                    } else if s == GOAL {
+                        (" G ", Mark::Goal)
+                    } else if s == START {
+                        (" S ", Mark::Start)
+                    } else {
+                        (" · ", Mark::Plain)
+                    };
+                    (text.to_string(), mark)
+                })
+                .collect()
+        })
+        .collect();
+    let (row, col) = (state / COLS, state % COLS);
+    (lines, format!("row {row}, column {col}"))
+}
+
+fn taxi_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
+    use crate::engine::systems::taxi::{LOC_NAMES, LOCS, MAP, decode};
+    let (row, col, pass, dest) = decode(state);
+    let lines = MAP
+        .iter()
+        .enumerate()
+        .map(|(line, text)| {
+            text.chars()
+                .enumerate()
+                .map(|(column, c)| {
+                    let cell = (line >= 1 && column % 2 == 1)
+                        .then(|| (line - 1, (column - 1) / 2))
+                        .filter(|&(r, c)| r < 5 && c < 5);
+                    let stand = cell.and_then(|at| LOCS.iter().position(|&l| l == at));
+                    let (text, mark) = if cell == Some((row, col)) {
+                        // the taxi: @ with the passenger aboard, o without
+                        (if pass == 4 { "@" } else { "o" }.to_string(), Mark::Agent)
+                    } else if let Some(stand) = stand {
+                        let mark = if stand == dest {
+                            Mark::Goal
+                        } else if stand == pass {
+                            Mark::Passenger
+                        } else {
+                            Mark::Plain
+                        };
+                        (LOC_NAMES[stand].to_string(), mark)
+                    } else if c == ':' || c == ' ' {
+                        (c.to_string(), Mark::Plain)
+                    } else {
+                        (c.to_string(), Mark::Wall)
+                    };
+                    (text, mark)
+                })
+                .collect()
+        })
+        .collect();
+    let passenger = if pass == 4 {
+        "in the taxi".to_string()
+    } else {
+        format!("at {}", LOC_NAMES[pass])
+    };
+    (
+        lines,
+        format!("passenger {passenger} · destination {}", LOC_NAMES[dest]),
+    )
 }

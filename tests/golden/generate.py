@@ -71,6 +71,19 @@ It writes, into the directory containing this script (tests/golden/):
            "state_u64": [4 strs],      # ... generate_state(4, np.uint64), decimal strings
            "raw": [8 strs]}, ...]}     # PCG64(SeedSequence(seed, spawn_key)).random_raw(8), decimal
 
+  finite_tables.json
+      {"gymnasium": str, "numpy": str,
+       "systems": [
+          {"id": "CliffWalking-v1" | "Taxi-v4",
+           "options": {name: value},      # the constructor's options as gymnasium.make passed them
+           "max_episode_steps": int | null,   # gymnasium.make's TimeLimit (null: none)
+           "states": int, "actions": int,
+           "transitions": [[[next, reward, terminated] per action] per state],
+           "reset_states": [int * 100]}, ...]}  # env.reset(seed=s)[0] for s in 0..99
+      Each transition is the one entry of env.unwrapped.P[s][a] (the default
+      options are deterministic: the script checks that every entry has
+      probability 1.0); rewards as floats.
+
 All floats are written by Python's json module (repr), which round-trips
 float64 exactly.  u64 values are decimal strings since they do not fit in
 JSON doubles.
@@ -81,6 +94,7 @@ which is what numpy's Generator.uniform(-0.05, 0.05) does
 (low + (high - low) * next_double, with high - low == 0.1 exactly in float64).
 """
 
+import inspect
 import json
 import os
 import warnings
@@ -331,6 +345,57 @@ def gen_pcg64():
     dump("pcg64_streams.json", {"numpy": np.__version__, "streams": streams})
 
 
+# ---------------------------------------------------------------- finite systems
+FINITE_OPTIONS = {
+    "CliffWalking-v1": ["is_slippery"],
+    "Taxi-v4": ["is_rainy", "fickle_passenger"],
+}
+
+
+def gen_finite():
+    systems = []
+    for env_id, option_names in FINITE_OPTIONS.items():
+        env = gymnasium.make(env_id)
+        u = env.unwrapped
+        # the constructor's defaults with what gymnasium.make passed on top
+        defaults = inspect.signature(type(u).__init__).parameters
+        options = {name: env.spec.kwargs.get(name, defaults[name].default)
+                   for name in option_names}
+        assert not any(options.values()), f"{env_id}: {options} are not deterministic"
+        n_s, n_a = int(u.observation_space.n), int(u.action_space.n)
+        transitions = []
+        for s in range(n_s):
+            row = []
+            for a in range(n_a):
+                entries = u.P[s][a]
+                assert len(entries) == 1 and entries[0][0] == 1.0, (env_id, s, a, entries)
+                _p, nxt, r, term = entries[0]
+                row.append([int(nxt), float(r), bool(term)])
+            transitions.append(row)
+        resets = []
+        for seed in range(100):
+            obs, _info = env.reset(seed=seed)
+            resets.append(int(obs))
+        systems.append(
+            {
+                "id": env_id,
+                "options": options,
+                "max_episode_steps": env.spec.max_episode_steps,
+                "states": n_s,
+                "actions": n_a,
+                "transitions": transitions,
+                "reset_states": resets,
+            }
+        )
+        print(f"  {env_id}: options {options}, max_episode_steps {env.spec.max_episode_steps}, "
+              f"{len(set(resets))} distinct reset states")
+        env.close()
+    dump(
+        "finite_tables.json",
+        {"gymnasium": gymnasium.__version__, "numpy": np.__version__, "systems": systems},
+    )
+
+
 def main():
     warnings.filterwarnings("ignore")
     gymnasium.logger.min_level = 40  # silence "step after terminated" warnings
@@ -338,6 +403,7 @@ def main():
     gen_trajectories()
     gen_mary_trajectories()
     gen_pcg64()
+    gen_finite()
 
 
 if __name__ == "__main__":

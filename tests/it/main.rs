@@ -15,6 +15,7 @@ mod classic;
 mod cli;
 mod export;
 mod figures;
+mod finite;
 mod fuzz;
 mod guards;
 mod layers;

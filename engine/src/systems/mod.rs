@@ -6,8 +6,11 @@
 
 pub mod acrobot;
 pub mod cartpole;
+pub mod cliffwalking;
+pub mod finite;
 pub mod mountaincar;
 pub mod pendulum;
+pub mod taxi;
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
@@ -30,14 +33,20 @@ pub enum SystemId {
     Pendulum,
     MountainCar,
     Acrobot,
+    /// A finite system (docs/design.md §14).
+    CliffWalking,
+    /// A finite system (docs/design.md §14).
+    Taxi,
 }
 
 impl SystemId {
-    pub const ALL: [SystemId; 4] = [
+    pub const ALL: [SystemId; 6] = [
         SystemId::CartPole,
         SystemId::Pendulum,
         SystemId::MountainCar,
         SystemId::Acrobot,
+        SystemId::CliffWalking,
+        SystemId::Taxi,
     ];
 
     /// Its coordinates, time step and id.
@@ -47,6 +56,8 @@ impl SystemId {
             SystemId::Pendulum => &pendulum::SPEC,
             SystemId::MountainCar => &mountaincar::SPEC,
             SystemId::Acrobot => &acrobot::SPEC,
+            SystemId::CliffWalking => &cliffwalking::SPEC,
+            SystemId::Taxi => &taxi::SPEC,
         }
     }
 
@@ -67,6 +78,7 @@ impl SystemId {
             SystemId::Pendulum => pendulum::TORQUE_RULES,
             SystemId::MountainCar => mountaincar::ACTION_RULES,
             SystemId::Acrobot => acrobot::ACTION_RULES,
+            SystemId::CliffWalking | SystemId::Taxi => finite::FIXED_RULES,
         }
     }
 
@@ -77,6 +89,8 @@ impl SystemId {
             SystemId::Pendulum => pendulum::EXTREME_TORQUES,
             SystemId::MountainCar => mountaincar::actions(),
             SystemId::Acrobot => acrobot::actions(),
+            SystemId::CliffWalking => cliffwalking::TABLE.action_set(),
+            SystemId::Taxi => taxi::TABLE.action_set(),
         }
     }
 
@@ -87,6 +101,8 @@ impl SystemId {
             SystemId::Pendulum | SystemId::MountainCar | SystemId::Acrobot => {
                 Coords::new(&[1.0; 4][..self.spec().dim()]).unwrap_or_default()
             }
+            // no quadratic cost on an index; one weight so the parameters have a q
+            SystemId::CliffWalking | SystemId::Taxi => Coords::of([0.0]),
         }
     }
 
@@ -95,6 +111,8 @@ impl SystemId {
         match self {
             SystemId::MountainCar => Some("0 push left, 1 no push, 2 push right"),
             SystemId::Acrobot => Some("torques -1, 0, +1 N·m"),
+            SystemId::CliffWalking => Some("0 up, 1 right, 2 down, 3 left"),
+            SystemId::Taxi => Some("0 south, 1 north, 2 east, 3 west, 4 pickup, 5 dropoff"),
             _ => None,
         }
     }
@@ -124,7 +142,25 @@ impl SystemId {
             SystemId::Pendulum => typed(Pendulum::new(actions), cost, gamma, horizon),
             SystemId::MountainCar => typed(MountainCar, cost, gamma, horizon),
             SystemId::Acrobot => typed(Acrobot, cost, gamma, horizon),
+            SystemId::CliffWalking => typed(cliffwalking::system(), cost, gamma, horizon),
+            SystemId::Taxi => typed(taxi::system(), cost, gamma, horizon),
         }
+    }
+}
+
+impl SystemId {
+    /// A finite system's table (None for a continuous one).
+    pub fn table(self) -> Option<&'static finite::Table> {
+        match self {
+            SystemId::CliffWalking => Some(&cliffwalking::TABLE),
+            SystemId::Taxi => Some(&taxi::TABLE),
+            _ => None,
+        }
+    }
+
+    /// Whether the state is one index of a table (whose actions are fixed).
+    pub fn is_finite(self) -> bool {
+        self.table().is_some()
     }
 }
 

@@ -7,6 +7,7 @@
 mod common;
 
 mod classic_control;
+mod finite;
 mod golden;
 mod lanes;
 mod mary;

@@ -1,15 +1,18 @@
 //! The system as it stands, drawn to scale on a canvas: the cart-pole, or the sketch of a
-//! classic-control system (the pendulum, the mountain car, the acrobot).
+//! classic-control system (the pendulum, the mountain car, the acrobot); a finite system's
+//! board as text.
 
 use super::num;
 use super::palette::Palette;
 use super::plot::marker;
-use crate::present::systems::{self, CartPoleDrawing, Drawing, Part, Sketch};
+use crate::present::systems::{self, BoardDrawing, CartPoleDrawing, Drawing, Mark, Part, Sketch};
 use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::Rect;
+use ratatui::style::Modifier;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
+use ratatui::widgets::Paragraph;
 use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 
 /// The system at the episode's state.
@@ -17,6 +20,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     match systems::drawing(app.params().system, &app.episode().state) {
         Drawing::CartPole(drawing) => draw_cartpole(app, frame, area, palette, drawing),
         Drawing::Sketch(sketch) => draw_sketch(app, frame, area, palette, &sketch),
+        Drawing::Board(drawing) => draw_board(app, frame, area, palette, drawing),
     }
 }
 
@@ -74,6 +78,45 @@ fn draw_sketch(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, sket
             }
         });
     frame.render_widget(canvas, area);
+}
+
+/// A finite system's board, centred, with what it shows under it.
+fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawing: BoardDrawing) {
+    let system = app.params().system;
+    let mut title = vec![
+        Span::styled(format!(" {} ", systems::name(system)), palette.highlight()),
+        Span::styled(format!("s {} ", drawing.state), palette.muted()),
+    ];
+    if drawing.terminated {
+        title.push(Span::styled("terminated ", palette.error()));
+    }
+    let block = palette.block_fit(Line::from(title), area);
+    let theme = app.theme();
+    let style = |mark: Mark| match mark {
+        Mark::Plain => palette.muted(),
+        Mark::Wall => palette.fg(theme.track),
+        Mark::Cliff => palette.error(),
+        Mark::Start => palette.base(),
+        Mark::Goal => palette.fg(theme.limit).add_modifier(Modifier::BOLD),
+        Mark::Passenger => palette.fg(theme.pole).add_modifier(Modifier::BOLD),
+        Mark::Agent => palette.fg(theme.cart).add_modifier(Modifier::BOLD),
+    };
+    let (rows, caption) = systems::board(&drawing);
+    let mut lines: Vec<Line<'static>> = rows
+        .into_iter()
+        .map(|row| {
+            Line::from(
+                row.into_iter()
+                    .map(|(text, mark)| Span::styled(text, style(mark)))
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect();
+    lines.push(Line::from(Span::styled(caption, palette.muted())));
+    let paragraph = Paragraph::new(lines)
+        .block(block)
+        .alignment(ratatui::layout::Alignment::Center);
+    frame.render_widget(paragraph, area);
 }
 
 fn draw_cartpole(

@@ -1,0 +1,74 @@
+//! gymnasium's CliffWalking-v1 (its default, `is_slippery=False`): a 4 × 12 grid, the state
+//! the index row * 12 + col, the start (3, 0) = 36, the goal (3, 11) = 47 and the cliff
+//! (3, 1..=10) between them. Every step costs a reward of -1; stepping into the cliff gives
+//! -100 and puts the agent back at the start (without terminating); reaching the goal
+//! terminates. gymnasium sets no time limit; episodes here stop after 500 steps.
+//!
+//! The table is built as gymnasium's `_calculate_transition_prob` builds it.
+
+use super::finite::{INDEX, Outcome, Table, Tabular};
+use crate::system::Spec;
+use std::sync::LazyLock;
+
+pub const ROWS: usize = 4;
+pub const COLS: usize = 12;
+pub const START: usize = 36;
+pub const GOAL: usize = 47;
+/// Episodes are cut off after this many steps (gymnasium has no limit for CliffWalking).
+pub const MAX_EPISODE_STEPS: usize = 500;
+/// up, right, down, left: gymnasium's action numbers.
+pub const LABELS: &[&str] = &["up", "right", "down", "left"];
+/// gymnasium's POSITION_MAPPING: (row, col) deltas of each action.
+const DELTAS: [[i64; 2]; 4] = [[-1, 0], [0, 1], [1, 0], [0, -1]];
+
+pub static SPEC: Spec = Spec {
+    id: "CliffWalking-v1",
+    coordinates: &[INDEX],
+    tau: 1.0,
+};
+
+/// Whether (row, col) is a cliff cell.
+pub fn cliff(row: usize, col: usize) -> bool {
+    row == ROWS - 1 && (1..COLS - 1).contains(&col)
+}
+
+/// The outcome of `action` at `state`, as `_calculate_transition_prob` computes it.
+fn outcome(state: usize, action: u8) -> Outcome {
+    let (row, col) = ((state / COLS) as i64, (state % COLS) as i64);
+    let [dr, dc] = DELTAS[usize::from(action)];
+    let row = (row + dr).clamp(0, ROWS as i64 - 1) as usize;
+    let col = (col + dc).clamp(0, COLS as i64 - 1) as usize;
+    if cliff(row, col) {
+        Outcome {
+            next: START as u32,
+            reward: -100.0,
+            terminated: false,
+        }
+    } else {
+        let next = row * COLS + col;
+        Outcome {
+            next: next as u32,
+            reward: -1.0,
+            terminated: next == GOAL,
+        }
+    }
+}
+
+/// gymnasium's table; it always starts at 36.
+pub static TABLE: LazyLock<Table> = LazyLock::new(|| {
+    let mut initial = vec![0.0; ROWS * COLS];
+    initial[START] = 1.0;
+    Table::build(
+        &SPEC,
+        ROWS * COLS,
+        LABELS,
+        outcome,
+        initial,
+        MAX_EPISODE_STEPS,
+    )
+});
+
+/// The system.
+pub fn system() -> Tabular {
+    Tabular { table: &TABLE }
+}

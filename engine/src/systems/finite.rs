@@ -1,0 +1,194 @@
+//! What the finite systems (CliffWalking-v1, Taxi-v4) share: a state is one index s in
+//! 0..N, written as the one coordinate `[s]`; an action's outcome is a table entry (the next
+//! state, the reward, whether the transition terminates), built as gymnasium builds its
+//! `P` table, so a rollout step is one lookup.
+//!
+//! The rules as decided: docs/design.md §14.
+
+use crate::actions::{ActionRules, ActionSet};
+use crate::coords::Coords;
+use crate::life::MAX_BASE;
+use crate::rng::{numpy_pcg64, uniform01};
+use crate::system::{Coordinate, Spec, System};
+
+/// One entry of gymnasium's (deterministic) `P[s][a]`: `(1.0, next, reward, terminated)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome {
+    pub next: u32,
+    pub reward: f64,
+    pub terminated: bool,
+}
+
+/// A finite system's whole table and what people are told of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub spec: &'static Spec,
+    /// M, the number of actions.
+    pub actions: u8,
+    /// `outcomes[s * M + a]`.
+    pub outcomes: Vec<Outcome>,
+    /// Whether some transition terminates into the state (an absorbing one).
+    pub terminal: Vec<bool>,
+    /// gymnasium's `initial_state_distrib`, which `reset` samples.
+    pub initial: Vec<f64>,
+    /// The TimeLimit an episode is cut off at.
+    pub max_episode_steps: usize,
+    /// The actions' names, in digit order.
+    pub labels: &'static [&'static str],
+}
+
+impl Table {
+    /// A table of `states` states from gymnasium's outcome of each (state, action).
+    pub fn build(
+        spec: &'static Spec,
+        states: usize,
+        labels: &'static [&'static str],
+        outcome: impl Fn(usize, u8) -> Outcome,
+        initial: Vec<f64>,
+        max_episode_steps: usize,
+    ) -> Self {
+        let actions = labels.len() as u8;
+        let mut outcomes = Vec::with_capacity(states * labels.len());
+        let mut terminal = vec![false; states];
+        for s in 0..states {
+            for a in 0..actions {
+                let o = outcome(s, a);
+                if o.terminated {
+                    terminal[o.next as usize] = true;
+                }
+                outcomes.push(o);
+            }
+        }
+        Self {
+            spec,
+            actions,
+            outcomes,
+            terminal,
+            initial,
+            max_episode_steps,
+            labels,
+        }
+    }
+
+    /// N, the number of states.
+    pub fn states(&self) -> usize {
+        self.terminal.len()
+    }
+
+    /// The outcome of action `a` in state `s`.
+    #[inline]
+    pub fn outcome(&self, s: usize, a: u8) -> &Outcome {
+        &self.outcomes[s * usize::from(self.actions) + usize::from(a)]
+    }
+
+    /// gymnasium's `categorical_sample(initial_state_distrib, np_random)` after
+    /// `reset(seed=seed)`: the first state whose cumulative probability (summed left to
+    /// right, as `np.cumsum`) exceeds one `random()` draw (0 if none does, as `np.argmax`
+    /// of all-false).
+    pub fn reset(&self, seed: u64) -> usize {
+        let mut rng = numpy_pcg64(seed, &[]);
+        let u = uniform01(&mut rng);
+        let mut sum = 0.0;
+        for (s, p) in self.initial.iter().enumerate() {
+            sum += p;
+            if sum > u {
+                return s;
+            }
+        }
+        0
+    }
+
+    /// The system's action set: the digits themselves, 0..M-1 (fixed).
+    pub fn action_set(&self) -> ActionSet {
+        let digits: Vec<f64> = (0..self.actions).map(f64::from).collect();
+        ActionSet::new(&digits, &FIXED_RULES).expect("2..=16 distinct digits")
+    }
+}
+
+/// A finite system's actions are its digits, 0..M-1, and cannot be chosen.
+pub const FIXED_RULES: ActionRules = ActionRules {
+    what: "action digits",
+    plural: "actions",
+    unit: "",
+    bound: MAX_BASE as f64,
+};
+
+/// The one coordinate of a finite system's state: its index.
+pub const INDEX: Coordinate = Coordinate {
+    name: "s",
+    short: "s",
+    symbol: "s",
+    unit: "index",
+    limit: None,
+};
+
+/// A finite system: its table, shared by every copy.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tabular {
+    pub table: &'static Table,
+}
+
+/// A state's index (clamped into the table, so no coordinate can index past it).
+#[inline]
+pub fn index(state: &[f64; 1], states: usize) -> usize {
+    (state[0] as usize).min(states - 1)
+}
+
+impl Tabular {
+    #[inline]
+    fn outcome(&self, state: &[f64; 1], action: u8) -> &Outcome {
+        let t = self.table;
+        let a = action.min(t.actions - 1);
+        t.outcome(index(state, t.states()), a)
+    }
+}
+
+impl System for Tabular {
+    type State = [f64; 1];
+
+    fn spec(&self) -> &'static Spec {
+        self.table.spec
+    }
+
+    #[inline]
+    fn state(&self, coords: &Coords) -> [f64; 1] {
+        coords.to_array()
+    }
+
+    #[inline]
+    fn actions(&self) -> u8 {
+        self.table.actions
+    }
+
+    #[inline]
+    fn step(&self, state: &[f64; 1], action: u8) -> [f64; 1] {
+        [f64::from(self.outcome(state, action).next)]
+    }
+
+    /// A terminal state: one that some transition terminates into.
+    #[inline]
+    fn terminated(&self, state: &[f64; 1]) -> bool {
+        self.table.terminal[index(state, self.table.states())]
+    }
+
+    /// gymnasium's reward for the transition from `state` under `action`.
+    #[inline]
+    fn reward(&self, state: &[f64; 1], action: u8, _: &[f64; 1]) -> f64 {
+        self.outcome(state, action).reward
+    }
+
+    fn max_episode_steps(&self) -> usize {
+        self.table.max_episode_steps
+    }
+
+    fn reset(&self, seed: u64) -> [f64; 1] {
+        [self.table.reset(seed) as f64]
+    }
+
+    fn action_label(&self, action: u8) -> String {
+        self.table
+            .labels
+            .get(usize::from(action))
+            .map_or_else(|| action.to_string(), |l| (*l).to_string())
+    }
+}
