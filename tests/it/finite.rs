@@ -1,12 +1,8 @@
 //! The finite systems (CliffWalking-v1, Taxi-v4) on the command line: their JSON, and every
 //! flag they refuse with one line and exit 2.
 
-use assert_cmd::Command;
+use crate::common::bin;
 use serde_json::Value;
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
 
 fn json(args: &[&str]) -> Value {
     let out = bin()
