@@ -604,10 +604,8 @@ impl Params {
         {
             return Err(ParamError::Actions(self.actions.to_string(), system));
         }
-        if system.is_finite() {
-            if self.cost == CostKind::Quadratic {
-                return Err(ParamError::Cost(self.cost, system));
-            }
+        if system.is_finite() && self.cost == CostKind::Quadratic {
+            return Err(ParamError::Cost(self.cost, system));
         }
         let dim = system.spec().dim();
         let list = |values: &[f64]| {
