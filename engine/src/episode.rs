@@ -60,25 +60,26 @@ impl Episode {
     /// The rewards the environment gave, summed in step order (the cart-pole's: +1 for
     /// every step taken, the terminating one included).
     pub fn reward(&self) -> f64 {
-        let next = self.states().skip(1);
-        self.trajectory
-            .iter()
-            .zip(next)
-            .fold(0.0, |sum, (t, next)| {
-                sum + self.model.reward(&t.state, t.action, next)
-            })
+        self.rewards().fold(0.0, |sum, r| sum + r)
     }
 
     /// The rewards summed after each step, from 0 before the first (the cumulative reward).
     pub fn cumulative_rewards(&self) -> Vec<f64> {
-        let mut sum = 0.0;
-        let steps = self.trajectory.iter().zip(self.states().skip(1));
         std::iter::once(0.0)
-            .chain(steps.map(|(t, next)| {
-                sum += self.model.reward(&t.state, t.action, next);
-                sum
+            .chain(self.rewards().scan(0.0, |sum, r| {
+                *sum += r;
+                Some(*sum)
             }))
             .collect()
+    }
+
+    /// The reward the environment gave for each step, in step order.
+    fn rewards(&self) -> impl Iterator<Item = f64> + '_ {
+        let next = self.states().skip(1);
+        self.trajectory
+            .iter()
+            .zip(next)
+            .map(|(t, next)| self.model.reward(&t.state, t.action, next))
     }
 
     /// Every state visited so far, the initial one first and the current one last.

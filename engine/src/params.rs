@@ -147,13 +147,18 @@ fn numbers(text: &str) -> Option<Vec<f64>> {
 }
 
 impl SystemId {
-    /// `--q` as typed: one finite non-negative weight per coordinate.
-    pub fn parse_q(self, text: &str) -> Result<Coords, ParamError> {
-        let error = || ParamError::List {
-            parameter: "q",
+    /// `parameter` given as `text`, a list this system does not allow.
+    fn list_error(self, parameter: &'static str, text: &str) -> ParamError {
+        ParamError::List {
+            parameter,
             value: text.into(),
             system: self,
-        };
+        }
+    }
+
+    /// `--q` as typed: one finite non-negative weight per coordinate.
+    pub fn parse_q(self, text: &str) -> Result<Coords, ParamError> {
+        let error = || self.list_error("q", text);
         if self.is_finite() {
             return Err(error());
         }
@@ -166,11 +171,7 @@ impl SystemId {
 
     /// `--state` as typed: one finite number per coordinate.
     pub fn parse_state(self, text: &str) -> Result<Coords, ParamError> {
-        let error = || ParamError::List {
-            parameter: "state",
-            value: text.into(),
-            system: self,
-        };
+        let error = || self.list_error("state", text);
         if let Some(table) = self.table() {
             let s = text.trim().parse::<usize>().ok();
             return match s.filter(|&s| s < table.states()) {
@@ -187,11 +188,7 @@ impl SystemId {
 
     /// `--actions` as typed: the system's action values.
     pub fn parse_actions(self, text: &str) -> Result<ActionSet, ParamError> {
-        let error = || ParamError::List {
-            parameter: "actions",
-            value: text.into(),
-            system: self,
-        };
+        let error = || self.list_error("actions", text);
         if self.fixed_actions().is_some() {
             return Err(error());
         }

@@ -52,6 +52,14 @@ lanewise!(Sub, sub);
 lanewise!(Mul, mul);
 lanewise!(Div, div);
 
+/// `np.clip(x, lo, hi)` of a float as the gymnasium systems use it: `min(max(x, lo), hi)`,
+/// compared in that order.
+#[inline(always)]
+pub fn numpy_clip(x: f64, lo: f64, hi: f64) -> f64 {
+    let x = if x > lo { x } else { lo };
+    if x < hi { x } else { hi }
+}
+
 /// `x ** 2` as numpy computes it for a float64 scalar: libm's `pow(x, 2.0)`, which is not
 /// always the correctly rounded `x * x` (the gymnasium systems square numpy scalars). The
 /// exponent is hidden from the optimiser, which would otherwise turn the call into `x * x`.

@@ -2,26 +2,8 @@
 //! flags read against the system (its coordinates and their ranges, its torques, its fixed
 //! actions), and the JSON document in the system's coordinates.
 
-use assert_cmd::Command;
+use crate::common::{bin, json};
 use serde_json::Value;
-
-fn bin() -> Command {
-    Command::cargo_bin("scorelife-tui").expect("binary")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = bin()
-        .args(args)
-        .args(["--json", "-"])
-        .output()
-        .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("json")
-}
 
 fn numbers(value: &Value) -> Vec<f64> {
     serde_json::from_value(value.clone()).expect("numbers")

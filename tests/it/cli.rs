@@ -1,23 +1,9 @@
 //! The command line as other programs meet it: `--json`'s document, the one-line errors,
 //! clap's own words for unknown flags and missing values, the help, completions and man page.
 
-use crate::common::bin;
+use crate::common::{bin, json};
 use predicates::prelude::*;
 use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = bin()
-        .args(args)
-        .args(["--json", "-"])
-        .output()
-        .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("json")
-}
 
 /// The schema of docs/design.md §10.
 #[test]

@@ -20,6 +20,21 @@ pub fn bin() -> Command {
     Command::cargo_bin("scorelife-tui").expect("binary")
 }
 
+/// The `--json -` document of a run with `args`, which must succeed.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let out = bin()
+        .args(args)
+        .args(["--json", "-"])
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("json")
+}
+
 /// `scorelife-tui`, stopped (and the test failed) if it runs two minutes.
 pub fn bin_with_timeout() -> Command {
     let mut cmd = bin();

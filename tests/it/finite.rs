@@ -1,22 +1,7 @@
 //! The finite systems (CliffWalking-v1, Taxi-v4) on the command line: their JSON, and every
 //! flag they refuse with one line and exit 2.
 
-use crate::common::bin;
-use serde_json::Value;
-
-fn json(args: &[&str]) -> Value {
-    let out = bin()
-        .args(args)
-        .args(["--json", "-"])
-        .output()
-        .expect("run");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("json")
-}
+use crate::common::{bin, json};
 
 /// Exit 2, one line on stderr naming `message`, nothing on stdout.
 fn fails(args: &[&str], message: &str) {

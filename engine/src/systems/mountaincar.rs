@@ -6,6 +6,7 @@
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
+use crate::real::numpy_clip;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
 
@@ -87,13 +88,6 @@ impl MountainCar {
     }
 }
 
-/// numpy's clip of a float: `min(max(x, lo), hi)`.
-#[inline(always)]
-fn clip(x: f64, lo: f64, hi: f64) -> f64 {
-    let x = if x > lo { x } else { lo };
-    if x < hi { x } else { hi }
-}
-
 impl System for MountainCar {
     type State = State;
 
@@ -117,9 +111,9 @@ impl System for MountainCar {
         // (action - 1) * force, an integer times a float: -0.001, 0.0 or 0.001
         let push = f64::from(i32::from(action.min(2)) - 1) * FORCE;
         let velocity = velocity + (push + (3.0 * position).cos() * (-GRAVITY));
-        let velocity = clip(velocity, -MAX_SPEED, MAX_SPEED);
+        let velocity = numpy_clip(velocity, -MAX_SPEED, MAX_SPEED);
         let position = position + velocity;
-        let position = clip(position, MIN_POSITION, MAX_POSITION);
+        let position = numpy_clip(position, MIN_POSITION, MAX_POSITION);
         // the wall: hitting the left end stops the car
         let velocity = if position == MIN_POSITION && velocity < 0.0 {
             0.0

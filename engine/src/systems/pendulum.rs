@@ -7,7 +7,7 @@
 use crate::actions::{ActionRules, ActionSet, ActionsError};
 use crate::coords::Coords;
 use crate::life::MAX_BASE;
-use crate::real::numpy_square;
+use crate::real::{numpy_clip, numpy_square};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
 use std::f64::consts::PI;
@@ -106,7 +106,7 @@ impl Pendulum {
     pub fn new(torques: ActionSet) -> Self {
         let mut applied = [0.0; MAX_BASE as usize];
         for (a, &u) in applied.iter_mut().zip(torques.as_slice()) {
-            *a = clip(u, -MAX_TORQUE, MAX_TORQUE);
+            *a = numpy_clip(u, -MAX_TORQUE, MAX_TORQUE);
         }
         Self { torques, applied }
     }
@@ -136,13 +136,6 @@ impl Pendulum {
     }
 }
 
-/// numpy's clip of a float: `min(max(x, lo), hi)`.
-#[inline(always)]
-fn clip(x: f64, lo: f64, hi: f64) -> f64 {
-    let x = if x > lo { x } else { lo };
-    if x < hi { x } else { hi }
-}
-
 impl System for Pendulum {
     type State = State;
 
@@ -167,7 +160,7 @@ impl System for Pendulum {
         let newthdot = thdot
             + (3.0 * GRAVITY / (2.0 * LENGTH) * th.sin() + 3.0 / (MASS * (LENGTH * LENGTH)) * u)
                 * DT;
-        let newthdot = clip(newthdot, -MAX_SPEED, MAX_SPEED);
+        let newthdot = numpy_clip(newthdot, -MAX_SPEED, MAX_SPEED);
         let newth = th + newthdot * DT;
         [newth, newthdot]
     }
