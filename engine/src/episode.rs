@@ -9,7 +9,8 @@ use serde::Serialize;
 use std::sync::Arc;
 
 /// One step taken: the state before it, the action, its stage cost, and whether it ended
-/// the episode.
+/// the episode: terminated (the state reached is terminal) or truncated (the step limit
+/// reached first, gymnasium's TimeLimit), never both.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Transition {
     pub step: usize,
@@ -18,6 +19,7 @@ pub struct Transition {
     pub action: u8,
     pub cost: f64,
     pub terminated: bool,
+    pub truncated: bool,
 }
 
 /// An episode of whichever system the model is of.
@@ -104,12 +106,14 @@ impl Episode {
     pub fn apply(&mut self, decision: Decision) {
         let (cost, next) = self.model.step(&self.state, decision.action);
         self.terminated = self.model.terminated(&next);
+        let step = self.steps();
         self.trajectory.push(Transition {
-            step: self.steps(),
+            step,
             state: self.state,
             action: decision.action,
             cost,
             terminated: self.terminated,
+            truncated: !self.terminated && step + 1 >= self.model.max_episode_steps(),
         });
         self.decisions.push(decision);
         self.state = next;

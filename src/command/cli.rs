@@ -15,8 +15,11 @@ use crate::engine::params::{
 use crate::engine::poly::MAX_DEGREE;
 use crate::engine::systems::SystemId;
 use crate::present::theme::Theme;
+use clap::builder::{PossibleValue, TypedValueParser};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
-use clap::{CommandFactory, Parser, ValueHint};
+use clap::{Arg, Command, CommandFactory, Parser, ValueHint};
+use serde_json::Value;
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, Parser)]
@@ -31,10 +34,10 @@ use std::path::{Path, PathBuf};
 )]
 pub struct Cli {
     /// The system controlled, by its gymnasium id [default: CartPole-v1].
-    #[arg(long, value_name = "ID", value_parser = parse_system)]
+    #[arg(long, value_name = "ID", value_parser = Named::new(parse_system, system_names), hide_possible_values = true)]
     pub system: Option<SystemId>,
     /// Base settings: approx-paper or exact-paper; other flags override it.
-    #[arg(long, value_name = "NAME", value_parser = parse_preset)]
+    #[arg(long, value_name = "NAME", value_parser = Named::new(parse_preset, || names(&PRESETS)), hide_possible_values = true)]
     pub preset: Option<Preset>,
     /// Action set: the cart forces in newtons, action i pushing with the i-th; 2 to 16
     /// distinct values in -100..=100 [default: -10,10, gymnasium's].
@@ -48,7 +51,7 @@ pub struct Cli {
     pub horizon: Option<usize>,
     /// Stage cost: quadratic, alive (the cart-pole's -1 a step) or reward (the negated
     /// reward of the system).
-    #[arg(long, value_name = "COST", value_parser = parse_cost)]
+    #[arg(long, value_name = "COST", value_parser = Named::new(parse_cost, || names(&COSTS)), hide_possible_values = true)]
     pub cost: Option<CostKind>,
     /// Quadratic weights on x, x_dot, theta, theta_dot.
     #[arg(long, value_name = "a,b,c,d", allow_hyphen_values = true)]
@@ -64,10 +67,10 @@ pub struct Cli {
     #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
     /// Controller: approx or exact.
-    #[arg(long, value_name = "KIND", value_parser = parse_controller)]
+    #[arg(long, value_name = "KIND", value_parser = Named::new(parse_controller, || names(&CONTROLLERS)), hide_possible_values = true)]
     pub controller: Option<ControllerKind>,
     /// Exact controller's optimizer: global or paper.
-    #[arg(long, value_name = "KIND", value_parser = parse_optimizer)]
+    #[arg(long, value_name = "KIND", value_parser = Named::new(parse_optimizer, || names(&OPTIMIZERS)), hide_possible_values = true)]
     pub optimizer: Option<Optimizer>,
     /// Digits of l* executed before replanning, 1..=order.
     #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
@@ -82,11 +85,17 @@ pub struct Cli {
     #[arg(long, value_name = "NAME|PATH", value_hint = ValueHint::FilePath)]
     pub theme: Option<String>,
     /// Run the controller K steps first (fewer if the episode ends); the explorer and
-    /// --script open at step K.
-    #[arg(long, value_name = "K", default_value_t = 0, value_parser = parse_steps, allow_hyphen_values = true)]
-    pub steps: usize,
+    /// --script open at step K [default: 0].
+    #[arg(long, value_name = "K", value_parser = parse_steps, allow_hyphen_values = true)]
+    pub steps: Option<usize>,
+    /// Start from the parameters of an earlier --json document (its `params`, `steps`
+    /// included) or of a --figure basin JSON (its first controller's); the flags given
+    /// beside it win.
+    #[arg(long = "params", value_name = "FILE.json", value_hint = ValueHint::FilePath)]
+    pub params_file: Option<PathBuf>,
     /// The folder the explorer's e key (and --script's) writes its SVG files in: an
-    /// existing folder you can write to [default: the current folder].
+    /// existing folder you can write to, not created (a leading ~ is your home) [default:
+    /// the current folder].
     #[arg(long = "export-dir", value_name = "DIR", value_hint = ValueHint::DirPath)]
     pub export_dir: Option<PathBuf>,
     /// Headless: write the figure as SVG and exit.
@@ -95,7 +104,7 @@ pub struct Cli {
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
     /// (selfsim, spectrum, basin), with its parameters as defaults; with --export, written as
     /// SVG.
-    #[arg(long, value_name = "NAME", value_parser = parse_figure)]
+    #[arg(long, value_name = "NAME", value_parser = Named::new(parse_figure, figure_names), hide_possible_values = true)]
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)
     /// [default: theta:-0.2:0.2].
@@ -195,6 +204,13 @@ impl Cli {
     /// What this command line asks for, with the parameters validated and every flag that
     /// needs another beside it checked (in this order, so the first problem is the one named).
     pub fn mode(self) -> Result<Mode, String> {
+        let mut cli = self.with_params_file()?;
+        cli.export_dir = cli.export_dir.map(|dir| output::expand_home(&dir));
+        cli.mode_of_flags()
+    }
+
+    fn mode_of_flags(self) -> Result<Mode, String> {
+        let steps = self.steps.unwrap_or(0);
         let params = self.params().map_err(|e| flag_error(&e))?;
         // every flag given is checked, whether or not the mode uses it
         if let Some(theme) = &self.theme {
@@ -228,7 +244,7 @@ impl Cli {
                 start: Start {
                     params,
                     replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
-                    steps: self.steps,
+                    steps,
                     export_dir,
                 },
                 script,
@@ -274,7 +290,7 @@ impl Cli {
                 params,
                 export: self.export,
                 json: self.json,
-                steps: self.steps,
+                steps,
                 drawing: drawing.clone(),
             }));
         }
@@ -295,7 +311,7 @@ impl Cli {
                 params,
                 name,
                 path,
-                steps: self.steps,
+                steps,
                 drawing: drawing.clone(),
             }));
         }
@@ -304,7 +320,7 @@ impl Cli {
                 params,
                 path,
                 json: self.json,
-                steps: self.steps,
+                steps,
                 drawing,
             }));
         }
@@ -312,14 +328,14 @@ impl Cli {
             return Ok(Mode::Json(JsonOptions {
                 params,
                 target,
-                steps: self.steps,
+                steps,
             }));
         }
         Ok(Mode::Explore(ExploreOptions {
             start: Start {
                 params,
                 replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
-                steps: self.steps,
+                steps,
                 export_dir,
             },
             theme: self.theme,
@@ -328,6 +344,95 @@ impl Cli {
 }
 
 impl Cli {
+    /// The flags with those of `--params FILE` under them: every parameter (and `--steps`)
+    /// not given on the command line is read from the file, by its flag's own parser.
+    pub fn with_params_file(mut self) -> Result<Self, String> {
+        let Some(path) = self.params_file.take() else {
+            return Ok(self);
+        };
+        let shown = path.display();
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("--params {shown}: cannot read it: {e}"))?;
+        let document: Value = serde_json::from_str(&text)
+            .map_err(|e| format!("--params {shown}: expected a JSON document: {e}"))?;
+        let from_file =
+            Self::from_params_json(&document).map_err(|e| format!("--params {shown}: {e}"))?;
+        // the flags given win
+        Ok(self.under(from_file))
+    }
+
+    /// The flags a `params` object stands for (that of a `--json` document, or of a basin
+    /// JSON's first controller), each parsed as on the command line.
+    fn from_params_json(document: &Value) -> Result<Self, String> {
+        let params = document
+            .get("params")
+            .or_else(|| document.pointer("/controllers/0/params"))
+            .and_then(Value::as_object)
+            .ok_or("expected a --json document (or a --figure basin JSON) with its `params`")?;
+        let mut argv = vec!["scorelife-tui".to_string()];
+        for (key, value) in params {
+            if !PARAMS_FLAGS.contains(&key.as_str()) {
+                return Err(format!(
+                    "params.{key}: expected only {}",
+                    PARAMS_FLAGS.join(", ")
+                ));
+            }
+            let Some(text) = flag_value(key, value)? else {
+                continue;
+            };
+            argv.push(format!("--{key}"));
+            argv.push(text);
+        }
+        Self::try_parse_from(&argv).map_err(|e| {
+            one_line(&e)
+                .unwrap_or_else(|| e.to_string().lines().next().unwrap_or_default().to_string())
+        })
+    }
+
+    /// The command line's parameters with one flag given anew (the explorer's typed
+    /// value): `flag` parsed and validated exactly as on the command line, over `params`.
+    /// `keep` names the parameters of `params` that stay beside it (the rest follow it as
+    /// on the command line: a preset's own values, an action set's order).
+    pub fn params_with(
+        params: &Params,
+        keep: &[&str],
+        flag: &str,
+        text: &str,
+    ) -> Result<Params, String> {
+        let mut current = serde_json::json!(params);
+        if let Some(map) = current.as_object_mut() {
+            map.retain(|key, _| keep.contains(&key.as_str()) && key != flag);
+        }
+        let base = Self::from_params_json(&serde_json::json!({ "params": current }))?;
+        let given =
+            Self::try_parse_from(["scorelife-tui", &format!("--{flag}"), text]).map_err(|e| {
+                one_line(&e).unwrap_or_else(|| format!("--{flag} {text}: {}", e.kind()))
+            })?;
+        given.under(base).params().map_err(|e| flag_error(&e))
+    }
+
+    /// These flags, with `other`'s where these have none.
+    fn under(mut self, other: Self) -> Self {
+        self.params_file = None;
+        self.system = self.system.or(other.system);
+        self.preset = self.preset.or(other.preset);
+        self.actions = self.actions.or(other.actions);
+        self.gamma = self.gamma.or(other.gamma);
+        self.horizon = self.horizon.or(other.horizon);
+        self.cost = self.cost.or(other.cost);
+        self.q = self.q.or(other.q);
+        self.order = self.order.or(other.order);
+        self.degree = self.degree.or(other.degree);
+        self.samples = self.samples.or(other.samples);
+        self.controller = self.controller.or(other.controller);
+        self.optimizer = self.optimizer.or(other.optimizer);
+        self.replan = self.replan.or(other.replan);
+        self.state = self.state.or(other.state);
+        self.seed = self.seed.or(other.seed);
+        self.steps = self.steps.or(other.steps);
+        self
+    }
+
     /// No output overwrites an input (`--script`, a `--theme` file) or another output.
     fn check_paths(&self) -> Result<(), String> {
         let theme = self
@@ -528,6 +633,125 @@ fn in_range<T: std::str::FromStr + PartialOrd>(
     Ok(value)
 }
 
+/// A parameter's value of `--json`'s `params` as its flag takes it (`-10,10` for a list);
+/// None for `null` (no state given).
+fn flag_value(key: &str, value: &Value) -> Result<Option<String>, String> {
+    Ok(Some(match value {
+        Value::Null => return Ok(None),
+        Value::String(text) => text.clone(),
+        Value::Number(n) => number_text(n),
+        Value::Array(items) => items
+            .iter()
+            .map(|item| match item {
+                Value::Number(n) => Ok(number_text(n)),
+                _ => Err(format!("params.{key}: expected a list of numbers")),
+            })
+            .collect::<Result<Vec<_>, _>>()?
+            .join(","),
+        _ => {
+            return Err(format!(
+                "params.{key} {value}: expected a string, a number or a list of numbers"
+            ));
+        }
+    }))
+}
+
+/// A number as a flag takes it: an integer as it is, a float as Rust writes it (the
+/// shortest text that reads back to the same bits: `-10` for -10.0, `0.8`).
+fn number_text(n: &serde_json::Number) -> String {
+    match n.as_f64() {
+        Some(v) if n.is_f64() => v.to_string(),
+        _ => n.to_string(),
+    }
+}
+
+/// The value of the parameter `flag` in `params`, as its flag takes it (empty for none).
+pub fn flag_text(params: &Params, flag: &str) -> String {
+    let value = serde_json::json!(params);
+    value
+        .get(flag)
+        .and_then(|v| flag_value(flag, v).ok().flatten())
+        .unwrap_or_default()
+}
+
+/// The parameters a `--params` file may hold: those of `--json`'s `params`, by flag name.
+const PARAMS_FLAGS: [&str; 16] = [
+    "system",
+    "preset",
+    "actions",
+    "cost",
+    "q",
+    "gamma",
+    "horizon",
+    "order",
+    "degree",
+    "samples",
+    "controller",
+    "optimizer",
+    "replan",
+    "state",
+    "seed",
+    "steps",
+];
+
+const PRESETS: [(&str, Preset); 2] = [
+    ("approx-paper", Preset::ApproxPaper),
+    ("exact-paper", Preset::ExactPaper),
+];
+const COSTS: [(&str, CostKind); 3] = [
+    ("quadratic", CostKind::Quadratic),
+    ("alive", CostKind::Alive),
+    ("reward", CostKind::Reward),
+];
+const CONTROLLERS: [(&str, ControllerKind); 2] = [
+    ("approx", ControllerKind::Approx),
+    ("exact", ControllerKind::Exact),
+];
+const OPTIMIZERS: [(&str, Optimizer); 2] =
+    [("global", Optimizer::Global), ("paper", Optimizer::Paper)];
+
+fn names<T>(choices: &[(&'static str, T)]) -> Vec<&'static str> {
+    choices.iter().map(|(name, _)| *name).collect()
+}
+
+fn system_names() -> Vec<&'static str> {
+    SystemId::ALL.iter().map(|s| s.id()).collect()
+}
+
+fn figure_names() -> Vec<&'static str> {
+    crate::analysis::FIGURES
+        .iter()
+        .chain([&crate::analysis::BASIN])
+        .map(|(name, _)| *name)
+        .collect()
+}
+
+/// A flag taking one of a few names: parsed (and refused, in one line) by its function,
+/// the names offered to shell completion (and hidden from `--help`, whose text lists them).
+#[derive(Clone)]
+struct Named<T> {
+    parse: fn(&str) -> Result<T, String>,
+    names: fn() -> Vec<&'static str>,
+}
+
+impl<T> Named<T> {
+    fn new(parse: fn(&str) -> Result<T, String>, names: fn() -> Vec<&'static str>) -> Self {
+        Self { parse, names }
+    }
+}
+
+impl<T: Clone + Send + Sync + 'static> TypedValueParser for Named<T> {
+    type Value = T;
+
+    fn parse_ref(&self, cmd: &Command, arg: Option<&Arg>, value: &OsStr) -> Result<T, clap::Error> {
+        self.parse.parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new((self.names)().into_iter().map(PossibleValue::new)))
+    }
+}
+
 fn one_of<T: Copy>(text: &str, choices: &[(&str, T)]) -> Result<T, String> {
     choices
         .iter()
@@ -540,20 +764,11 @@ fn one_of<T: Copy>(text: &str, choices: &[(&str, T)]) -> Result<T, String> {
 }
 
 fn parse_system(text: &str) -> Result<SystemId, String> {
-    SystemId::parse(text).ok_or_else(|| {
-        let ids: Vec<&str> = SystemId::ALL.iter().map(|s| s.id()).collect();
-        format!("expected one of {}", ids.join(", "))
-    })
+    SystemId::parse(text).ok_or_else(|| format!("expected one of {}", system_names().join(", ")))
 }
 
 fn parse_preset(text: &str) -> Result<Preset, String> {
-    one_of(
-        text,
-        &[
-            ("approx-paper", Preset::ApproxPaper),
-            ("exact-paper", Preset::ExactPaper),
-        ],
-    )
+    one_of(text, &PRESETS)
 }
 
 fn parse_figure(text: &str) -> Result<FigureName, String> {
@@ -561,31 +776,15 @@ fn parse_figure(text: &str) -> Result<FigureName, String> {
 }
 
 fn parse_cost(text: &str) -> Result<CostKind, String> {
-    one_of(
-        text,
-        &[
-            ("quadratic", CostKind::Quadratic),
-            ("alive", CostKind::Alive),
-            ("reward", CostKind::Reward),
-        ],
-    )
+    one_of(text, &COSTS)
 }
 
 fn parse_controller(text: &str) -> Result<ControllerKind, String> {
-    one_of(
-        text,
-        &[
-            ("approx", ControllerKind::Approx),
-            ("exact", ControllerKind::Exact),
-        ],
-    )
+    one_of(text, &CONTROLLERS)
 }
 
 fn parse_optimizer(text: &str) -> Result<Optimizer, String> {
-    one_of(
-        text,
-        &[("global", Optimizer::Global), ("paper", Optimizer::Paper)],
-    )
+    one_of(text, &OPTIMIZERS)
 }
 
 fn parse_gamma(text: &str) -> Result<f64, String> {

@@ -501,3 +501,17 @@ pub fn ignored(signal: i32) -> bool {
             && old.sa_sigaction == libc::SIG_IGN
     }
 }
+
+/// A path with a leading `~` (alone or before a `/`) read as the home folder, as a shell
+/// reads it: for the paths no shell expanded (`--export-dir=~/figures`, the export prompt).
+/// Any other path, or no `HOME`, is returned as it is.
+pub fn expand_home(path: &Path) -> PathBuf {
+    let rest = match path.strip_prefix("~") {
+        Ok(rest) => rest,
+        Err(_) => return path.to_path_buf(),
+    };
+    match std::env::var_os("HOME").filter(|home| !home.is_empty()) {
+        Some(home) => PathBuf::from(home).join(rest),
+        None => path.to_path_buf(),
+    }
+}

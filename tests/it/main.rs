@@ -21,6 +21,7 @@ mod guards;
 mod layers;
 mod mouse;
 mod output;
+mod params_file;
 mod picture;
 mod script;
 mod tui;
