@@ -28,6 +28,8 @@ pub enum Action {
     SelectNext,
     Increase,
     Decrease,
+    /// Open the prompt line to type a value for the selected parameter.
+    EditParam,
     CursorLeft,
     CursorRight,
     ZoomIn,
@@ -51,6 +53,7 @@ pub enum Key {
     Char(char),
     Ctrl(char),
     Esc,
+    Enter,
     Space,
     Up,
     Down,
@@ -65,6 +68,7 @@ impl Key {
             Key::Char(c) => c.to_string(),
             Key::Ctrl(c) => format!("Ctrl-{}", c.to_ascii_uppercase()),
             Key::Esc => "Esc".into(),
+            Key::Enter => "Enter".into(),
             Key::Space => "space".into(),
             Key::Up => "↑".into(),
             Key::Down => "↓".into(),
@@ -111,13 +115,6 @@ const fn bind_open(keys: &'static [Key], action: Action, description: &'static s
     }
 }
 
-const fn bind_figure(keys: &'static [Key], action: Action, description: &'static str) -> Binding {
-    Binding {
-        scope: Scope::Figure,
-        ..bind(keys, action, description)
-    }
-}
-
 use Key::{Char, Ctrl};
 
 /// The default keymap, in the order the help lists it.
@@ -126,7 +123,7 @@ pub const KEYMAP: &[Binding] = &[
     bind_open(
         &[Key::Esc],
         Action::Back,
-        "back, while the help, a figure, the basin map or the self-similarity view is open",
+        "back from the help, a figure, the basin map, Theorem 2",
     ),
     bind(&[Char('?')], Action::Help, "show / hide this help"),
     bind(&[Key::Space], Action::Step, "one controller step"),
@@ -161,6 +158,11 @@ pub const KEYMAP: &[Binding] = &[
         &[Char('-')],
         Action::Decrease,
         "decrease the selected parameter",
+    ),
+    bind(
+        &[Key::Enter],
+        Action::EditParam,
+        "type the selected parameter's value",
     ),
     bind(&[Key::Left], Action::CursorLeft, "move the l cursor left"),
     bind(
@@ -197,7 +199,7 @@ pub const KEYMAP: &[Binding] = &[
         Action::NextFigure,
         "next paper figure (Esc: back)",
     ),
-    bind_figure(
+    bind(
         &[Char('P')],
         Action::FigureParams,
         "in a figure: yours / the paper's",
@@ -208,12 +210,15 @@ pub const KEYMAP: &[Binding] = &[
 
 /// What the mouse does, as the table's listings (the overlay, docs/keys.md, --help) end:
 /// no key, so no binding (`terminal::handle` maps clicks and the wheel through the view).
-pub const MOUSE: (&str, &str) = ("mouse", "click: l cursor or parameter · wheel: zoom");
+pub const MOUSE: (&str, &str) = (
+    "mouse",
+    "click: l cursor or parameter · wheel: zoom, scroll parameters",
+);
 
-/// The rows the help overlay lists: those that hold everywhere, and those of a figure
-/// (their description says so); its footer says what Esc does while it is open.
+/// The rows the help overlay lists: every row (Esc's going back among them, its description
+/// saying when it holds).
 pub fn help_rows() -> Vec<&'static Binding> {
-    KEYMAP.iter().filter(|b| b.scope != Scope::Open).collect()
+    KEYMAP.iter().collect()
 }
 
 /// The keys of a binding as one label, e.g. "q Esc Ctrl-C".

@@ -17,6 +17,7 @@ fn matches(key: Key, event: &KeyEvent) -> bool {
         }
         (Key::Space, KeyCode::Char(' ')) => !ctrl,
         (Key::Esc, KeyCode::Esc) => true,
+        (Key::Enter, KeyCode::Enter) => true,
         (Key::Up, KeyCode::Up) => true,
         (Key::Down, KeyCode::Down) => true,
         (Key::Left, KeyCode::Left) => true,
@@ -104,14 +105,16 @@ mod tests {
         assert_eq!(action_in(&q, &[Scope::Open]), Some(Action::Quit));
         let ctrl_c = press(KeyCode::Char('c'), KeyModifiers::CONTROL);
         assert_eq!(action_in(&ctrl_c, &[Scope::Open]), Some(Action::Quit));
-        assert!(help_rows().iter().all(|b| b.action != Action::Back));
+        // the help lists it, and says when it holds
+        assert!(help_rows().iter().any(|b| b.action == Action::Back));
     }
 
     #[test]
-    fn a_figure_s_keys_hold_only_while_one_is_shown() {
+    fn a_figure_s_keys_hold_everywhere_and_say_so_outside_a_figure() {
+        // P outside a figure reaches the app, which says what it is for (issue 21)
         let p = press(KeyCode::Char('P'), KeyModifiers::SHIFT);
-        assert_eq!(action_for(&p), None);
-        assert_eq!(action_in(&p, &[Scope::Open]), None);
+        assert_eq!(action_for(&p), Some(Action::FigureParams));
+        assert_eq!(action_in(&p, &[Scope::Open]), Some(Action::FigureParams));
         let figure = [Scope::Figure, Scope::Open];
         assert_eq!(action_in(&p, &figure), Some(Action::FigureParams));
         // Esc still goes back from a figure

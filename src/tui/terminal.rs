@@ -232,7 +232,7 @@ pub fn handle(app: &mut App, event: &Event, area: Rect) -> bool {
 
 /// The mouse: a left click on the chart's plot puts the l cursor in that column, one on a
 /// parameter row selects it; the wheel over the plot zooms in (up) or out (down) around
-/// the l under the pointer, which becomes the cursor. Anything else (moves, drags, other
+/// the l under the pointer, which becomes the cursor, and over the parameters scrolls them. Anything else (moves, drags, other
 /// buttons, a click where nothing is, the help shown) does nothing. True if it did.
 fn point(app: &mut App, mouse: &MouseEvent, area: Rect) -> bool {
     let zoom = match mouse.kind {
@@ -241,6 +241,15 @@ fn point(app: &mut App, mouse: &MouseEvent, area: Rect) -> bool {
         MouseEventKind::ScrollDown => Some(Action::ZoomOut),
         _ => return false,
     };
+    // the wheel over the parameters panel scrolls it
+    if zoom.is_some()
+        && view::areas(app, area)
+            .is_some_and(|a| a.params.contains((mouse.column, mouse.row).into()))
+        && !app.help_shown()
+    {
+        app.scroll_params(mouse.kind == MouseEventKind::ScrollUp);
+        return true;
+    }
     match (view::spot(app, area, mouse.column, mouse.row), zoom) {
         (Some(Spot::Chart { l }), zoom) => {
             app.set_cursor_at(l);

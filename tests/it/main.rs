@@ -23,6 +23,7 @@ mod mouse;
 mod output;
 mod params_file;
 mod picture;
+mod rough_edges;
 mod script;
 mod tui;
 mod validation;

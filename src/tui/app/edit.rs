@@ -49,6 +49,62 @@ impl App {
         self.figure_follows_params();
     }
 
+    /// Sets `param` to the value typed, read and checked exactly as its flag is on the
+    /// command line (the same parser, the same checks beside the other parameters); a
+    /// refusal is said. True if taken.
+    pub(super) fn type_param(&mut self, param: Param, text: &str) -> bool {
+        // what stays beside the new value: all the rest, but what follows it on the
+        // command line (a preset's own values; an action set's order and replanning)
+        const ALL: [&str; 15] = [
+            "system",
+            "preset",
+            "actions",
+            "cost",
+            "q",
+            "gamma",
+            "horizon",
+            "order",
+            "degree",
+            "samples",
+            "controller",
+            "optimizer",
+            "replan",
+            "state",
+            "seed",
+        ];
+        let keep: Vec<&str> = match param {
+            Param::Preset => vec!["system", "actions", "state", "seed"],
+            Param::Actions => ALL
+                .into_iter()
+                .filter(|k| !["order", "replan"].contains(k))
+                .collect(),
+            Param::Order => ALL.into_iter().filter(|k| *k != "replan").collect(),
+            _ => ALL.to_vec(),
+        };
+        let read = crate::command::cli::Cli::params_with(&self.params, &keep, param.name(), text);
+        let mut next = match read {
+            Ok(next) => next,
+            Err(e) => {
+                // in the explorer's words: no flag syntax
+                let reason = e.strip_prefix("--").unwrap_or(&e);
+                self.complain(format!("{} not changed: {reason}", param.name()));
+                return false;
+            }
+        };
+        if param == Param::Order {
+            // as with n and N: replan follows the order down, and back up to the one chosen
+            next.replan = self.replan_choice.min(next.order as usize);
+        }
+        if let Some(refusal) = self.refusal(param, &next) {
+            self.complain(refusal);
+            return false;
+        }
+        self.take_params(param, next);
+        self.follow(effect_of(param));
+        self.figure_follows_params();
+        true
+    }
+
     /// The parameters with `param` one notch up or down, and what the change invalidates.
     fn notched(&self, param: Param, up: bool) -> (Params, Effect) {
         let mut next = self.params.clone();
@@ -183,6 +239,20 @@ impl App {
             }
             Effect::Reset => self.reset(),
         }
+    }
+}
+
+/// What a change of `param` invalidates, whatever its new value.
+fn effect_of(param: Param) -> Effect {
+    match param {
+        Param::Preset | Param::Seed | Param::Actions => Effect::Reset,
+        Param::Controller | Param::Optimizer | Param::Replan => Effect::Controller,
+        Param::Cost
+        | Param::Gamma
+        | Param::Horizon
+        | Param::Order
+        | Param::Degree
+        | Param::Samples => Effect::Curve,
     }
 }
 

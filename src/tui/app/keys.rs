@@ -1,6 +1,6 @@
 //! Keys in: `update`, the action table's effects, the prompt line of `e`, going back.
 
-use super::{App, Command, PARAMS, Param, Prompt, Screen};
+use super::{App, Command, PARAMS, Param, Prompt, PromptFor, Screen};
 use crate::command::keymap::{Action, Scope};
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use std::path::{Path, PathBuf};
@@ -51,6 +51,7 @@ impl App {
             Action::SelectNext => self.selected = (self.selected + 1) % PARAMS.len(),
             Action::Increase => self.adjust(self.selected_param(), 1),
             Action::Decrease => self.adjust(self.selected_param(), -1),
+            Action::EditParam => self.open_param_prompt(),
             Action::CursorLeft => self.move_cursor(-1.0),
             Action::CursorRight => self.move_cursor(1.0),
             Action::ZoomIn => self.zoom_in(),
@@ -98,8 +99,35 @@ impl App {
     pub fn open_prompt(&mut self, path: &Path) {
         self.prompt = Some(Prompt {
             input: tui_input::Input::new(path.display().to_string()),
+            purpose: PromptFor::Export,
         });
         self.say("Enter writes the SVG · Esc cancels");
+    }
+
+    /// Opens the prompt line with the selected parameter's value (as its flag writes it)
+    /// to edit.
+    fn open_param_prompt(&mut self) {
+        let param = self.selected_param();
+        let value = crate::command::cli::flag_text(&self.params, param.name());
+        self.prompt = Some(Prompt {
+            input: tui_input::Input::new(value),
+            purpose: PromptFor::Param(param),
+        });
+        self.say(format!(
+            "type a value for {} as --{} takes it · Enter sets it · Esc cancels",
+            param.name(),
+            param.name()
+        ));
+    }
+
+    /// Scrolls the parameters panel by moving the selection one row (the mouse wheel over
+    /// it), stopping at the first and the last row.
+    pub fn scroll_params(&mut self, up: bool) {
+        self.selected = if up {
+            self.selected.saturating_sub(1)
+        } else {
+            (self.selected + 1).min(PARAMS.len() - 1)
+        };
     }
 
     /// A key while the prompt is open: Enter asks for the file, Esc closes the prompt,
@@ -112,16 +140,30 @@ impl App {
         }
         match key.code {
             KeyCode::Enter => {
-                let path = prompt.input.value().trim().to_string();
-                if path.is_empty() {
-                    self.complain("export: type the path of a new .svg file, or Esc");
-                    return None;
+                let text = prompt.input.value().trim().to_string();
+                match prompt.purpose {
+                    PromptFor::Param(param) => {
+                        if self.type_param(param, &text) {
+                            self.prompt = None;
+                        }
+                        None
+                    }
+                    PromptFor::Export if text.is_empty() => {
+                        self.complain("export: type the path of a new .svg file, or Esc");
+                        None
+                    }
+                    PromptFor::Export => Some(Command::ExportTo(
+                        crate::command::output::expand_home(&PathBuf::from(text)),
+                    )),
                 }
-                Some(Command::ExportTo(PathBuf::from(path)))
             }
             KeyCode::Esc => {
+                let said = match prompt.purpose {
+                    PromptFor::Export => "export cancelled".to_string(),
+                    PromptFor::Param(param) => format!("{} unchanged", param.name()),
+                };
                 self.prompt = None;
-                self.say("export cancelled");
+                self.say(said);
                 None
             }
             KeyCode::Char('c') if key.modifiers.contains(KeyModifiers::CONTROL) => {

@@ -58,11 +58,24 @@ pub enum Command {
     ExportTo(PathBuf),
 }
 
-/// The prompt line of `e` (in place of the status line's message): the SVG's path,
-/// editable; while it is open, keys go to it and not to the keymap.
+/// The prompt line (in place of the status line's message): the SVG's path of `e`, or a
+/// value typed for a parameter (Enter on its row), editable; while it is open, keys go to
+/// it and not to the keymap.
 #[derive(Debug, Clone, Default)]
 pub struct Prompt {
     pub input: tui_input::Input,
+    /// What Enter does with the line.
+    pub purpose: PromptFor,
+}
+
+/// What the prompt line is for.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum PromptFor {
+    /// The path of the SVG `e` writes.
+    #[default]
+    Export,
+    /// A value for this parameter, read as its flag is.
+    Param(Param),
 }
 
 /// The rows of the parameters panel, in order; `up`/`down` select, `+`/`-` change.

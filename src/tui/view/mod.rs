@@ -23,7 +23,8 @@
 //!            help (?) drawn over the middle of it all
 //! ```
 //!
-//! Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
+//! On a short terminal (80x24) the cart-pole leaves the side column for the trajectories'
+//! row, right of them. Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
 //! them and [`spot`] tells the mouse what is under a cell, from the same areas (and the
 //! chart's and the parameters' own geometry, shared the same way), so a click hits what is
 //! drawn. `names` holds the words the screen uses for the app's things, `palette` turns the
@@ -112,23 +113,49 @@ pub fn areas(app: &App, area: Rect) -> Option<Areas> {
     };
     // the cart-pole gets about the height that keeps metres square for a 1.6 m tall view
     let cart_height = ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14);
-    // on a short terminal the parameters keep five rows (they scroll), the details four,
-    // and the cart-pole gives way first
-    let params_height = (PARAMS.len() as u16 + 2)
-        .min(side.height.saturating_sub(4 + cart_height))
-        .max(7)
-        .min(side.height);
-    let cart_height = cart_height.min(side.height.saturating_sub(params_height + 4));
-    let [params, info, cart] = side.layout(&Layout::vertical([
-        Constraint::Length(params_height),
-        Constraint::Min(4),
-        Constraint::Length(cart_height),
-    ]));
-    let spectrum_width = if with_spectrum { side_width } else { 0 };
-    let [trajectories, spectrum] = bottom.layout(&Layout::horizontal([
+    // a short terminal (80x24) has no room for it in the side column: it joins the
+    // trajectories' row, as tall as they are, and the side column keeps the parameters and
+    // the minima with a few decisions
+    let compact =
+        !with_spectrum && !basin_open && side.height < PARAMS.len() as u16 + 2 + 6 + cart_height;
+    let (params, info, cart, trajectories) = if compact {
+        let params_height = side
+            .height
+            .saturating_sub(7)
+            .clamp(7, PARAMS.len() as u16 + 2);
+        let [params, info] = side.layout(&Layout::vertical([
+            Constraint::Length(params_height.min(side.height)),
+            Constraint::Min(0),
+        ]));
+        let [trajectories, cart] = bottom.layout(&Layout::horizontal([
+            Constraint::Min(40),
+            Constraint::Length(side_width),
+        ]));
+        (params, info, cart, trajectories)
+    } else {
+        // on a short terminal the parameters keep five rows (they scroll), the details
+        // four, and the cart-pole gives way first
+        let params_height = (PARAMS.len() as u16 + 2)
+            .min(side.height.saturating_sub(4 + cart_height))
+            .max(7)
+            .min(side.height);
+        let cart_height = cart_height.min(side.height.saturating_sub(params_height + 4));
+        let [params, info, cart] = side.layout(&Layout::vertical([
+            Constraint::Length(params_height),
+            Constraint::Min(4),
+            Constraint::Length(cart_height),
+        ]));
+        let spectrum_width = if with_spectrum { side_width } else { 0 };
+        let [trajectories, _] = bottom.layout(&Layout::horizontal([
+            Constraint::Min(40),
+            Constraint::Length(spectrum_width),
+        ]));
+        (params, info, cart, trajectories)
+    };
+    let spectrum = bottom.layout::<2>(&Layout::horizontal([
         Constraint::Min(40),
-        Constraint::Length(spectrum_width),
-    ]));
+        Constraint::Length(side_width),
+    ]))[1];
     let [x_panel, theta_panel] = trajectories.layout(&Layout::horizontal([
         Constraint::Ratio(1, 2),
         Constraint::Ratio(1, 2),
@@ -213,7 +240,13 @@ fn too_small(frame: &mut Frame, area: Rect, palette: &Palette) {
         )),
         Line::styled("Enlarge the window, or press q to quit.", palette.muted()),
     ];
-    let height = (text.len() as u16).min(area.height);
+    // the rows the lines take once wrapped, so the last ("press q") is never cut
+    let width = usize::from(area.width.max(1));
+    let rows: usize = text
+        .iter()
+        .map(|line| wrapped_rows(&line.to_string(), width))
+        .sum();
+    let height = (rows as u16).min(area.height);
     let [_, middle, _] = area.layout(&Layout::vertical([
         Constraint::Fill(1),
         Constraint::Length(height),
@@ -225,6 +258,23 @@ fn too_small(frame: &mut Frame, area: Rect, palette: &Palette) {
             .wrap(Wrap { trim: true }),
         middle,
     );
+}
+
+/// The rows `text` takes wrapped at word boundaries to `width` cells (a longer word takes
+/// rows of its own), as the too-small message's paragraph wraps it.
+fn wrapped_rows(text: &str, width: usize) -> usize {
+    let (mut rows, mut used) = (0, 0);
+    for word in text.split_whitespace() {
+        let w = word.chars().count();
+        if used > 0 && used + 1 + w <= width {
+            used += 1 + w;
+        } else {
+            // a new row (more for a word longer than one)
+            rows += w.div_ceil(width).max(1);
+            used = w.min(width);
+        }
+    }
+    rows.max(1)
 }
 
 /// The spinner's frame (the first one always in deterministic mode).

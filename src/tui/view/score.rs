@@ -44,7 +44,8 @@ fn chart(app: &App, area: Rect) -> Option<Chart> {
     };
     let y = AxisSpec {
         bounds: panel.y.bounds,
-        ticks: ticks(panel.y.bounds, (chart.height as usize / 3).clamp(2, 8)),
+        // up to five labels even on a short chart (80x24), where a third of its rows gave two
+        ticks: ticks(panel.y.bounds, (chart.height as usize / 3).clamp(5, 8)),
     };
     Some(Chart {
         panel,
@@ -114,10 +115,16 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         );
         return;
     };
-    let mut title = vec![Span::styled(
-        format!(" Score-life {} ", panel.title.replace("  ", " ")),
-        palette.highlight(),
-    )];
+    // "Score-life" goes where the whole title would not fit (80x24), so γ, H and the order
+    // are read whole
+    let what = panel.title.replace("  ", " ");
+    let full = format!(" Score-life {what} ");
+    let text = if full.chars().count() + 4 > usize::from(area.width) {
+        format!(" {what} ")
+    } else {
+        full
+    };
+    let mut title = vec![Span::styled(text, palette.highlight())];
     if app.lens().zoom > 0 {
         title.push(Span::styled(
             format!(

@@ -4,7 +4,7 @@ use super::names::controller_name;
 use super::palette::{Palette, fit_line};
 use super::{num, spinner};
 use crate::engine::control::Diagnostics;
-use crate::tui::app::{App, Prompt};
+use crate::tui::app::{App, Prompt, PromptFor};
 use crate::tui::worker::Kind as Work;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -104,7 +104,16 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             _ => break,
         }
     }
-    frame.render_widget(Paragraph::new(Line::from(spans)), first);
+    // still too wide (80 columns, the exact controller's plan): the controller's name goes
+    // (the parameters panel shows it), then the line ends in an ellipsis
+    if width(&spans) > first.width as usize {
+        let name = controller_name(app.params().controller);
+        if let Some(i) = spans.iter().position(|s| s.content == name) {
+            spans.drain(i - 1..=i);
+        }
+    }
+    let line = fit_line(Line::from(spans), usize::from(first.width));
+    frame.render_widget(Paragraph::new(line), first);
 
     if let Some(prompt) = app.prompt() {
         draw_prompt(app, frame, second, palette, prompt);
@@ -163,7 +172,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
 /// keep the cursor in view, the terminal's cursor on it), then the last message (how to
 /// answer, or why the last path was refused).
 fn draw_prompt(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, prompt: &Prompt) {
-    let label = Span::styled("export to ", palette.highlight());
+    let label = match prompt.purpose {
+        PromptFor::Export => Span::styled("export to ", palette.highlight()),
+        PromptFor::Param(param) => Span::styled(format!("{} ", param.name()), palette.highlight()),
+    };
     let status = app.status();
     let message = Span::styled(
         format!(" {}", status.text),
