@@ -1,10 +1,11 @@
 //! `scorelife-tui`: parse the flags into a [`Mode`], then run it.
 
 use clap::Parser;
+use clap::error::ErrorKind;
 use scorelife::command::cli::{self, Cli, one_line};
 use scorelife::command::headless;
 use scorelife::command::mode::Mode;
-use scorelife::command::output::Target;
+use scorelife::command::output;
 use scorelife::present::theme::Theme;
 use scorelife::tui;
 use std::process::ExitCode;
@@ -13,8 +14,24 @@ fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            return match one_line(&e) {
+            // `--preset ''` is an empty value, not a missing one (clap tells them apart only
+            // by the words it prints)
+            let empty_given = std::env::args_os()
+                .skip(1)
+                .any(|arg| arg.is_empty() || arg.as_encoded_bytes().ends_with(b"="));
+            return match one_line(&e).or_else(|| cli::one_line_empty(&e, empty_given)) {
                 Some(message) => fail(&message),
+                None if output::stdout_was_closed()
+                    && matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) =>
+                {
+                    // help and version go to stdout: with nowhere to go they are an error
+                    let flag = if e.kind() == ErrorKind::DisplayHelp {
+                        "--help"
+                    } else {
+                        "--version"
+                    };
+                    fail(&format!("{flag}: stdout is closed"))
+                }
                 None => {
                     // help, version, an unknown flag (with clap's tip), a missing value:
                     // clap's own words and usage line, and its exit status (0 or 2)
@@ -37,10 +54,13 @@ fn fail(message: &str) -> ExitCode {
 
 fn run(cli: Cli) -> Result<(), String> {
     if let Some(shell) = cli.completions {
-        return Target::Stdout.write("completions", &cli::completions(shell));
+        return output::write_to_stdout(
+            &format!("--completions {shell}"),
+            &cli::completions(shell),
+        );
     }
     if cli.man {
-        return Target::Stdout.write("man", &cli::man_page());
+        return output::write_to_stdout("--man", &cli::man_page());
     }
     match cli.mode()? {
         Mode::Script(options) => tui::script::run(&options),

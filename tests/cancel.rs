@@ -1,11 +1,14 @@
-//! Heavy work that is superseded stops: a new curve does not wait for an old order-22 one,
-//! and quitting does not wait for an order-24 one.
+//! Heavy work that is superseded stops: an old order-22 curve is stopped part-way when a
+//! new one is asked for (it comes back with nothing, it does not run to its end), and
+//! quitting does not wait for an order-24 one.
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use scorelife::engine::params::{Params, Preset};
 use scorelife::present::theme::Theme;
 use scorelife::tui::colors::Colors;
+use scorelife::tui::slot::Answers;
+use scorelife::tui::worker::Kind;
 use scorelife::tui::{Action, App, Options, terminal, view};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
@@ -35,26 +38,32 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
     let mut screen = Terminal::new(TestBackend::new(100, 30)).unwrap();
     std::thread::sleep(Duration::from_millis(300));
     assert!(app.busy(), "the order-22 curve is computing");
+    assert_eq!(app.answers(Kind::Curve), Answers::default());
     // n twelve times: order 10, each press superseding the one before
-    let start = Instant::now();
     for _ in 0..12 {
         let key = crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Char('n'));
         let area = screen.get_frame().area();
         terminal::handle(&mut app, &crossterm::event::Event::Key(key), area);
     }
     assert_eq!(app.params().order, 10);
-    // the explorer's loop, on a test backend: take in outcomes, draw
-    while curve_order(&app) != Some(10) && start.elapsed() < Duration::from_secs(60) {
+    // the explorer's loop, on a test backend: take in outcomes, draw (the bound only keeps
+    // a broken build from hanging; nothing is asserted about the time)
+    let start = Instant::now();
+    while curve_order(&app) != Some(10) && start.elapsed() < Duration::from_secs(600) {
         app.poll();
         screen.draw(|frame| view::render(&app, frame)).unwrap();
         std::thread::sleep(Duration::from_millis(2));
     }
-    let elapsed = start.elapsed();
     assert_eq!(curve_order(&app), Some(10), "the order-10 curve is shown");
     assert!(!app.busy(), "nothing else is computing");
-    assert!(
-        elapsed < Duration::from_millis(500),
-        "the order-22 curve gave way after {elapsed:?}"
+    // the order-22 curve was stopped part-way, not run to its end and dropped: it and the
+    // eleven orders between came back with nothing, and no stale curve came back whole
+    assert_eq!(
+        app.answers(Kind::Curve),
+        Answers {
+            stopped: 12,
+            stale: 0
+        }
     );
     // the cancelled curve was never shown, and nothing of it arrives later
     std::thread::sleep(Duration::from_millis(100));

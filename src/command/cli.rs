@@ -578,12 +578,15 @@ pub fn one_line(error: &clap::Error) -> Option<String> {
             .unwrap_or_default()
             .to_string()
     });
-    let value = context(ContextKind::InvalidValue).filter(|v| !v.is_empty());
+    let given = context(ContextKind::InvalidValue);
+    let value = given.clone().filter(|v| !v.is_empty());
     match (error.kind(), flag, value) {
-        (ErrorKind::ValueValidation, Some(flag), Some(value)) => {
+        (ErrorKind::ValueValidation, Some(flag), value) => {
             let reason = std::error::Error::source(error)
                 .map(ToString::to_string)
                 .unwrap_or_default();
+            // an empty value (`--gamma ''`) is shown as the shell would take it
+            let value = value.unwrap_or_else(|| "''".to_string());
             Some(format!("{flag} {value}: {reason}"))
         }
         (ErrorKind::InvalidValue, Some(flag), Some(value)) => {
@@ -595,8 +598,46 @@ pub fn one_line(error: &clap::Error) -> Option<String> {
             };
             Some(format!("{flag} {value:?}: {allowed}"))
         }
-        _ => None,
+        // help and version, an unknown flag (clap's tip and usage help there) and a missing
+        // value keep clap's own message
+        (
+            ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            | ErrorKind::UnknownArgument
+            | ErrorKind::InvalidSubcommand
+            | ErrorKind::InvalidValue,
+            _,
+            _,
+        ) => None,
+        // anything else (a repeated flag, flags that conflict, too many values...): the
+        // first line of clap's message, which names the flags
+        _ => {
+            let text = error.render().to_string();
+            let line = text.lines().next().unwrap_or_default();
+            let line = line.strip_prefix("error: ").unwrap_or(line).trim();
+            (!line.is_empty()).then(|| line.to_string())
+        }
     }
+}
+
+/// An empty value given to a flag with a fixed set of values (`--preset ''`), which clap
+/// reports as a missing one: one line too, when an empty argument was given.
+pub fn one_line_empty(error: &clap::Error, empty_given: bool) -> Option<String> {
+    if !empty_given || error.kind() != ErrorKind::InvalidValue {
+        return None;
+    }
+    let flag = error
+        .get(ContextKind::InvalidArg)?
+        .to_string()
+        .split_whitespace()
+        .next()?
+        .to_string();
+    let allowed = match error.get(ContextKind::ValidValue) {
+        Some(ContextValue::Strings(values)) => format!("expected one of {}", values.join(", ")),
+        _ => "expected a value".to_string(),
+    };
+    Some(format!("{flag} '': {allowed}"))
 }
 
 /// `--completions SHELL`: the completion script.

@@ -1,19 +1,32 @@
-//! Work that would take minutes or gigabytes says so before it starts: an estimate from
-//! the rollouts it will run (nodes × horizon, samples × horizon, per decision) and the
-//! values it will hold. Rough on purpose, within a small factor; it never refuses work.
+//! Work that would take minutes or gigabytes says so before it starts, and work whose
+//! memory cannot be had is refused before it starts (a failed allocation aborts the process,
+//! the terminal left raw). The estimate counts the rollout steps the work will run and the
+//! values it will hold. A rollout's length is measured, not assumed: a short pilot (16 nodes
+//! and 16 random life values from the initial state) tells how soon rollouts are absorbed
+//! (the alive and reward costs stop at termination), so a cart-pole curve at horizon 100000
+//! is seen to cost the few dozen steps its rollouts really take. Rough on purpose (within a
+//! factor of 3 of the time measured on the README's examples); a heavy run is only named,
+//! never refused: only memory that is not there refuses work.
 
+use crate::analysis::FigureName;
+use crate::analysis::basin;
+use crate::engine::coords::Coords;
+use crate::engine::life::Life;
 use crate::engine::params::{ControllerKind, Params};
 
-/// Rollout steps one thread runs per second (a release build on this project's machines;
-/// the cart-pole step with its trigonometry and division).
+/// Rollout steps one thread runs per second, measured on this project's 2-core machine
+/// (the cart-pole step with its trigonometry and division; a curve's rollouts in lanes).
 const STEPS_PER_SECOND: f64 = 25e6;
 /// Bytes held per node: its value, [l, S], its coefficient, and copies on the way.
 const BYTES_PER_NODE: f64 = 48.0;
-/// Bytes held per random life value beyond its digits (the value, [l, S], the job).
+/// Bytes held per random life value beyond its packed digits (the value, [l, S], the job).
 const BYTES_PER_SAMPLE: f64 = 96.0;
 /// From here on an estimate is said aloud.
 const HEAVY_SECONDS: f64 = 60.0;
 const HEAVY_BYTES: f64 = 2e9;
+/// The pilot: this many nodes and as many random life values, each followed this far.
+const PILOT_LIVES: usize = 16;
+const PILOT_STEPS: usize = 4096;
 
 /// What a run will cost.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,39 +37,147 @@ pub struct Estimate {
     pub bytes: f64,
 }
 
+/// How far rollouts go from a state before they are absorbed (or reach the horizon): the
+/// mean over the pilot's nodes (their digits, then zeros) and its random life values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lengths {
+    node: f64,
+    sample: f64,
+}
+
+fn lengths(params: &Params, state: &Coords) -> Lengths {
+    let model = params.model();
+    let horizon = params.horizon;
+    let cap = horizon.min(PILOT_STEPS);
+    let base = params.base();
+    // a rollout the pilot does not see absorbed is taken to run to the horizon
+    let length = |life: &Life| {
+        let n = model.rollout(life, state, cap).len();
+        if n >= cap { horizon as f64 } else { n as f64 }
+    };
+    let last = u64::from(base).saturating_pow(params.order);
+    let node = (0..PILOT_LIVES)
+        .map(|i| {
+            let k = (last as f64 * i as f64 / (PILOT_LIVES - 1) as f64) as u64;
+            length(&Life::node(base, k.min(last), params.order))
+        })
+        .sum::<f64>();
+    let mut rng = crate::engine::rng::numpy_pcg64(params.seed, &[0x5eed]);
+    let sample = (0..PILOT_LIVES)
+        .map(|_| length(&Life::random(base, cap, &mut rng)))
+        .sum::<f64>();
+    Lengths {
+        node: node / PILOT_LIVES as f64,
+        sample: sample / PILOT_LIVES as f64,
+    }
+}
+
 impl Estimate {
-    /// One curve: S at every node and at every sample.
+    const NOTHING: Self = Self {
+        steps: 0.0,
+        bytes: 0.0,
+    };
+
+    /// One curve at the parameters' initial state.
     pub fn curve(params: &Params) -> Self {
+        Self::curve_at(params, &params.initial_state())
+    }
+
+    /// One curve at `state`: S at every node and at every sample.
+    pub fn curve_at(params: &Params, state: &Coords) -> Self {
+        let lengths = lengths(params, state);
         let nodes = nodes(params);
         let samples = params.samples as f64;
-        let horizon = params.horizon as f64;
         Self {
-            steps: (nodes + samples) * horizon,
-            bytes: nodes * BYTES_PER_NODE + samples * (BYTES_PER_SAMPLE + horizon),
+            steps: nodes * lengths.node + samples * lengths.sample,
+            bytes: nodes * BYTES_PER_NODE + samples * life_bytes(params),
         }
     }
 
-    /// `steps` controller steps, then the curve where they end.
-    pub fn run(params: &Params, steps: usize) -> Self {
-        let curve = Self::curve(params);
-        let horizon = params.horizon as f64;
-        let steps = steps as f64;
-        let episode = match params.controller {
+    /// One decision of the parameters' controller at `state`.
+    pub fn decision_at(params: &Params, state: &Coords) -> Self {
+        let lengths = lengths(params, state);
+        match params.controller {
             ControllerKind::Exact => Self {
-                steps: (steps / params.replan.max(1) as f64).ceil() * nodes(params) * horizon,
+                steps: nodes(params) * lengths.node / params.replan.max(1) as f64,
                 bytes: nodes(params) * BYTES_PER_NODE,
             },
             ControllerKind::Approx => {
                 let lives = f64::from(params.base()) * params.samples as f64;
                 Self {
-                    steps: steps * lives * horizon,
-                    bytes: lives * (BYTES_PER_SAMPLE + horizon),
+                    steps: lives * lengths.sample,
+                    bytes: lives * life_bytes(params),
                 }
             }
-        };
+        }
+    }
+
+    /// An episode of `steps` controller steps (at most the system's time limit).
+    pub fn episode(params: &Params, steps: usize) -> Self {
+        if steps == 0 {
+            return Self::NOTHING;
+        }
+        let steps = basin::episode_steps(params, steps) as f64;
+        let one = Self::decision_at(params, &params.initial_state());
         Self {
-            steps: curve.steps + episode.steps,
-            bytes: curve.bytes.max(episode.bytes),
+            steps: one.steps * steps,
+            bytes: one.bytes,
+        }
+    }
+
+    /// `steps` controller steps, then the curve where they end.
+    pub fn run(params: &Params, steps: usize) -> Self {
+        Self::curve(params).then(Self::episode(params, steps))
+    }
+
+    /// The basin map: an episode of both controllers from each of `cells` states.
+    pub fn basin(params: &Params, cells: usize, steps: usize) -> Self {
+        let steps = if steps == 0 { usize::MAX } else { steps };
+        let per_cell = basin::controllers(params)
+            .iter()
+            .map(|p| Self::episode(p, steps))
+            .fold(Self::NOTHING, Self::then);
+        Self {
+            steps: per_cell.steps * cells as f64,
+            bytes: per_cell.bytes,
+        }
+    }
+
+    /// `--figure NAME` with `steps` episode steps (the figure's own default when 0).
+    pub fn figure(name: FigureName, params: &Params, steps: usize) -> Self {
+        let steps = if steps == 0 {
+            name.default_steps()
+        } else {
+            steps
+        };
+        let curves = |n: f64| {
+            let one = Self::curve(params);
+            Self {
+                steps: one.steps * n,
+                ..one
+            }
+        };
+        match name {
+            // the origin and its two neighbours; four values of gamma
+            FigureName::Origin => curves(3.0),
+            FigureName::Gammas => curves(4.0),
+            FigureName::Faber | FigureName::Poly | FigureName::Quadratic | FigureName::Spectrum => {
+                curves(1.0)
+            }
+            FigureName::Episodes => basin::controllers(params)
+                .iter()
+                .map(|p| Self::episode(p, steps))
+                .fold(Self::NOTHING, Self::then),
+            FigureName::Selfsim => Self::run(params, steps).then(Self::curve(params)),
+            FigureName::Basin => Self::basin(params, basin::Grid::of(params.system).cells(), steps),
+        }
+    }
+
+    /// This work, then `next`: the steps add up, the memory is the larger of the two.
+    pub fn then(self, next: Self) -> Self {
+        Self {
+            steps: self.steps + next.steps,
+            bytes: self.bytes.max(next.bytes),
         }
     }
 
@@ -79,10 +200,71 @@ impl Estimate {
             self.bytes / 1e9
         )
     }
+
+    /// Refuses work whose memory is not there (more than the memory available now, or the
+    /// process's address-space limit): `what` names the flags at fault ("--samples
+    /// 10000000"). A failed allocation would abort the process instead, half-way.
+    pub fn check_memory(&self, what: &str) -> Result<(), String> {
+        match available_memory() {
+            Some(available) if self.bytes > available => Err(format!(
+                "{what}: the work needs about {:.1} GB of memory and {:.1} GB are available; \
+                 expected fewer samples, a lower order or a shorter horizon",
+                self.bytes / 1e9,
+                available / 1e9
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The flags that set the memory a run of `params` needs, as the user would name them.
+pub fn memory_flags(params: &Params) -> String {
+    let samples = params.samples as f64 * life_bytes(params);
+    if samples >= nodes(params) * BYTES_PER_NODE {
+        format!("--samples {} --horizon {}", params.samples, params.horizon)
+    } else {
+        format!("--order {}", params.order)
+    }
+}
+
+/// The memory this process can still have: the kernel's MemAvailable, and no more than
+/// its address-space limit (`ulimit -v`). None if neither can be read.
+pub fn available_memory() -> Option<f64> {
+    let meminfo = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            text.lines().find_map(|line| {
+                let rest = line.strip_prefix("MemAvailable:")?;
+                let kb: f64 = rest.trim().trim_end_matches("kB").trim().parse().ok()?;
+                Some(kb * 1024.0)
+            })
+        });
+    // SAFETY: getrlimit only writes the struct given.
+    let limit = unsafe {
+        let mut limit: libc::rlimit = std::mem::zeroed();
+        (libc::getrlimit(libc::RLIMIT_AS, &mut limit) == 0 && limit.rlim_cur != libc::RLIM_INFINITY)
+            .then_some(limit.rlim_cur as f64)
+    };
+    match (meminfo, limit) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    }
 }
 
 fn nodes(params: &Params) -> f64 {
     f64::from(params.base()).powi(params.order as i32) + 1.0
+}
+
+/// Bytes of one random life value of `horizon` digits: its digits packed (1, 2, 4 or 8 bits
+/// each, as the base needs) and what is held beside it.
+fn life_bytes(params: &Params) -> f64 {
+    let bits = match params.base() {
+        0..=2 => 1.0,
+        3..=4 => 2.0,
+        5..=16 => 4.0,
+        _ => 8.0,
+    };
+    BYTES_PER_SAMPLE + params.horizon as f64 * bits / 8.0
 }
 
 /// Seconds as a person says them: 34 s, 12 min, 9.3 h, 2.1 days.
@@ -96,8 +278,7 @@ fn duration(seconds: f64) -> String {
 }
 
 /// The stderr line a headless run prints before heavy work; None for light work.
-pub fn note(params: &Params, steps: usize) -> Option<String> {
-    let estimate = Estimate::run(params, steps);
+pub fn note(estimate: &Estimate) -> Option<String> {
     estimate
         .is_heavy()
         .then(|| format!("note: this run needs {}", estimate.describe()))
@@ -106,21 +287,22 @@ pub fn note(params: &Params, steps: usize) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::params::Preset;
+    use crate::engine::params::{CostKind, Preset};
 
     #[test]
     fn heavy_work_is_named_and_light_work_is_not() {
         let light = Preset::ApproxPaper.params();
-        assert!(note(&light, 0).is_none());
-        // the issue's half a day: order 24 at horizon 100000
+        assert!(note(&Estimate::run(&light, 0)).is_none());
+        // order 24 at horizon 100000 under the quadratic cost: no rollout is absorbed
         let mut huge = Preset::ApproxPaper.params();
+        huge.cost = CostKind::Quadratic;
         huge.order = 24;
         huge.horizon = 100_000;
         let estimate = Estimate::curve(&huge);
-        assert!(estimate.steps > 1e12);
+        assert!(estimate.steps > 1.6e12, "{estimate:?}");
         assert!(estimate.seconds() > 3600.0);
         assert!(
-            note(&huge, 0)
+            note(&estimate)
                 .unwrap()
                 .starts_with("note: this run needs about 1.7e12")
         );
@@ -128,7 +310,45 @@ mod tests {
         let mut many = Preset::ApproxPaper.params();
         many.samples = 10_000_000;
         assert!(Estimate::run(&many, 5).bytes > 2e9);
-        assert!(note(&many, 5).is_some());
+        assert!(note(&Estimate::run(&many, 5)).is_some());
+    }
+
+    #[test]
+    fn rollouts_absorbed_early_are_counted_as_they_run() {
+        // the alive cost stops at termination: the cart-pole falls within dozens of steps,
+        // whatever the horizon (the issue's 35 minutes announced for half a second)
+        let mut alive = Preset::ApproxPaper.params();
+        alive.cost = CostKind::Alive;
+        alive.gamma = 0.999;
+        alive.horizon = 100_000;
+        alive.order = 20;
+        let estimate = Estimate::curve(&alive);
+        let nodes = 2f64.powi(20);
+        assert!(estimate.steps < nodes * 1000.0, "{estimate:?}");
+        assert!(estimate.steps > nodes, "{estimate:?}");
+        assert!(!estimate.is_heavy());
+    }
+
+    #[test]
+    fn the_memory_of_many_long_lives_is_their_packed_digits() {
+        // the issue's abort: 125,040,000,000 bytes asked for at once
+        let mut params = Preset::ApproxPaper.params();
+        params.samples = 10_000_000;
+        params.horizon = 100_000;
+        let bytes = Estimate::figure(FigureName::Quadratic, &params, 0).bytes;
+        assert!((1.2e11..1.4e11).contains(&bytes), "{bytes}");
+        assert_eq!(memory_flags(&params), "--samples 10000000 --horizon 100000");
+        let small = Estimate::curve(&Preset::ApproxPaper.params());
+        assert!(small.check_memory("--samples 10").is_ok());
+        let impossible = Estimate {
+            steps: 0.0,
+            bytes: 1e18,
+        };
+        let refused = impossible.check_memory("--samples 10000000").unwrap_err();
+        assert!(
+            refused.starts_with("--samples 10000000: the work needs about 1000000000.0 GB"),
+            "{refused}"
+        );
     }
 
     #[test]

@@ -2,6 +2,7 @@
 
 use crate::analysis;
 use crate::analysis::basin::{self, Basin};
+use crate::command::guard::{self, Estimate};
 use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptions};
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
@@ -97,18 +98,24 @@ fn short(value: f64) -> String {
     }
 }
 
-/// Work of minutes or gigabytes says so on stderr before it starts.
-fn say_if_heavy(params: &Params, steps: usize) {
-    if let Some(note) = crate::command::guard::note(params, steps) {
+/// Before the work: work whose memory is not there is refused (a failed allocation would
+/// abort half-way), and work of minutes or gigabytes says so on stderr.
+fn before_work(params: &Params, estimate: Estimate) -> Result<(), String> {
+    estimate.check_memory(&guard::memory_flags(params))?;
+    if let Some(note) = guard::note(&estimate) {
         eprintln!("{note}");
     }
+    Ok(())
 }
 
 /// `--json`: every target is checked before the computation starts.
 pub fn json(options: &JsonOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
-    say_if_heavy(&options.params, options.steps);
+    before_work(
+        &options.params,
+        Estimate::run(&options.params, options.steps),
+    )?;
     let (episode, curve) = run_episode(&options.params, options.steps)?;
     check_finite(&options.params, &episode, &curve)?;
     write_json(&target, &options.params, options.steps, &episode, &curve)
@@ -147,6 +154,10 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
     } else {
         options.steps
     };
+    before_work(
+        &options.params,
+        Estimate::figure(*name, &options.params, steps),
+    )?;
     let progress = Progress::new("steps");
     let sheet = analysis::build_with(*name, &options.params, steps, &|done, total| {
         progress.update(done, total)
@@ -177,6 +188,10 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
     output::remove_temporaries_on_signal()?;
+    before_work(
+        &options.params,
+        Estimate::basin(&options.params, options.grid.cells(), options.steps),
+    )?;
     let progress = Progress::new("cells");
     let map = Basin::compute(
         &options.params,
@@ -221,7 +236,7 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         .as_deref()
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
-    say_if_heavy(params, options.steps);
+    before_work(params, Estimate::run(params, options.steps))?;
     let (episode, curve) = run_episode(params, options.steps)?;
     if json.is_some() {
         check_finite(params, &episode, &curve)?;

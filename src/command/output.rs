@@ -17,7 +17,8 @@
 
 use std::fs::{self, File, OpenOptions, Permissions};
 use std::io::{self, BufWriter, Write};
-use std::os::unix::fs::{MetadataExt, PermissionsExt};
+use std::os::unix::ffi::OsStrExt;
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
@@ -44,7 +45,15 @@ impl Target {
         extension: Option<&str>,
     ) -> Result<Self, String> {
         if text.as_ref() == Path::new("-") {
+            if stdout_was_closed() {
+                return Err(format!("--{flag} -: stdout is closed"));
+            }
             return Ok(Self::Stdout);
+        }
+        if text.as_ref().as_os_str().is_empty() {
+            return Err(format!(
+                "--{flag} '': expected a file path (or - for stdout)"
+            ));
         }
         let path = text.as_ref().to_path_buf();
         check_path(flag, &path, extension)?;
@@ -66,7 +75,7 @@ impl Target {
         write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
     ) -> Result<(), String> {
         match self {
-            Target::Stdout => write_stdout(flag, write),
+            Target::Stdout => write_stdout(&format!("--{flag} -"), write),
             Target::File(path) => write_path(flag, path, write),
         }
     }
@@ -138,9 +147,19 @@ fn place(flag: &str, path: &Path) -> Result<Place, String> {
 /// be created in. A FIFO, device or terminal is taken as it is.
 pub fn check_path(flag: &str, path: &Path, extension: Option<&str>) -> Result<(), String> {
     let shown = path.display();
-    let Place::Replace { path: resolved, .. } = place(flag, path)? else {
+    let Place::Replace {
+        path: resolved,
+        old,
+    } = place(flag, path)?
+    else {
         return Ok(());
     };
+    // `out/` or `out/.` names a folder: the rename would fail after the work
+    if path.as_os_str().as_bytes().ends_with(b"/") || resolved.file_name().is_none() {
+        return Err(format!(
+            "--{flag} {shown}: names a folder (ends in /), expected a file path"
+        ));
+    }
     if let Some(ext) = extension
         && path
             .extension()
@@ -172,7 +191,72 @@ pub fn check_path(flag: &str, path: &Path, extension: Option<&str>) -> Result<()
             "--{flag} {shown}: cannot write in folder {}: {e}",
             folder.display()
         )
-    })
+    })?;
+    match old {
+        Some(old) => check_replaceable(flag, path, &resolved, &folder, &old),
+        None => Ok(()),
+    }
+}
+
+/// The file's attribute flags that forbid a rename over it (chattr's `i` and `a`).
+const FS_IMMUTABLE_FL: libc::c_long = 0x10;
+const FS_APPEND_FL: libc::c_long = 0x20;
+
+/// An existing file that a rename cannot replace, found before the work: one made
+/// immutable or append-only (`chattr +i`, `+a`; even root cannot rename over it), or one
+/// of another user in a sticky folder (`/tmp`) that is not the writer's either, which only
+/// its owner, the folder's owner or root may rename over (a plain write could still change
+/// it, but a result is never written half in place).
+fn check_replaceable(
+    flag: &str,
+    path: &Path,
+    resolved: &Path,
+    folder: &Path,
+    old: &fs::Metadata,
+) -> Result<(), String> {
+    let shown = path.display();
+    if let Ok(file) = OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(resolved)
+    {
+        let mut attributes: libc::c_long = 0;
+        // SAFETY: FS_IOC_GETFLAGS writes one long into `attributes`, which lives across the
+        // call; the descriptor is open. A file system without attributes fails (ENOTTY).
+        let read = unsafe {
+            libc::ioctl(
+                std::os::fd::AsRawFd::as_raw_fd(&file),
+                libc::FS_IOC_GETFLAGS,
+                &mut attributes,
+            )
+        };
+        if read == 0 && attributes & (FS_IMMUTABLE_FL | FS_APPEND_FL) != 0 {
+            let which = if attributes & FS_IMMUTABLE_FL != 0 {
+                "immutable"
+            } else {
+                "append-only"
+            };
+            return Err(format!(
+                "--{flag} {shown}: the file is {which} (chattr), so it cannot be replaced; \
+                 expected another path"
+            ));
+        }
+    }
+    // SAFETY: geteuid cannot fail.
+    let me = unsafe { libc::geteuid() };
+    if let Ok(dir) = fs::metadata(folder)
+        && dir.mode() & libc::S_ISVTX != 0
+        && me != 0
+        && old.uid() != me
+        && dir.uid() != me
+    {
+        return Err(format!(
+            "--{flag} {shown}: the file is another user's in a sticky folder ({}), so it \
+             cannot be replaced; expected a path of your own",
+            folder.display()
+        ));
+    }
+    Ok(())
 }
 
 /// A folder results are written into (`--export-dir`), checked before any work: it exists,
@@ -257,6 +341,11 @@ fn identity(path: &Path) -> Option<(u64, u64, PathBuf)> {
     }
 }
 
+/// Whether two paths name the same file (an existing one, or the same new name).
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    identity(a).is_some_and(|id| identity(b) == Some(id))
+}
+
 /// Fails if an output is the same file as an input (`--snapshot s.keys` beside
 /// `--script s.keys`) or as an earlier output; flags without the leading `--`.
 pub fn check_distinct(
@@ -319,11 +408,21 @@ pub fn write_path(
             let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
             if let Some(old) = &old {
                 let file = temp.file();
-                file.set_permissions(Permissions::from_mode(old.mode() & 0o7777))
-                    .map_err(fail)?;
-                // as root the owner comes back too; otherwise it is the writer's, as it
-                // would be for any editor that saves by rename
+                // the owner first: a change of owner clears setuid and setgid, so the mode
+                // is set after it. As root the owner and group come back; otherwise the file
+                // is the writer's (as for any editor that saves by rename), and its setuid
+                // (setgid) bit is kept only if its owner (group) is the old one
                 let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
+                let now = file.metadata().map_err(fail)?;
+                let mut mode = old.mode() & 0o7777;
+                if now.uid() != old.uid() {
+                    mode &= !libc::S_ISUID;
+                }
+                if now.gid() != old.gid() {
+                    mode &= !libc::S_ISGID;
+                }
+                file.set_permissions(Permissions::from_mode(mode))
+                    .map_err(fail)?;
             }
             let mut out = BufWriter::new(temp.file());
             write(&mut out)
@@ -336,18 +435,24 @@ pub fn write_path(
     }
 }
 
+/// Writes `bytes` to stdout for `what` (`--completions bash`, `--man`), which the errors
+/// name: a closed stdout is an error, a reader gone a quiet exit (as for `-` targets).
+pub fn write_to_stdout(what: &str, bytes: &[u8]) -> Result<(), String> {
+    write_stdout(what, |out| out.write_all(bytes))
+}
+
 fn write_stdout(
-    flag: &str,
+    what: &str,
     write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> Result<(), String> {
     let fail = |e: io::Error| {
         if e.kind() == io::ErrorKind::BrokenPipe {
             exit_by_sigpipe();
         }
-        format!("--{flag} -: cannot write to stdout: {e}")
+        format!("{what}: cannot write to stdout: {e}")
     };
     if stdout_was_closed() {
-        return Err(format!("--{flag} -: stdout is closed"));
+        return Err(format!("{what}: stdout is closed"));
     }
     let mut out = BufWriter::new(io::stdout().lock());
     write(&mut out).and_then(|()| out.flush()).map_err(fail)
@@ -356,7 +461,7 @@ fn write_stdout(
 /// Whether stdout was closed when the process started (`>&-`). Rust's runtime opens the
 /// null device in place of a closed standard stream before `main`, so output would vanish
 /// silently; this is seen earlier, by a constructor the loader runs before the runtime.
-fn stdout_was_closed() -> bool {
+pub fn stdout_was_closed() -> bool {
     STDOUT_CLOSED_AT_START.load(std::sync::atomic::Ordering::Relaxed)
 }
 
@@ -463,7 +568,7 @@ pub fn remove_temporaries() {
     }
 }
 
-/// From now on SIGINT, SIGTERM and SIGHUP remove the temporary files before ending the
+/// From now on SIGINT, SIGTERM, SIGHUP and SIGQUIT remove the temporary files before ending the
 /// process as the signal would (a signal the process was started ignoring stays ignored,
 /// so `nohup` still works). For the headless modes; the explorer handles signals itself.
 pub fn remove_temporaries_on_signal() -> Result<(), String> {
@@ -472,8 +577,8 @@ pub fn remove_temporaries_on_signal() -> Result<(), String> {
 }
 
 fn watch_signals() -> Result<(), String> {
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
-    let wanted: Vec<i32> = [SIGINT, SIGTERM, SIGHUP]
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    let wanted: Vec<i32> = [SIGINT, SIGTERM, SIGHUP, SIGQUIT]
         .into_iter()
         .filter(|&signal| !ignored(signal))
         .collect();

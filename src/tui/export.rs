@@ -44,7 +44,8 @@ pub fn default_path(app: &App) -> PathBuf {
     let stem = stem(app);
     let mut path = app.export_dir().join(format!("{stem}.svg"));
     let mut n = 2;
-    while path.symlink_metadata().is_ok() {
+    // a name the run writes later (a script's --snapshot) is taken too
+    while path.symlink_metadata().is_ok() || app.kept_free(&path) {
         path = app.export_dir().join(format!("{stem}-{n}.svg"));
         n += 1;
     }

@@ -206,11 +206,26 @@ pub fn replay_screen(
     theme: Theme,
     size: Size,
 ) -> Result<Buffer, String> {
+    replay_keeping(script, start, theme, size, None)
+}
+
+/// As [`replay_screen`], `e` leaving `snapshot` (written after the replay) alone: its
+/// default name moves on to `-2`, `-3`... as it does past an existing file.
+fn replay_keeping(
+    script: &Script,
+    start: &Start,
+    theme: Theme,
+    size: Size,
+    snapshot: Option<&std::path::Path>,
+) -> Result<Buffer, String> {
     let options = Options {
         deterministic: true,
         colors: Colors::TrueColor,
     };
     let mut app = App::start(start, theme, options);
+    if let Some(path) = snapshot {
+        app.keep_free(path);
+    }
     app.wait_idle();
     let mut terminal = Terminal::new(TestBackend::new(size.width, size.height))
         .map_err(|e| format!("--script: virtual terminal: {e}"))?;
@@ -271,7 +286,18 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     let script = parse(&name, &text)?;
     let target = Target::parse("snapshot", &options.snapshot, None)?;
     let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-    let screen = replay_screen(&script, &options.start, theme.clone(), options.size)?;
+    let estimate = crate::command::guard::Estimate::run(&options.start.params, options.start.steps);
+    estimate.check_memory(&crate::command::guard::memory_flags(&options.start.params))?;
+    if let Some(note) = crate::command::guard::note(&estimate) {
+        eprintln!("{note}");
+    }
+    let screen = replay_keeping(
+        &script,
+        &options.start,
+        theme.clone(),
+        options.size,
+        target.path(),
+    )?;
     // a picture for a `.svg` file, the text otherwise
     let bytes = if options.snapshot.to_ascii_lowercase().ends_with(".svg") {
         picture::svg(&screen, &theme)

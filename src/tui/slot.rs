@@ -36,6 +36,16 @@ pub struct Slot<T> {
     current: Arc<AtomicU64>,
     pending: usize,
     latest: T,
+    answers: Answers,
+}
+
+/// How the jobs of a slot were answered so far, for tests that check superseded work gives
+/// way: skipped or stopped part-way (nothing came back), or run to the end only to be
+/// dropped as stale.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Answers {
+    pub stopped: u64,
+    pub stale: u64,
 }
 
 impl<T> Slot<T> {
@@ -79,13 +89,23 @@ impl<T> Slot<T> {
     /// An answer of `generation` came back: one job fewer pending, and the latest result
     /// to update if the answer is current; None if it is stale (and so dropped).
     pub fn land(&mut self, generation: u64) -> Option<&mut T> {
-        self.skipped();
-        (generation == self.generation()).then_some(&mut self.latest)
+        self.pending = self.pending.saturating_sub(1);
+        let current = generation == self.generation();
+        if !current {
+            self.answers.stale += 1;
+        }
+        current.then_some(&mut self.latest)
     }
 
     /// An answer that brings nothing (a job skipped or stopped): one job fewer pending.
     pub fn skipped(&mut self) {
         self.pending = self.pending.saturating_sub(1);
+        self.answers.stopped += 1;
+    }
+
+    /// How its jobs were answered so far.
+    pub fn answers(&self) -> Answers {
+        self.answers
     }
 
     /// Nothing pending will be answered (the worker is gone).

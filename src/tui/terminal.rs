@@ -193,6 +193,15 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
         deterministic: false,
         colors: Colors::detect(),
     };
+    if crate::command::output::stdout_was_closed() {
+        return Err(
+            "stdout is closed: the explorer draws its screen there; expected a terminal".into(),
+        );
+    }
+    // memory that is not there refuses the work before the terminal is taken (an
+    // allocation failure would abort with it raw)
+    let estimate = crate::command::guard::Estimate::run(&start.params, start.steps);
+    estimate.check_memory(&crate::command::guard::memory_flags(&start.params))?;
     let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
     capture_mouse();

@@ -623,3 +623,31 @@ fn the_explorer_starts_with_the_replan_chosen_and_the_steps_asked_for() {
     let doc = json(&["--preset", "exact-paper", "--order", "4", "--samples", "20"]);
     assert_eq!(doc["params"]["replan"], 4);
 }
+
+#[test]
+fn empty_values_repeated_flags_and_conflicts_are_one_line() {
+    for (args, want) in [
+        (
+            &["--gamma", ""][..],
+            "error: --gamma '': expected a number in (0, 1)\n",
+        ),
+        (
+            &["--gamma="],
+            "error: --gamma '': expected a number in (0, 1)\n",
+        ),
+        (
+            &["--preset", ""],
+            "error: --preset '': expected one of approx-paper, exact-paper\n",
+        ),
+        (
+            &["--gamma", "0.9", "--gamma", "0.8"],
+            "error: the argument '--gamma <F>' cannot be used multiple times\n",
+        ),
+        (
+            &["--script", "a.keys", "--json", "-"],
+            "error: --script a.keys: cannot be combined with --json\n",
+        ),
+    ] {
+        assert_eq!(stderr_of(args), want, "{args:?}");
+    }
+}

@@ -143,3 +143,97 @@ fn a_long_bad_script_line_is_cut_in_the_error() {
     assert!(error.len() < 400, "{} bytes", error.len());
     assert!(error.contains("line 1") && error.contains('…'), "{error}");
 }
+
+#[test]
+fn work_whose_memory_is_not_there_is_refused_before_it_starts() {
+    // the abort: 125 GB asked for at once ("memory allocation failed", exit 134);
+    // a limit on the address space makes the test hold on a machine of any size
+    let dir = tempfile::tempdir().unwrap();
+    let limited = |args: &[&str]| {
+        let mut command = std::process::Command::new(assert_cmd::cargo::cargo_bin("scorelife-tui"));
+        command.current_dir(dir.path()).args(args);
+        // SAFETY: setrlimit is async-signal-safe, and only the child's limit changes.
+        unsafe {
+            std::os::unix::process::CommandExt::pre_exec(&mut command, || {
+                let eight_gb = libc::rlimit {
+                    rlim_cur: 8 << 30,
+                    rlim_max: 8 << 30,
+                };
+                libc::setrlimit(libc::RLIMIT_AS, &eight_gb);
+                Ok(())
+            });
+        }
+        command.output().unwrap()
+    };
+    let huge = ["--samples", "10000000", "--horizon", "100000"];
+    for args in [
+        &["--figure", "quadratic", "--export", "o.svg"][..],
+        &["--figure", "poly", "--export", "o.svg"],
+        &["--steps", "500", "--export", "o.svg"],
+        &["--json", "o.json"],
+    ] {
+        let all: Vec<&str> = huge.iter().chain(args).copied().collect();
+        let out = limited(&all);
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{all:?}: {stderr}");
+        assert!(
+            stderr.starts_with(
+                "error: --samples 10000000 --horizon 100000: the work needs about "
+            ) && (stderr.contains(" 126.0 GB of memory and ") || stderr.contains(" 251.9 GB of memory and ")) && stderr.ends_with(" GB are available; expected fewer samples, a lower order or a shorter horizon\n"),
+            "{all:?}: {stderr}"
+        );
+    }
+    // a script and the explorer are refused before the replay or the terminal
+    std::fs::write(dir.path().join("s.keys"), "space\n").unwrap();
+    let all: Vec<&str> = huge
+        .iter()
+        .copied()
+        .chain(["--script", "s.keys", "--snapshot", "o.txt"])
+        .collect();
+    let out = limited(&all);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("the work needs about 126.0 GB")
+    );
+    let out = limited(&huge);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("the work needs about 126.0 GB")
+    );
+    let mut names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["s.keys"]);
+}
+
+#[test]
+fn the_explorer_refuses_a_curve_whose_memory_is_not_there() {
+    let mut app = App::new(
+        Preset::ApproxPaper.params(),
+        Theme::builtin("default").unwrap(),
+        OPTIONS,
+    );
+    app.wait_idle();
+    let before = app.latest().curve.as_ref().map(|(_, p)| p.samples);
+    // 2^40 samples of 100,000 digits: the status line says so and no curve is asked for
+    let mut params = app.params().clone();
+    params.samples = 1 << 40;
+    params.horizon = 100_000;
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
+    assert!(app.status().is_error, "{:?}", app.status());
+    assert!(
+        app.status().text.contains("the work needs about"),
+        "{}",
+        app.status().text
+    );
+    assert!(!app.busy(), "nothing was started");
+    app.wait_idle();
+    assert!(app.latest().curve.is_none());
+    assert!(before.is_some());
+}

@@ -3,8 +3,8 @@
 //! binary it was (`tests/tui.rs` is `tui`, so `cargo test --test it tui::` runs its
 //! tests); the engine's own tests are in `engine/tests/`.
 //!
-//! `tests/cancel.rs` stays a binary of its own: its tests time how soon superseded work
-//! gives way (within 500 ms and 1 s), and in this one they would share rayon's threads with
+//! `tests/cancel.rs` stays a binary of its own: its tests check that superseded heavy work
+//! gives way (stopped part-way; quitting within 1 s), and in this one they would share rayon's threads with
 //! the tests running beside them.
 
 mod common;

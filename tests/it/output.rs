@@ -191,6 +191,44 @@ fn dash_is_stdout_for_json_export_and_snapshot() {
     assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 20);
 }
 
+/// The binary run with stdout closed (`>&-`): its status and stderr.
+fn with_stdout_closed(args: &[&str]) -> (Option<i32>, String) {
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" \"$@\" >&-")
+        .arg(cargo_bin("scorelife-tui"))
+        .args(args)
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    (out.status.code(), String::from_utf8(out.stderr).unwrap())
+}
+
+#[test]
+fn help_version_completions_and_the_explorer_refuse_a_closed_stdout() {
+    for (args, line) in [
+        (&["--help"][..], "error: --help: stdout is closed\n"),
+        (&["-h"], "error: --help: stdout is closed\n"),
+        (&["--version"], "error: --version: stdout is closed\n"),
+        (
+            &["--completions", "bash"],
+            "error: --completions bash: stdout is closed\n",
+        ),
+        (&["--man"], "error: --man: stdout is closed\n"),
+        // the explorer draws there: it stops before it looks for a terminal
+        (
+            &[],
+            "error: stdout is closed: the explorer draws its screen there; expected a terminal\n",
+        ),
+    ] {
+        assert_eq!(
+            with_stdout_closed(args),
+            (Some(2), line.to_string()),
+            "{args:?}"
+        );
+    }
+}
+
 #[test]
 fn a_closed_stdout_is_an_error_line_and_exit_2() {
     let out = Command::new("sh")
@@ -243,15 +281,33 @@ fn a_reader_that_goes_away_ends_the_program_quietly() {
 
 #[test]
 fn a_signal_during_a_large_write_leaves_no_temporary_file() {
+    signal_during_a_large_write(libc::SIGTERM);
+}
+
+/// `signal` while a large `--json` file is written: the process ends by it and its
+/// temporary file is gone.
+fn signal_during_a_large_write(signal: i32) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("big.json");
-    let mut child = bin()
+    let mut command = bin();
+    command
         .args(["--preset", "exact-paper", "--order", "20", "--horizon", "2"])
         .arg("--json")
         .arg(&path)
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+        .stderr(Stdio::piped());
+    // no core file from SIGQUIT's default action, here or anywhere
+    // SAFETY: setrlimit is async-signal-safe, and only the child's limit changes.
+    unsafe {
+        std::os::unix::process::CommandExt::pre_exec(&mut command, || {
+            let none = libc::rlimit {
+                rlim_cur: 0,
+                rlim_max: 0,
+            };
+            libc::setrlimit(libc::RLIMIT_CORE, &none);
+            Ok(())
+        });
+    }
+    let mut child = command.spawn().unwrap();
     // the check before the work makes and removes an empty temporary file; the write's own
     // one grows, and the signal comes while it does
     let temporary = |dir: &Path| -> Option<PathBuf> {
@@ -273,10 +329,10 @@ fn a_signal_during_a_large_write_leaves_no_temporary_file() {
         std::thread::yield_now();
     };
     // SAFETY: a signal to our own child.
-    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    unsafe { libc::kill(child.id() as i32, signal) };
     let status = child.wait().unwrap();
     let seen = seen.expect("the write's temporary file appeared");
-    assert_eq!(status.signal(), Some(libc::SIGTERM), "{status:?}");
+    assert_eq!(status.signal(), Some(signal), "{status:?}");
     assert!(!seen.exists(), "{} left behind", seen.display());
     assert_eq!(names(dir.path()), Vec::<String>::new());
 }
@@ -327,4 +383,148 @@ fn a_new_file_never_replaces_anything() {
             "view.svg"
         ]
     );
+}
+
+/// The run's one line on stderr and its status; nothing written beside `keep`.
+fn refused(args: &[&str], dir: &Path) -> String {
+    let out = bin()
+        .current_dir(dir)
+        .args(SMALL)
+        .args(args)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {:?}", out.status);
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    stderr
+}
+
+#[test]
+fn a_target_that_names_a_folder_or_nothing_is_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    assert_eq!(
+        refused(&["--json", "nonexist/"], dir.path()),
+        "error: --json nonexist/: names a folder (ends in /), expected a file path\n"
+    );
+    assert_eq!(
+        refused(&["--export", "x.svg/"], dir.path()),
+        "error: --export x.svg/: names a folder (ends in /), expected a file path\n"
+    );
+    assert_eq!(
+        refused(&["--json", ""], dir.path()),
+        "error: --json '': expected a file path (or - for stdout)\n"
+    );
+    assert_eq!(names(dir.path()), Vec::<String>::new());
+}
+
+/// Runs `chattr` on `path`; false if this file system or container cannot.
+fn chattr(flag: &str, path: &Path) -> bool {
+    Command::new("chattr")
+        .arg(flag)
+        .arg(path)
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+#[test]
+fn an_immutable_file_is_refused_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("kept.json");
+    fs::write(&path, "old").unwrap();
+    if !chattr("+i", &path) {
+        eprintln!("skipped: chattr +i does not work here (no CAP_LINUX_IMMUTABLE or no support)");
+        return;
+    }
+    let stderr = refused(&["--json", "kept.json"], dir.path());
+    let append_only = {
+        chattr("-i", &path);
+        chattr("+a", &path)
+    };
+    let stderr_a = append_only.then(|| refused(&["--json", "kept.json"], dir.path()));
+    chattr("-a", &path);
+    assert_eq!(
+        stderr,
+        "error: --json kept.json: the file is immutable (chattr), so it cannot be replaced; \
+         expected another path\n"
+    );
+    if let Some(stderr) = stderr_a {
+        assert!(
+            stderr.contains("the file is append-only (chattr)"),
+            "{stderr}"
+        );
+    }
+    assert_eq!(fs::read(&path).unwrap(), b"old");
+    assert_eq!(names(dir.path()), ["kept.json"]);
+}
+
+#[test]
+fn another_user_s_file_in_a_sticky_folder_is_refused_before_the_work() {
+    // root may rename over anything: the run is made as nobody (65534), which needs root
+    if unsafe { libc::geteuid() } != 0 {
+        eprintln!("skipped: making another user's file and running as nobody needs root");
+        return;
+    }
+    use std::os::unix::process::CommandExt;
+    let dir = tempfile::tempdir().unwrap();
+    fs::set_permissions(dir.path(), fs::Permissions::from_mode(0o755)).unwrap();
+    let sticky = dir.path().join("shared");
+    fs::create_dir(&sticky).unwrap();
+    fs::set_permissions(&sticky, fs::Permissions::from_mode(0o1777)).unwrap();
+    // root's file, writable by all: a plain write could change it, a rename cannot replace it
+    let path = sticky.join("theirs.json");
+    fs::write(&path, "old").unwrap();
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o666)).unwrap();
+    let out = bin()
+        .uid(65534)
+        .gid(65534)
+        .args(SMALL)
+        .arg("--json")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert_eq!(
+        stderr,
+        format!(
+            "error: --json {}: the file is another user's in a sticky folder ({}), so it \
+             cannot be replaced; expected a path of your own\n",
+            path.display(),
+            sticky.display()
+        )
+    );
+    assert_eq!(fs::read(&path).unwrap(), b"old");
+    assert_eq!(names(&sticky), ["theirs.json"]);
+    // the same user's own file there is replaced as usual
+    let own = sticky.join("own.json");
+    fs::write(&own, "old").unwrap();
+    std::os::unix::fs::chown(&own, Some(65534), Some(65534)).unwrap();
+    let out = bin()
+        .uid(65534)
+        .gid(65534)
+        .args(SMALL)
+        .arg("--json")
+        .arg(&own)
+        .output()
+        .unwrap();
+    success(&out);
+    assert!(is_json(&fs::read(&own).unwrap()));
+}
+
+#[test]
+fn a_replaced_file_keeps_its_setuid_and_setgid_bits_with_its_owner() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("out.json");
+    fs::write(&path, "old").unwrap();
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o6755)).unwrap();
+    success(&small_json(&path));
+    // the writer's own file: owner and group are kept, and so are both bits
+    assert_eq!(mode(&path), 0o6755);
+    assert!(is_json(&fs::read(&path).unwrap()));
+}
+
+#[test]
+fn sigquit_during_a_large_write_leaves_no_temporary_file() {
+    signal_during_a_large_write(libc::SIGQUIT);
 }

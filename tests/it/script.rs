@@ -355,3 +355,40 @@ fn e_in_a_script_writes_into_the_export_dir() {
     // nothing in the folder the run started in
     assert_eq!(std::fs::read_dir(run.path()).unwrap().count(), 0);
 }
+
+#[test]
+fn a_script_s_export_never_lands_where_its_snapshot_goes() {
+    // `e` would take scorelife-step1.svg, the snapshot's name: it moves on to -2, and both
+    // files are there at the end (the issue: the export silently overwritten)
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = bin()
+        .current_dir(dir.path())
+        .args(script_args("export"))
+        .arg("--script")
+        .arg(script_path("export"))
+        .arg("--snapshot")
+        .arg(dir.path().join("scorelife-step1.svg"))
+        .arg("--export-dir")
+        .arg(dir.path())
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["scorelife-step1-2.svg", "scorelife-step1.svg"]);
+    // the export is the figure (lines), the snapshot the screen's picture
+    let export = std::fs::read_to_string(dir.path().join("scorelife-step1-2.svg")).unwrap();
+    assert!(export.contains("<polyline"), "the export is the figure");
+    let snapshot = std::fs::read_to_string(dir.path().join("scorelife-step1.svg")).unwrap();
+    assert!(
+        snapshot.contains("scorelife-step1-2.svg"),
+        "the snapshot's status line names the export"
+    );
+}

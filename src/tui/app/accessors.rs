@@ -82,6 +82,19 @@ impl App {
     }
 
     /// Where `e` writes its SVG files (the current directory unless set).
+    /// `e` never takes `path` for its default name (the run writes it later).
+    pub fn keep_free(&mut self, path: impl Into<PathBuf>) {
+        self.setup.kept_free.push(path.into());
+    }
+
+    /// Whether `path` is one [`App::keep_free`] was given (as a file: links do not hide it).
+    pub fn kept_free(&self, path: &Path) -> bool {
+        self.setup
+            .kept_free
+            .iter()
+            .any(|kept| crate::command::output::same_file(kept, path))
+    }
+
     pub fn export_dir(&self) -> &Path {
         &self.setup.export_dir
     }
@@ -125,6 +138,12 @@ impl App {
 
     pub fn selected_param(&self) -> Param {
         PARAMS[self.selected]
+    }
+
+    /// How the jobs of `kind` were answered so far: stopped (or skipped) with nothing
+    /// back, or finished and dropped as stale.
+    pub fn answers(&self, kind: Kind) -> crate::tui::slot::Answers {
+        self.work.answers(kind)
     }
 
     /// The last decision taken in the episode.

@@ -364,6 +364,8 @@ struct Setup {
     export_dir: PathBuf,
     /// Whether `e` asks for the path (the explorer) or writes at once (scripts, tests).
     ask_export_path: bool,
+    /// Paths `e` leaves free because the run writes them afterwards (a script's snapshot).
+    kept_free: Vec<PathBuf>,
     figure_setup: FigureSetup,
     basin_setup: BasinSetup,
 }
@@ -467,6 +469,7 @@ impl App {
                 options,
                 export_dir: PathBuf::from("."),
                 ask_export_path: false,
+                kept_free: Vec::new(),
                 figure_setup: paper_setup,
                 basin_setup: BasinSetup::default(),
             },

@@ -139,6 +139,14 @@ impl App {
             base: Grid::base_of(&self.params),
             ..grid
         };
+        let estimate = crate::command::guard::Estimate::basin(&self.params, grid.cells(), steps);
+        if let Err(refused) =
+            estimate.check_memory(&crate::command::guard::memory_flags(&self.params))
+        {
+            self.screen = Screen::of(self.screen.live());
+            self.complain(refused);
+            return;
+        }
         *self.work.basin.latest_mut() = Some(BasinView {
             grid,
             steps,
@@ -147,8 +155,13 @@ impl App {
         });
         self.request_basin_row();
         // read after the spinner's "computing basin map"
+        let heavy = if estimate.is_heavy() {
+            format!(" · needs {}", estimate.describe())
+        } else {
+            String::new()
+        };
         self.say(format!(
-            "of {} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
+            "of {} × {} initial states, both controllers, {steps} steps at most{heavy} · Esc cancels",
             grid.x.cells, grid.y.cells
         ));
     }

@@ -3,6 +3,7 @@
 
 use super::{App, CurveResult, FigureParams, Fine, Latest, PreSteps, SelfSimView, Status, Work};
 use crate::analysis::{FigureName, Spectrum};
+use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -14,7 +15,13 @@ use std::time::Duration;
 
 impl App {
     pub(super) fn request_curve(&mut self) {
-        let estimate = crate::command::guard::Estimate::curve(&self.params);
+        let estimate = Estimate::curve_at(&self.params, &self.episode.state);
+        // memory that is not there refuses the work: an allocation failure would abort
+        // with the terminal raw
+        if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
+            self.complain(refused);
+            return;
+        }
         if estimate.is_heavy() {
             // said before it starts, after what was just changed ("order 24")
             let before = match &self.status {
@@ -104,6 +111,21 @@ impl App {
     }
 
     fn request_decision(&mut self) {
+        if self.controller.is_none() {
+            return;
+        }
+        let estimate = Estimate::decision_at(&self.params, &self.episode.state);
+        if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
+            self.running = false;
+            self.complain(refused);
+            return;
+        }
+        if estimate.is_heavy() {
+            self.say(format!(
+                "each step needs {}; any change stops it",
+                estimate.describe()
+            ));
+        }
         let Some(controller) = self.controller.take() else {
             return;
         };
@@ -457,6 +479,18 @@ impl Work {
             || self.selfsim.busy()
             || self.figure.busy()
             || self.basin.busy()
+    }
+
+    /// How the jobs of `kind` were answered so far.
+    pub(super) fn answers(&self, kind: Kind) -> crate::tui::slot::Answers {
+        match kind {
+            Kind::Curve => self.curve.answers(),
+            Kind::Fine => self.fine.answers(),
+            Kind::Decide => self.decide.answers(),
+            Kind::SelfSim => self.selfsim.answers(),
+            Kind::Figure => self.figure.answers(),
+            Kind::Basin => self.basin.answers(),
+        }
     }
 
     /// A job of `kind` skipped before it started or stopped part-way: nothing of it came
