@@ -21,6 +21,15 @@ const STEPS_PER_SECOND: f64 = 25e6;
 const BYTES_PER_NODE: f64 = 48.0;
 /// Bytes held per random life value beyond its packed digits (the value, [l, S], the job).
 const BYTES_PER_SAMPLE: f64 = 96.0;
+/// Drawing random life values costs as much as rollouts do when they are long and the
+/// rollouts short: one thread draws (and pages in, and frees) about 0.7 GB of packed digits a
+/// second, measured with `--figure episodes --horizon 100000 --samples 100000`; counted as
+/// this many rollout steps per byte.
+const STEPS_PER_LIFE_BYTE: f64 = STEPS_PER_SECOND / 0.67e9;
+/// A basin map's episodes mostly end early (the pole falls from most of the grid's cells):
+/// measured on the default grid at 10 × 10 and 20 × 20 cells, and the 27 minutes at
+/// 200 × 200, they take about a quarter of the longest episode's work.
+const BASIN_EPISODE_SHARE: f64 = 0.25;
 /// From here on an estimate is said aloud.
 const HEAVY_SECONDS: f64 = 60.0;
 const HEAVY_BYTES: f64 = 2e9;
@@ -89,7 +98,8 @@ impl Estimate {
         let nodes = nodes(params);
         let samples = params.samples as f64;
         Self {
-            steps: nodes * lengths.node + samples * lengths.sample,
+            steps: nodes * lengths.node
+                + samples * (lengths.sample + life_bytes(params) * STEPS_PER_LIFE_BYTE),
             bytes: nodes * BYTES_PER_NODE + samples * life_bytes(params),
         }
     }
@@ -105,7 +115,7 @@ impl Estimate {
             ControllerKind::Approx => {
                 let lives = f64::from(params.base()) * params.samples as f64;
                 Self {
-                    steps: lives * lengths.sample,
+                    steps: lives * (lengths.sample + life_bytes(params) * STEPS_PER_LIFE_BYTE),
                     bytes: lives * life_bytes(params),
                 }
             }
@@ -138,7 +148,7 @@ impl Estimate {
             .map(|p| Self::episode(p, steps))
             .fold(Self::NOTHING, Self::then);
         Self {
-            steps: per_cell.steps * cells as f64,
+            steps: per_cell.steps * cells as f64 * BASIN_EPISODE_SHARE,
             bytes: per_cell.bytes,
         }
     }
