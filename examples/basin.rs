@@ -16,8 +16,14 @@ fn main() -> Result<(), String> {
     let params = cli.params().map_err(|e| flag_error(&e))?;
     let grid = cli.basin_grid(&params)?;
     let start = Instant::now();
-    let map = Basin::compute(&params, grid, cli.steps.unwrap_or(0), &|_, _| {}, &basin::never)
-        .map_err(|e| e.to_string())?;
+    let map = Basin::compute(
+        &params,
+        grid,
+        cli.steps.unwrap_or(0),
+        &|_, _| {},
+        &basin::never,
+    )
+    .map_err(|e| e.to_string())?;
     let elapsed = start.elapsed();
     println!(
         "{} x {} cells ({} vs {}), {} threads: {:.1} s",
