@@ -64,10 +64,16 @@ pub(super) fn origin(params: &Params) -> Sheet {
         2 => "S(l, x) and its two neighbours' functions (Theorem 1)".to_string(),
         _ => format!("S(l, x) and its {m} neighbours' functions (Theorem 1)"),
     };
+    // Fig. 1 is at the origin; anywhere else (the explorer's state, --state) it is the
+    // figure's construction at that state, and the title says which
+    let heading = if x == ORIGIN {
+        FigureName::Origin.heading(&what)
+    } else {
+        format!("Fig. 1's construction at x = {}: {what}", fmt_state(&x))
+    };
     Sheet {
         title: format!(
-            "{} · {} · γ {} · H {} · {units}",
-            FigureName::Origin.heading(&what),
+            "{heading} · {} · γ {} · H {} · {units}",
             cost_label(params),
             params.gamma,
             params.horizon,

@@ -614,17 +614,41 @@ fn hollow_dot<C>(style: &Style, at: C, color: RGBColor) -> Circle<C, u32> {
 }
 
 /// A heatmap's cells, each filled with its value's colour (unknown cells are left empty).
+/// Each cell reaches one pixel into its neighbours on the right and above, which are drawn
+/// after it and cover that pixel: where a viewer scales the picture, the antialiased edges
+/// of two cells then blend into each other and not into the background (no seams between
+/// cells, which the dark theme showed).
 fn draw_cells(chart: &mut Chart, style: &Style, heatmap: &Heatmap) -> DrawResult {
-    let cells = heatmap.values.iter().enumerate().flat_map(|(r, row)| {
-        row.iter().enumerate().filter_map(move |(c, v)| {
-            let v = (*v)?;
+    let (nx, ny) = (heatmap.x.len(), heatmap.y.len());
+    if nx == 0 || ny == 0 {
+        return Ok(());
+    }
+    let plot = chart.plotting_area();
+    let (bx, by) = plot.get_base_pixel();
+    let pixel = |x: f64, y: f64| {
+        let (px, py) = plot.map_coordinate(&(x, y));
+        (px - bx, py - by)
+    };
+    // the map's own extent in pixels, which no cell goes past
+    let (right, top) = (
+        pixel(Heatmap::cell_edges(&heatmap.x, nx - 1)[1], 0.0).0,
+        pixel(0.0, Heatmap::cell_edges(&heatmap.y, ny - 1)[1]).1,
+    );
+    let pixels = plot.strip_coord_spec();
+    for (r, row) in heatmap.values.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            let Some(v) = *v else { continue };
             let [x0, x1] = Heatmap::cell_edges(&heatmap.x, c);
             let [y0, y1] = Heatmap::cell_edges(&heatmap.y, r);
+            let (left, upper) = pixel(x0, y1);
+            let (end, lower) = pixel(x1, y0);
             let color = style.rgb(style.theme.heat(heatmap.position(v)));
-            Some(Rectangle::new([(x0, y0), (x1, y1)], color.filled()))
-        })
-    });
-    chart.draw_series(cells)?;
+            pixels.draw(&Rectangle::new(
+                [((end + 1).min(right), (upper - 1).max(top)), (left, lower)],
+                color.filled(),
+            ))?;
+        }
+    }
     Ok(())
 }
 
@@ -859,9 +883,9 @@ fn draw_cartpole(
     )?;
     let [x, _, theta, _] = episode.state.to_array();
     let status = if drawing.terminated {
-        "  (terminated)"
+        " · terminated"
     } else if episode.truncated() {
-        &format!("  (truncated at {})", episode.model.max_episode_steps())
+        &format!(" · truncated at {}", episode.model.max_episode_steps())
     } else {
         ""
     };
@@ -876,7 +900,7 @@ fn draw_cartpole(
     let info_top = gap + style.tx(24.5);
     area.draw_text(
         &format!(
-            "x = {} m   θ = {}°{status}",
+            "x = {} m · θ = {}°{status}",
             number(x),
             number(theta.to_degrees())
         ),

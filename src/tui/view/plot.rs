@@ -264,7 +264,9 @@ pub(super) fn panel_box(
     let y_bounds = readable(panel.y.bounds);
     let y = AxisSpec {
         bounds: y_bounds,
-        ticks: ticks(y_bounds, (chart_area.height as usize / 3).clamp(2, 8)),
+        // four at most even in a short panel: with two, a range like 0..500 or ±2.4 got a
+        // step as wide as itself and one label, "0" (the episodes figure's panels)
+        ticks: ticks(y_bounds, (chart_area.height as usize / 3).clamp(4, 8)),
     };
     plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
     if let Some(readout) = readout.filter(|_| readout_rows > 0) {
