@@ -82,31 +82,79 @@ pub fn svg(buffer: &Buffer, theme: &Theme) -> String {
                 continue;
             }
             let cells = &cells[..len];
-            // every character at its cell (x per character, for viewers that place them
-            // so), and the run held to its cells' width (for those that only lay text out)
-            let mut xs = String::new();
-            let mut text = String::new();
-            for (i, (_, symbol)) in cells.iter().enumerate() {
-                let _ = write!(xs, "{} ", (start + i) as f64 * CELL_W);
-                escape_into(&mut text, if symbol.is_empty() { " " } else { symbol });
-            }
-            let _ = writeln!(
-                out,
-                r#"<text x="{}" y="{baseline}" textLength="{}" lengthAdjust="spacingAndGlyphs" fill="{}"{}>{}</text>"#,
-                xs.trim_end(),
-                len as f64 * CELL_W,
-                hex(look.fg),
-                if look.bold {
-                    r#" font-weight="bold""#
+            let weight = if look.bold {
+                r#" font-weight="bold""#
+            } else {
+                ""
+            };
+            // one element per word of ASCII, every character at its cell (x per character;
+            // no textLength, which resvg applies to each character an x list starts anew,
+            // stretching it over the run's width; librsvg 2.54 honours neither and lays
+            // the word out in the font's own advance, a monospace font's 0.6 em: 9 px); no
+            // spaces in any element (a browser collapses them, xml:space or not); every other
+            // character (box drawing, braille, symbols) an element of its own, held to its
+            // cell, so no viewer and no fallback font of other widths can run a line past
+            // its panel
+            let _ = writeln!(out, r#"<g fill="{}"{weight}>"#, hex(look.fg));
+            for (from, to) in words(cells) {
+                let word = &cells[from..to];
+                if word.iter().all(|(_, s)| s.is_ascii()) {
+                    let _ = writeln!(
+                        out,
+                        r#"<text x="{}" y="{baseline}">{}</text>"#,
+                        xs_of(start + from, word.len()),
+                        text_of(word)
+                    );
                 } else {
-                    ""
-                },
-                text
-            );
+                    let _ = writeln!(
+                        out,
+                        r#"<text x="{}" y="{baseline}" textLength="{CELL_W}" lengthAdjust="spacingAndGlyphs">{}</text>"#,
+                        (start + from) as f64 * CELL_W,
+                        text_of(word)
+                    );
+                }
+            }
+            out.push_str("</g>\n");
         }
     }
     out.push_str("</svg>\n");
     out
+}
+
+/// The words of a run of cells, as (from, to) ranges: maximal stretches of printable ASCII,
+/// and every other character alone; blanks separate them and belong to none.
+fn words(cells: &[(Look, &str)]) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    for (i, (_, symbol)) in cells.iter().enumerate() {
+        if symbol.trim().is_empty() {
+            continue;
+        }
+        match out.last_mut() {
+            Some((_, to)) if *to == i && symbol.is_ascii() && cells[i - 1].1.is_ascii() => {
+                *to = i + 1;
+            }
+            _ => out.push((i, i + 1)),
+        }
+    }
+    out
+}
+
+/// The x of each of `len` cells from `start`, as an SVG list.
+fn xs_of(start: usize, len: usize) -> String {
+    (start..start + len)
+        .map(|i| (i as f64 * CELL_W).to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The cells' characters, escaped (an empty symbol, a wide character's second cell, as a
+/// space).
+fn text_of(cells: &[(Look, &str)]) -> String {
+    let mut text = String::new();
+    for (_, symbol) in cells {
+        escape_into(&mut text, if symbol.is_empty() { " " } else { symbol });
+    }
+    text
 }
 
 /// Maximal runs of neighbouring cells that `same` groups: (start, length, look).
@@ -172,7 +220,11 @@ mod tests {
         assert!(svg.contains(r#"width="54" height="36""#), "{svg}");
         // three characters, each at its cell, escaped, in their colour
         assert!(
-            svg.contains(r##"<text x="0 9 18" y="13.5" textLength="27" lengthAdjust="spacingAndGlyphs" fill="#010203">a&lt;b</text>"##),
+            svg.contains(
+                r##"<g fill="#010203">
+<text x="0 9 18" y="13.5">a&lt;b</text>
+</g>"##
+            ),
             "{svg}"
         );
         // reversed: the foreground is the cell's background, the rectangle its foreground
@@ -181,10 +233,13 @@ mod tests {
             "{svg}"
         );
         assert!(
-            svg.contains(r##"fill="#070707" font-weight="bold">xy</text>"##),
+            svg.contains(
+                r##"<g fill="#070707" font-weight="bold">
+<text x="18 27" y="31.5">xy</text>"##
+            ),
             "{svg}"
         );
-        // blank cells draw nothing: one background, one rectangle, two runs of text
+        // blank cells draw nothing: one background, one rectangle, two words of text
         assert_eq!(svg.matches("<rect").count(), 2);
         assert_eq!(svg.matches("<text").count(), 2);
     }

@@ -52,3 +52,116 @@ fn the_picture_is_a_drawable_svg_of_the_whole_screen() {
     let tree = resvg::usvg::Tree::from_str(&text, &resvg::usvg::Options::default()).unwrap();
     assert_eq!(tree.size().width(), 1188.0);
 }
+
+/// The picture's text elements: (first x, characters, bold) in document order.
+fn text_elements(text: &str) -> Vec<(f64, String)> {
+    let doc = roxmltree::Document::parse(text).unwrap();
+    doc.root_element()
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| {
+            let x = n
+                .attribute("x")
+                .and_then(|xs| xs.split(' ').next())
+                .and_then(|x| x.parse().ok())
+                .expect("an x");
+            (x, n.text().unwrap_or_default().to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn every_character_but_ascii_is_placed_alone() {
+    // librsvg 2.54 places a text element's first character only and lays the rest out in
+    // the font's own advances (no per-character x, no textLength): braille and box drawing
+    // in a font of other widths ran past their panels. Each is an element of its own now.
+    let text = std::fs::read_to_string(format!("{ROOT}/docs/explorer.svg")).unwrap();
+    let elements = text_elements(&text);
+    assert!(elements.len() > 100);
+    for (x, chars) in &elements {
+        if !chars.is_ascii() {
+            assert_eq!(
+                chars.chars().count(),
+                1,
+                "one character at x = {x}: {chars:?}"
+            );
+        }
+    }
+}
+
+/// The picture's first font, DejaVu Sans Mono, where it is installed (Debian's
+/// fonts-dejavu-core), as the only font resvg may use.
+fn monospace_fonts() -> Option<resvg::usvg::fontdb::Database> {
+    let mut db = resvg::usvg::fontdb::Database::new();
+    for file in ["DejaVuSansMono.ttf", "DejaVuSansMono-Bold.ttf"] {
+        let path = std::path::Path::new("/usr/share/fonts/truetype/dejavu").join(file);
+        db.load_font_data(std::fs::read(path).ok()?);
+    }
+    db.set_monospace_family("DejaVu Sans Mono");
+    Some(db)
+}
+
+#[test]
+fn resvg_draws_every_text_inside_its_cells() {
+    let Some(db) = monospace_fonts() else {
+        println!("skipped: no DejaVu Sans Mono on this machine for resvg to lay text out in");
+        return;
+    };
+    let text = std::fs::read_to_string(format!("{ROOT}/docs/explorer.svg")).unwrap();
+    let options = resvg::usvg::Options {
+        fontdb: std::sync::Arc::new(db),
+        ..resvg::usvg::Options::default()
+    };
+    let tree = resvg::usvg::Tree::from_str(&text, &options).unwrap();
+    // usvg keeps the text elements in document order
+    fn texts(group: &resvg::usvg::Group, out: &mut Vec<resvg::usvg::Rect>) {
+        for node in group.children() {
+            match node {
+                resvg::usvg::Node::Group(g) => texts(g, out),
+                resvg::usvg::Node::Text(t) => out.push(t.abs_bounding_box()),
+                _ => {}
+            }
+        }
+    }
+    let mut boxes = Vec::new();
+    texts(tree.root(), &mut boxes);
+    let elements: Vec<(f64, String)> = text_elements(&text)
+        .into_iter()
+        .filter(|(_, t)| !t.trim().is_empty())
+        .collect();
+    assert_eq!(boxes.len(), elements.len(), "one laid-out text per element");
+    for (bbox, (x, chars)) in boxes.iter().zip(&elements) {
+        let cells = chars.chars().count() as f64 * 9.0;
+        let (left, right) = (f64::from(bbox.left()), f64::from(bbox.right()));
+        assert!(
+            left >= x - 1.5 && right <= x + cells + 1.5,
+            "{chars:?} at {x}..{}: drawn over {left}..{right}",
+            x + cells
+        );
+    }
+}
+
+#[test]
+fn rsvg_convert_draws_the_picture_if_it_is_here() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("explorer.png");
+    let run = std::process::Command::new("rsvg-convert")
+        .arg("-o")
+        .arg(&png)
+        .arg(format!("{ROOT}/docs/explorer.svg"))
+        .output();
+    let Ok(out) = run else {
+        println!("skipped: no rsvg-convert on this machine (Debian's librsvg2-bin has it)");
+        return;
+    };
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let data = std::fs::read(&png).unwrap();
+    // a PNG of the picture's size: the IHDR's width and height
+    assert_eq!(&data[1..4], b"PNG");
+    let size = |at: usize| u32::from_be_bytes(data[at..at + 4].try_into().unwrap());
+    assert_eq!((size(16), size(20)), (1188, 720));
+}
