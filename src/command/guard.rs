@@ -13,14 +13,27 @@ use crate::analysis::basin;
 use crate::engine::coords::Coords;
 use crate::engine::life::Life;
 use crate::engine::params::{ControllerKind, Params};
+use crate::engine::systems::SystemId;
 
-/// Rollout steps one thread runs per second, measured on this project's 2-core machine
+/// Rollout steps (of the cart-pole, see [`step_cost`]) one thread runs per second, measured on this project's 2-core machine
 /// (the cart-pole step with its trigonometry and division; a curve's rollouts in lanes).
 const STEPS_PER_SECOND: f64 = 25e6;
 /// Bytes held per node: its value, [l, S], its coefficient, and copies on the way.
 const BYTES_PER_NODE: f64 = 48.0;
 /// Bytes held per random life value beyond its packed digits (the value, [l, S], the job).
 const BYTES_PER_SAMPLE: f64 = 96.0;
+/// What one step of a system costs against the cart-pole's, measured on curves of 6e7
+/// steps (order 16 or 10 at horizon 1000 under the quadratic cost) and on episodes: the
+/// acrobot integrates its dynamics with rk4 (four evaluations of the book's equations) and
+/// takes about 20 times as long; the pendulum, the car and the finite systems' tables about
+/// as long or less.
+fn step_cost(system: SystemId) -> f64 {
+    match system {
+        SystemId::Acrobot => 20.0,
+        _ => 1.0,
+    }
+}
+
 /// Drawing random life values costs as much as rollouts do when they are long and the
 /// rollouts short: one thread draws (and pages in, and frees) about 0.7 GB of packed digits a
 /// second, measured with `--figure episodes --horizon 100000 --samples 100000`; counted as
@@ -75,9 +88,11 @@ fn lengths(params: &Params, state: &Coords) -> Lengths {
     let sample = (0..PILOT_LIVES)
         .map(|_| length(&Life::random(base, cap, &mut rng)))
         .sum::<f64>();
+    // in cart-pole steps, the unit STEPS_PER_SECOND counts
+    let cost = step_cost(params.system);
     Lengths {
-        node: node / PILOT_LIVES as f64,
-        sample: sample / PILOT_LIVES as f64,
+        node: cost * node / PILOT_LIVES as f64,
+        sample: cost * sample / PILOT_LIVES as f64,
     }
 }
 
@@ -359,6 +374,22 @@ mod tests {
             refused.starts_with("--samples 10000000: the work needs about 1000000000.0 GB"),
             "{refused}"
         );
+    }
+
+    #[test]
+    fn an_acrobot_step_is_counted_as_twenty_cart_pole_steps() {
+        let on = |system| {
+            let mut params = Preset::ApproxPaper.params_on(system);
+            params.cost = CostKind::Quadratic;
+            params.order = 8;
+            params.horizon = 1000;
+            params.samples = 0;
+            params.state = Some(Coords::new(&[0.0; 4]).unwrap());
+            Estimate::curve(&params).steps
+        };
+        // no rollout is absorbed under the quadratic cost: nodes × horizon × the step's cost
+        let nodes = 3f64.powi(8) + 1.0;
+        assert_eq!(on(SystemId::Acrobot), nodes * 1000.0 * 20.0);
     }
 
     #[test]
