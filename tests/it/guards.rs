@@ -3,8 +3,10 @@
 //! pixels show, theme and script errors point at the right place.
 
 use crate::common::{OPTIONS, bin};
+use scorelife::analysis::basin::Grid;
 use scorelife::engine::params::Preset;
 use scorelife::present::theme::{Color, Theme};
+use scorelife::tui::app::BasinSetup;
 use scorelife::tui::script;
 use scorelife::tui::{Action, App};
 
@@ -236,4 +238,40 @@ fn the_explorer_refuses_a_curve_whose_memory_is_not_there() {
     app.wait_idle();
     assert!(app.latest().curve.is_none());
     assert!(before.is_some());
+}
+
+#[test]
+fn the_explorer_names_heavy_steps_and_basin_maps_not_only_the_curve() {
+    // the issue's --steps 500 --samples 1000000 --horizon 1000: 2.5 s a decision, no note
+    let mut params = Preset::ApproxPaper.params();
+    params.samples = 1_000_000;
+    params.horizon = 1000;
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
+    app.pre_step(500);
+    let status = &app.status().text;
+    assert!(
+        status.starts_with("--steps 500: taking the first steps, which need about ")
+            && status.contains(" rollout steps (about "),
+        "{status}"
+    );
+    drop(app);
+
+    // b on a 200 × 200 grid: half an hour of episodes
+    let mut app = App::new(
+        Preset::ApproxPaper.params(),
+        Theme::builtin("default").unwrap(),
+        OPTIONS,
+    );
+    let mut grid = Grid::default();
+    grid.x.cells = 200;
+    grid.y.cells = 200;
+    app.set_basin_setup(BasinSetup { grid, steps: 500 });
+    app.update(Action::Basin);
+    let status = &app.status().text;
+    assert!(
+        status.starts_with(
+            "of 200 × 200 initial states, both controllers, 500 steps at most · needs about "
+        ),
+        "{status}"
+    );
 }

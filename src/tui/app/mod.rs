@@ -337,11 +337,13 @@ pub struct Lens {
 
 /// `--steps K`: the first K steps of the episode, taken one after the other before the curve
 /// is computed again (only the last state's curve is drawn).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 struct PreSteps {
     /// The episode's steps when they started.
     from: usize,
     count: usize,
+    /// What the steps together need, when that is heavy (", which need about ...").
+    heavy: String,
 }
 
 /// The last message for the user (a change made, an error).

@@ -120,7 +120,7 @@ impl App {
             self.complain(refused);
             return;
         }
-        if estimate.is_heavy() {
+        if estimate.is_heavy() && self.pre_steps.is_none() {
             self.say(format!(
                 "each step needs {}; any change stops it",
                 estimate.describe()
@@ -184,22 +184,35 @@ impl App {
         if count == 0 || self.episode.done() {
             return;
         }
+        // the steps together are what a user waits for, not one decision
+        let estimate = Estimate::episode(&self.params, count);
+        let heavy = if estimate.is_heavy() {
+            format!(", which need {}", estimate.describe())
+        } else {
+            String::new()
+        };
         self.pre_steps = Some(PreSteps {
             from: self.episode.steps(),
             count,
+            heavy: heavy.clone(),
         });
-        self.say(format!("--steps {count}: taking the first steps · q quits"));
+        self.say(format!(
+            "--steps {count}: taking the first steps{heavy} · q quits"
+        ));
         self.request_decision();
     }
 
     /// After a step: the next of `--steps K`, or the curve of the state reached.
     fn after_step(&mut self) {
         match self.pre_steps {
-            Some(PreSteps { from, count })
-                if self.episode.steps() < from + count && !self.episode.done() =>
-            {
+            Some(PreSteps {
+                from,
+                count,
+                ref heavy,
+            }) if self.episode.steps() < from + count && !self.episode.done() => {
                 let taken = self.episode.steps() - from;
-                self.say(format!("--steps {count}: {taken} taken · q quits"));
+                let heavy = heavy.clone();
+                self.say(format!("--steps {count}: {taken} taken{heavy} · q quits"));
                 self.request_decision();
             }
             Some(_) => {
