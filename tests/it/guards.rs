@@ -275,3 +275,22 @@ fn the_explorer_names_heavy_steps_and_basin_maps_not_only_the_curve() {
         "{status}"
     );
 }
+
+#[test]
+fn the_explorer_refuses_a_figure_whose_memory_is_not_there() {
+    // F's first figure with the parameters here (yours, the default): 2^40 samples of
+    // 100,000 digits
+    let mut params = Preset::ApproxPaper.params();
+    params.samples = 1 << 40;
+    params.horizon = 100_000;
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), OPTIONS);
+    app.update(Action::NextFigure);
+    let status = app.status();
+    assert!(status.is_error, "{status:?}");
+    assert!(
+        status.text.contains("the work needs about"),
+        "{}",
+        status.text
+    );
+    assert!(!app.busy(), "nothing was started");
+}

@@ -44,7 +44,9 @@ impl App {
                     name,
                     over: self.screen.live(),
                 };
-                self.request_figure(name);
+                if !self.request_figure(name) {
+                    return;
+                }
                 self.say(format!(
                     "figure {text} ({}/{}) with {} · {} · F next · Esc back · e exports it",
                     i + 1,
@@ -67,7 +69,9 @@ impl App {
         };
         self.figure_params = self.figure_params.other();
         self.work.figure.clear();
-        self.request_figure(name);
+        if !self.request_figure(name) {
+            return;
+        }
         self.say(format!(
             "figure {} with {} · {}",
             name.name(),
@@ -79,7 +83,8 @@ impl App {
     /// After a parameter changed: a figure built with them is built again.
     pub(super) fn figure_follows_params(&mut self) {
         if let (Some(name), FigureParams::Yours) = (self.screen.figure(), self.figure_params) {
-            self.request_figure(name);
+            // refused, the status line says why
+            let _ = self.request_figure(name);
         }
     }
 

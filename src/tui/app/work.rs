@@ -66,7 +66,8 @@ impl App {
         });
     }
 
-    pub(super) fn request_figure(&mut self, name: FigureName) {
+    /// Asks for figure `name`; false (the status line saying why) if its memory is not there.
+    pub(super) fn request_figure(&mut self, name: FigureName) -> bool {
         let (paper, steps) = (self.setup.figure_setup)(name);
         let params = match self.figure_params {
             FigureParams::Yours => name.yours(&self.params, self.episode.state),
@@ -74,6 +75,11 @@ impl App {
             FigureParams::Paper if self.params.actions == paper.actions => paper,
             FigureParams::Paper => paper.with_actions(self.params.actions),
         };
+        let estimate = Estimate::figure(name, &params, steps);
+        if let Err(refused) = estimate.check_memory(&memory_flags(&params)) {
+            self.complain(refused);
+            return false;
+        }
         let params = Box::new(params);
         let ticket = self.work.figure.request();
         self.work.worker.send(Job::Figure {
@@ -82,6 +88,7 @@ impl App {
             params,
             steps,
         });
+        true
     }
 
     pub(super) fn request_fine(&mut self) {
