@@ -614,10 +614,11 @@ fn hollow_dot<C>(style: &Style, at: C, color: RGBColor) -> Circle<C, u32> {
 }
 
 /// A heatmap's cells, each filled with its value's colour (unknown cells are left empty).
-/// Each cell reaches one pixel into its neighbours on the right and above, which are drawn
-/// after it and cover that pixel: where a viewer scales the picture, the antialiased edges
-/// of two cells then blend into each other and not into the background (no seams between
-/// cells, which the dark theme showed).
+/// Each cell reaches half a cell (a pixel at least) into its neighbours on the right and
+/// above, which are drawn after it and cover that part: where a viewer scales the picture,
+/// an antialiased edge of a cell then blends into the cell under it, not into the
+/// background (no seams between cells, which the dark theme showed; a one-pixel overlap
+/// still showed them below 100 %).
 fn draw_cells(chart: &mut Chart, style: &Style, heatmap: &Heatmap) -> DrawResult {
     let (nx, ny) = (heatmap.x.len(), heatmap.y.len());
     if nx == 0 || ny == 0 {
@@ -642,9 +643,15 @@ fn draw_cells(chart: &mut Chart, style: &Style, heatmap: &Heatmap) -> DrawResult
             let [y0, y1] = Heatmap::cell_edges(&heatmap.y, r);
             let (left, upper) = pixel(x0, y1);
             let (end, lower) = pixel(x1, y0);
+            // half a cell over: a viewer drawing the picture at any scale down to half
+            // size finds an edge pixel covered by the earlier cell whole
+            let (dx, dy) = ((end - left) / 2, (lower - upper) / 2);
             let color = style.rgb(style.theme.heat(heatmap.position(v)));
             pixels.draw(&Rectangle::new(
-                [((end + 1).min(right), (upper - 1).max(top)), (left, lower)],
+                [
+                    ((end + dx.max(1)).min(right), (upper - dy.max(1)).max(top)),
+                    (left, lower),
+                ],
                 color.filled(),
             ))?;
         }
@@ -678,7 +685,13 @@ fn draw_colour_bar(area: &Area, style: &Style, heatmap: &Heatmap, x_label_area: 
         let y0 = span.start + i as f64 * height;
         let t = (i as f64 + 0.5) / steps as f64;
         let color = style.rgb(style.theme.heat(t));
-        Rectangle::new([(0.0, y0), (1.0, y0 + height)], color.filled())
+        // half a step into the next one, drawn after it (no seams, as the map's cells)
+        let y1 = if i + 1 < steps {
+            y0 + height * 1.5
+        } else {
+            y0 + height
+        };
+        Rectangle::new([(0.0, y0), (1.0, y1)], color.filled())
     }))?;
     Ok(())
 }

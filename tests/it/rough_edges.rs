@@ -195,3 +195,64 @@ fn at_80x24_the_pole_titles_and_decisions_are_in_sight() {
     );
     assert_snapshot!("exact_80x24", text);
 }
+
+#[test]
+fn basin_cells_overlap_their_later_neighbours_so_no_seam_shows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("basin.svg");
+    let out = crate::common::bin()
+        .args([
+            "--figure", "basin", "--cells", "4x3", "--steps", "20", "--order", "3",
+        ])
+        .args(["--theme", "default", "--export"])
+        .arg(&path)
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&path).expect("written");
+    let doc = roxmltree::Document::parse(&text).expect("svg");
+    let number = |n: &roxmltree::Node, a: &str| -> i64 {
+        n.attribute(a).and_then(|v| v.parse().ok()).unwrap_or(0)
+    };
+    // the cells: the large rectangles but the background
+    let cells: Vec<[i64; 4]> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("rect"))
+        .map(|n| {
+            [
+                number(&n, "x"),
+                number(&n, "y"),
+                number(&n, "width"),
+                number(&n, "height"),
+            ]
+        })
+        .filter(|[_, _, w, h]| *w > 60 && *h > 60 && *w < 1000)
+        .collect();
+    assert_eq!(cells.len(), 24, "4x3 cells in each of two maps");
+    // every cell with a neighbour on its right (same bottom edge) reaches past its left edge
+    let mut pairs = 0;
+    for a in &cells {
+        let right = cells
+            .iter()
+            .filter(|b| b[1] + b[3] == a[1] + a[3] && b[0] > a[0] && b[0] - a[0] < 200)
+            .min_by_key(|b| b[0]);
+        if let Some(b) = right {
+            pairs += 1;
+            assert!(
+                a[0] + a[2] > b[0],
+                "{a:?} ends at {}, its neighbour starts at {}",
+                a[0] + a[2],
+                b[0]
+            );
+        }
+    }
+    assert_eq!(
+        pairs,
+        2 * 3 * 3,
+        "three neighbours on the right in each row"
+    );
+}
