@@ -3,7 +3,9 @@
 //! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms. The `action sets`
 //! group runs the exact plan and the approximate decision for the paper's four forces beside
 //! gymnasium's two, each at its presets' order (10 for M = 2, 5 for M = 4); the `issue 10`
-//! group issue 10's three workloads, also with four actions (forces -10, -5, 5, 10 N).
+//! group issue 10's three workloads, also with four actions (forces -10, -5, 5, 10 N). The
+//! `classic control` group is issue 19's: one approx-paper decision on the pendulum and the
+//! mountain car (<= 1 ms) and the acrobot (<= 10 ms), from each one's reset(0) state.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use scorelife::engine::control::{Approx, Exact, Optimizer};
@@ -13,7 +15,7 @@ use scorelife::engine::faber::Faber;
 use scorelife::engine::params::{Params, Preset};
 use scorelife::engine::rng::{Stream, stream};
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::cartpole;
+use scorelife::engine::systems::{SystemId, cartpole};
 use scorelife::engine::systems::cartpole::CartPole;
 use std::hint::black_box;
 use std::time::Duration;
@@ -205,8 +207,24 @@ fn action_sets(c: &mut Criterion) {
     group.finish();
 }
 
+/// One approx-paper decision on each classic-control system, through the session's own
+/// controller (the preset on the system: cost `reward`, γ 0.8, H 200, 200 samples, degree 2).
+fn classic_control(c: &mut Criterion) {
+    let mut group = c.benchmark_group("classic control");
+    for system in [SystemId::Pendulum, SystemId::MountainCar, SystemId::Acrobot] {
+        let params = Preset::ApproxPaper.params_on(system);
+        let state = params.initial_state();
+        let mut controller = params.controller();
+        group.bench_function(BenchmarkId::new("approx-paper decision", system.id()), |b| {
+            b.iter(|| black_box(controller.decide(&state).expect("fit")))
+        });
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
+    classic_control,
     exact_paper_plan,
     node_values,
     approx,
