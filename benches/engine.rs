@@ -15,8 +15,8 @@ use scorelife::engine::faber::Faber;
 use scorelife::engine::params::{Params, Preset};
 use scorelife::engine::rng::{Stream, stream};
 use scorelife::engine::score::ScoreLife;
-use scorelife::engine::systems::{SystemId, cartpole};
 use scorelife::engine::systems::cartpole::CartPole;
+use scorelife::engine::systems::{SystemId, cartpole};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -215,9 +215,10 @@ fn classic_control(c: &mut Criterion) {
         let params = Preset::ApproxPaper.params_on(system);
         let state = params.initial_state();
         let mut controller = params.controller();
-        group.bench_function(BenchmarkId::new("approx-paper decision", system.id()), |b| {
-            b.iter(|| black_box(controller.decide(&state).expect("fit")))
-        });
+        group.bench_function(
+            BenchmarkId::new("approx-paper decision", system.id()),
+            |b| b.iter(|| black_box(controller.decide(&state).expect("fit"))),
+        );
     }
     group.finish();
 }

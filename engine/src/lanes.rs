@@ -13,6 +13,9 @@ const LANES: usize = 4;
 /// Rollouts advanced together when they end at different steps (fewer: each lane's
 /// bookkeeping costs more than its share of the overlap gains).
 const REFILLED_LANES: usize = 2;
+/// The same for a system whose rollouts seldom end before the horizon, where the
+/// bookkeeping is seldom done.
+const WIDE_REFILLED_LANES: usize = 4;
 
 /// A rollout part way: the state reached after `k` steps, the discounted cost so far and
 /// the discount of step `k`.
@@ -54,39 +57,60 @@ impl<S: System> ScoreLife<S> {
     }
 
     /// `out[j]` = S of rollout `start(j)` carried on to the end with the digits
-    /// `digit(j, k)`, for every j. The kernels take the stage cost as a closure, so its
-    /// kind is decided once here, not at every step.
+    /// `digit(j, k)`, for every j. The kernels take the lanes' transition and stage costs
+    /// as a closure, so the cost's kind is decided once here, not at every step.
     pub(crate) fn finish(
         &self,
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
     ) {
+        let system = &self.system;
         match self.cost {
             Cost::Quadratic { q } => {
                 // the weights as an array cut to the state's length, which the compiler
                 // knows for the system: the cost's form is chosen once, not at each step
                 let w = q.to_array::<MAX_DIM>();
-                self.finish_in_step(out, start, digit, |_, _, x| {
-                    let x = x.as_ref();
-                    Cost::quadratic(&w[..x.len()], x)
+                self.finish_in_step(out, start, digit, |states, actions| {
+                    system.step_lanes(states, actions);
+                    states.map(|x| {
+                        let x = x.as_ref();
+                        Cost::quadratic(&w[..x.len()], x)
+                    })
                 })
             }
-            Cost::Alive => self.finish_refilled(out, start, digit, |_, _, _| Cost::ALIVE),
-            Cost::Reward => self.finish_refilled(out, start, digit, |x, a, next| {
-                -self.system.reward(x, a, next)
-            }),
+            // no state is absorbing: every rollout runs to the horizon
+            Cost::Alive if !system.can_terminate() => {
+                self.finish_in_step(out, start, digit, |states, actions| {
+                    system.step_lanes(states, actions);
+                    [Cost::ALIVE; LANES]
+                })
+            }
+            Cost::Reward if !system.can_terminate() => {
+                self.finish_in_step(out, start, digit, |states, actions| {
+                    system.transition_lanes(states, actions).0.map(|r| -r)
+                })
+            }
+            Cost::Alive | Cost::Reward => {
+                let reward = matches!(self.cost, Cost::Reward);
+                if system.seldom_terminates() {
+                    self.finish_refilled::<WIDE_REFILLED_LANES>(out, start, digit, reward)
+                } else {
+                    self.finish_refilled::<REFILLED_LANES>(out, start, digit, reward)
+                }
+            }
         }
     }
 
     /// Rollouts that all run to the horizon: groups of `LANES` that have taken the same
     /// number of steps share their step counter and discount (the same product either way).
+    /// `transition` steps the lanes and gives each one's stage cost.
     fn finish_in_step(
         &self,
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
-        stage: impl Fn(&S::State, u8, &S::State) -> f64,
+        transition: impl Fn(&mut [S::State; LANES], &[u8; LANES]) -> [f64; LANES],
     ) {
         for (group, out) in out.chunks_mut(LANES).enumerate() {
             let first = group * LANES;
@@ -114,10 +138,9 @@ impl<S: System> ScoreLife<S> {
             let mut discount = lead.discount;
             for k in lead.k..self.horizon {
                 let actions: [u8; LANES] = std::array::from_fn(|i| digit(first + i.min(n - 1), k));
-                let before = states;
-                self.system.step_lanes(&mut states, &actions);
+                let costs = transition(&mut states, &actions);
                 for i in 0..LANES {
-                    totals[i] += discount * stage(&before[i], actions[i], &states[i]);
+                    totals[i] += discount * costs[i];
                 }
                 discount *= self.gamma;
             }
@@ -125,14 +148,15 @@ impl<S: System> ScoreLife<S> {
         }
     }
 
-    /// Rollouts that end at different steps (absorbed): a lane whose rollout ends takes the
-    /// next one, so every lane keeps working until the last rollouts.
-    fn finish_refilled(
+    /// Rollouts that end at different steps (absorbed), `L` at a time: a lane whose rollout
+    /// ends takes the next one, so every lane keeps working until the last rollouts. The
+    /// stage cost is the reward's (`reward`) or the alive cost's.
+    fn finish_refilled<const L: usize>(
         &self,
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
-        stage: impl Fn(&S::State, u8, &S::State) -> f64,
+        reward: bool,
     ) {
         const IDLE: usize = usize::MAX;
         let count = out.len();
@@ -141,14 +165,15 @@ impl<S: System> ScoreLife<S> {
         }
         let first = start(0);
         let mut next = 0;
-        let mut job = [IDLE; REFILLED_LANES];
-        let mut states = [first.state; REFILLED_LANES];
-        let mut totals = [0.0; REFILLED_LANES];
-        let mut discounts = [1.0; REFILLED_LANES];
-        let mut ks = [0; REFILLED_LANES];
+        let mut job = [IDLE; L];
+        let mut states = [first.state; L];
+        let mut totals = [0.0; L];
+        let mut discounts = [1.0; L];
+        let mut ks = [0; L];
+        let mut ended: [bool; L];
         loop {
             // an idle lane takes the next rollout that is not over already
-            for i in 0..REFILLED_LANES {
+            for i in 0..L {
                 while job[i] == IDLE && next < count {
                     let r = start(next);
                     if self.over(&r) {
@@ -165,7 +190,7 @@ impl<S: System> ScoreLife<S> {
                 return;
             };
             // idle lanes step a copy of a busy one (dropped after)
-            for i in 0..REFILLED_LANES {
+            for i in 0..L {
                 if job[i] == IDLE {
                     (job[i], states[i], ks[i]) = (IDLE, states[busy], ks[busy]);
                 }
@@ -179,23 +204,31 @@ impl<S: System> ScoreLife<S> {
                         digit(job[i], ks[i])
                     }
                 });
-                let before = states;
-                self.system.step_lanes(&mut states, &actions);
-                for i in 0..REFILLED_LANES {
-                    totals[i] += discounts[i] * stage(&before[i], actions[i], &states[i]);
+                let costs = if reward {
+                    let rewards;
+                    (rewards, ended) = self.system.transition_lanes(&mut states, &actions);
+                    rewards.map(|r| -r)
+                } else {
+                    self.system.step_lanes(&mut states, &actions);
+                    ended = states.map(|x| self.system.terminated(&x));
+                    [Cost::ALIVE; L]
+                };
+                for i in 0..L {
+                    totals[i] += discounts[i] * costs[i];
                     discounts[i] *= self.gamma;
                     ks[i] += 1;
                 }
-                let mut ended = false;
-                for i in 0..REFILLED_LANES {
-                    ended |= (ks[i] >= self.horizon) | self.system.terminated(&states[i]);
+                let mut any = false;
+                for i in 0..L {
+                    any |= (ks[i] >= self.horizon) | ended[i];
                 }
-                if ended {
+                if any {
                     break;
                 }
             }
-            for i in 0..REFILLED_LANES {
-                if job[i] != IDLE && (ks[i] >= self.horizon || self.absorbed(&states[i])) {
+            // both costs stop at termination, so a terminated state is absorbing
+            for i in 0..L {
+                if job[i] != IDLE && (ks[i] >= self.horizon || ended[i]) {
                     out[job[i]] = totals[i];
                     job[i] = IDLE;
                 }

@@ -61,9 +61,59 @@ pub fn numpy_clip(x: f64, lo: f64, hi: f64) -> f64 {
 }
 
 /// `x ** 2` as numpy computes it for a float64 scalar: libm's `pow(x, 2.0)`, which is not
-/// always the correctly rounded `x * x` (the gymnasium systems square numpy scalars). The
-/// exponent is hidden from the optimiser, which would otherwise turn the call into `x * x`.
+/// always the correctly rounded `x * x` (85 in 100,000 draws in [-8, 8] differ here), so the
+/// bits are pow's. pow is slow, though, and it returns `p = x * x` wherever the exact x² lies
+/// far enough from the midpoint between p and its neighbour: glibc's pow (Arm's, since 2.28)
+/// rounds once an approximation within 0.009 ULP + |2 ln x| · 1.3·2⁻⁶⁸ relative of x² (its
+/// documented bounds: 0.509 ULP for its exp, 1.3·2⁻⁶⁸ for its log), at most 0.0101 ULP for
+/// |x| in [2⁻²⁰, 2²⁰]. So where the exact error of p (Dekker's product, exact there) is at
+/// least 1/32 of a spacing from that midpoint, p is pow's result; only the rest (one in
+/// sixteen) calls pow. Tested against pow on millions of values (engine/tests/it/lanes.rs).
 #[inline(always)]
 pub fn numpy_square(x: f64) -> f64 {
+    let p = x * x;
+    if (SQUARE_FAST_MIN..=SQUARE_FAST_MAX).contains(&x.abs()) {
+        // the spacing below p (the smaller of its two, for a power of two)
+        let below = p - f64::from_bits(p.to_bits() - 1);
+        if square_error(x, p).abs() <= below * (15.0 / 32.0) {
+            return p;
+        }
+    }
+    libm_square(x)
+}
+
+/// The |x| whose square [`numpy_square`] may take without calling pow.
+const SQUARE_FAST_MIN: f64 = 1.0 / (1u64 << 20) as f64;
+const SQUARE_FAST_MAX: f64 = (1u64 << 20) as f64;
+
+/// libm's `pow(x, 2.0)` itself. The exponent is hidden from the optimiser, which would
+/// otherwise turn the call into `x * x`.
+#[inline(never)]
+pub fn libm_square(x: f64) -> f64 {
     x.powf(std::hint::black_box(2.0))
+}
+
+/// x² - p exactly, for p = fl(x * x) (Dekker's product with Veltkamp's split: every
+/// operation exact for |x| in [2⁻²⁰, 2²⁰]).
+#[inline(always)]
+fn square_error(x: f64, p: f64) -> f64 {
+    let c = 134_217_729.0 * x; // 2^27 + 1
+    let hi = c - (c - x);
+    let lo = x - hi;
+    ((hi * hi - p) + 2.0 * hi * lo) + lo * lo
+}
+
+/// `a % b` (libm's fmod, whose result is always exact) for b > 0, without the call where
+/// |a| < 2b: there it is a, a - b or a + b, each exact (Sterbenz).
+#[inline(always)]
+pub fn fmod_positive(a: f64, b: f64) -> f64 {
+    if a.abs() < b {
+        a
+    } else if a >= b && a < 2.0 * b {
+        a - b
+    } else if a < -b && a > -2.0 * b {
+        a + b
+    } else {
+        a % b
+    }
 }

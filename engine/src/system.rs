@@ -31,8 +31,35 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
             *state = self.step(state, action);
         }
     }
+    /// `L` independent transitions: [`System::step_lanes`], with each one's reward and
+    /// whether the state it reaches ends the episode, to the bit what [`System::reward`] and
+    /// [`System::terminated`] give. A system whose reward needs its termination (or whose
+    /// libm calls lanes overlap) computes them once here.
+    #[inline]
+    fn transition_lanes<const L: usize>(
+        &self,
+        states: &mut [Self::State; L],
+        actions: &[u8; L],
+    ) -> ([f64; L], [bool; L]) {
+        let before = *states;
+        self.step_lanes(states, actions);
+        let rewards = std::array::from_fn(|i| self.reward(&before[i], actions[i], &states[i]));
+        (rewards, states.map(|s| self.terminated(&s)))
+    }
     /// Whether the episode ends in this state.
     fn terminated(&self, state: &Self::State) -> bool;
+    /// Whether any state ends the episode. Rollouts of a system that never terminates all
+    /// run to the horizon, so they step in full lanes whatever the cost.
+    #[inline]
+    fn can_terminate(&self) -> bool {
+        true
+    }
+    /// Whether its rollouts seldom end before the horizon (a goal far away), so that more of
+    /// them side by side pay for their bookkeeping.
+    #[inline]
+    fn seldom_terminates(&self) -> bool {
+        false
+    }
     /// The reward the environment gives for the transition `state --action--> next`.
     fn reward(&self, state: &Self::State, action: u8, next: &Self::State) -> f64;
     /// The steps after which an episode is cut off without terminating.

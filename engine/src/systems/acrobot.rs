@@ -109,30 +109,73 @@ pub static SPEC: Spec = Spec {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Acrobot;
 
-/// `_dsdt` of the state and the torque a: (θ̇1, θ̇2, θ̈1, θ̈2), every product in
-/// gymnasium's order (Python's left to right, `x**2` of a numpy scalar as libm's pow).
+/// The libm values `_dsdt` takes of a state: cos θ2, sin θ2, cos(θ1 + θ2 - π/2),
+/// cos(θ1 - π/2).
 #[inline(always)]
-fn dsdt(s: &[f64; 4], a: f64) -> [f64; 4] {
+fn trig(s: &[f64; 4]) -> [f64; 4] {
+    let [theta1, theta2, _, _] = *s;
+    [
+        theta2.cos(),
+        theta2.sin(),
+        (theta1 + theta2 - PI / 2.0).cos(),
+        (theta1 - PI / 2.0).cos(),
+    ]
+}
+
+/// `_dsdt` of the state and the torque a, given its [`trig`] values: (θ̇1, θ̇2, θ̈1, θ̈2),
+/// every product in gymnasium's order (Python's left to right, `x**2` of a numpy scalar as
+/// libm's pow).
+#[inline(always)]
+fn dsdt(s: &[f64; 4], a: f64, trig: [f64; 4]) -> [f64; 4] {
     let (m1, m2) = (LINK_MASS_1, LINK_MASS_2);
     let l1 = LINK_LENGTH_1;
     let (lc1, lc2) = (LINK_COM_POS_1, LINK_COM_POS_2);
     let (i1, i2) = (LINK_MOI, LINK_MOI);
     let g = G;
-    let [theta1, theta2, dtheta1, dtheta2] = *s;
-    let cos2 = theta2.cos();
-    let sin2 = theta2.sin();
+    let [_, _, dtheta1, dtheta2] = *s;
+    let [cos2, sin2, cos12, cos1] = trig;
     // lc1**2 and the like are Python floats squared exactly (0.25, 1.0)
     let d1 = m1 * (lc1 * lc1) + m2 * (l1 * l1 + lc2 * lc2 + 2.0 * l1 * lc2 * cos2) + i1 + i2;
     let d2 = m2 * (lc2 * lc2 + l1 * lc2 * cos2) + i2;
-    let phi2 = m2 * lc2 * g * (theta1 + theta2 - PI / 2.0).cos();
+    let phi2 = m2 * lc2 * g * cos12;
     let phi1 = -m2 * l1 * lc2 * numpy_square(dtheta2) * sin2
         - 2.0 * m2 * l1 * lc2 * dtheta2 * dtheta1 * sin2
-        + (m1 * lc1 + m2 * l1) * g * (theta1 - PI / 2.0).cos()
+        + (m1 * lc1 + m2 * l1) * g * cos1
         + phi2;
     let ddtheta2 = (a + d2 / d1 * phi1 - m2 * l1 * lc2 * numpy_square(dtheta1) * sin2 - phi2)
         / (m2 * (lc2 * lc2) + i2 - numpy_square(d2) / d1);
     let ddtheta1 = -(d2 * ddtheta2 + phi1) / d1;
     [dtheta1, dtheta2, ddtheta1, ddtheta2]
+}
+
+/// `_dsdt` of `L` states side by side: the libm calls of all lanes first (independent, so
+/// they overlap), then the arithmetic of each.
+#[inline(always)]
+fn dsdt_lanes<const L: usize>(s: &[[f64; 4]; L], a: &[f64; L]) -> [[f64; 4]; L] {
+    let trig = s.map(|s| trig(&s));
+    std::array::from_fn(|i| dsdt(&s[i], a[i], trig[i]))
+}
+
+/// gymnasium's `rk4` over t = [0, dt] for `L` states side by side (one state is one lane).
+#[inline(always)]
+fn rk4_lanes<const L: usize>(s: &[State; L], a: &[f64; L]) -> [State; L] {
+    let dt = DT - 0.0;
+    let dt2 = dt / 2.0;
+    let y0 = *s;
+    let along = |k: &[[f64; 4]; L], h: f64| -> [[f64; 4]; L] {
+        std::array::from_fn(|j| std::array::from_fn(|i| y0[j][i] + h * k[j][i]))
+    };
+    // the torque rides along as a fifth coordinate whose derivative is 0
+    let a_along = |h: f64| a.map(|a| a + h * 0.0);
+    let k1 = dsdt_lanes(&y0, a);
+    let k2 = dsdt_lanes(&along(&k1, dt2), &a_along(dt2));
+    let k3 = dsdt_lanes(&along(&k2, dt2), &a_along(dt2));
+    let k4 = dsdt_lanes(&along(&k3, dt), &a_along(dt));
+    std::array::from_fn(|j| {
+        std::array::from_fn(|i| {
+            y0[j][i] + dt / 6.0 * (k1[j][i] + 2.0 * k2[j][i] + 2.0 * k3[j][i] + k4[j][i])
+        })
+    })
 }
 
 /// gymnasium's `wrap(x, m, M)`.
@@ -167,14 +210,18 @@ impl Acrobot {
     /// t = [0, dt] (the torque rides along as a fifth coordinate whose derivative is 0).
     #[inline]
     pub fn rk4(s: &State, a: f64) -> State {
-        let dt = DT - 0.0;
-        let dt2 = dt / 2.0;
-        let y0 = *s;
-        let k1 = dsdt(&y0, a);
-        let k2 = dsdt(&std::array::from_fn(|i| y0[i] + dt2 * k1[i]), a + dt2 * 0.0);
-        let k3 = dsdt(&std::array::from_fn(|i| y0[i] + dt2 * k2[i]), a + dt2 * 0.0);
-        let k4 = dsdt(&std::array::from_fn(|i| y0[i] + dt * k3[i]), a + dt * 0.0);
-        std::array::from_fn(|i| y0[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+        rk4_lanes(&[*s], &[a])[0]
+    }
+
+    /// gymnasium's step after its rk4: the angles wrapped, the speeds bounded.
+    #[inline(always)]
+    fn wrap_and_bound(ns: &State) -> State {
+        [
+            wrap(ns[0], -PI, PI),
+            wrap(ns[1], -PI, PI),
+            bound(ns[2], -MAX_VEL_1, MAX_VEL_1),
+            bound(ns[3], -MAX_VEL_2, MAX_VEL_2),
+        ]
     }
 
     /// The tip's height above the pivot, -cos θ1 - cos(θ2 + θ1), in link lengths.
@@ -204,13 +251,32 @@ impl System for Acrobot {
     #[inline]
     fn step(&self, state: &State, action: u8) -> State {
         let torque = TORQUES[usize::from(action.min(2))];
-        let ns = Acrobot::rk4(state, torque);
-        [
-            wrap(ns[0], -PI, PI),
-            wrap(ns[1], -PI, PI),
-            bound(ns[2], -MAX_VEL_1, MAX_VEL_1),
-            bound(ns[3], -MAX_VEL_2, MAX_VEL_2),
-        ]
+        Acrobot::wrap_and_bound(&Acrobot::rk4(state, torque))
+    }
+
+    /// The RK4 stages of all lanes together.
+    #[inline(always)]
+    fn step_lanes<const L: usize>(&self, states: &mut [State; L], actions: &[u8; L]) {
+        let torques = actions.map(|a| TORQUES[usize::from(a.min(2))]);
+        *states = rk4_lanes(states, &torques).map(|ns| Acrobot::wrap_and_bound(&ns));
+    }
+
+    /// The step, and the tip's height once for both the termination and the reward.
+    #[inline(always)]
+    fn transition_lanes<const L: usize>(
+        &self,
+        states: &mut [State; L],
+        actions: &[u8; L],
+    ) -> ([f64; L], [bool; L]) {
+        self.step_lanes(states, actions);
+        let ended = states.map(|s| Acrobot::height(&s) > GOAL_HEIGHT);
+        (ended.map(|e| if e { 0.0 } else { -1.0 }), ended)
+    }
+
+    /// From its start the line is many swings away, and random torques seldom reach it.
+    #[inline]
+    fn seldom_terminates(&self) -> bool {
+        true
     }
 
     /// The tip above the line one link length over the pivot.

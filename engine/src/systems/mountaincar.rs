@@ -80,6 +80,25 @@ pub static SPEC: Spec = Spec {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MountainCar;
 
+/// gymnasium's step given cos(3 · position).
+#[inline(always)]
+fn step_given(state: &State, action: u8, cos_3_position: f64) -> State {
+    let [position, velocity] = *state;
+    // (action - 1) * force, an integer times a float: -0.001, 0.0 or 0.001
+    let push = f64::from(i32::from(action.min(2)) - 1) * FORCE;
+    let velocity = velocity + (push + cos_3_position * (-GRAVITY));
+    let velocity = numpy_clip(velocity, -MAX_SPEED, MAX_SPEED);
+    let position = position + velocity;
+    let position = numpy_clip(position, MIN_POSITION, MAX_POSITION);
+    // the wall: hitting the left end stops the car
+    let velocity = if position == MIN_POSITION && velocity < 0.0 {
+        0.0
+    } else {
+        velocity
+    };
+    [position, velocity]
+}
+
 impl MountainCar {
     /// The state of `env.reset(seed=seed)`: the position uniform in [-0.6, -0.4), at rest.
     pub fn reset(seed: u64) -> State {
@@ -107,20 +126,23 @@ impl System for MountainCar {
 
     #[inline]
     fn step(&self, state: &State, action: u8) -> State {
-        let [position, velocity] = *state;
-        // (action - 1) * force, an integer times a float: -0.001, 0.0 or 0.001
-        let push = f64::from(i32::from(action.min(2)) - 1) * FORCE;
-        let velocity = velocity + (push + (3.0 * position).cos() * (-GRAVITY));
-        let velocity = numpy_clip(velocity, -MAX_SPEED, MAX_SPEED);
-        let position = position + velocity;
-        let position = numpy_clip(position, MIN_POSITION, MAX_POSITION);
-        // the wall: hitting the left end stops the car
-        let velocity = if position == MIN_POSITION && velocity < 0.0 {
-            0.0
-        } else {
-            velocity
-        };
-        [position, velocity]
+        step_given(state, action, (3.0 * state[0]).cos())
+    }
+
+    /// The libm calls of all lanes first (independent, so they overlap), then the rest.
+    #[inline(always)]
+    fn step_lanes<const L: usize>(&self, states: &mut [State; L], actions: &[u8; L]) {
+        let cos = states.map(|s| (3.0 * s[0]).cos());
+        for ((s, &a), cos) in states.iter_mut().zip(actions).zip(cos) {
+            *s = step_given(s, a, cos);
+        }
+    }
+
+    /// From its start the flag is 15 steps away at the least, and random pushes seldom
+    /// reach it.
+    #[inline]
+    fn seldom_terminates(&self) -> bool {
+        true
     }
 
     /// At the flag, not moving back.

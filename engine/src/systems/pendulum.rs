@@ -7,7 +7,7 @@
 use crate::actions::{ActionRules, ActionSet, ActionsError};
 use crate::coords::Coords;
 use crate::life::MAX_BASE;
-use crate::real::{numpy_clip, numpy_square};
+use crate::real::{fmod_positive, numpy_clip, numpy_square};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
 use std::f64::consts::PI;
@@ -78,6 +78,8 @@ pub struct Pendulum {
     torques: ActionSet,
     /// The torque of each digit (the set's values, clipped to ±2 as gymnasium clips them).
     applied: [f64; MAX_BASE as usize],
+    /// `u ** 2` of each, as the cost squares it: once here, not at every step.
+    applied_squared: [f64; MAX_BASE as usize],
 }
 
 impl Default for Pendulum {
@@ -91,7 +93,7 @@ impl Default for Pendulum {
 #[inline]
 pub fn angle_normalize(x: f64) -> f64 {
     let b = 2.0 * PI;
-    let mut r = (x + PI) % b;
+    let mut r = fmod_positive(x + PI, b);
     if r != 0.0 {
         if (b < 0.0) != (r < 0.0) {
             r += b;
@@ -108,7 +110,11 @@ impl Pendulum {
         for (a, &u) in applied.iter_mut().zip(torques.as_slice()) {
             *a = numpy_clip(u, -MAX_TORQUE, MAX_TORQUE);
         }
-        Self { torques, applied }
+        Self {
+            torques,
+            applied,
+            applied_squared: applied.map(numpy_square),
+        }
     }
 
     pub fn torques(&self) -> ActionSet {
@@ -131,8 +137,25 @@ impl Pendulum {
     /// gymnasium's `costs`: θ_n² + 0.1 θ̇² + 0.001 u² (the reward is its negative).
     #[inline]
     pub fn costs(state: &State, u: f64) -> f64 {
+        Self::costs_squared(state, numpy_square(u))
+    }
+
+    /// [`Pendulum::costs`] given u² (`u ** 2`).
+    #[inline(always)]
+    fn costs_squared(state: &State, u_squared: f64) -> f64 {
         let [th, thdot] = *state;
-        numpy_square(angle_normalize(th)) + 0.1 * numpy_square(thdot) + 0.001 * numpy_square(u)
+        numpy_square(angle_normalize(th)) + 0.1 * numpy_square(thdot) + 0.001 * u_squared
+    }
+
+    /// The step from (θ, θ̇) given sin θ and the torque.
+    #[inline(always)]
+    fn step_given(state: &State, sin_th: f64, u: f64) -> State {
+        let [th, thdot] = *state;
+        let newthdot = thdot
+            + (3.0 * GRAVITY / (2.0 * LENGTH) * sin_th + 3.0 / (MASS * (LENGTH * LENGTH)) * u) * DT;
+        let newthdot = numpy_clip(newthdot, -MAX_SPEED, MAX_SPEED);
+        let newth = th + newthdot * DT;
+        [newth, newthdot]
     }
 }
 
@@ -155,14 +178,31 @@ impl System for Pendulum {
 
     #[inline]
     fn step(&self, state: &State, action: u8) -> State {
-        let [th, thdot] = *state;
-        let u = self.torque(action);
-        let newthdot = thdot
-            + (3.0 * GRAVITY / (2.0 * LENGTH) * th.sin() + 3.0 / (MASS * (LENGTH * LENGTH)) * u)
-                * DT;
-        let newthdot = numpy_clip(newthdot, -MAX_SPEED, MAX_SPEED);
-        let newth = th + newthdot * DT;
-        [newth, newthdot]
+        Self::step_given(state, state[0].sin(), self.torque(action))
+    }
+
+    /// The libm calls of all lanes first (independent, so they overlap), then the rest.
+    #[inline(always)]
+    fn step_lanes<const L: usize>(&self, states: &mut [State; L], actions: &[u8; L]) {
+        let sin_th = states.map(|s| s[0].sin());
+        for ((s, &a), sin_th) in states.iter_mut().zip(actions).zip(sin_th) {
+            *s = Self::step_given(s, sin_th, self.torque(a));
+        }
+    }
+
+    /// The rewards from the states before the step, then the step.
+    #[inline(always)]
+    fn transition_lanes<const L: usize>(
+        &self,
+        states: &mut [State; L],
+        actions: &[u8; L],
+    ) -> ([f64; L], [bool; L]) {
+        let rewards = std::array::from_fn(|i| {
+            let u_squared = self.applied_squared[usize::from(actions[i]) & (MAX_BASE as usize - 1)];
+            -Self::costs_squared(&states[i], u_squared)
+        });
+        self.step_lanes(states, actions);
+        (rewards, [false; L])
     }
 
     /// Never: the episode ends at its time limit.
@@ -171,10 +211,16 @@ impl System for Pendulum {
         false
     }
 
+    #[inline]
+    fn can_terminate(&self) -> bool {
+        false
+    }
+
     /// -(θ_n² + 0.1 θ̇² + 0.001 u²) of the state the step starts from.
     #[inline]
     fn reward(&self, state: &State, action: u8, _: &State) -> f64 {
-        -Self::costs(state, self.torque(action))
+        let u_squared = self.applied_squared[usize::from(action) & (MAX_BASE as usize - 1)];
+        -Self::costs_squared(state, u_squared)
     }
 
     fn max_episode_steps(&self) -> usize {

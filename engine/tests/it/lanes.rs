@@ -110,3 +110,86 @@ fn a_batch_is_one_sequential_rollout_per_job() {
         assert_eq!(bits(&batch), bits(&plain), "M {m}, {:?}", model.cost);
     }
 }
+
+/// Each classic-control system's lanes (its libm calls of all lanes first, the pendulum's
+/// reward before its step, the acrobot's tip height once for its reward and termination,
+/// four lanes where rollouts seldom end) against one sequential rollout per life value,
+/// under every cost, in batches and node values, from states that reach the speed clip, the
+/// wall, the wrap, an unwrapped pendulum angle far from zero, and the goal.
+#[test]
+fn classic_control_lanes_are_one_sequential_rollout_per_life() {
+    use scorelife_engine::coords::Coords;
+    use scorelife_engine::system::System;
+    use scorelife_engine::systems::acrobot::Acrobot;
+    use scorelife_engine::systems::mountaincar::MountainCar;
+    use scorelife_engine::systems::pendulum::{self, Pendulum};
+
+    /// How many (cost, horizon, state) cases had rollouts ending at different steps.
+    fn check<S: System>(system: S, states: &[S::State]) -> usize {
+        let dim = system.spec().dim();
+        let q = Coords::new(&[1.0, 0.5, 2.0, 0.25][..dim]).expect("weights");
+        let mut uneven = 0;
+        for cost in [Cost::Reward, Cost::Alive, Cost::Quadratic { q }] {
+            for horizon in [1, 7, 61, 200] {
+                let model = ScoreLife::of(system, cost, 0.9, horizon);
+                let m = model.actions();
+                let lives = Lives::random(m, horizon, 37, &mut numpy_pcg64(3, &[]));
+                for state in states {
+                    let plain: Vec<f64> = lives.iter().map(|l| model.score(&l, state)).collect();
+                    let batch = model.batch(lives.len(), |i| (lives.get(i), *state));
+                    let what = format!("{}, {cost:?}, H {horizon}, {state:?}", system.spec().id);
+                    assert_eq!(bits(&batch), bits(&plain), "{what}");
+                    let order = if m == 2 { 6 } else { 4 };
+                    let nodes: Vec<f64> = Life::nodes(m, order)
+                        .iter()
+                        .map(|life| model.score(life, state))
+                        .collect();
+                    assert_eq!(
+                        bits(&model.node_values(state, order)),
+                        bits(&nodes),
+                        "{what}, order {order}"
+                    );
+                    let ends_early = |life: Life<&[u64]>| {
+                        let mut x = *state;
+                        (0..horizon).any(|k| {
+                            let absorbed = model.absorbed(&x);
+                            x = model.step(&x, life.digit(k)).1;
+                            absorbed
+                        })
+                    };
+                    uneven += usize::from(lives.iter().any(ends_early));
+                }
+            }
+        }
+        uneven
+    }
+
+    let three = pendulum::torques(&[-2.0, 0.0, 2.0]).expect("torques");
+    for system in [Pendulum::default(), Pendulum::new(three)] {
+        check(
+            system,
+            &[
+                [0.0, 0.0],
+                [3.0, -7.9],
+                [-2.5, 8.0],
+                [50.0, 1.0],
+                [-1e6, 0.3],
+            ],
+        );
+    }
+    let car = [[-0.5, 0.0], [-1.2, -0.07], [0.45, 0.05], [0.49, 0.0]];
+    assert!(
+        check(MountainCar, &car) > 0,
+        "no car rollout reached the flag"
+    );
+    let acrobot = [
+        [0.0; 4],
+        [0.1, -0.1, 0.2, -0.3],
+        [3.1, 0.0, 4.0 * std::f64::consts::PI, -28.0],
+        [2.6, 0.4, 2.0, 3.0],
+    ];
+    assert!(
+        check(Acrobot, &acrobot) > 0,
+        "no acrobot rollout reached the line"
+    );
+}
