@@ -5,6 +5,8 @@ use crate::control::{Controller, Decision};
 use crate::coords::Coords;
 use crate::model::Model;
 use crate::poly::FitError;
+use crate::systems::SystemId;
+use crate::systems::pendulum::angle_normalize;
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -32,6 +34,11 @@ pub struct Episode {
     pub decisions: Vec<Decision>,
     pub terminated: bool,
 }
+
+/// The pendulum counts as upright within this angle (rad) of it, about 11.5°.
+pub const HELD_ANGLE: f64 = 0.2;
+/// The pendulum's last states that must all be upright for it to count as held (2.5 s).
+pub const HELD_STEPS: usize = 50;
 
 impl Episode {
     pub fn new(model: Arc<dyn Model>, initial: Coords) -> Self {
@@ -82,6 +89,25 @@ impl Episode {
             .iter()
             .zip(next)
             .map(|(t, next)| self.model.reward(&t.state, t.action, next))
+    }
+
+    /// Whether the episode did what its task asks, as the README's results tables count it:
+    /// the cart-pole balanced to its time limit; the pendulum upright and held, within
+    /// [`HELD_ANGLE`] of upright (its angle normalised) in each of its last [`HELD_STEPS`]
+    /// states; the car at the flag, the acrobot's tip above the line, a finite system's goal
+    /// reached (terminated).
+    pub fn succeeded(&self) -> bool {
+        match SystemId::parse(self.model.spec().id) {
+            Some(SystemId::CartPole) => self.truncated(),
+            Some(SystemId::Pendulum) => {
+                let states: Vec<&Coords> = self.states().collect();
+                states.len() > HELD_STEPS
+                    && states[states.len() - HELD_STEPS..]
+                        .iter()
+                        .all(|s| angle_normalize(s[0]).abs() <= HELD_ANGLE)
+            }
+            _ => self.terminated,
+        }
     }
 
     /// Every state visited so far, the initial one first and the current one last.

@@ -54,6 +54,47 @@ fn each_system_writes_its_id_coordinates_actions_and_costs() {
     }
 }
 
+/// DESIGN's rule for the presets on these systems: each keeps its numbers (γ, horizon, the
+/// order rule for M actions, degree, samples, controller, optimizer, replanning) and its
+/// cost becomes `reward`, whichever order the flags come in.
+#[test]
+fn the_presets_keep_their_numbers_with_the_reward_cost() {
+    for (id, order) in [
+        ("Pendulum-v1", 10),
+        ("MountainCar-v0", 6),
+        ("Acrobot-v1", 6),
+    ] {
+        for (preset, controller, gamma, horizon, optimizer) in [
+            ("approx-paper", "approx", 0.8, 200, "global"),
+            ("exact-paper", "exact", 0.5, 100, "paper"),
+        ] {
+            for args in [
+                ["--preset", preset, "--system", id],
+                ["--system", id, "--preset", preset],
+            ] {
+                let doc = json(&[&args[..], &["--steps", "1"]].concat());
+                let params = &doc["params"];
+                let what = format!("{args:?}");
+                assert_eq!(params["system"], id, "{what}");
+                assert_eq!(params["cost"], "reward", "{what}");
+                assert_eq!(params["controller"], controller, "{what}");
+                assert_eq!(params["gamma"].as_f64(), Some(gamma), "{what}");
+                assert_eq!(params["horizon"].as_u64(), Some(horizon), "{what}");
+                assert_eq!(params["order"].as_u64(), Some(order), "{what}");
+                assert_eq!(params["replan"].as_u64(), Some(order.min(10)), "{what}");
+                assert_eq!(params["degree"].as_u64(), Some(2), "{what}");
+                assert_eq!(params["samples"].as_u64(), Some(200), "{what}");
+                assert_eq!(params["optimizer"], optimizer, "{what}");
+                assert_eq!(
+                    doc["trajectory"].as_array().map(Vec::len),
+                    Some(1),
+                    "{what}"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn the_initial_state_is_gymnasiums_reset_of_the_seed() {
     // seed 0: the numbers tests/golden/classic_control.json holds for each system
@@ -172,6 +213,31 @@ fn bad_input_on_these_systems_is_one_line_and_exit_status_2() {
         (
             [&a[..], &["--state", "3.2,0,0,0"]].concat(),
             "--state 3.2,0,0,0",
+        ),
+        // the flags are read against the chosen system whatever their order
+        (
+            vec!["--actions", "0,1,2", "--system", "MountainCar-v0"],
+            "--actions 0,1,2: expected no action set: MountainCar-v0's actions are fixed",
+        ),
+        (
+            vec!["--state", "0,0", "--system", "Acrobot-v1"],
+            "--state 0,0: expected four finite numbers th1,th2,dth1,dth2",
+        ),
+        (
+            [&p[..], &["--actions", "-2,2.01"]].concat(),
+            "--actions -2,2.01: expected 2 to 16 distinct finite torques",
+        ),
+        (
+            [&p[..], &["--state", "nan,0"]].concat(),
+            "--state nan,0: expected two finite numbers th,thd",
+        ),
+        (
+            [&m[..], &["--state", "-0.5"]].concat(),
+            "--state -0.5: expected two",
+        ),
+        (
+            [&a[..], &["--state", "0,0,13,0"]].concat(),
+            "--state 0,0,13,0: expected four",
         ),
         (
             vec!["--system", "Pendulum"],

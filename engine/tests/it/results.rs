@@ -4,7 +4,7 @@
 
 use scorelife_engine::control::Optimizer;
 use scorelife_engine::params::{Params, Preset};
-use scorelife_engine::systems::cartpole;
+use scorelife_engine::systems::{SystemId, cartpole};
 
 fn lengths(base: &Params) -> Vec<usize> {
     (0..20)
@@ -64,4 +64,129 @@ fn approx_paper_balances_500_steps_from_at_least_16_of_20_seeds() {
     let lengths = lengths(&Preset::ApproxPaper.params());
     let full = lengths.iter().filter(|&&n| n == 500).count();
     assert!(full >= 16, "{full}/20 reach 500: {lengths:?}");
+}
+
+/// One classic-control row of the README: each seed's (length, return, success).
+fn classic_runs(params: &Params, seeds: std::ops::Range<u64>) -> Vec<(usize, f64, bool)> {
+    seeds
+        .map(|seed| {
+            let params = Params {
+                seed,
+                ..params.clone()
+            };
+            let episode = params.run_episode(usize::MAX).expect("episode");
+            (episode.steps(), episode.reward(), episode.succeeded())
+        })
+        .collect()
+}
+
+/// A row's cells as the README prints them: mean return, mean length, successes.
+fn cells(runs: &[(usize, f64, bool)]) -> (String, String, usize) {
+    let n = runs.len() as f64;
+    let mean_return = runs.iter().map(|r| r.1).sum::<f64>() / n;
+    let mean_length = runs.iter().map(|r| r.0).sum::<usize>() as f64 / n;
+    let successes = runs.iter().filter(|r| r.2).count();
+    (
+        format!("{mean_return:.1}"),
+        format!("{mean_length:.1}"),
+        successes,
+    )
+}
+
+/// Checks a row's first seeds against their returns (to the bit), lengths and successes.
+fn check_seeds(runs: &[(usize, f64, bool)], returns: &[f64], lengths: &[usize], success: &[bool]) {
+    for (i, run) in runs.iter().enumerate() {
+        assert_eq!(run.1.to_bits(), returns[i].to_bits(), "seed {i}: {runs:?}");
+        assert_eq!(
+            (run.0, run.2),
+            (lengths[i], success[i]),
+            "seed {i}: {runs:?}"
+        );
+    }
+}
+
+fn classic_global(system: SystemId) -> Params {
+    Params {
+        optimizer: Optimizer::Global,
+        ..Preset::ExactPaper.params_on(system)
+    }
+}
+
+#[test]
+fn pendulum_exact_rows_are_the_tables() {
+    let exact = Preset::ExactPaper.params_on(SystemId::Pendulum);
+    let runs = classic_runs(&exact, 0..20);
+    assert_eq!(cells(&runs), ("-1364.6".into(), "200.0".into(), 0));
+    let runs = classic_runs(&classic_global(SystemId::Pendulum), 0..20);
+    assert_eq!(cells(&runs), ("-1107.9".into(), "200.0".into(), 3));
+    let held: Vec<u64> = (0..20).filter(|&s| runs[s as usize].2).collect();
+    assert_eq!(held, [1, 6, 16]);
+}
+
+/// The approximate rows and the longer lookahead, on their first seeds (all 20 take
+/// minutes in the dev profile; `cargo run --release --example classic_results` runs them).
+#[test]
+fn pendulum_approx_and_lookahead_rows_begin_as_the_tables() {
+    let approx = Preset::ApproxPaper.params_on(SystemId::Pendulum);
+    check_seeds(
+        &classic_runs(&approx, 0..4),
+        &[
+            -272.3399535134899,
+            -2.0147401493272463,
+            -271.9030146045599,
+            -1499.632672736765,
+        ],
+        &[200; 4],
+        &[true, true, true, false],
+    );
+    let lookahead = Params {
+        gamma: 0.95,
+        replan: 2,
+        ..classic_global(SystemId::Pendulum)
+    };
+    check_seeds(
+        &classic_runs(&lookahead, 0..3),
+        &[-365.00980616221347, -274.77745923364444, -395.5097097627728],
+        &[200; 3],
+        &[false; 3],
+    );
+}
+
+#[test]
+fn mountaincar_rows_are_the_tables() {
+    let exact = Preset::ExactPaper.params_on(SystemId::MountainCar);
+    assert_eq!(
+        cells(&classic_runs(&exact, 0..20)),
+        ("-200.0".into(), "200.0".into(), 0)
+    );
+    let global = classic_global(SystemId::MountainCar);
+    let runs = classic_runs(&global, 0..20);
+    assert_eq!(cells(&runs), ("-160.1".into(), "160.1".into(), 7));
+    let lengths: Vec<usize> = runs.iter().map(|r| r.0).collect();
+    assert_eq!(
+        lengths,
+        [
+            200, 200, 200, 200, 84, 88, 200, 200, 200, 86, 84, 200, 200, 86, 87, 200, 200, 87, 200,
+            200
+        ]
+    );
+    let far = Params {
+        gamma: 0.99,
+        horizon: 200,
+        ..global
+    };
+    let runs = classic_runs(&far, 0..20);
+    assert_eq!(cells(&runs), ("-147.0".into(), "147.0".into(), 10));
+    // the reward is -1 a step: a return is minus the length
+    assert!(
+        runs.iter()
+            .all(|r| r.1 == -(r.0 as f64) && r.2 == (r.0 < 200))
+    );
+    let approx = Preset::ApproxPaper.params_on(SystemId::MountainCar);
+    check_seeds(
+        &classic_runs(&approx, 0..3),
+        &[-200.0; 3],
+        &[200; 3],
+        &[false; 3],
+    );
 }
