@@ -190,3 +190,18 @@ fn mountaincar_rows_are_the_tables() {
         &[false; 3],
     );
 }
+
+/// The acrobot's exact rows on their first seeds: the hanging acrobot never gets its tip
+/// above the line, so each episode runs to the limit at -1 a step.
+#[test]
+fn acrobot_exact_rows_begin_as_the_tables() {
+    let exact = Preset::ExactPaper.params_on(SystemId::Acrobot);
+    check_seeds(&classic_runs(&exact, 0..1), &[-500.0], &[500], &[false]);
+    let global = classic_global(SystemId::Acrobot);
+    check_seeds(
+        &classic_runs(&global, 0..2),
+        &[-500.0; 2],
+        &[500; 2],
+        &[false; 2],
+    );
+}
