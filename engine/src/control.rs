@@ -36,6 +36,8 @@ pub enum Diagnostics {
         planned: Vec<u8>,
         replanned: bool,
     },
+    /// Dynamic programming on a finite system: V*(x) and Q(x, a) under V* for each action.
+    Dp { value: f64, q: Vec<f64> },
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

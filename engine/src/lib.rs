@@ -18,6 +18,7 @@ pub mod control;
 pub mod coords;
 pub mod cost;
 pub mod curve;
+pub mod dp;
 pub mod episode;
 pub mod faber;
 mod lanes;

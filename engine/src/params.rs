@@ -5,6 +5,8 @@ use crate::control::{Controller, Optimizer};
 use crate::coords::Coords;
 use crate::cost::Cost;
 use crate::curve::{Curve, CurveSpec};
+use crate::dp::{Dp, DpController, Report};
+use crate::systems::finite::index;
 use crate::episode::Episode;
 use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
@@ -45,14 +47,17 @@ impl CostKind {
 pub enum ControllerKind {
     Approx,
     Exact,
+    /// pi*, dynamic programming's optimal policy (finite systems only).
+    Dp,
 }
 
 impl ControllerKind {
-    /// Its name on the command line and in `--json` (`approx`, `exact`).
+    /// Its name on the command line and in `--json` (`approx`, `exact`, `dp`).
     pub fn name(self) -> &'static str {
         match self {
             ControllerKind::Approx => "approx",
             ControllerKind::Exact => "exact",
+            ControllerKind::Dp => "dp",
         }
     }
 }
@@ -137,6 +142,8 @@ pub enum ParamError {
     Actions(String, SystemId),
     /// A cost the system does not have (a quadratic cost on a finite system's index).
     Cost(CostKind, SystemId),
+    /// The dp controller on a system without a table.
+    Dp(SystemId),
 }
 
 /// The numbers of a comma-separated list, if each is a finite number.
@@ -302,6 +309,7 @@ impl ParamError {
             ParamError::List { parameter, .. } => parameter,
             ParamError::Actions(..) => "actions",
             ParamError::Cost(..) => "cost",
+            ParamError::Dp(_) => "controller",
         }
     }
 
@@ -312,6 +320,7 @@ impl ParamError {
             ParamError::List { value, .. } => value.clone(),
             ParamError::Actions(actions, _) => actions.clone(),
             ParamError::Cost(cost, _) => cost.name().into(),
+            ParamError::Dp(_) => "dp".into(),
             ParamError::Order { order, .. } => order.to_string(),
             ParamError::Horizon(v) | ParamError::Degree(v) => v.to_string(),
             ParamError::Samples { samples, .. } => samples.to_string(),
@@ -350,6 +359,10 @@ impl ParamError {
                 ..
             } => actions_allowed(*system),
             ParamError::Cost(_, system) => cost_allowed(*system),
+            ParamError::Dp(system) => format!(
+                "approx or exact on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
+                system.id()
+            ),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
                 state_allowed(*system)
             }
@@ -535,7 +548,30 @@ impl Params {
         match self.controller {
             ControllerKind::Approx => model.approx(self.degree, self.samples, rng),
             ControllerKind::Exact => model.exact(self.order, self.replan, self.optimizer, rng),
+            ControllerKind::Dp => match self.system.table() {
+                Some(table) => Box::new(DpController {
+                    table,
+                    dp: Dp::solve(table, self.cost_fn(), self.gamma),
+                    cost: self.cost_fn(),
+                    gamma: self.gamma,
+                }),
+                // validate refuses dp elsewhere; the exact controller stands in
+                None => model.exact(self.order, self.replan, self.optimizer, rng),
+            },
         }
+    }
+
+    /// Dynamic programming's optimum on a finite system (None on a continuous one).
+    pub fn dp(&self) -> Option<Dp> {
+        let table = self.system.table()?;
+        Some(Dp::solve(table, self.cost_fn(), self.gamma))
+    }
+
+    /// The JSON `dp` object at `state` on a finite system (None on a continuous one).
+    pub fn dp_report(&self, state: &Coords) -> Option<Report> {
+        let table = self.system.table()?;
+        let s = index(&state.to_array(), table.states());
+        Some(self.dp()?.report(table, self.model().as_ref(), s))
     }
 
     /// A new episode from the initial state.
@@ -600,6 +636,9 @@ impl Params {
             || (system.fixed_actions().is_some() && self.actions != system.default_actions())
         {
             return Err(ParamError::Actions(self.actions.to_string(), system));
+        }
+        if self.controller == ControllerKind::Dp && !system.is_finite() {
+            return Err(ParamError::Dp(system));
         }
         if system.is_finite() && self.cost == CostKind::Quadratic {
             return Err(ParamError::Cost(self.cost, system));

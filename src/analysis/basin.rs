@@ -447,6 +447,7 @@ fn controller_title(kind: ControllerKind) -> &'static str {
     match kind {
         ControllerKind::Approx => "approximate controller",
         ControllerKind::Exact => "exact controller",
+        ControllerKind::Dp => "dynamic programming",
     }
 }
 

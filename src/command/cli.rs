@@ -744,9 +744,10 @@ const COSTS: [(&str, CostKind); 3] = [
     ("alive", CostKind::Alive),
     ("reward", CostKind::Reward),
 ];
-const CONTROLLERS: [(&str, ControllerKind); 2] = [
+const CONTROLLERS: [(&str, ControllerKind); 3] = [
     ("approx", ControllerKind::Approx),
     ("exact", ControllerKind::Exact),
+    ("dp", ControllerKind::Dp),
 ];
 const OPTIMIZERS: [(&str, Optimizer); 2] =
     [("global", Optimizer::Global), ("paper", Optimizer::Paper)];

@@ -127,6 +127,11 @@ impl Estimate {
                 steps: nodes(params) * lengths.node / params.replan.max(1) as f64,
                 bytes: nodes(params) * BYTES_PER_NODE,
             },
+            // value iteration on a table of at most a few thousand entries
+            ControllerKind::Dp => Self {
+                steps: 0.0,
+                bytes: 0.0,
+            },
             ControllerKind::Approx => {
                 let lives = f64::from(params.base()) * params.samples as f64;
                 Self {

@@ -3,6 +3,7 @@
 //! `String` or `serde_json::Value` of the whole document is ever built.
 
 use crate::engine::curve::Curve;
+use crate::engine::dp::Report;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use serde::Serialize;
@@ -15,6 +16,9 @@ use std::io::{self, Write};
 /// was when it was built whole.
 #[derive(Serialize)]
 struct Document<'a> {
+    /// Dynamic programming's optimum, on the finite systems only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dp: Option<Report>,
     exact_min: Value,
     faber: Faber<'a>,
     nodes: &'a [[f64; 2]],
@@ -43,9 +47,11 @@ pub fn write_json(
     episode: &Episode,
     curve: &Curve,
 ) -> io::Result<()> {
+    let dp = params.dp_report(&curve.state);
     let mut params = json!(params);
     params["steps"] = json!(steps);
     let document = Document {
+        dp,
         exact_min: json!(curve.exact_min),
         faber: Faber {
             a0: curve.faber.a0,

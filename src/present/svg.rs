@@ -364,6 +364,7 @@ fn parameter_items(params: &Params) -> Vec<String> {
     };
     let controller = match params.controller {
         ControllerKind::Approx => "controller approx".to_string(),
+        ControllerKind::Dp => "controller dp (value iteration)".to_string(),
         ControllerKind::Exact => format!(
             "controller exact ({} optimizer, replan {})",
             match params.optimizer {

@@ -7,6 +7,7 @@
 mod common;
 
 mod classic_control;
+mod dp;
 mod finite;
 mod golden;
 mod lanes;

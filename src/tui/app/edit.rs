@@ -150,9 +150,12 @@ impl App {
                 Effect::Curve
             }
             Param::Controller => {
+                // dp where there is a table to solve: approx, exact, dp
+                let finite = next.system.is_finite();
                 next.controller = match next.controller {
                     ControllerKind::Approx => ControllerKind::Exact,
-                    ControllerKind::Exact => ControllerKind::Approx,
+                    ControllerKind::Exact if finite => ControllerKind::Dp,
+                    ControllerKind::Exact | ControllerKind::Dp => ControllerKind::Approx,
                 };
                 Effect::Controller
             }

@@ -51,6 +51,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                     q.iter().map(|v| num(*v, 5)).collect::<Vec<_>>().join("  "),
                 ));
             }
+            Diagnostics::Dp { value, .. } => {
+                spans.push(Span::styled("  V* ", muted));
+                spans.push(Span::raw(num(*value, 5)));
+            }
             Diagnostics::Exact {
                 min,
                 planned,

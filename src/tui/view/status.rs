@@ -59,6 +59,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
             palette.highlight(),
         ));
         match &decision.diagnostics {
+            Diagnostics::Dp { value, .. } => {
+                spans.push(Span::styled("  V* ", palette.muted()));
+                spans.push(Span::raw(num(*value, 5)));
+            }
             Diagnostics::Approx { q } => {
                 for (a, v) in q.iter().enumerate() {
                     spans.push(Span::styled(

@@ -1,0 +1,249 @@
+//! Dynamic programming on a finite system, the optimum the Score-life claims are checked
+//! against: V* by value iteration, the greedy policy pi*, and the life values of a
+//! deterministic policy by the paper's §3.2 (L = A L + C, solved with nalgebra's LU).
+//!
+//! The rules as decided: docs/design.md §15.
+
+use crate::control::{Controller, Decision, Diagnostics};
+use crate::coords::Coords;
+use crate::cost::Cost;
+use crate::life::Life;
+use crate::model::Model;
+use crate::poly::FitError;
+use crate::systems::finite::{Table, Tabular, index};
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+use std::time::Instant;
+
+/// Value iteration stops after this many sweeps if it has not reached its fixed point.
+pub const MAX_SWEEPS: usize = 1_000_000;
+
+/// The optimum of a finite system under a cost and a discount.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dp {
+    /// V*(s), the fixed point of value iteration.
+    pub value: Vec<f64>,
+    /// pi*(s), greedy under V* (the lowest of equal actions; 0 at a terminal state).
+    pub policy: Vec<u8>,
+    /// l_pi*(s): the life value whose digits are pi*'s actions from s (§3.2).
+    pub life: Vec<f64>,
+    /// Sweeps until V_{k+1} = V_k to the bit.
+    pub sweeps: usize,
+    /// Whether the fixed point was reached within [`MAX_SWEEPS`].
+    pub converged: bool,
+}
+
+/// g(s, a) for every state and action, `[s * M + a]`.
+fn stage_costs(table: &'static Table, cost: Cost) -> Vec<f64> {
+    let system = Tabular { table };
+    (0..table.states())
+        .flat_map(|s| (0..table.actions).map(move |a| (s, a)))
+        .map(|(s, a)| {
+            let next = [f64::from(table.outcome(s, a).next)];
+            cost.stage(&system, &[s as f64], a, &next)
+        })
+        .collect()
+}
+
+/// Q(s, a) = g(s, a) + gamma V(f(s, a)), in that order, with no fused multiply-add; the
+/// continuation is 0 where the transition enters a terminal state.
+#[inline]
+fn q(table: &Table, g: &[f64], gamma: f64, v: &[f64], s: usize, a: u8) -> f64 {
+    let next = table.outcome(s, a).next as usize;
+    let to_go = if table.terminal[next] {
+        0.0
+    } else {
+        gamma * v[next]
+    };
+    g[s * usize::from(table.actions) + usize::from(a)] + to_go
+}
+
+/// The action of the smallest Q (the lowest of equal ones) and Q of every action.
+fn greedy(table: &Table, g: &[f64], gamma: f64, v: &[f64], s: usize) -> (u8, Vec<f64>) {
+    let qs: Vec<f64> = (0..table.actions)
+        .map(|a| q(table, g, gamma, v, s, a))
+        .collect();
+    let best = (1..qs.len()).fold(0, |best, a| if qs[a] < qs[best] { a } else { best });
+    (best as u8, qs)
+}
+
+/// V* by synchronous value iteration from V_0 = 0: every V_{k+1}(s) = min_a Q(s, a) from
+/// V_k (0 at a terminal state), until V_{k+1} = V_k bit for bit. Returns V, the sweeps
+/// made and whether the fixed point was reached.
+pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f64>, usize, bool) {
+    let g = stage_costs(table, cost);
+    let n = table.states();
+    let mut v = vec![0.0; n];
+    let mut next = vec![0.0; n];
+    for sweep in 1..=MAX_SWEEPS {
+        for s in 0..n {
+            next[s] = if table.terminal[s] {
+                0.0
+            } else {
+                (0..table.actions)
+                    .map(|a| q(table, &g, gamma, &v, s, a))
+                    .fold(f64::INFINITY, f64::min)
+            };
+        }
+        let same = next
+            .iter()
+            .zip(&v)
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        std::mem::swap(&mut v, &mut next);
+        if same {
+            return (v, sweep, true);
+        }
+    }
+    (v, MAX_SWEEPS, false)
+}
+
+/// pi*(s) = argmin_a Q(s, a) under `v` (ties: the lowest action), 0 at a terminal state.
+pub fn policy(table: &'static Table, cost: Cost, gamma: f64, v: &[f64]) -> Vec<u8> {
+    let g = stage_costs(table, cost);
+    (0..table.states())
+        .map(|s| {
+            if table.terminal[s] {
+                0
+            } else {
+                greedy(table, &g, gamma, v, s).0
+            }
+        })
+        .collect()
+}
+
+/// Q(s, a) of every action under `v`.
+pub fn q_values(table: &'static Table, cost: Cost, gamma: f64, v: &[f64], s: usize) -> Vec<f64> {
+    let g = stage_costs(table, cost);
+    greedy(table, &g, gamma, v, s).1
+}
+
+/// The §3.2 system of a deterministic policy: A_ij = 1/M where j = f(i, pi(i)) and i is not
+/// terminal (one entry a row), C_i = pi(i)/M.
+pub fn life_system(table: &Table, policy: &[u8]) -> (DMatrix<f64>, DVector<f64>) {
+    let n = table.states();
+    let m = f64::from(table.actions);
+    let mut a = DMatrix::zeros(n, n);
+    let mut c = DVector::zeros(n);
+    for i in 0..n {
+        if !table.terminal[i] {
+            let j = table.outcome(i, policy[i]).next as usize;
+            a[(i, j)] += 1.0 / m;
+        }
+        c[i] = f64::from(policy[i]) / m;
+    }
+    (a, c)
+}
+
+/// The life values of a deterministic policy: L = A L + C solved as (I - A) L = C by LU
+/// (None if I - A is singular, which it never is: A's rows sum to 1/M at most).
+pub fn policy_life(table: &Table, policy: &[u8]) -> Option<Vec<f64>> {
+    let (a, c) = life_system(table, policy);
+    let n = table.states();
+    let system = DMatrix::identity(n, n) - a;
+    system.lu().solve(&c).map(|l| l.iter().copied().collect())
+}
+
+impl Dp {
+    /// V*, pi* and l_pi* of `table` under `cost` and `gamma`.
+    pub fn solve(table: &'static Table, cost: Cost, gamma: f64) -> Self {
+        let (value, sweeps, converged) = value_iteration(table, cost, gamma);
+        let policy = policy(table, cost, gamma, &value);
+        let life = policy_life(table, &policy).unwrap_or_else(|| vec![f64::NAN; table.states()]);
+        Self {
+            value,
+            policy,
+            life,
+            sweeps,
+            converged,
+        }
+    }
+
+    /// pi*'s first `n` actions from `s` (0 once a terminal state is reached): the first
+    /// `n` digits of l_pi*(s).
+    pub fn path(&self, table: &Table, s: usize, n: usize) -> Vec<u8> {
+        let mut x = s;
+        (0..n)
+            .map(|_| {
+                let a = self.policy[x];
+                if !table.terminal[x] {
+                    x = table.outcome(x, a).next as usize;
+                }
+                a
+            })
+            .collect()
+    }
+
+    /// l_pi*(s) as digits: its first `n` (those a horizon-`n` rollout reads), then 0 for
+    /// ever. Exact where the f64 `life[s]` is rounded.
+    pub fn life_digits(&self, table: &Table, s: usize, n: usize) -> Life {
+        Life::new(table.actions, &self.path(table, s, n), 0)
+    }
+}
+
+/// The optimum at one state, beside what Score-life finds there.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Here {
+    /// l_pi*(x), from the §3.2 solve.
+    pub life: f64,
+    /// S(l_pi*(x), x) over the horizon, read from pi*'s own digits (exact where `life` is
+    /// rounded to an f64, whose digits can slip past the 53rd bit).
+    pub score: f64,
+    /// V*(x).
+    pub value: f64,
+}
+
+/// The JSON `dp` object: the optimum at every state and at the current one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    pub here: Here,
+    pub life: Vec<f64>,
+    pub policy: Vec<u8>,
+    pub value: Vec<f64>,
+}
+
+impl Dp {
+    /// The optimum at state `s`, with S at l_pi*(s) under `model` (the same table's).
+    pub fn here(&self, table: &'static Table, model: &dyn Model, s: usize) -> Here {
+        let digits = self.life_digits(table, s, model.horizon());
+        let state = Coords::of([s as f64]);
+        Here {
+            life: self.life[s],
+            score: model.scores_with(1, &state, &|_| digits.clone())[0],
+            value: self.value[s],
+        }
+    }
+
+    /// The `dp` object at state `s`.
+    pub fn report(&self, table: &'static Table, model: &dyn Model, s: usize) -> Report {
+        Report {
+            here: self.here(table, model, s),
+            life: self.life.clone(),
+            policy: self.policy.clone(),
+            value: self.value.clone(),
+        }
+    }
+}
+
+/// `--controller dp`: the action pi*(x).
+pub struct DpController {
+    pub table: &'static Table,
+    pub dp: Dp,
+    pub cost: Cost,
+    pub gamma: f64,
+}
+
+impl Controller for DpController {
+    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
+        let start = Instant::now();
+        let s = index(&state.to_array(), self.table.states());
+        let q = q_values(self.table, self.cost, self.gamma, &self.dp.value, s);
+        Ok(Decision {
+            action: self.dp.policy[s],
+            diagnostics: Diagnostics::Dp {
+                value: self.dp.value[s],
+                q,
+            },
+            elapsed: start.elapsed(),
+        })
+    }
+}
