@@ -31,3 +31,4 @@ pub mod rng;
 pub mod score;
 pub mod system;
 pub mod systems;
+mod tables;

@@ -29,7 +29,7 @@ thread_local! {
 }
 
 /// What a cancelled batch unwinds with, up to [`cancellable`].
-struct Cancelled;
+pub(crate) struct Cancelled;
 
 /// Runs `work` so that every batch it starts on this thread checks `stop` between its
 /// rayon chunks (a few rollouts each) and gives up once `stop` says so; `work` then ends at
@@ -50,7 +50,7 @@ pub fn cancellable<T>(
 }
 
 /// The stop check of the [`cancellable`] call this thread runs in (without one, never).
-fn stop_check() -> impl Fn() -> bool + Sync {
+pub(crate) fn stop_check() -> impl Fn() -> bool + Sync {
     let stop = STOP.with_borrow(Clone::clone);
     move || stop.as_ref().is_some_and(|stop| stop())
 }
@@ -190,10 +190,22 @@ impl<S: System> ScoreLife<S> {
     }
 
     /// S at the M^order + 1 nodes k / M^order. Node k < M^order reads the `order` digits of
-    /// k, then zeros: the nodes form a tree whose level j holds the states after j digits,
+    /// k, then zeros (on a finite system each state's tail is stepped once: `tables.rs`).
+    /// Elsewhere the nodes form a tree whose level j holds the states after j digits,
     /// so each shared prefix is stepped once (blocks of the tree in parallel), and the tails
     /// of zeros run side by side.
     pub fn node_values(&self, state: &S::State, order: u32) -> Vec<f64> {
+        match self.system.table() {
+            Some(table) if order as usize <= self.horizon => {
+                self.table_node_values(table, state, order)
+            }
+            _ => self.tree_node_values(state, order),
+        }
+    }
+
+    /// [`ScoreLife::node_values`] by the tree of shared prefixes alone, on any system (a
+    /// finite one's tails are then stepped node by node).
+    pub fn tree_node_values(&self, state: &S::State, order: u32) -> Vec<f64> {
         let m = usize::from(self.actions());
         let count = m.pow(order);
         let mut values = vec![0.0; count + 1];

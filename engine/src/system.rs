@@ -6,6 +6,7 @@
 //! call. Above them a system chosen at run time is one [`crate::model::Model`].
 
 use crate::coords::Coords;
+use crate::systems::finite::Table;
 use serde::Serialize;
 use std::fmt::Debug;
 
@@ -68,6 +69,11 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn reset(&self, seed: u64) -> Self::State;
     /// A short name for an action, for people (the cart-pole's force in newtons).
     fn action_label(&self, action: u8) -> String;
+    /// The table of a finite system, whose states are its indices (node values then
+    /// step each state's tail once: `tables.rs`); None for a continuous one.
+    fn table(&self) -> Option<&'static Table> {
+        None
+    }
 }
 
 /// One coordinate of a state.

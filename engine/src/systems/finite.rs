@@ -185,6 +185,10 @@ impl System for Tabular {
         [self.table.reset(seed) as f64]
     }
 
+    fn table(&self) -> Option<&'static Table> {
+        Some(self.table)
+    }
+
     fn action_label(&self, action: u8) -> String {
         self.table
             .labels

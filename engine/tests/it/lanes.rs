@@ -192,4 +192,39 @@ fn classic_control_lanes_are_one_sequential_rollout_per_life() {
         check(Acrobot, &acrobot) > 0,
         "no acrobot rollout reached the line"
     );
+
+/// The finite systems' node values step each state's tail once and add its stored terms:
+/// the bits of one sequential `score` per node, from every kind of state (the start, one
+/// next to the goal, the goal itself, a cliff cell), at orders below and at the horizon.
+#[test]
+fn finite_node_values_are_sequential_rollouts() {
+    use scorelife_engine::systems::{cliffwalking, taxi};
+    for (system, states) in [
+        (cliffwalking::system(), vec![36, 35, 47, 40, 0]),
+        (taxi::system(), vec![0, 16, 85, 328, 479]),
+    ] {
+        let m = system.table.actions;
+        for cost in [Cost::Reward, Cost::Alive] {
+            for (gamma, horizon) in [(0.8, 1), (0.9, 5), (0.95, 37), (0.99, 200)] {
+                let model = ScoreLife::of(system, cost, gamma, horizon);
+                for &s in &states {
+                    let x = [s as f64];
+                    for order in [0, 1, 3, 5] {
+                        let fast = model.node_values(&x, order);
+                        let plain: Vec<f64> = Life::nodes(m, order)
+                            .iter()
+                            .map(|l| model.score(l, &x))
+                            .collect();
+                        let bits = |v: &[f64]| v.iter().map(|y| y.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(
+                            bits(&fast),
+                            bits(&plain),
+                            "{:?} H {horizon} s {s} order {order}",
+                            cost
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
