@@ -23,9 +23,10 @@ fn cliffwalking_nodes(c: &mut Criterion) {
     });
     // the same nodes by the previous engine: the tree of prefixes, tails stepped node by node
     let typed = ScoreLife::of(Tabular { table }, Cost::Reward, 0.8, 100);
-    group.bench_function("CliffWalking nodes (order 12, H 100), prefix tree alone", |b| {
-        b.iter(|| black_box(typed.tree_node_values(&[36.0], 12)))
-    });
+    group.bench_function(
+        "CliffWalking nodes (order 12, H 100), prefix tree alone",
+        |b| b.iter(|| black_box(typed.tree_node_values(&[36.0], 12))),
+    );
     group.finish();
 }
 

@@ -1,6 +1,7 @@
 //! The Score-life curve of one state: what the explorer draws and `--json` writes.
 
 use crate::coords::Coords;
+use crate::dp::Here;
 use crate::faber::{Faber, Minimum};
 use crate::life::Lives;
 use crate::model::Model;
@@ -15,11 +16,16 @@ pub struct Curve {
     /// [l, S(l, x)] at the M^order + 1 nodes.
     pub nodes: Vec<[f64; 2]>,
     pub faber: Faber,
-    /// The minimum of the expansion (the smallest node).
+    /// The minimum of the expansion: the smallest node (its `order` digits, then action 0
+    /// for ever), not the minimum of S where that tail of zeros costs more.
     pub exact_min: Minimum,
     pub poly: Poly,
     /// [l, S(l, x)] at random life values (the Monte-Carlo view).
     pub samples: Vec<[f64; 2]>,
+    /// Dynamic programming's optimum at the state, on a finite system (`--json` writes it
+    /// whole as `dp`).
+    #[serde(skip)]
+    pub optimum: Option<Here>,
 }
 
 /// What a curve takes besides S(l, x) itself (its system, cost, γ, horizon and action set are
@@ -36,7 +42,8 @@ pub struct CurveSpec {
 impl Curve {
     /// Nodes, expansion, samples and fit of `model` at `state`. The samples come from the
     /// seed's curve stream drawn afresh, so a curve depends only on the parameters and the
-    /// state ([`crate::params::Params::curve`] takes them from a session's parameters).
+    /// state ([`crate::params::Params::curve`] takes them from a session's parameters, and
+    /// adds the optimum on a finite system).
     pub fn compute(model: &dyn Model, spec: CurveSpec, state: &Coords) -> Result<Self, FitError> {
         let values = model.node_values(state, spec.order);
         let intervals = (values.len() - 1) as f64;
@@ -62,6 +69,7 @@ impl Curve {
             exact_min,
             poly,
             samples,
+            optimum: None,
         })
     }
 }

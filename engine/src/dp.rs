@@ -76,8 +76,8 @@ pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f6
     let mut v = vec![0.0; n];
     let mut next = vec![0.0; n];
     for sweep in 1..=MAX_SWEEPS {
-        for s in 0..n {
-            next[s] = if table.terminal[s] {
+        for (s, out) in next.iter_mut().enumerate() {
+            *out = if table.terminal[s] {
                 0.0
             } else {
                 (0..table.actions)
@@ -85,10 +85,7 @@ pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f6
                     .fold(f64::INFINITY, f64::min)
             };
         }
-        let same = next
-            .iter()
-            .zip(&v)
-            .all(|(a, b)| a.to_bits() == b.to_bits());
+        let same = next.iter().zip(&v).all(|(a, b)| a.to_bits() == b.to_bits());
         std::mem::swap(&mut v, &mut next);
         if same {
             return (v, sweep, true);

@@ -6,12 +6,12 @@ use crate::coords::Coords;
 use crate::cost::Cost;
 use crate::curve::{Curve, CurveSpec};
 use crate::dp::{Dp, DpController, Report};
-use crate::systems::finite::index;
 use crate::episode::Episode;
 use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
 use crate::systems::SystemId;
+use crate::systems::finite::index;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -534,7 +534,13 @@ impl Params {
             samples: self.samples,
             seed: self.seed,
         };
-        Curve::compute(self.model().as_ref(), spec, state)
+        let model = self.model();
+        let mut curve = Curve::compute(model.as_ref(), spec, state)?;
+        if let (Some(table), Some(dp)) = (self.system.table(), self.dp()) {
+            let s = index(&state.to_array(), table.states());
+            curve.optimum = Some(dp.here(table, model.as_ref(), s));
+        }
+        Ok(curve)
     }
 
     pub fn initial_state(&self) -> Coords {
@@ -565,6 +571,15 @@ impl Params {
     pub fn dp(&self) -> Option<Dp> {
         let table = self.system.table()?;
         Some(Dp::solve(table, self.cost_fn(), self.gamma))
+    }
+
+    /// V* and pi* on a finite system, without the §3.2 solve (what a board shows).
+    pub fn dp_policy(&self) -> Option<(Vec<f64>, Vec<u8>)> {
+        let table = self.system.table()?;
+        let cost = self.cost_fn();
+        let (value, _, _) = crate::dp::value_iteration(table, cost, self.gamma);
+        let policy = crate::dp::policy(table, cost, self.gamma, &value);
+        Some((value, policy))
     }
 
     /// The JSON `dp` object at `state` on a finite system (None on a continuous one).

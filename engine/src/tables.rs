@@ -27,7 +27,12 @@ struct Walk {
 impl<S: System> ScoreLife<S> {
     /// S at the M^order + 1 nodes of a finite system (`order` at most the horizon): the
     /// values of [`ScoreLife::node_values`], bit for bit.
-    pub(crate) fn table_node_values(&self, table: &Table, state: &S::State, order: u32) -> Vec<f64> {
+    pub(crate) fn table_node_values(
+        &self,
+        table: &Table,
+        state: &S::State,
+        order: u32,
+    ) -> Vec<f64> {
         let m = usize::from(self.actions());
         let n = order as usize;
         let states = table.states();
@@ -71,7 +76,10 @@ impl<S: System> ScoreLife<S> {
 
         let count = m.pow(order);
         let mut values = vec![0.0; count + 1];
-        values[count] = self.score(&crate::life::Life::node(m as u8, count as u64, order), state);
+        values[count] = self.score(
+            &crate::life::Life::node(m as u8, count as u64, order),
+            state,
+        );
         // a block is the subtree below the first `above` digits
         let depth = (0..=order).find(|&d| m.pow(d) >= BLOCK).unwrap_or(order);
         let above = (order - depth) as usize;
@@ -113,9 +121,11 @@ impl<S: System> ScoreLife<S> {
                             let s = leaf.state as usize;
                             rows[i] = &tails[s * width..(s + 1) * width];
                         }
+                        // a term of every lane, then the next: independent chains of sums
+                        let lanes = leaves.len();
                         for j in 0..width {
-                            for i in 0..leaves.len() {
-                                totals[i] += rows[i][j];
+                            for (total, row) in totals[..lanes].iter_mut().zip(&rows[..lanes]) {
+                                *total += row[j];
                             }
                         }
                         out.copy_from_slice(&totals[..leaves.len()]);

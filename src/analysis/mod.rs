@@ -5,6 +5,7 @@
 //! and builds its sheet, and the pieces the sheets share.
 
 pub mod basin;
+pub mod dp;
 pub mod paper;
 pub mod selfsim;
 pub mod spectrum;
@@ -17,6 +18,7 @@ use crate::engine::control::Optimizer;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, CostKind, Params, Preset};
 use crate::engine::poly::FitError;
+use crate::engine::systems::SystemId;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use crate::present::systems::actions_label;
 use serde::Serialize;
@@ -57,6 +59,8 @@ pub enum FigureName {
     Spectrum,
     /// Episode lengths over a grid of initial states, both controllers ([`basin`]).
     Basin,
+    /// Score-life against dynamic programming on a finite system ([`dp`]).
+    Dp,
 }
 
 pub const FIGURES: [(&str, FigureName); 8] = [
@@ -70,6 +74,16 @@ pub const FIGURES: [(&str, FigureName); 8] = [
     ("spectrum", FigureName::Spectrum),
 ];
 
+/// `--figure dp`: not among [`FIGURES`], as only the finite systems have it.
+pub const DP: (&str, FigureName) = ("dp", FigureName::Dp);
+
+/// The figures `F` cycles through on a system: [`FIGURES`], then [`DP`] on the finite
+/// systems (elsewhere there is no table to solve).
+pub fn figures_on(system: SystemId) -> Vec<(&'static str, FigureName)> {
+    let dp = system.is_finite().then_some(DP);
+    FIGURES.into_iter().chain(dp).collect()
+}
+
 /// `--figure basin`: not among [`FIGURES`] (the explorer's `F` cycle), as it needs a grid and
 /// takes seconds; the explorer has its own basin view.
 pub const BASIN: (&str, FigureName) = ("basin", FigureName::Basin);
@@ -78,11 +92,15 @@ impl FigureName {
     pub fn parse(text: &str) -> Result<Self, String> {
         FIGURES
             .iter()
-            .chain([&BASIN])
+            .chain([&BASIN, &DP])
             .find(|(n, _)| *n == text)
             .map(|(_, f)| *f)
             .ok_or_else(|| {
-                let names: Vec<&str> = FIGURES.iter().chain([&BASIN]).map(|(n, _)| *n).collect();
+                let names: Vec<&str> = FIGURES
+                    .iter()
+                    .chain([&BASIN, &DP])
+                    .map(|(n, _)| *n)
+                    .collect();
                 format!("expected one of {}", names.join(", "))
             })
     }
@@ -90,7 +108,7 @@ impl FigureName {
     pub fn name(self) -> &'static str {
         FIGURES
             .iter()
-            .chain([&BASIN])
+            .chain([&BASIN, &DP])
             .find(|(_, f)| *f == self)
             .map(|(n, _)| *n)
             .unwrap_or("?")
@@ -111,7 +129,9 @@ impl FigureName {
                 degree: 5,
                 ..exact
             },
-            FigureName::Episodes | FigureName::Basin => Preset::ApproxPaper.params(),
+            FigureName::Episodes | FigureName::Basin | FigureName::Dp => {
+                Preset::ApproxPaper.params()
+            }
             FigureName::Quadratic => Preset::ApproxPaper.params(),
             FigureName::Selfsim => Params {
                 optimizer: Optimizer::Global,
@@ -129,6 +149,10 @@ impl FigureName {
     pub fn yours(self, params: &Params, at: Coords) -> Params {
         match self {
             FigureName::Episodes | FigureName::Selfsim | FigureName::Basin => params.clone(),
+            FigureName::Dp => Params {
+                state: Some(at),
+                ..params.clone()
+            },
             FigureName::Quadratic => Params {
                 degree: 2,
                 state: Some(at),
@@ -154,7 +178,9 @@ impl FigureName {
             FigureName::Gammas => "Fig. 5",
             FigureName::Episodes => "Figs. 4 and 6",
             FigureName::Quadratic => "Fig. 7",
-            FigureName::Selfsim | FigureName::Spectrum | FigureName::Basin => "beyond the paper",
+            FigureName::Selfsim | FigureName::Spectrum | FigureName::Basin | FigureName::Dp => {
+                "beyond the paper"
+            }
         }
     }
 
@@ -210,6 +236,7 @@ pub fn build_with(
         FigureName::Quadratic => paper::fit(name, params, "quadratic approximation"),
         FigureName::Selfsim => selfsim::sheet(params, steps),
         FigureName::Spectrum => Ok(spectrum::sheet(params)),
+        FigureName::Dp => dp::sheet(params),
         FigureName::Basin => {
             let grid = basin::Grid {
                 base: basin::Grid::base_of(params),

@@ -295,6 +295,11 @@ impl Cli {
             }));
         }
         if let Some(name) = self.figure {
+            if name == FigureName::Dp
+                && let Some(refusal) = crate::analysis::dp::refusal(&params)
+            {
+                return Err(refusal);
+            }
             if let Some(json) = self.json {
                 return Err(format!(
                     "--json {json}: cannot be combined with --figure (a figure has no single \

@@ -39,6 +39,8 @@ pub enum Action {
     NextTheme,
     NextMarker,
     ToggleSpectrum,
+    /// Dynamic programming's V* and pi* on a finite system's board.
+    ToggleOptimum,
     SelfSimilarity,
     NextFigure,
     /// While a figure is shown: build it with the paper's parameters or the explorer's.
@@ -188,6 +190,11 @@ pub const KEYMAP: &[Binding] = &[
         &[Char('f')],
         Action::ToggleSpectrum,
         "spectrum panel on / off",
+    ),
+    bind(
+        &[Char('v')],
+        Action::ToggleOptimum,
+        "DP's V* and π* on the board",
     ),
     bind(
         &[Char('s')],

@@ -36,6 +36,11 @@ pub enum Role {
     Limit,
     /// A reference curve (e.g. Theorem 2's rescaled window, a neighbour's function).
     Reference,
+    /// The smallest of the samples (in the samples' colour).
+    BestSample,
+    /// Dynamic programming's optimum l_pi*(x) with S there, or V* as a line (in the
+    /// reference colour).
+    Optimum,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -214,6 +219,16 @@ pub fn score_panel(
     let samples: Vec<[f64; 2]> = curve.samples.iter().filter(inside).copied().collect();
     let exact = [curve.exact_min.l, curve.exact_min.value];
     let poly_min = [curve.poly.min.l, curve.poly.min.value];
+    let best = curve
+        .samples
+        .iter()
+        .copied()
+        .filter(|p| p[1].is_finite())
+        .min_by(|a, b| a[1].total_cmp(&b[1]));
+    let marker = |name: &str, role: Role, at: Option<[f64; 2]>| {
+        let points = at.into_iter().filter(|p| window.contains(p[0])).collect();
+        Series::new(name, role, Kind::Marker, points)
+    };
     let y = padded_bounds(
         line.iter()
             .chain(&samples)
@@ -238,7 +253,7 @@ pub fn score_panel(
             bounds: y,
         },
         heatmap: None,
-        series: vec![
+        series: [
             Series::new("samples", Role::Samples, Kind::Scatter, samples),
             Series::new("Faber–Schauder", Role::Faber, Kind::Line, line),
             Series::new(
@@ -247,25 +262,18 @@ pub fn score_panel(
                 Kind::Line,
                 poly_points,
             ),
-            Series::new(
-                "exact min",
-                Role::ExactMin,
-                Kind::Marker,
-                vec![exact]
-                    .into_iter()
-                    .filter(|p| window.contains(p[0]))
-                    .collect(),
-            ),
-            Series::new(
-                "poly min",
-                Role::PolyMin,
-                Kind::Marker,
-                vec![poly_min]
-                    .into_iter()
-                    .filter(|p| window.contains(p[0]))
-                    .collect(),
-            ),
-        ],
+            // the smallest node, digits then action 0 for ever: not the minimum of S
+            marker("node min", Role::ExactMin, Some(exact)),
+            marker("poly min", Role::PolyMin, Some(poly_min)),
+            marker("best sample", Role::BestSample, best),
+        ]
+        .into_iter()
+        .chain(
+            curve
+                .optimum
+                .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
+        )
+        .collect(),
     }
 }
 

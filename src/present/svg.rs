@@ -722,6 +722,10 @@ fn draw_marker(
             size,
             color.filled(),
         )))?;
+    } else if role == Role::Optimum {
+        let pen = ShapeStyle::from(color).stroke_width(style.tx(2.5) as u32);
+        chart.draw_series(std::iter::once(Cross::new(p, size + 2, ring)))?;
+        chart.draw_series(std::iter::once(Cross::new(p, size + 1, pen)))?;
     } else {
         chart.draw_series(std::iter::once(Circle::new(p, size as u32, ring)))?;
         chart.draw_series(std::iter::once(Circle::new(p, size as u32, color.filled())))?;
@@ -797,6 +801,9 @@ fn draw_legend(
                 let c = (x + swatch / 2, mid);
                 if series.role == Role::PolyMin {
                     area.draw(&TriangleMarker::new(c, style.tx(7.0), color.filled()))?;
+                } else if series.role == Role::Optimum {
+                    let pen = ShapeStyle::from(color).stroke_width(style.tx(2.5) as u32);
+                    area.draw(&Cross::new(c, style.tx(7.0), pen))?;
                 } else {
                     area.draw(&Circle::new(c, style.tx(6.0) as u32, color.filled()))?;
                 }

@@ -525,13 +525,49 @@ pub enum Mark {
 /// A board as lines of marked pieces of text, the same width each (one character a piece's
 /// column on a terminal, a fixed-width font elsewhere), then a line saying what it shows.
 pub fn board(drawing: &BoardDrawing) -> (Vec<Vec<(String, Mark)>>, String) {
+    board_with(drawing, None)
+}
+
+/// Dynamic programming's optimum drawn on a board: pi*(s) as an arrow (or Taxi's p and d)
+/// in every open cell, V* and pi* at the agent in the caption.
+pub struct BoardOptimum<'a> {
+    pub value: &'a [f64],
+    pub policy: &'a [u8],
+}
+
+/// [`board`], with pi* in its cells where an optimum is given.
+pub fn board_with(
+    drawing: &BoardDrawing,
+    optimum: Option<&BoardOptimum>,
+) -> (Vec<Vec<(String, Mark)>>, String) {
     match drawing.system {
-        SystemId::Taxi => taxi_board(drawing.state),
-        _ => cliff_board(drawing.state),
+        SystemId::Taxi => taxi_board(drawing.state, optimum.map(|o| o.policy)),
+        _ => cliff_board(drawing.state, optimum.map(|o| o.policy)),
     }
 }
 
-fn cliff_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
+/// V* and pi* at the agent's state, for people: `V* 4.725 · π* up`.
+pub fn optimum_here(drawing: &BoardDrawing, optimum: &BoardOptimum) -> Option<String> {
+    let s = drawing.state;
+    let labels = drawing.system.table().map_or(&[][..], |t| t.labels);
+    let (v, a) = (optimum.value.get(s)?, optimum.policy.get(s)?);
+    Some(format!(
+        "V* {} · π* {}",
+        crate::present::format::number(*v, 4, crate::present::format::SCREEN),
+        labels.get(usize::from(*a)).copied().unwrap_or("?")
+    ))
+}
+
+/// pi*'s action as one character: the direction it moves, or Taxi's pickup and dropoff.
+fn policy_arrow(system: SystemId, action: u8) -> char {
+    let arrows: &[char] = match system {
+        SystemId::Taxi => &['↓', '↑', '→', '←', 'p', 'd'],
+        _ => &['↑', '→', '↓', '←'],
+    };
+    arrows.get(usize::from(action)).copied().unwrap_or('?')
+}
+
+fn cliff_board(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String) {
     use crate::engine::systems::cliffwalking::{COLS, GOAL, ROWS, START, cliff};
     let lines = (0..ROWS)
         .map(|row| {
@@ -544,6 +580,10 @@ fn cliff_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
                         ("~~~", Mark::Cliff)
                     } else if s == GOAL {
                         (" G ", Mark::Goal)
+                    } else if let Some(&a) = policy.and_then(|p| p.get(s)) {
+                        let arrow = policy_arrow(SystemId::CliffWalking, a);
+                        let mark = if s == START { Mark::Start } else { Mark::Plain };
+                        return (format!(" {arrow} "), mark);
                     } else if s == START {
                         (" S ", Mark::Start)
                     } else {
@@ -558,8 +598,8 @@ fn cliff_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
     (lines, format!("row {row}, column {col}"))
 }
 
-fn taxi_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
-    use crate::engine::systems::taxi::{LOC_NAMES, LOCS, MAP, decode};
+fn taxi_board(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String) {
+    use crate::engine::systems::taxi::{LOC_NAMES, LOCS, MAP, decode, encode};
     let (row, col, pass, dest) = decode(state);
     let lines = MAP
         .iter()
@@ -584,6 +624,10 @@ fn taxi_board(state: usize) -> (Vec<Vec<(String, Mark)>>, String) {
                             Mark::Plain
                         };
                         (LOC_NAMES[stand].to_string(), mark)
+                    } else if let (Some((r, c)), Some(policy)) = (cell, policy) {
+                        // pi* with the taxi here, the passenger and destination as they are
+                        let a = policy.get(encode(r, c, pass, dest)).copied().unwrap_or(0);
+                        (policy_arrow(SystemId::Taxi, a).to_string(), Mark::Plain)
                     } else if c == ':' || c == ' ' {
                         (c.to_string(), Mark::Plain)
                     } else {

@@ -173,7 +173,8 @@ impl Theme {
             Role::Velocity => self.velocity,
             Role::AngularVelocity => self.angular_velocity,
             Role::Limit => self.limit,
-            Role::Reference => self.reference,
+            Role::Reference | Role::Optimum => self.reference,
+            Role::BestSample => self.samples,
         }
     }
 

@@ -45,6 +45,7 @@ fn screen_copy(curve: &Curve) -> Curve {
         exact_min: curve.exact_min,
         poly: curve.poly.clone(),
         samples: curve.samples.clone(),
+        optimum: curve.optimum,
     }
 }
 

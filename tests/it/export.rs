@@ -139,8 +139,9 @@ fn figure_has_every_series_legend_and_the_parameters_in_its_title() {
         "Faber–Schauder",
         "poly deg 2",
         "samples",
-        "exact min",
+        "node min",
         "poly min",
+        "best sample",
         "x",
         "θ",
         "±2.4",
@@ -427,13 +428,13 @@ fn export_and_json_together_share_one_computation() {
     );
     let data: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
-    // the figure's exact-min legend shows the JSON's minimum value
+    // the figure's node-minimum legend shows the JSON's exact_min value
     let value = data["exact_min"]["value"].as_f64().expect("value");
     let doc = roxmltree::Document::parse(&svg).expect("xml");
     let legend = texts(&doc)
         .into_iter()
-        .find(|t| t.starts_with("exact min"))
-        .expect("exact min legend");
+        .find(|t| t.starts_with("node min"))
+        .expect("node min legend");
     let shown: f64 = legend
         .split("S = ")
         .nth(1)

@@ -109,3 +109,191 @@ fn what_a_finite_system_does_not_have_is_refused_in_one_line() {
         "(0 south, 1 north, 2 east, 3 west, 4 pickup, 5 dropoff)",
     );
 }
+
+#[test]
+fn the_json_has_dynamic_programmings_optimum_on_finite_systems_only() {
+    let doc = json(&[
+        "--system",
+        "CliffWalking-v1",
+        "--order",
+        "3",
+        "--samples",
+        "20",
+        "--gamma",
+        "0.9",
+    ]);
+    let dp = &doc["dp"];
+    let keys: Vec<&String> = dp.as_object().expect("dp").keys().collect();
+    assert_eq!(keys, ["here", "life", "policy", "value"]);
+    assert_eq!(dp["value"].as_array().unwrap().len(), 48);
+    // from the start: up, 11 right, down; 13 steps of cost 1
+    let v = dp["here"]["value"].as_f64().unwrap();
+    assert!((v - (1.0 - 0.9f64.powi(13)) / 0.1).abs() < 1e-12, "{v}");
+    assert_eq!(dp["value"][36].as_f64(), Some(v));
+    assert_eq!(dp["policy"][36], 0);
+    // S at l_pi*(x) over the horizon: V* itself, the horizon being past the path
+    let score = dp["here"]["score"].as_f64().unwrap();
+    assert!((score - v).abs() < 1e-12, "{score} vs {v}");
+    // the node minimum (digits, then 0 for ever) is above V* at order 3
+    assert!(doc["exact_min"]["value"].as_f64().unwrap() > v);
+    // nowhere else
+    let doc = json(&["--order", "3", "--samples", "20"]);
+    assert!(doc.get("dp").is_none());
+}
+
+#[test]
+fn the_dp_controller_walks_the_optimal_path() {
+    let doc = json(&[
+        "--system",
+        "CliffWalking-v1",
+        "--controller",
+        "dp",
+        "--order",
+        "2",
+        "--samples",
+        "20",
+        "--steps",
+        "20",
+    ]);
+    assert_eq!(doc["params"]["controller"], "dp");
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    // 13 steps to the goal, then the episode is over
+    assert_eq!(trajectory.len(), 13);
+    let actions: Vec<u64> = trajectory
+        .iter()
+        .map(|t| t["action"].as_u64().unwrap())
+        .collect();
+    assert_eq!(actions, [0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2]);
+    assert_eq!(trajectory[12]["terminated"], true);
+    assert_eq!(doc["state"], serde_json::json!([47.0]));
+    // Taxi from seed 0: delivered, every step cost 1 but the delivery's -20
+    let doc = json(&[
+        "--system",
+        "Taxi-v4",
+        "--controller",
+        "dp",
+        "--order",
+        "2",
+        "--samples",
+        "20",
+        "--steps",
+        "200",
+    ]);
+    let trajectory = doc["trajectory"].as_array().unwrap();
+    let last = trajectory.last().unwrap();
+    assert_eq!(last["terminated"], true);
+    assert_eq!(last["cost"].as_f64(), Some(-20.0));
+    assert!(trajectory.len() < 20, "{}", trajectory.len());
+}
+
+#[test]
+fn dynamic_programming_on_a_continuous_system_is_refused_in_one_line() {
+    for system in ["CartPole-v1", "Pendulum-v1", "MountainCar-v0", "Acrobot-v1"] {
+        fails(
+            &["--system", system, "--controller", "dp"],
+            "--controller dp: expected approx or exact on",
+        );
+        let dir = tempfile::tempdir().expect("temp dir");
+        let target = dir.path().join("dp.svg");
+        let out = bin()
+            .args(["--system", system, "--figure", "dp", "--export"])
+            .arg(&target)
+            .output()
+            .expect("run");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains("--figure dp"), "{stderr}");
+        assert!(stderr.contains(system), "{stderr}");
+        assert!(!target.exists());
+    }
+}
+
+#[test]
+fn the_dp_figure_sets_v_star_against_the_node_minimum() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let target = dir.path().join("dp.svg");
+    let out = bin()
+        .args([
+            "--system",
+            "CliffWalking-v1",
+            "--figure",
+            "dp",
+            "--order",
+            "4",
+        ])
+        .args(["--samples", "50", "--export"])
+        .arg(&target)
+        .output()
+        .expect("run");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(&target).expect("svg");
+    for text in [
+        "V* (value iteration)",
+        "node min, order 4",
+        "approx min_a Q",
+        "below V*: 0",
+        "V* = 4.7251 not reached by order 12",
+        "13 steps",
+    ] {
+        assert!(svg.contains(text), "{text}");
+    }
+}
+
+/// The explorer on a finite system under `controller`, after `steps` steps, with the board
+/// showing DP's V* and pi* (`v`).
+fn explorer_with_optimum(id: &str, controller: &str, steps: usize) -> scorelife::tui::App {
+    use scorelife::engine::params::{ControllerKind, Preset};
+    use scorelife::engine::systems::SystemId;
+    use scorelife::tui::Action;
+    let system = SystemId::parse(id).expect("an id");
+    let mut params = Preset::ApproxPaper.params_on(system);
+    params.order = 4;
+    params.samples = 40;
+    params.horizon = 60;
+    params.controller = match controller {
+        "dp" => ControllerKind::Dp,
+        "exact" => ControllerKind::Exact,
+        _ => ControllerKind::Approx,
+    };
+    let mut app = crate::common::app(params);
+    crate::common::press(&mut app, &[Action::ToggleOptimum]);
+    crate::common::press(&mut app, &vec![Action::Step; steps]);
+    app
+}
+
+#[test]
+fn cliffwalking_explorer_marks_the_optimum_and_draws_pi_star() {
+    let app = explorer_with_optimum("CliffWalking-v1", "dp", 3);
+    assert_eq!(app.episode().steps(), 3);
+    let screen = crate::common::screen(&app, 132, 40);
+    // the chart's DP marker and readout, pi*'s arrows on the board, V* at the agent
+    for text in [
+        "★ DP l_π*",
+        "DP     V*",
+        "node − V*",
+        "→  →  →",
+        "· π* right",
+    ] {
+        assert!(screen.contains(text), "{text}\n{screen}");
+    }
+    crate::common::assert_snapshot!(screen);
+}
+
+#[test]
+fn taxi_explorer_under_each_controller() {
+    for controller in ["dp", "exact", "approx"] {
+        let app = explorer_with_optimum("Taxi-v4", controller, 2);
+        assert_eq!(app.episode().steps(), 2, "{controller}");
+        let screen = crate::common::screen(&app, 132, 40);
+        assert!(screen.contains("passenger"), "{controller}\n{screen}");
+        assert!(screen.contains("π* "), "{controller}\n{screen}");
+        if controller == "dp" {
+            crate::common::assert_snapshot!(screen);
+        }
+    }
+}

@@ -16,7 +16,10 @@ use std::sync::Arc;
 const FINITE: [SystemId; 2] = [SystemId::CliffWalking, SystemId::Taxi];
 
 fn golden() -> Value {
-    let path = format!("{}/../tests/golden/dp_optimum.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../tests/golden/dp_optimum.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     serde_json::from_str(&std::fs::read_to_string(path).expect("golden file")).expect("golden json")
 }
 
@@ -51,7 +54,11 @@ fn value_iteration_policy_and_life_values_are_numpys() {
         let what = format!("{} gamma {gamma}", id.id());
         let got = Dp::solve(table(id), Cost::Reward, gamma);
         assert!(got.converged, "{what}");
-        assert_eq!(got.sweeps as u64, case["sweeps"].as_u64().expect("sweeps"), "{what}");
+        assert_eq!(
+            got.sweeps as u64,
+            case["sweeps"].as_u64().expect("sweeps"),
+            "{what}"
+        );
         let values: Vec<u64> = case["value"]
             .as_array()
             .expect("value")
@@ -70,7 +77,11 @@ fn value_iteration_policy_and_life_values_are_numpys() {
         // two LU solves (LAPACK's and nalgebra's) agree to rounding, not to the bit
         for (s, l) in case["life"].as_array().expect("life").iter().enumerate() {
             let l = l.as_f64().expect("f64");
-            assert!((got.life[s] - l).abs() <= 1e-14, "{what}: l_pi*({s}) {} vs {l}", got.life[s]);
+            assert!(
+                (got.life[s] - l).abs() <= 1e-14,
+                "{what}: l_pi*({s}) {} vs {l}",
+                got.life[s]
+            );
         }
     }
 }
@@ -154,7 +165,10 @@ fn cliffwalking_v_star_is_the_shortest_safe_walk() {
     let dp = Dp::solve(t, Cost::Reward, gamma);
     let expected = (1.0 - gamma.powi(13)) / (1.0 - gamma);
     assert!((dp.value[36] - expected).abs() < 1e-12, "{}", dp.value[36]);
-    assert_eq!(dp.path(t, 36, 14), [0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 0]);
+    assert_eq!(
+        dp.path(t, 36, 14),
+        [0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 0]
+    );
     // the goal is the one terminal state and its policy is 0
     assert_eq!(t.terminal.iter().filter(|&&x| x).count(), 1);
     assert!(t.terminal[47]);
@@ -199,7 +213,7 @@ proptest! {
             let first = scorelife_engine::life::Life::from_f64(t.actions, life[s], 1).prefix(1)[0];
             // a value just below a digit boundary can round up onto it
             let near = (life[s] * f64::from(t.actions)).fract();
-            prop_assert!(first == policy[s] || near < 1e-9 || near > 1.0 - 1e-9);
+            prop_assert!(first == policy[s] || !(1e-9..=1.0 - 1e-9).contains(&near));
         }
     }
 }

@@ -55,6 +55,11 @@ impl App {
         self.show_spectrum
     }
 
+    /// Whether the board shows DP's V* and pi* (on a finite system).
+    pub fn optimum_shown(&self) -> bool {
+        self.show_optimum && self.params().system.is_finite()
+    }
+
     /// The selected row of the parameters panel (an index into PARAMS).
     pub fn selected(&self) -> usize {
         self.selected

@@ -75,6 +75,18 @@ impl App {
                     "spectrum panel hidden"
                 });
             }
+            Action::ToggleOptimum => {
+                if self.params().system.is_finite() {
+                    self.show_optimum = !self.show_optimum;
+                    self.say(if self.show_optimum {
+                        "board: π* in every cell, V* at the agent"
+                    } else {
+                        "board: V* and π* hidden"
+                    });
+                } else {
+                    self.say("V* and π* are known on the finite systems only (CliffWalking, Taxi)");
+                }
+            }
             Action::SelfSimilarity => self.toggle_selfsim(),
             Action::NextFigure => self.next_figure(),
             Action::FigureParams => self.switch_figure_params(),

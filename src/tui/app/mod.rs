@@ -399,6 +399,8 @@ pub struct App {
     /// Whether the spectrum panel is shown (`f`; on by default, drawn on terminals wide
     /// enough for it).
     show_spectrum: bool,
+    /// Whether a finite system's board shows DP's V* and pi* (`v`).
+    show_optimum: bool,
     /// Index into PARAMS.
     selected: usize,
     /// Whose parameters the figures are built with (`P`).
@@ -450,6 +452,7 @@ impl App {
             screen: Screen::Chart,
             help: false,
             show_spectrum: true,
+            show_optimum: false,
             selected: 0,
             figure_params: FigureParams::default(),
             replan_choice,

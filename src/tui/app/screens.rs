@@ -2,8 +2,8 @@
 //! and the basin map.
 
 use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen};
-use crate::analysis::FIGURES;
 use crate::analysis::basin::{Grid, Map};
+use crate::analysis::figures_on;
 use crate::present::figure::Sheet;
 use crate::tui::view::names::basin_summary;
 
@@ -29,17 +29,18 @@ impl App {
 
     /// `F`: the next paper figure, or the live chart again after the last one.
     pub(super) fn next_figure(&mut self) {
+        let figures = figures_on(self.params.system);
         let next = match self.screen.figure() {
             None => Some(0),
-            Some(name) => FIGURES
+            Some(name) => figures
                 .iter()
                 .position(|(_, f)| *f == name)
                 .map(|i| i + 1)
-                .filter(|&i| i < FIGURES.len()),
+                .filter(|&i| i < figures.len()),
         };
         match next {
             Some(i) => {
-                let (text, name) = FIGURES[i];
+                let (text, name) = figures[i];
                 self.screen = Screen::Figure {
                     name,
                     over: self.screen.live(),
@@ -50,7 +51,7 @@ impl App {
                 self.say(format!(
                     "figure {text} ({}/{}) with {} · {} · F next · Esc back · e exports it",
                     i + 1,
-                    FIGURES.len(),
+                    figures.len(),
                     self.figure_params.describe(),
                     self.figure_params.other_hint()
                 ));

@@ -5,6 +5,7 @@
 use super::num;
 use super::palette::Palette;
 use super::plot::marker;
+use crate::present::figure::Role;
 use crate::present::systems::{self, BoardDrawing, CartPoleDrawing, Drawing, Mark, Part, Sketch};
 use crate::tui::app::App;
 use ratatui::Frame;
@@ -83,6 +84,14 @@ fn draw_sketch(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, sket
 /// A finite system's board, centred, with what it shows under it.
 fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawing: BoardDrawing) {
     let system = app.params().system;
+    // DP's optimum (`v`): value iteration over the table, a fraction of a millisecond
+    let optimum = app
+        .optimum_shown()
+        .then(|| app.params().dp_policy())
+        .flatten();
+    let shown = optimum
+        .as_ref()
+        .map(|(value, policy)| systems::BoardOptimum { value, policy });
     let mut title = vec![
         Span::styled(format!(" {} ", systems::name(system)), palette.highlight()),
         Span::styled(format!("s {} ", drawing.state), palette.muted()),
@@ -90,7 +99,20 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
     if drawing.terminated {
         title.push(Span::styled("terminated ", palette.error()));
     }
-    let block = palette.block_fit(Line::from(title), area);
+    if let Some(here) = shown
+        .as_ref()
+        .and_then(|o| systems::optimum_here(&drawing, o))
+    {
+        title.push(Span::styled(
+            format!("{here} "),
+            palette.role(Role::Optimum),
+        ));
+    }
+    let (rows, caption) = systems::board_with(&drawing, shown.as_ref());
+    // what the board shows goes on its lower border, so the board keeps every row it can
+    let block = palette
+        .block_fit(Line::from(title), area)
+        .title_bottom(Line::styled(format!(" {caption} "), palette.muted()).centered());
     let theme = app.theme();
     let style = |mark: Mark| match mark {
         Mark::Plain => palette.muted(),
@@ -101,8 +123,15 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
         Mark::Passenger => palette.fg(theme.pole).add_modifier(Modifier::BOLD),
         Mark::Agent => palette.fg(theme.cart).add_modifier(Modifier::BOLD),
     };
-    let (rows, caption) = systems::board(&drawing);
-    let mut lines: Vec<Line<'static>> = rows
+    let mut rows = rows;
+    // short of room, a frame of walls above and below goes first (Taxi's +---+ lines)
+    let room = usize::from(block.inner(area).height);
+    let wall = |row: &[(String, Mark)]| row.iter().all(|(_, m)| *m == Mark::Wall);
+    if rows.len() > room && rows.len() >= 2 && wall(&rows[0]) && wall(&rows[rows.len() - 1]) {
+        rows.remove(0);
+        rows.pop();
+    }
+    let lines: Vec<Line<'static>> = rows
         .into_iter()
         .map(|row| {
             Line::from(
@@ -112,7 +141,6 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
             )
         })
         .collect();
-    lines.push(Line::from(Span::styled(caption, palette.muted())));
     let paragraph = Paragraph::new(lines)
         .block(block)
         .alignment(ratatui::layout::Alignment::Center);

@@ -18,13 +18,23 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     let muted = palette.muted();
     let mut lines = Vec::new();
     if let Some((curve, _)) = &app.latest().curve {
+        // the smallest node (digits, then action 0 for ever), not the minimum of S
         lines.push(Line::from(vec![
             Span::styled("◆ ", palette.role(Role::ExactMin)),
-            Span::styled("exact  l* ", muted),
+            Span::styled("node   l  ", muted),
             Span::raw(num(curve.exact_min.l, 6)),
-            Span::styled("  J* ", muted),
+            Span::styled("  S  ", muted),
             Span::raw(num(curve.exact_min.value, 6)),
         ]));
+        if let Some(optimum) = curve.optimum {
+            lines.push(Line::from(vec![
+                Span::styled("★ ", palette.role(Role::Optimum)),
+                Span::styled("DP     V* ", muted),
+                Span::raw(num(optimum.value, 6)),
+                Span::styled("  node − V* ", muted),
+                Span::raw(num(curve.exact_min.value - optimum.value, 4)),
+            ]));
+        }
         lines.push(Line::from(vec![
             Span::styled("◇ ", palette.role(Role::PolyMin)),
             Span::styled("poly   l  ", muted),

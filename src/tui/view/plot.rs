@@ -130,6 +130,8 @@ pub(super) fn symbol(series: &Series) -> char {
     match (series.role, series.kind) {
         (Role::ExactMin, _) => '◆',
         (Role::PolyMin, _) => '◇',
+        (Role::BestSample, _) => '○',
+        (Role::Optimum, _) => '★',
         (_, Kind::Scatter) => '•',
         (Role::Cursor, _) => '│',
         _ => '━',

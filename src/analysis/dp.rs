@@ -1,0 +1,171 @@
+//! `--figure dp`: Score-life against dynamic programming where the optimum is known (the
+//! finite systems). Per state, V* beside the order-n node minimum and the approximate
+//! controller's smallest Q; at the current state, the node minimum as the order grows, with
+//! V* as the line it reaches once the order covers pi*'s path (or does not, when the node's
+//! tail of action 0 costs more than pi*'s).
+
+use super::{Error, FigureName, cost_label};
+use crate::engine::control::Diagnostics;
+use crate::engine::coords::Coords;
+use crate::engine::params::{ControllerKind, Params};
+use crate::engine::systems::finite::Table;
+use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
+use crate::present::systems;
+
+/// Why a dp figure cannot be drawn: its system has no table.
+pub fn refusal(params: &Params) -> Option<String> {
+    (!params.system.is_finite()).then(|| {
+        format!(
+            "--figure dp: {} has no table to solve; dynamic programming needs a finite system \
+             (CliffWalking-v1 or Taxi-v4)",
+            params.system.id()
+        )
+    })
+}
+
+fn smallest(values: &[f64]) -> f64 {
+    values.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+fn panel(title: String, x_label: &str, [lo, hi]: [f64; 2], series: Vec<Series>) -> Panel {
+    let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
+    Panel {
+        title,
+        x: Axis {
+            label: x_label.into(),
+            bounds: [lo, hi],
+        },
+        y: Axis {
+            label: "cost to go".into(),
+            bounds: y,
+        },
+        series,
+        heatmap: None,
+    }
+}
+
+/// pi*'s steps from `s` to a terminal state (None if it never gets there).
+fn path_length(table: &Table, policy: &[u8], s: usize) -> Option<usize> {
+    let mut x = s;
+    for k in 0..=table.states() {
+        if table.terminal[x] {
+            return Some(k);
+        }
+        x = table.outcome(x, policy[x]).next as usize;
+    }
+    None
+}
+
+/// The sheet (None's reason is [`refusal`]'s: a continuous system).
+pub fn sheet(params: &Params) -> Result<Sheet, Error> {
+    let (Some(table), Some(dp)) = (params.system.table(), params.dp()) else {
+        return Ok(Sheet {
+            title: refusal(params).unwrap_or_default(),
+            columns: 1,
+            panels: Vec::new(),
+        });
+    };
+    let model = params.model();
+    let open: Vec<usize> = (0..table.states())
+        .filter(|&s| !table.terminal[s])
+        .collect();
+    let at = |s: usize| Coords::of([s as f64]);
+
+    // per state: V*, the node minimum at the order, the approximate controller's min Q
+    let value: Vec<[f64; 2]> = open.iter().map(|&s| [s as f64, dp.value[s]]).collect();
+    let nodes: Vec<[f64; 2]> = open
+        .iter()
+        .map(|&s| [s as f64, smallest(&model.node_values(&at(s), params.order))])
+        .collect();
+    let approx = Params {
+        controller: ControllerKind::Approx,
+        ..params.clone()
+    };
+    let mut controller = approx.controller();
+    let mut q_min = Vec::with_capacity(open.len());
+    for &s in &open {
+        if let Diagnostics::Approx { q } = controller.decide(&at(s))?.diagnostics {
+            q_min.push([s as f64, smallest(&q)]);
+        }
+    }
+    let below = nodes
+        .iter()
+        .zip(&value)
+        .filter(|(n, v)| n[1] < v[1] - 1e-9 * v[1].abs().max(1.0))
+        .count();
+    let gap = nodes
+        .iter()
+        .zip(&value)
+        .map(|(n, v)| n[1] - v[1])
+        .fold(0.0f64, f64::max);
+    let per_state = panel(
+        format!(
+            "every state: V* against the order-{} node minimum (largest gap {gap:.3}; below V*: {below})",
+            params.order
+        ),
+        "state s",
+        [0.0, (table.states() - 1) as f64],
+        vec![
+            Series::new(
+                format!("node min, order {}", params.order),
+                Role::ExactMin,
+                Kind::Scatter,
+                nodes,
+            ),
+            Series::new("approx min_a Q", Role::Poly, Kind::Scatter, q_min),
+            Series::new("V* (value iteration)", Role::Optimum, Kind::Line, value),
+        ],
+    );
+
+    // here: the node minimum against the order
+    let x = params.initial_state();
+    let s = (x.first().copied().unwrap_or(0.0).max(0.0) as usize).min(table.states() - 1);
+    // up to pi*'s path length where the nodes allow it (the order that can reach V*)
+    let steps = path_length(table, &dp.policy, s);
+    let top = steps
+        .map_or(params.order, |k| params.order.max(k as u32))
+        .clamp(2, params.max_order().max(2));
+    let orders: Vec<[f64; 2]> = (1..=top)
+        .map(|n| [f64::from(n), smallest(&model.node_values(&x, n))])
+        .collect();
+    let reached = orders
+        .iter()
+        .find(|p| (p[1] - dp.value[s]).abs() <= 1e-9 * dp.value[s].abs().max(1.0))
+        .map_or_else(
+            || format!("not reached by order {top}"),
+            |p| format!("reached at order {}", p[0]),
+        );
+    let path = steps.map_or_else(|| "never ends".to_string(), |k| format!("{k} steps"));
+    let last = f64::from(top);
+    let here = panel(
+        format!(
+            "at s = {s}: node minimum by order, V* = {:.4} {reached} (π*'s path: {path})",
+            dp.value[s]
+        ),
+        "order n",
+        [1.0, last],
+        vec![
+            Series::new("node min", Role::ExactMin, Kind::Line, orders.clone()),
+            Series::new("", Role::ExactMin, Kind::Scatter, orders),
+            Series::new(
+                "V*",
+                Role::Optimum,
+                Kind::Line,
+                vec![[1.0, dp.value[s]], [last, dp.value[s]]],
+            ),
+        ],
+    );
+    Ok(Sheet {
+        title: format!(
+            "{} · {} · {} · γ {} · H {} · {} sweeps",
+            FigureName::Dp.heading("Score-life against dynamic programming's optimum"),
+            systems::name(params.system),
+            cost_label(params),
+            params.gamma,
+            params.horizon,
+            dp.sweeps
+        ),
+        columns: 1,
+        panels: vec![per_state, here],
+    })
+}
