@@ -66,7 +66,8 @@ pub struct Cli {
     /// Random life values per polynomial fit.
     #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
-    /// Controller: approx or exact.
+    /// Controller: approx or exact (Score-life's), or dp (dynamic programming's pi*, on
+    /// CliffWalking-v1 and Taxi-v4).
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_controller, || names(&CONTROLLERS)), hide_possible_values = true)]
     pub controller: Option<ControllerKind>,
     /// Exact controller's optimizer: global or paper.
@@ -102,8 +103,8 @@ pub struct Cli {
     #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
-    /// (selfsim, spectrum, basin), with its parameters as defaults; with --export, written as
-    /// SVG.
+    /// (selfsim, spectrum, basin; dp on CliffWalking-v1 and Taxi-v4), with its parameters as
+    /// defaults; with --export, written as SVG.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_figure, figure_names), hide_possible_values = true)]
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)
@@ -768,7 +769,7 @@ fn system_names() -> Vec<&'static str> {
 fn figure_names() -> Vec<&'static str> {
     crate::analysis::FIGURES
         .iter()
-        .chain([&crate::analysis::BASIN])
+        .chain([&crate::analysis::BASIN, &crate::analysis::DP])
         .map(|(name, _)| *name)
         .collect()
 }

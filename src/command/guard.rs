@@ -200,6 +200,8 @@ impl Estimate {
                 .fold(Self::NOTHING, Self::then),
             FigureName::Selfsim => Self::run(params, steps).then(Self::curve(params)),
             FigureName::Basin => Self::basin(params, basin::Grid::of(params.system).cells(), steps),
+            // every state's nodes and approximate decision (about a curve each)
+            FigureName::Dp => curves(params.system.table().map_or(1, |t| t.states()) as f64),
         }
     }
 

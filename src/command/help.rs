@@ -46,7 +46,7 @@ fn sections() -> Vec<Section> {
                 entry(
                     "scorelife-tui --figure faber --export faber.svg --width 800 --height 600",
                     "one of the paper's figures (origin, faber, poly, gammas, episodes, \
-                     quadratic, selfsim, spectrum, basin)",
+                     quadratic, selfsim, spectrum, basin; dp on the finite systems)",
                 ),
                 entry(
                     "scorelife-tui --order 8 --json - | head -c 300",

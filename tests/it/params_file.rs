@@ -3,7 +3,7 @@
 //! the flags that take a name.
 
 use crate::common::bin;
-use scorelife::analysis::{BASIN, FIGURES};
+use scorelife::analysis::{BASIN, DP, FIGURES};
 use scorelife::command::cli::completions;
 use scorelife::engine::systems::SystemId;
 use serde_json::Value;
@@ -171,11 +171,15 @@ fn a_bad_params_file_is_one_line_naming_it() {
 
 /// The flags that take one of a few names, and the names.
 fn named_flags() -> Vec<(&'static str, Vec<&'static str>)> {
-    let figures = FIGURES.iter().chain([&BASIN]).map(|(n, _)| *n).collect();
+    let figures = FIGURES
+        .iter()
+        .chain([&BASIN, &DP])
+        .map(|(n, _)| *n)
+        .collect();
     vec![
         ("figure", figures),
         ("preset", vec!["approx-paper", "exact-paper"]),
-        ("controller", vec!["approx", "exact"]),
+        ("controller", vec!["approx", "exact", "dp"]),
         ("cost", vec!["quadratic", "alive", "reward"]),
         ("optimizer", vec!["global", "paper"]),
         ("system", SystemId::ALL.iter().map(|s| s.id()).collect()),
@@ -224,7 +228,7 @@ fn help_and_man_name_every_figure() {
         .nth(1)
         .and_then(|rest| rest.split("\n\n").next())
         .expect("--figure in --help");
-    for (name, _) in FIGURES.iter().chain([&BASIN]) {
+    for (name, _) in FIGURES.iter().chain([&BASIN, &DP]) {
         assert!(
             flag_help.contains(name),
             "--figure's help lacks {name}: {flag_help}"
