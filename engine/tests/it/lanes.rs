@@ -192,6 +192,7 @@ fn classic_control_lanes_are_one_sequential_rollout_per_life() {
         check(Acrobot, &acrobot) > 0,
         "no acrobot rollout reached the line"
     );
+}
 
 /// The finite systems' node values step each state's tail once and add its stored terms:
 /// the bits of one sequential `score` per node, from every kind of state (the start, one
