@@ -1,7 +1,8 @@
 //! Regenerates the README's figures: `cargo run --release --example figures` writes
 //! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does, and the two basin maps
-//! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each.
+//! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each,
+//! and `dp.svg`: `--figure dp` on Taxi-v4 at state 328.
 
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::analysis::{self, FIGURES, FigureName};
@@ -24,6 +25,18 @@ fn main() -> Result<(), String> {
         write_file("export", &path, svg.as_bytes())?;
         println!("{}", path.display());
     }
+    let dp = scorelife::engine::params::Params {
+        state: Some(Coords::of([328.0])),
+        ..FigureName::Dp.defaults().on(SystemId::Taxi)
+    };
+    let sheet = analysis::build(FigureName::Dp, &dp, 0).map_err(|e| e.to_string())?;
+    let path = folder.join("dp.svg");
+    write_file(
+        "export",
+        &path,
+        svg::render_sheet(&sheet, &theme, 1200, 900)?.as_bytes(),
+    )?;
+    println!("{}", path.display());
     let x_theta = Grid {
         x: GridAxis {
             var: Var::parse(SystemId::CartPole, "x").expect("a coordinate"),

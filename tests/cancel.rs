@@ -56,14 +56,15 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
     }
     assert_eq!(curve_order(&app), Some(10), "the order-10 curve is shown");
     assert!(!app.busy(), "nothing else is computing");
-    // the order-22 curve was stopped part-way, not run to its end and dropped: it and the
-    // eleven orders between came back with nothing, and no stale curve came back whole
-    assert_eq!(
-        app.answers(Kind::Curve),
-        Answers {
-            stopped: 12,
-            stale: 0
-        }
+    // every superseded request came back without being shown, and the order-22 curve was
+    // stopped part-way, not run to its end (hundreds of millions of steps) and dropped. An
+    // order between, a few thousand rollouts, may finish before the next key press reaches
+    // the app on an idle machine: it comes back stale, never drawn
+    let answers = app.answers(Kind::Curve);
+    assert_eq!(answers.stopped + answers.stale, 12, "{answers:?}");
+    assert!(
+        answers.stopped >= 1,
+        "the order-22 curve was stopped: {answers:?}"
     );
     // the cancelled curve was never shown, and nothing of it arrives later
     std::thread::sleep(Duration::from_millis(100));

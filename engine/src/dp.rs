@@ -2,7 +2,7 @@
 //! against: V* by value iteration, the greedy policy pi*, and the life values of a
 //! deterministic policy by the paper's §3.2 (L = A L + C, solved with nalgebra's LU).
 //!
-//! The rules as decided: docs/design.md §15.
+//! The rules as decided: docs/design.md §16.
 
 use crate::control::{Controller, Decision, Diagnostics};
 use crate::coords::Coords;

@@ -12,8 +12,9 @@ use crate::systems::finite::Table;
 use rayon::prelude::*;
 use std::panic;
 
-/// Tails added side by side (independent chains of additions keep the adder busy).
-const LANES: usize = 8;
+/// A block's scratch for grouping its leaves by state: each group's first index, the
+/// leaves' sums in group order, and where each came from.
+type Groups = (Vec<usize>, Vec<f64>, Vec<u32>);
 /// Nodes a rayon task takes: a subtree of the digits.
 const BLOCK: usize = 4096;
 
@@ -88,8 +89,8 @@ impl<S: System> ScoreLife<S> {
             .par_chunks_mut(m.pow(depth))
             .enumerate()
             .for_each_init(
-                || (Vec::new(), Vec::new()),
-                |(level, below): &mut (Vec<Walk>, Vec<Walk>), (index, out)| {
+                || (Vec::new(), Vec::new(), (Vec::new(), Vec::new(), Vec::new())),
+                |(level, below, groups): &mut (Vec<Walk>, Vec<Walk>, Groups), (index, out)| {
                     if stop() {
                         return;
                     }
@@ -113,22 +114,40 @@ impl<S: System> ScoreLife<S> {
                         }
                         std::mem::swap(level, below);
                     }
-                    for (leaves, out) in level.chunks(LANES).zip(out.chunks_mut(LANES)) {
-                        let mut totals = [0.0; LANES];
-                        let mut rows = [&tails[..0]; LANES];
-                        for (i, leaf) in leaves.iter().enumerate() {
-                            totals[i] = leaf.total;
-                            let s = leaf.state as usize;
-                            rows[i] = &tails[s * width..(s + 1) * width];
+                    // the leaves grouped by the state their digits reach (a counting sort):
+                    // a group's tails add the same terms, one term to the whole group at a
+                    // time, which the CPU does in vector registers
+                    let (start, sums, from) = groups;
+                    start.clear();
+                    start.resize(states + 1, 0);
+                    for leaf in level.iter() {
+                        start[leaf.state as usize + 1] += 1;
+                    }
+                    for s in 0..states {
+                        start[s + 1] += start[s];
+                    }
+                    sums.resize(level.len(), 0.0);
+                    from.resize(level.len(), 0);
+                    let mut next = start.clone();
+                    for (k, leaf) in level.iter().enumerate() {
+                        let at = &mut next[leaf.state as usize];
+                        sums[*at] = leaf.total;
+                        from[*at] = k as u32;
+                        *at += 1;
+                    }
+                    for s in 0..states {
+                        let group = &mut sums[start[s]..start[s + 1]];
+                        if group.is_empty() || absorbed[s] {
+                            continue;
                         }
-                        // a term of every lane, then the next: independent chains of sums
-                        let lanes = leaves.len();
-                        for j in 0..width {
-                            for (total, row) in totals[..lanes].iter_mut().zip(&rows[..lanes]) {
-                                *total += row[j];
+                        for &term in &tails[s * width..(s + 1) * width] {
+                            for total in group.iter_mut() {
+                                *total += term;
                             }
                         }
-                        out.copy_from_slice(&totals[..leaves.len()]);
+                    }
+                    for (sum, &k) in sums.iter().zip(from.iter()) {
+                        out[k as usize] = *sum;
                     }
                 },
             );

@@ -205,3 +205,99 @@ fn acrobot_exact_rows_begin_as_the_tables() {
         &[false; 2],
     );
 }
+
+/// The README's finite-systems table (examples/finite_results.rs): each episode's length
+/// and return from CliffWalking's start and four states, or from Taxi's seeds 0..19.
+fn finite_runs(params: &Params, starts: &[(u64, Option<f64>)]) -> (Vec<usize>, Vec<f64>) {
+    starts
+        .iter()
+        .map(|&(seed, state)| {
+            let params = Params {
+                seed,
+                state: state.map(|s| scorelife_engine::coords::Coords::of([s])),
+                ..params.clone()
+            };
+            let episode = params.run_episode(usize::MAX).expect("episode");
+            (episode.steps(), episode.reward())
+        })
+        .unzip()
+}
+
+fn finite_rows(system: SystemId) -> [Params; 4] {
+    use scorelife_engine::params::ControllerKind;
+    let approx = Preset::ApproxPaper.params_on(system);
+    let exact = Preset::ExactPaper.params_on(system);
+    [
+        Params {
+            controller: ControllerKind::Dp,
+            ..approx.clone()
+        },
+        approx,
+        exact.clone(),
+        Params {
+            optimizer: Optimizer::Global,
+            ..exact
+        },
+    ]
+}
+
+#[test]
+fn cliffwalking_rows_are_the_table() {
+    let starts: Vec<(u64, Option<f64>)> = [36.0, 24.0, 12.0, 0.0, 35.0]
+        .into_iter()
+        .map(|s| (0, Some(s)))
+        .collect();
+    let [dp, approx, exact, global] = finite_rows(SystemId::CliffWalking);
+    // pi* walks the shortest safe path: a return of minus its length
+    assert_eq!(
+        finite_runs(&dp, &starts),
+        (
+            vec![13, 12, 13, 14, 1],
+            vec![-13.0, -12.0, -13.0, -14.0, -1.0]
+        )
+    );
+    assert_eq!(
+        finite_runs(&approx, &starts),
+        (vec![500; 5], vec![-500.0; 5])
+    );
+    assert_eq!(
+        finite_runs(&exact, &starts),
+        (vec![500; 5], vec![-995.0; 5])
+    );
+    assert_eq!(
+        finite_runs(&global, &starts),
+        (
+            vec![500, 500, 500, 500, 1],
+            vec![-500.0, -500.0, -500.0, -500.0, -1.0]
+        )
+    );
+}
+
+#[test]
+fn taxi_rows_are_the_table() {
+    let starts: Vec<(u64, Option<f64>)> = (0..20).map(|seed| (seed, None)).collect();
+    let [dp, approx, _exact, global] = finite_rows(SystemId::Taxi);
+    let (lengths, returns) = finite_runs(&dp, &starts);
+    assert_eq!(
+        lengths,
+        [
+            15, 12, 10, 12, 13, 10, 10, 11, 15, 15, 7, 16, 16, 15, 16, 15, 15, 11, 13, 8
+        ]
+    );
+    // -1 a step and +20 for the delivery: 21 minus the length
+    assert!(
+        lengths
+            .iter()
+            .zip(&returns)
+            .all(|(&l, &r)| r == 21.0 - l as f64)
+    );
+    assert_eq!(
+        finite_runs(&global, &starts),
+        (vec![200; 20], vec![-200.0; 20])
+    );
+    // approx-paper: the first seeds (the exact-paper row is not checked: 20 long episodes)
+    assert_eq!(
+        finite_runs(&approx, &starts[3..6]),
+        (vec![29, 200, 31], vec![-8.0, -200.0, -10.0])
+    );
+}
