@@ -13,7 +13,22 @@
 # `params` member when the current engine records parameters the base did not have. Runs of the two
 # binaries alternate, so a load change on the machine hits both; each time is the best of RUNS.
 # The script exits 1 if any document differs.
+#
+# Load inflates the ratio (the old engine's many small rayon tasks suffer more from contention
+# than the new one's), so the script reads the load average before it starts and refuses to
+# report when it is above 1 (exit 2); FORCE=1 runs anyway and marks the table as measured on
+# a busy machine. The load at the start and at the end is printed with the table.
 set -euo pipefail
+
+# The 1-minute load average, from /proc/loadavg.
+load() { cut -d' ' -f1 /proc/loadavg; }
+busy() { awk -v l="$1" 'BEGIN { exit !(l > 1.0) }'; }
+start_load=$(load)
+if busy "$start_load" && [[ "${FORCE:-0}" != 1 ]]; then
+    echo "benches/compare.sh: the load average is $start_load (above 1): ratios taken on a busy" >&2
+    echo "machine overstate the speedup; wait for an idle machine, or FORCE=1 to mark the table" >&2
+    exit 2
+fi
 
 runs=${RUNS:-5}
 root=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
@@ -63,7 +78,8 @@ run_once() {
 # The document without its "params" member (an object of plain values and arrays): newer
 # engines record parameters the base did not have (such as the action set), but every
 # computed number must be the same.
-without_params() { sed -E 's/"params":\{[^{}]*\},?//' "$1"; }
+# Newer engines also write `truncated` beside `terminated` in each trajectory step.
+without_params() { sed -E -e 's/"params":\{[^{}]*\},?//' -e 's/,"truncated":(true|false)//g' "$1"; }
 
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (b == "" || a < b) ? a : b }'; }
 
@@ -79,7 +95,7 @@ for workload in "${workloads[@]}"; do
         if cmp -s "$out/old.json" "$out/new.json"; then
             same="identical"
         elif cmp -s <(without_params "$out/old.json") <(without_params "$out/new.json"); then
-            same="identical but params"
+            same="identical but params, truncated"
         else
             same="**differs**"
             status=1
@@ -92,8 +108,14 @@ for workload in "${workloads[@]}"; do
 done
 
 model=$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)
+end_load=$(load)
 echo
-echo "Best of $runs runs each, alternating; $(nproc) cores, ${model:-unknown CPU}."
+echo "Best of $runs runs each, alternating; $(nproc) cores, ${model:-unknown CPU}; load average"
+echo "$start_load at the start, $end_load at the end."
+if busy "$start_load"; then
+    echo
+    echo "**Measured on a busy machine (load $start_load, FORCE=1): the ratios overstate.**"
+fi
 echo
 echo "$table"
 exit "$status"
