@@ -40,11 +40,7 @@ fn quick_params(seed: u64, state: Option<[f64; 4]>) -> Params {
 
 fn run_json(args: &[&str]) -> Value {
     let out = bin().args(args).output().expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     // stderr is not a terminal here: no progress bar, nothing at all
     assert!(
         out.stderr.is_empty(),

@@ -348,11 +348,7 @@ fn the_basin_figure_follows_the_system_s_coordinates() {
         .args(["--json", "-"])
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let doc: Value = serde_json::from_slice(&out.stdout).expect("json");
     assert_eq!(doc["axes"][0]["var"], "position");
     assert_eq!(doc["axes"][1]["var"], "velocity");

@@ -400,11 +400,7 @@ fn raw_json(args: &[&str]) -> Vec<u8> {
         .args(["--json", "-"])
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     out.stdout
 }
 

@@ -35,6 +35,15 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("json")
 }
 
+/// Fails the test with the program's stderr unless it exited 0.
+pub fn assert_success(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// `scorelife-tui`, stopped (and the test failed) if it runs two minutes.
 pub fn bin_with_timeout() -> Command {
     let mut cmd = bin();

@@ -166,11 +166,7 @@ fn figure_flag_needs_export_and_a_known_name() {
         "--export",
         path.to_str().expect("utf-8"),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let svg = std::fs::read_to_string(&path).expect("written");
     assert!(
         texts(&svg).join(" ").contains("γ^j (γ = 0.8)"),

@@ -226,11 +226,7 @@ fn the_dp_figure_sets_v_star_against_the_node_minimum() {
         .arg(&target)
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let svg = std::fs::read_to_string(&target).expect("svg");
     for text in [
         "V* (value iteration)",

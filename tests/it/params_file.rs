@@ -128,11 +128,7 @@ fn a_basin_figures_json_gives_its_first_controllers_params() {
     ))
     .expect("json");
     let out = run(&["--params", basin.to_str().expect("utf-8"), "--json", "-"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let again: Value = serde_json::from_slice(&out.stdout).expect("json");
     assert_eq!(again["params"], doc["controllers"][0]["params"]);
 }
@@ -254,11 +250,7 @@ fn the_trajectory_says_truncated_on_the_last_step_of_the_limit() {
         "--json",
         "-",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let doc: Value = serde_json::from_slice(&out.stdout).expect("json");
     let steps = doc["trajectory"].as_array().expect("a list");
     assert_eq!(steps.len(), 200);

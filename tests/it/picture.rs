@@ -154,11 +154,7 @@ fn rsvg_convert_draws_the_picture_if_it_is_here() {
         println!("skipped: no rsvg-convert on this machine (Debian's librsvg2-bin has it)");
         return;
     };
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let data = std::fs::read(&png).unwrap();
     // a PNG of the picture's size: the IHDR's width and height
     assert_eq!(&data[1..4], b"PNG");

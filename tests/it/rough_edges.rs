@@ -208,11 +208,7 @@ fn basin_cells_overlap_their_later_neighbours_so_no_seam_shows() {
         .arg(&path)
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let text = std::fs::read_to_string(&path).expect("written");
     let doc = roxmltree::Document::parse(&text).expect("svg");
     let number = |n: &roxmltree::Node, a: &str| -> i64 {

@@ -180,11 +180,7 @@ fn steps_flag_pre_steps_the_replay_as_the_keys_would() {
         .args(["--snapshot", "-"])
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let screen = String::from_utf8(out.stdout).unwrap();
     assert!(screen.contains("step 4/500"), "{screen}");
     assert_eq!(screen, replay("approx_steps"));
@@ -203,11 +199,7 @@ fn snapshot_to_a_file_is_the_same_text() {
         .arg(&file)
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     assert!(out.stdout.is_empty());
     assert_eq!(
         std::fs::read_to_string(&file).unwrap(),
@@ -372,11 +364,7 @@ fn a_script_s_export_never_lands_where_its_snapshot_goes() {
         .arg(dir.path())
         .output()
         .expect("run");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    crate::common::assert_success(&out);
     let mut names: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
