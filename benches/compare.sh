@@ -15,34 +15,11 @@
 # The script exits 1 if any document differs.
 #
 # Load inflates the ratio (the old engine's many small rayon tasks suffer more from contention
-# than the new one's), so the script reads the load average before it starts and refuses to
-# report when it is above 1 (exit 2); FORCE=1 runs anyway and marks the table as measured on
-# a busy machine. The load at the start and at the end is printed with the table.
+# than the new one's), so after building, the script waits (up to five minutes) for the
+# 1-minute load average to fall to 1 or below, and refuses to report when it does not (exit
+# 2); FORCE=1 runs anyway and marks the table as measured on a busy machine. The load at the
+# start of the measurements and at the end is printed with the table.
 set -euo pipefail
-
-# The 1-minute load average, from /proc/loadavg.
-load() { cut -d' ' -f1 /proc/loadavg; }
-busy() { awk -v l="$1" 'BEGIN { exit !(l > 1.0) }'; }
-start_load=$(load)
-if busy "$start_load" && [[ "${FORCE:-0}" != 1 ]]; then
-    echo "benches/compare.sh: the load average is $start_load (above 1): ratios taken on a busy" >&2
-    echo "machine overstate the speedup; wait for an idle machine, or FORCE=1 to mark the table" >&2
-    exit 2
-fi
-
-runs=${RUNS:-5}
-root=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
-base=$(git -C "$root" rev-parse --verify "${BASE:-8b93954}^{commit}")
-cache="$root/target/compare/$base"
-old="$cache/scorelife-tui"
-new="$root/target/release/scorelife-tui"
-
-# name | flags (each workload writes --json FILE after these)
-workloads=(
-    "500-step approx-paper episode, seed 0|--preset approx-paper --seed 0 --steps 500"
-    "exact-paper, optimizer global, seed 1, --steps 300|--preset exact-paper --optimizer global --seed 1 --steps 300"
-    "order-14 nodes, horizon 200, origin, quadratic|--preset exact-paper --order 14 --horizon 200 --state 0,0,0,0"
-)
 
 if [[ ! -x "$old" ]]; then
     echo "building ${base:0:7} (once; cached in ${cache#"$root"/})" >&2
@@ -60,6 +37,22 @@ if [[ ! -x "$old" ]]; then
 fi
 echo "building the current tree" >&2
 cargo build --quiet --release --bin scorelife-tui --manifest-path "$root/Cargo.toml"
+
+# The 1-minute load average, from /proc/loadavg; busy above 1.
+load() { cut -d' ' -f1 /proc/loadavg; }
+busy() { awk -v l="$1" 'BEGIN { exit !(l > 1.0) }'; }
+# the builds above raise it: wait for it to fall
+for ((wait = 0; wait < 30; wait++)); do
+    busy "$(load)" || break
+    [[ $wait == 0 ]] && echo "waiting for the load average ($(load)) to fall to 1" >&2
+    sleep 10
+done
+start_load=$(load)
+if busy "$start_load" && [[ "${FORCE:-0}" != 1 ]]; then
+    echo "benches/compare.sh: the load average is $start_load (above 1): ratios taken on a busy" >&2
+    echo "machine overstate the speedup; wait for an idle machine, or FORCE=1 to mark the table" >&2
+    exit 2
+fi
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
