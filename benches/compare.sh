@@ -21,6 +21,20 @@
 # start of the measurements and at the end is printed with the table.
 set -euo pipefail
 
+runs=${RUNS:-5}
+root=$(git -C "$(dirname "$0")" rev-parse --show-toplevel)
+base=$(git -C "$root" rev-parse --verify "${BASE:-8b93954}^{commit}")
+cache="$root/target/compare/$base"
+old="$cache/scorelife-tui"
+new="$root/target/release/scorelife-tui"
+
+# name | flags (each workload writes --json FILE after these)
+workloads=(
+    "500-step approx-paper episode, seed 0|--preset approx-paper --seed 0 --steps 500"
+    "exact-paper, optimizer global, seed 1, --steps 300|--preset exact-paper --optimizer global --seed 1 --steps 300"
+    "order-14 nodes, horizon 200, origin, quadratic|--preset exact-paper --order 14 --horizon 200 --state 0,0,0,0"
+)
+
 if [[ ! -x "$old" ]]; then
     echo "building ${base:0:7} (once; cached in ${cache#"$root"/})" >&2
     mkdir -p "$cache"
@@ -42,9 +56,9 @@ cargo build --quiet --release --bin scorelife-tui --manifest-path "$root/Cargo.t
 load() { cut -d' ' -f1 /proc/loadavg; }
 busy() { awk -v l="$1" 'BEGIN { exit !(l > 1.0) }'; }
 # the builds above raise it: wait for it to fall
-for ((wait = 0; wait < 30; wait++)); do
+for ((tries = 0; tries < 30; tries++)); do
     busy "$(load)" || break
-    [[ $wait == 0 ]] && echo "waiting for the load average ($(load)) to fall to 1" >&2
+    [[ $tries == 0 ]] && echo "waiting for the load average ($(load)) to fall to 1" >&2
     sleep 10
 done
 start_load=$(load)
