@@ -237,14 +237,22 @@ pub fn controllers(params: &Params) -> [Params; 2] {
     ]
 }
 
-/// The episode length from `state`: `steps` steps at most (and gymnasium's 500).
-pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<usize, Error> {
+/// The episode from `state`, `steps` steps at most (and the system's time limit): its
+/// length and its return (gymnasium's rewards summed).
+pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<(usize, f64), Error> {
     let params = Params {
         state: Some(state),
         ..params.clone()
     };
     let episode = params.run_episode(steps)?;
-    Ok(episode.steps())
+    Ok((episode.steps(), episode.reward()))
+}
+
+/// One row of a controller's map: each cell's episode length and return.
+pub type Cells = (Vec<usize>, Vec<f64>);
+
+fn cells(runs: &[(usize, f64)]) -> Cells {
+    runs.iter().copied().unzip()
 }
 
 /// Called from any thread with (cells done, cells in all).
@@ -267,7 +275,7 @@ pub fn row(
     row: usize,
     steps: usize,
     cancel: Cancel,
-) -> Result<[Vec<usize>; 2], Error> {
+) -> Result<[Cells; 2], Error> {
     let states: Vec<Coords> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
     let runs = controllers(params);
     let jobs: Vec<(&Params, Coords)> = runs
@@ -276,7 +284,7 @@ pub fn row(
         .collect();
     let all = run_cells(&jobs, episode_steps(params, steps), &|_, _| {}, cancel)?;
     let (approx, exact) = all.split_at(states.len());
-    Ok([approx.to_vec(), exact.to_vec()])
+    Ok([cells(approx), cells(exact)])
 }
 
 /// One episode per job on rayon, results in job order.
@@ -285,16 +293,16 @@ fn run_cells(
     steps: usize,
     progress: Progress,
     cancel: Cancel,
-) -> Result<Vec<usize>, Error> {
+) -> Result<Vec<(usize, f64)>, Error> {
     let done = AtomicUsize::new(0);
     jobs.par_iter()
         .map(|(params, state)| {
             if cancel() {
                 return Err(Error::Cancelled);
             }
-            let length = cell(params, *state, steps)?;
+            let run = cell(params, *state, steps)?;
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, jobs.len());
-            Ok(length)
+            Ok(run)
         })
         .collect()
 }
@@ -306,6 +314,8 @@ pub struct Map {
     pub params: Params,
     /// One row per y value, one entry per x value.
     pub lengths: Vec<Vec<usize>>,
+    /// Each episode's return (its rewards summed), laid out as `lengths`.
+    pub returns: Vec<Vec<f64>>,
 }
 
 impl Map {
@@ -316,8 +326,15 @@ impl Map {
             .map(|params| Map {
                 params,
                 lengths: Vec::new(),
+                returns: Vec::new(),
             })
             .collect()
+    }
+
+    /// A row more, as [`row`] gives it.
+    pub fn push_row(&mut self, (lengths, returns): Cells) {
+        self.lengths.push(lengths);
+        self.returns.push(returns);
     }
 
     /// The controller's name, `approx` or `exact` (the JSON's `name`).
@@ -370,12 +387,13 @@ impl Basin {
         let maps = runs
             .into_iter()
             .zip(all.chunks(states.len()))
-            .map(|(params, lengths)| Map {
-                params,
-                lengths: lengths
-                    .chunks(grid.x.cells)
-                    .map(<[usize]>::to_vec)
-                    .collect(),
+            .map(|(params, runs)| {
+                let (lengths, returns) = runs.chunks(grid.x.cells).map(cells).unzip();
+                Map {
+                    params,
+                    lengths,
+                    returns,
+                }
             })
             .collect();
         Ok(Self { grid, steps, maps })
@@ -390,7 +408,7 @@ impl Basin {
             .map(|m| {
                 let mut params = json!(m.params);
                 params["steps"] = json!(self.steps);
-                json!({"name": m.name(), "params": params, "lengths": m.lengths})
+                json!({"name": m.name(), "params": params, "lengths": m.lengths, "returns": m.returns})
             })
             .collect();
         json!({

@@ -179,7 +179,7 @@ pub enum Outcome {
         generation: u64,
         row: usize,
         /// The row's episode lengths, `[approx, exact]`.
-        result: Result<[Vec<usize>; 2], String>,
+        result: Result<[basin::Cells; 2], String>,
         elapsed: Duration,
     },
     /// A job superseded before it started or stopped part-way: nothing of it comes back.

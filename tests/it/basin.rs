@@ -135,7 +135,7 @@ fn json_follows_the_documented_schema() {
         .collect();
     assert_eq!(names, ["approx", "exact"]);
     for c in controllers {
-        assert_eq!(keys(c), ["lengths", "name", "params"]);
+        assert_eq!(keys(c), ["lengths", "name", "params", "returns"]);
         let lengths = c["lengths"].as_array().expect("lengths");
         assert_eq!(lengths.len(), 4, "one row per y value");
         for row in lengths {
@@ -500,4 +500,73 @@ fn the_heat_scale_comes_from_the_theme() {
         error.contains("heat") && error.contains("two or more"),
         "{error}"
     );
+}
+
+#[test]
+fn a_basin_map_writes_each_episodes_return_beside_its_length() {
+    // the pendulum, where a return is not minus a length
+    let out = bin()
+        .args([
+            "--system",
+            "Pendulum-v1",
+            "--figure",
+            "basin",
+            "--cells",
+            "3x2",
+        ])
+        .args([
+            "--steps",
+            "15",
+            "--order",
+            "3",
+            "--samples",
+            "20",
+            "--json",
+            "-",
+        ])
+        .output()
+        .expect("run");
+    crate::common::assert_success(&out);
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let axes = doc["axes"].as_array().expect("axes");
+    let (xs, ys) = (axes[0]["values"].clone(), axes[1]["values"].clone());
+    for controller in doc["controllers"].as_array().expect("controllers") {
+        let returns = controller["returns"].as_array().expect("returns");
+        let lengths = controller["lengths"].as_array().expect("lengths");
+        assert_eq!(returns.len(), 2);
+        for (row, cells) in returns.iter().enumerate() {
+            for (col, r) in cells.as_array().expect("row").iter().enumerate() {
+                // the return of the episode `--state` x,y runs on its own, to the bit
+                let state = format!("{},{}", xs[col], ys[row]);
+                let params = &controller["params"];
+                let single = crate::common::json(&[
+                    "--system",
+                    "Pendulum-v1",
+                    "--state",
+                    &state,
+                    "--controller",
+                    params["controller"].as_str().expect("controller"),
+                    "--preset",
+                    params["preset"].as_str().expect("preset"),
+                    "--order",
+                    &params["order"].to_string(),
+                    "--replan",
+                    &params["replan"].to_string(),
+                    "--optimizer",
+                    params["optimizer"].as_str().expect("optimizer"),
+                    "--samples",
+                    &params["samples"].to_string(),
+                    "--steps",
+                    "15",
+                ]);
+                let trajectory = single["trajectory"].as_array().expect("trajectory");
+                let reward = trajectory
+                    .iter()
+                    .fold(0.0, |sum, t| sum + -t["cost"].as_f64().expect("cost"));
+                assert_eq!(r.as_f64(), Some(reward), "{state}");
+                assert!(reward < 0.0, "{state}");
+                assert_eq!(lengths[row][col].as_u64(), Some(trajectory.len() as u64));
+            }
+        }
+    }
 }

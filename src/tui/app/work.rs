@@ -2,6 +2,7 @@
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
 use super::{App, CurveResult, FigureParams, Fine, Latest, PreSteps, SelfSimView, Status, Work};
+use crate::analysis::basin::Cells;
 use crate::analysis::{FigureName, Spectrum};
 use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
@@ -459,14 +460,14 @@ impl App {
 
     /// A row of the basin map: the next one asked for, or the map done (or why the row
     /// could not be computed).
-    fn take_basin_row(&mut self, generation: u64, result: Result<[Vec<usize>; 2], String>) {
+    fn take_basin_row(&mut self, generation: u64, result: Result<[Cells; 2], String>) {
         let Some(Some(view)) = self.work.basin.land(generation) else {
             return;
         };
         match result {
             Ok(rows) => {
                 for (map, row) in view.maps.iter_mut().zip(rows) {
-                    map.lengths.push(row);
+                    map.push_row(row);
                 }
                 if view.finished() {
                     let text = basin_summary(view);
