@@ -158,6 +158,20 @@ impl Grid {
         if system == SystemId::CartPole {
             return Self::default();
         }
+        // a finite system's board, every cell: columns across, rows up
+        if let Some((rows, cols)) = system.board() {
+            let axis = |n: usize| GridAxis {
+                var: Var { system, index: 0 },
+                lo: 0.0,
+                hi: (n - 1) as f64,
+                cells: n,
+            };
+            return Self {
+                x: axis(cols),
+                y: axis(rows),
+                base: Coords::zeros(1),
+            };
+        }
         let bounds = system.state_bounds();
         let axis = |index: usize| {
             let (lo, hi) = match bounds.get(index).copied().flatten() {
@@ -181,9 +195,30 @@ impl Grid {
     /// The base state for a session: the given `--state`, or zeros (not the seed's reset
     /// state, so a map does not move when only the seed changes).
     pub fn base_of(params: &Params) -> Coords {
-        params
-            .state
-            .unwrap_or_else(|| Coords::zeros(params.system.spec().dim()))
+        // a finite system's base is a state of the table (Taxi's passenger and destination
+        // come from it): the seed-0 reset state
+        let reset = || params.model().reset(0);
+        match params.state {
+            Some(state) => state,
+            None if params.system.is_finite() => reset(),
+            None => Coords::zeros(params.system.spec().dim()),
+        }
+    }
+
+    /// On a finite system: the board's (rows, columns), which the grid spans cell by cell.
+    fn board(&self) -> Option<(usize, usize)> {
+        self.x.var.system.board()
+    }
+
+    /// The axes' names and labels: the coordinates', or a board's `column` and `row`.
+    pub fn axis_names(&self) -> [(&'static str, String); 2] {
+        match self.board() {
+            Some(_) => [("column", "column".into()), ("row", "row".into())],
+            None => [
+                (self.x.var.name(), self.x.var.label()),
+                (self.y.var.name(), self.y.var.label()),
+            ],
+        }
     }
 
     pub fn cells(&self) -> usize {
@@ -192,6 +227,11 @@ impl Grid {
 
     /// The initial state of the cell in column `col` (x value) and row `row` (y value).
     pub fn state(&self, col: usize, row: usize) -> Coords {
+        if self.board().is_some() {
+            let system = self.x.var.system;
+            let base = self.base.first().copied().unwrap_or(0.0) as usize;
+            return Coords::of([system.at_cell(base, row, col) as f64]);
+        }
         self.base
             .with(self.x.var.index(), self.x.values()[col])
             .with(self.y.var.index(), self.y.values()[row])
@@ -199,21 +239,21 @@ impl Grid {
 
     /// Every cell's state, row by row (y outer, x inner).
     pub fn states(&self) -> Vec<Coords> {
-        let (xs, ys) = (self.x.values(), self.y.values());
-        ys.iter()
-            .flat_map(|&y| {
-                xs.iter().map(move |&x| {
-                    self.base
-                        .with(self.x.var.index(), x)
-                        .with(self.y.var.index(), y)
-                })
-            })
+        (0..self.y.cells)
+            .flat_map(|row| (0..self.x.cells).map(move |col| self.state(col, row)))
             .collect()
     }
 
     /// Row and column of the cell nearest `state`, if it lies within the grid (half a cell
     /// around its outer values).
     pub fn cell_of(&self, state: &[f64]) -> Option<(usize, usize)> {
+        if self.board().is_some() {
+            let system = self.x.var.system;
+            let s = state.first().copied().unwrap_or(0.0) as usize;
+            let (row, col) = system.cell_of(s)?;
+            // on Taxi, only while the passenger and destination are the map's
+            return (self.state(col, row).first() == state.first()).then_some((row, col));
+        }
         let nearest = |axis: &GridAxis, v: f64| {
             let step = (axis.hi - axis.lo) / (axis.cells - 1) as f64;
             let i = ((v - axis.lo) / step).round();
@@ -401,7 +441,8 @@ impl Basin {
 
     /// The `--json` document (its schema is in the README).
     pub fn json(&self) -> Value {
-        let axis = |a: &GridAxis| json!({"var": a.var.name(), "lo": a.lo, "hi": a.hi, "values": a.values()});
+        let [x, y] = self.grid.axis_names();
+        let axis = |a: &GridAxis, name: &str| json!({"var": name, "lo": a.lo, "hi": a.hi, "values": a.values()});
         let controllers: Vec<Value> = self
             .maps
             .iter()
@@ -413,7 +454,7 @@ impl Basin {
             .collect();
         json!({
             "figure": "basin",
-            "axes": [axis(&self.grid.x), axis(&self.grid.y)],
+            "axes": [axis(&self.grid.x, x.0), axis(&self.grid.y, y.0)],
             "base_state": self.grid.base,
             "controllers": controllers,
         })
@@ -423,21 +464,36 @@ impl Basin {
     pub fn sheet(&self) -> Sheet {
         let g = &self.grid;
         let base = g.base;
-        let fixed: Vec<String> = Var::all(g.x.var.system)
+        let mut fixed: Vec<String> = Var::all(g.x.var.system)
             .filter(|v| *v != g.x.var && *v != g.y.var)
             .map(|v| format!("{} = {}", v.name(), base[v.index()]))
             .collect();
+        if g.x.var.system == SystemId::Taxi {
+            use crate::engine::systems::taxi::{LOC_NAMES, decode};
+            let (_, _, passenger, destination) = decode(base[0] as usize);
+            let at = |i: usize| LOC_NAMES.get(i).map_or("the taxi".into(), char::to_string);
+            fixed.push(format!(
+                "passenger at {}, destination {}",
+                at(passenger),
+                at(destination)
+            ));
+        }
+        // what every cell shares, if anything
+        let fixed = match fixed.is_empty() {
+            true => String::new(),
+            false => format!("{} · ", fixed.join(", ")),
+        };
         let approx = &self.maps[0].params;
         Sheet {
             title: format!(
-                "{} · {} × {} cells · {} · seed {} · approx: γ {}, H {}, degree {}, {} samples · exact: exact-paper",
+                "{} · {} × {} cells · {}seed {} · approx: γ {}, H {}, degree {}, {} samples · exact: exact-paper",
                 super::FigureName::Basin.heading(&format!(
                     "episode length from each initial state (at most {})",
                     self.steps
                 )),
                 g.x.cells,
                 g.y.cells,
-                fixed.join(", "),
+                fixed,
                 approx.seed,
                 approx.gamma,
                 approx.horizon,
@@ -509,9 +565,16 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
         label: "episode length (steps)".into(),
     };
     let [xb, yb] = [heatmap.x_edges(), heatmap.y_edges()];
-    let mut series = reset_box(xb, yb);
-    if let Some(state) = marker {
-        let point = [state[grid.x.var.index()], state[grid.y.var.index()]];
+    // a board has no reset box: its cells are the states
+    let board = grid.x.var.system.is_finite();
+    let mut series = if board { Vec::new() } else { reset_box(xb, yb) };
+    let at = |state: &Coords| match board {
+        true => grid
+            .cell_of(state)
+            .map(|(row, col)| [col as f64, row as f64]),
+        false => Some([state[grid.x.var.index()], state[grid.y.var.index()]]),
+    };
+    if let Some(point) = marker.as_ref().and_then(at) {
         series.push(Series::new(
             "current state",
             Role::Cursor,
@@ -519,14 +582,15 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
             vec![point],
         ));
     }
+    let [(_, x_label), (_, y_label)] = grid.axis_names();
     Panel {
         title,
         x: Axis {
-            label: grid.x.var.label(),
+            label: x_label,
             bounds: xb,
         },
         y: Axis {
-            label: grid.y.var.label(),
+            label: y_label,
             bounds: yb,
         },
         series,

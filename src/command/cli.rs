@@ -522,11 +522,17 @@ impl Cli {
             };
         }
         if params.system.is_finite() {
-            // a basin map varies two coordinates; a finite state is one index
-            return Err(format!(
-                "--figure basin: expected a system with two coordinates to vary, not {} (its state is one index)",
-                params.system.id()
-            ));
+            // a finite system's map is its board, every cell
+            if let Some(flag) = self.basin_flags().first() {
+                return Err(format!(
+                    "{flag}: expected no grid on {} (its basin map is every cell of the board)",
+                    params.system.id()
+                ));
+            }
+            return Ok(Grid {
+                base: Grid::base_of(params),
+                ..Grid::of(params.system)
+            });
         }
         let mut grid = Grid {
             base: Grid::base_of(params),

@@ -90,17 +90,9 @@ fn what_a_finite_system_does_not_have_is_refused_in_one_line() {
             let args = ["--system", system, "--state", bad];
             fails(&args, "expected one integer state index in 0..=");
         }
-        let args = [
-            "--system",
-            system,
-            "--figure",
-            "basin",
-            "--export",
-            "/tmp/no.svg",
-        ];
-        let out = bin().args(args).output().expect("run");
-        assert_eq!(out.status.code(), Some(2));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("--figure basin"));
+        // a finite system's basin map is its board: no grid to choose
+        let args = ["--system", system, "--figure", "basin", "--cells", "3x3"];
+        fails(&args, "--cells 3x3: expected no grid on");
     }
     fails(&["--system", "CliffWalking-v1", "--state", "48"], "0..=47");
     fails(&["--system", "Taxi-v4", "--state", "500"], "0..=499");
@@ -292,4 +284,113 @@ fn taxi_explorer_under_each_controller() {
             crate::common::assert_snapshot!(screen);
         }
     }
+}
+
+#[test]
+fn a_finite_basin_map_is_every_cell_of_the_board() {
+    let doc = json(&[
+        "--system",
+        "CliffWalking-v1",
+        "--figure",
+        "basin",
+        "--steps",
+        "30",
+        "--order",
+        "3",
+        "--samples",
+        "20",
+    ]);
+    assert_eq!(doc["axes"][0]["var"], "column");
+    assert_eq!(doc["axes"][1]["var"], "row");
+    assert_eq!(doc["axes"][0]["values"].as_array().unwrap().len(), 12);
+    assert_eq!(doc["axes"][1]["values"].as_array().unwrap().len(), 4);
+    assert_eq!(doc["base_state"], serde_json::json!([36.0]));
+    for controller in doc["controllers"].as_array().unwrap() {
+        let lengths = controller["lengths"].as_array().unwrap();
+        assert_eq!(lengths.len(), 4);
+        // the cell at row r, column c is the episode from state 12 r + c, run on its own
+        for (row, col) in [(0, 0), (2, 11), (3, 0)] {
+            let state = (12 * row + col).to_string();
+            let params = &controller["params"];
+            let single = json(&[
+                "--system",
+                "CliffWalking-v1",
+                "--state",
+                &state,
+                "--controller",
+                params["controller"].as_str().unwrap(),
+                "--preset",
+                params["preset"].as_str().unwrap(),
+                "--order",
+                &params["order"].to_string(),
+                "--replan",
+                &params["replan"].to_string(),
+                "--samples",
+                &params["samples"].to_string(),
+                "--optimizer",
+                params["optimizer"].as_str().unwrap(),
+                "--steps",
+                "30",
+            ]);
+            let steps = single["trajectory"].as_array().unwrap().len() as u64;
+            assert_eq!(lengths[row][col].as_u64(), Some(steps), "{state}");
+        }
+    }
+    // Taxi: the taxi's 25 cells, the passenger and destination those of --state
+    use scorelife::engine::systems::taxi::{decode, encode};
+    let base = encode(2, 2, 1, 3);
+    let doc = json(&[
+        "--system",
+        "Taxi-v4",
+        "--state",
+        &base.to_string(),
+        "--figure",
+        "basin",
+        "--steps",
+        "5",
+        "--order",
+        "2",
+        "--samples",
+        "20",
+    ]);
+    assert_eq!(doc["axes"][0]["values"].as_array().unwrap().len(), 5);
+    assert_eq!(doc["axes"][1]["values"].as_array().unwrap().len(), 5);
+    assert_eq!(decode(base), (2, 2, 1, 3));
+    let lengths = doc["controllers"][0]["lengths"].as_array().unwrap();
+    assert_eq!(lengths.len(), 5);
+    assert!(lengths.iter().all(|row| row.as_array().unwrap().len() == 5));
+    // each cell is the taxi there, with the base's passenger and destination
+    use scorelife::analysis::basin::Grid;
+    use scorelife::engine::coords::Coords;
+    use scorelife::engine::systems::SystemId;
+    let grid = Grid {
+        base: Coords::of([base as f64]),
+        ..Grid::of(SystemId::Taxi)
+    };
+    for row in 0..5 {
+        for col in 0..5 {
+            let s = encode(row, col, 1, 3) as f64;
+            assert_eq!(grid.state(col, row), Coords::of([s]));
+            assert_eq!(grid.cell_of(&[s]), Some((row, col)));
+        }
+    }
+    // a state with another passenger is on no cell of this map
+    assert_eq!(grid.cell_of(&[encode(0, 0, 2, 3) as f64]), None);
+}
+
+#[test]
+fn b_opens_the_board_basin_map_on_a_finite_system() {
+    use scorelife::engine::params::Preset;
+    use scorelife::engine::systems::SystemId;
+    use scorelife::tui::Action;
+    let mut params = Preset::ApproxPaper.params_on(SystemId::CliffWalking);
+    params.order = 3;
+    params.samples = 20;
+    params.horizon = 20;
+    let mut app = crate::common::app(params);
+    crate::common::press(&mut app, &[Action::Basin]);
+    let screen = crate::common::screen(&app, 132, 40);
+    assert!(screen.contains("basin map"), "{screen}");
+    assert!(screen.contains("column"), "{screen}");
+    assert!(!screen.contains("no basin map"), "{screen}");
 }

@@ -158,6 +158,42 @@ impl SystemId {
         }
     }
 
+    /// A finite system's board, (rows, columns): CliffWalking's grid, the taxi's 5 × 5.
+    pub fn board(self) -> Option<(usize, usize)> {
+        match self {
+            SystemId::CliffWalking => Some((cliffwalking::ROWS, cliffwalking::COLS)),
+            SystemId::Taxi => Some((5, 5)),
+            _ => None,
+        }
+    }
+
+    /// The state with the agent at (row, col) and the rest of `base` (Taxi's passenger and
+    /// destination); `base` itself on a system without a board.
+    pub fn at_cell(self, base: usize, row: usize, col: usize) -> usize {
+        match self {
+            SystemId::CliffWalking => row * cliffwalking::COLS + col,
+            SystemId::Taxi => {
+                let (_, _, passenger, destination) = taxi::decode(base);
+                taxi::encode(row, col, passenger, destination)
+            }
+            _ => base,
+        }
+    }
+
+    /// The agent's (row, col) in a finite system's state.
+    pub fn cell_of(self, state: usize) -> Option<(usize, usize)> {
+        match self {
+            SystemId::CliffWalking => {
+                Some((state / cliffwalking::COLS, state % cliffwalking::COLS))
+            }
+            SystemId::Taxi => {
+                let (row, col, _, _) = taxi::decode(state);
+                Some((row, col))
+            }
+            _ => None,
+        }
+    }
+
     /// Whether the state is one index of a table (whose actions are fixed).
     pub fn is_finite(self) -> bool {
         self.table().is_some()

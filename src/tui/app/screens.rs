@@ -111,13 +111,6 @@ impl App {
             self.close_basin();
             return;
         }
-        if self.params().system.is_finite() {
-            self.say(format!(
-                "no basin map on {}: its state is one index, not two coordinates to vary",
-                self.params().system.id()
-            ));
-            return;
-        }
         self.work.figure.clear();
         self.work.figure.supersede();
         self.screen = Screen::Basin {

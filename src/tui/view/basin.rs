@@ -54,10 +54,14 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         Span::styled(" basin map ", palette.highlight()),
         Span::styled(
             format!(
-                "{}×{} · {}{progress} ",
+                "{}×{}{}{progress} ",
                 grid.x.cells,
                 grid.y.cells,
-                fixed.join(", ")
+                if fixed.is_empty() {
+                    String::new()
+                } else {
+                    format!(" · {}", fixed.join(", "))
+                }
             ),
             palette.muted(),
         ),
@@ -146,10 +150,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         |a: &crate::analysis::basin::GridAxis| format!(" {}…{}", num(a.lo, 3), num(a.hi, 3));
     let axes = vec![
         Span::styled("→ ", palette.muted()),
-        Span::raw(grid.x.var.label()),
+        Span::raw(grid.axis_names()[0].1.clone()),
         Span::styled(range(&grid.x), palette.muted()),
         Span::styled("  ↑ ", palette.muted()),
-        Span::raw(grid.y.var.label()),
+        Span::raw(grid.axis_names()[1].1.clone()),
         Span::styled(range(&grid.y), palette.muted()),
     ];
     lines.push(Line::from(axes));
