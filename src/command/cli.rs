@@ -727,8 +727,9 @@ pub fn flag_text(params: &Params, flag: &str) -> String {
         .unwrap_or_default()
 }
 
-/// The parameters a `--params` file may hold: those of `--json`'s `params`, by flag name.
-const PARAMS_FLAGS: [&str; 16] = [
+/// The parameters a `--params` file may hold: those of `--json`'s `params`, by flag name
+/// (the explorer's typed values keep all of them but `steps`).
+pub const PARAMS_FLAGS: [&str; 16] = [
     "system",
     "preset",
     "actions",

@@ -55,31 +55,14 @@ impl App {
     pub(super) fn type_param(&mut self, param: Param, text: &str) -> bool {
         // what stays beside the new value: all the rest, but what follows it on the
         // command line (a preset's own values; an action set's order and replanning)
-        const ALL: [&str; 15] = [
-            "system",
-            "preset",
-            "actions",
-            "cost",
-            "q",
-            "gamma",
-            "horizon",
-            "order",
-            "degree",
-            "samples",
-            "controller",
-            "optimizer",
-            "replan",
-            "state",
-            "seed",
-        ];
+        let all = crate::command::cli::PARAMS_FLAGS
+            .into_iter()
+            .filter(|k| *k != "steps");
         let keep: Vec<&str> = match param {
             Param::Preset => vec!["system", "actions", "state", "seed"],
-            Param::Actions => ALL
-                .into_iter()
-                .filter(|k| !["order", "replan"].contains(k))
-                .collect(),
-            Param::Order => ALL.into_iter().filter(|k| *k != "replan").collect(),
-            _ => ALL.to_vec(),
+            Param::Actions => all.filter(|k| !["order", "replan"].contains(k)).collect(),
+            Param::Order => all.filter(|k| *k != "replan").collect(),
+            _ => all.collect(),
         };
         let read = crate::command::cli::Cli::params_with(&self.params, &keep, param.name(), text);
         let mut next = match read {
