@@ -13,6 +13,7 @@ use crate::poly::FitError;
 use crate::systems::finite::{Table, Tabular, index};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Instant;
 
 /// Value iteration stops after this many sweeps if it has not reached its fixed point.
@@ -31,6 +32,9 @@ pub struct Dp {
     pub sweeps: usize,
     /// Whether the fixed point was reached within [`MAX_SWEEPS`].
     pub converged: bool,
+    /// g(s, a), `[s * M + a]`, and the discount: what Q is made of.
+    costs: Vec<f64>,
+    gamma: f64,
 }
 
 /// g(s, a) for every state and action, `[s * M + a]`.
@@ -70,8 +74,7 @@ fn greedy(table: &Table, g: &[f64], gamma: f64, v: &[f64], s: usize) -> (u8, Vec
 /// V* by synchronous value iteration from V_0 = 0: every V_{k+1}(s) = min_a Q(s, a) from
 /// V_k (0 at a terminal state), until V_{k+1} = V_k bit for bit. Returns V, the sweeps
 /// made and whether the fixed point was reached.
-pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f64>, usize, bool) {
-    let g = stage_costs(table, cost);
+fn value_iteration(table: &Table, g: &[f64], gamma: f64) -> (Vec<f64>, usize, bool) {
     let n = table.states();
     let mut v = vec![0.0; n];
     let mut next = vec![0.0; n];
@@ -81,7 +84,7 @@ pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f6
                 0.0
             } else {
                 (0..table.actions)
-                    .map(|a| q(table, &g, gamma, &v, s, a))
+                    .map(|a| q(table, g, gamma, &v, s, a))
                     .fold(f64::INFINITY, f64::min)
             };
         }
@@ -95,23 +98,16 @@ pub fn value_iteration(table: &'static Table, cost: Cost, gamma: f64) -> (Vec<f6
 }
 
 /// pi*(s) = argmin_a Q(s, a) under `v` (ties: the lowest action), 0 at a terminal state.
-pub fn policy(table: &'static Table, cost: Cost, gamma: f64, v: &[f64]) -> Vec<u8> {
-    let g = stage_costs(table, cost);
+fn policy(table: &Table, g: &[f64], gamma: f64, v: &[f64]) -> Vec<u8> {
     (0..table.states())
         .map(|s| {
             if table.terminal[s] {
                 0
             } else {
-                greedy(table, &g, gamma, v, s).0
+                greedy(table, g, gamma, v, s).0
             }
         })
         .collect()
-}
-
-/// Q(s, a) of every action under `v`.
-pub fn q_values(table: &'static Table, cost: Cost, gamma: f64, v: &[f64], s: usize) -> Vec<f64> {
-    let g = stage_costs(table, cost);
-    greedy(table, &g, gamma, v, s).1
 }
 
 /// The §3.2 system of a deterministic policy: A_ij = 1/M where j = f(i, pi(i)) and i is not
@@ -143,8 +139,9 @@ pub fn policy_life(table: &Table, policy: &[u8]) -> Option<Vec<f64>> {
 impl Dp {
     /// V*, pi* and l_pi* of `table` under `cost` and `gamma`.
     pub fn solve(table: &'static Table, cost: Cost, gamma: f64) -> Self {
-        let (value, sweeps, converged) = value_iteration(table, cost, gamma);
-        let policy = policy(table, cost, gamma, &value);
+        let costs = stage_costs(table, cost);
+        let (value, sweeps, converged) = value_iteration(table, &costs, gamma);
+        let policy = policy(table, &costs, gamma, &value);
         let life = policy_life(table, &policy).unwrap_or_else(|| vec![f64::NAN; table.states()]);
         Self {
             value,
@@ -152,7 +149,45 @@ impl Dp {
             life,
             sweeps,
             converged,
+            costs,
+            gamma,
         }
+    }
+
+    /// [`Dp::solve`] once a process for each (table, cost, gamma): the curves of every
+    /// state, the JSON, the board and the dp controller all ask for the same optimum, and on
+    /// Taxi the §3.2 solve takes longer than a curve. The last few are kept.
+    pub fn shared(table: &'static Table, cost: Cost, gamma: f64) -> Arc<Self> {
+        type Solved = Vec<((usize, Cost, u64), Arc<Dp>)>;
+        static SOLVED: Mutex<Solved> = Mutex::new(Vec::new());
+        let key = (std::ptr::from_ref(table) as usize, cost, gamma.to_bits());
+        let mut solved = SOLVED.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some((_, dp)) = solved.iter().find(|(k, _)| *k == key) {
+            return Arc::clone(dp);
+        }
+        let dp = Arc::new(Self::solve(table, cost, gamma));
+        if solved.len() == 8 {
+            solved.remove(0);
+        }
+        solved.push((key, Arc::clone(&dp)));
+        dp
+    }
+
+    /// Q(s, a) of every action under V*.
+    pub fn q_values(&self, table: &Table, s: usize) -> Vec<f64> {
+        greedy(table, &self.costs, self.gamma, &self.value, s).1
+    }
+
+    /// The steps pi* takes from `s` to a terminal state (None if it never gets there).
+    pub fn path_length(&self, table: &Table, s: usize) -> Option<usize> {
+        let mut x = s;
+        for k in 0..=table.states() {
+            if table.terminal[x] {
+                return Some(k);
+            }
+            x = table.outcome(x, self.policy[x]).next as usize;
+        }
+        None
     }
 
     /// pi*'s first `n` actions from `s` (0 once a terminal state is reached): the first
@@ -224,16 +259,14 @@ impl Dp {
 /// `--controller dp`: the action pi*(x).
 pub struct DpController {
     pub table: &'static Table,
-    pub dp: Dp,
-    pub cost: Cost,
-    pub gamma: f64,
+    pub dp: Arc<Dp>,
 }
 
 impl Controller for DpController {
     fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
         let start = Instant::now();
         let s = index(&state.to_array(), self.table.states());
-        let q = q_values(self.table, self.cost, self.gamma, &self.dp.value, s);
+        let q = self.dp.q_values(self.table, s);
         Ok(Decision {
             action: self.dp.policy[s],
             diagnostics: Diagnostics::Dp {

@@ -557,9 +557,7 @@ impl Params {
             ControllerKind::Dp => match self.system.table() {
                 Some(table) => Box::new(DpController {
                     table,
-                    dp: Dp::solve(table, self.cost_fn(), self.gamma),
-                    cost: self.cost_fn(),
-                    gamma: self.gamma,
+                    dp: Dp::shared(table, self.cost_fn(), self.gamma),
                 }),
                 // validate refuses dp elsewhere; the exact controller stands in
                 None => model.exact(self.order, self.replan, self.optimizer, rng),
@@ -567,19 +565,11 @@ impl Params {
         }
     }
 
-    /// Dynamic programming's optimum on a finite system (None on a continuous one).
-    pub fn dp(&self) -> Option<Dp> {
+    /// Dynamic programming's optimum on a finite system (None on a continuous one), solved
+    /// once for these costs and gamma ([`Dp::shared`]).
+    pub fn dp(&self) -> Option<Arc<Dp>> {
         let table = self.system.table()?;
-        Some(Dp::solve(table, self.cost_fn(), self.gamma))
-    }
-
-    /// V* and pi* on a finite system, without the §3.2 solve (what a board shows).
-    pub fn dp_policy(&self) -> Option<(Vec<f64>, Vec<u8>)> {
-        let table = self.system.table()?;
-        let cost = self.cost_fn();
-        let (value, _, _) = crate::dp::value_iteration(table, cost, self.gamma);
-        let policy = crate::dp::policy(table, cost, self.gamma, &value);
-        Some((value, policy))
+        Some(Dp::shared(table, self.cost_fn(), self.gamma))
     }
 
     /// The JSON `dp` object at `state` on a finite system (None on a continuous one).

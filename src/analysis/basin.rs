@@ -479,9 +479,10 @@ impl Basin {
             ));
         }
         // what every cell shares, if anything
-        let fixed = match fixed.is_empty() {
-            true => String::new(),
-            false => format!("{} · ", fixed.join(", ")),
+        let fixed = if fixed.is_empty() {
+            String::new()
+        } else {
+            format!("{} · ", fixed.join(", "))
         };
         let approx = &self.maps[0].params;
         Sheet {
@@ -568,11 +569,13 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
     // a board has no reset box: its cells are the states
     let board = grid.x.var.system.is_finite();
     let mut series = if board { Vec::new() } else { reset_box(xb, yb) };
-    let at = |state: &Coords| match board {
-        true => grid
-            .cell_of(state)
-            .map(|(row, col)| [col as f64, row as f64]),
-        false => Some([state[grid.x.var.index()], state[grid.y.var.index()]]),
+    let at = |state: &Coords| {
+        if board {
+            grid.cell_of(state)
+                .map(|(row, col)| [col as f64, row as f64])
+        } else {
+            Some([state[grid.x.var.index()], state[grid.y.var.index()]])
+        }
     };
     if let Some(point) = marker.as_ref().and_then(at) {
         series.push(Series::new(

@@ -8,7 +8,7 @@ use super::{Error, FigureName, cost_label};
 use crate::engine::control::Diagnostics;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
-use crate::engine::systems::finite::Table;
+use crate::engine::systems::finite::index;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use crate::present::systems;
 
@@ -42,18 +42,6 @@ fn panel(title: String, x_label: &str, [lo, hi]: [f64; 2], series: Vec<Series>) 
         series,
         heatmap: None,
     }
-}
-
-/// pi*'s steps from `s` to a terminal state (None if it never gets there).
-fn path_length(table: &Table, policy: &[u8], s: usize) -> Option<usize> {
-    let mut x = s;
-    for k in 0..=table.states() {
-        if table.terminal[x] {
-            return Some(k);
-        }
-        x = table.outcome(x, policy[x]).next as usize;
-    }
-    None
 }
 
 /// The sheet (None's reason is [`refusal`]'s: a continuous system).
@@ -119,9 +107,9 @@ pub fn sheet(params: &Params) -> Result<Sheet, Error> {
 
     // here: the node minimum against the order
     let x = params.initial_state();
-    let s = (x.first().copied().unwrap_or(0.0).max(0.0) as usize).min(table.states() - 1);
+    let s = index(&x.to_array(), table.states());
     // up to pi*'s path length where the nodes allow it (the order that can reach V*)
-    let steps = path_length(table, &dp.policy, s);
+    let steps = dp.path_length(table, s);
     let top = steps
         .map_or(params.order, |k| params.order.max(k as u32))
         .clamp(2, params.max_order().max(2));

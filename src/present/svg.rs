@@ -814,28 +814,40 @@ fn draw_legend(
     Ok(())
 }
 
-/// The cart on its track at the current state, to scale (equal units on both axes).
+/// A drawing's heading, bold in its top-left corner (`style.tx(8.0)` from the top).
+fn draw_heading(area: &Area, style: &Style, text: &str) -> DrawResult {
+    area.draw_text(
+        text,
+        &style.bold(14.5, style.fg()),
+        (style.tx(10.0), style.tx(8.0)),
+    )?;
+    Ok(())
+}
+
+/// How the episode ended, for a heading: `  (terminated)` in the system's word, `  (truncated
+/// at N)`, or nothing while it runs.
+fn episode_end(episode: &Episode, terminated: bool, word: &str) -> String {
+    if terminated {
+        format!("  ({word})")
+    } else if episode.truncated() {
+        format!("  (truncated at {})", episode.model.max_episode_steps())
+    } else {
+        String::new()
+    }
+}
+
 /// A finite system's board: one square cell a character of [`systems::board`]'s text,
 /// filled in its mark's colour, the character centred in it; what it shows under it.
 fn draw_board(area: &Area, style: &Style, episode: &Episode, drawing: &BoardDrawing) -> DrawResult {
     let gap = style.tx(8.0);
-    let status = if drawing.terminated {
-        "  (terminated)"
-    } else if episode.truncated() {
-        &format!("  (truncated at {})", episode.model.max_episode_steps())
-    } else {
-        ""
-    };
-    area.draw_text(
-        &format!(
-            "{} · step {} · s = {}{status}",
-            systems::name(drawing.system),
-            episode.steps(),
-            drawing.state
-        ),
-        &style.bold(14.5, style.fg()),
-        (style.tx(10.0), gap),
-    )?;
+    let status = episode_end(episode, drawing.terminated, "terminated");
+    let heading = format!(
+        "{} · step {} · s = {}{status}",
+        systems::name(drawing.system),
+        episode.steps(),
+        drawing.state
+    );
+    draw_heading(area, style, &heading)?;
     let (rows, caption) = systems::board(drawing);
     let columns = rows
         .iter()
@@ -890,6 +902,7 @@ fn draw_board(area: &Area, style: &Style, episode: &Episode, drawing: &BoardDraw
     Ok(())
 }
 
+/// The cart on its track at the current state, to scale (equal units on both axes).
 fn draw_cartpole(
     area: &Area,
     style: &Style,
@@ -897,10 +910,10 @@ fn draw_cartpole(
     drawing: &CartPoleDrawing,
 ) -> DrawResult {
     let gap = style.tx(8.0);
-    area.draw_text(
+    draw_heading(
+        area,
+        style,
         &format!("cart-pole · step {}", episode.steps()),
-        &style.bold(14.5, style.fg()),
-        (style.tx(10.0), gap),
     )?;
     let [x, _, theta, _] = episode.state.to_array();
     let status = if drawing.terminated {
@@ -1039,18 +1052,8 @@ fn draw_sketch(
     sketch: &Sketch,
 ) -> DrawResult {
     let gap = style.tx(8.0);
-    area.draw_text(
-        &format!("{name} · step {}", episode.steps()),
-        &style.bold(14.5, style.fg()),
-        (style.tx(10.0), gap),
-    )?;
-    let status = if sketch.terminated {
-        "  (goal reached)"
-    } else if episode.truncated() {
-        &format!("  (truncated at {})", episode.model.max_episode_steps())
-    } else {
-        ""
-    };
+    draw_heading(area, style, &format!("{name} · step {}", episode.steps()))?;
+    let status = episode_end(episode, sketch.terminated, "goal reached");
     let info_top = gap + style.tx(24.5);
     area.draw_text(
         &format!("{}{status}", sketch.info),

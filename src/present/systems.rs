@@ -495,7 +495,7 @@ pub struct BoardDrawing {
 
 pub fn board_drawing(system: SystemId, state: &Coords) -> BoardDrawing {
     let states = system.table().map_or(1, |t| t.states());
-    let s = (state.first().copied().unwrap_or(0.0).max(0.0) as usize).min(states - 1);
+    let s = crate::engine::systems::finite::index(&state.to_array(), states);
     BoardDrawing {
         system,
         state: s,

@@ -162,7 +162,7 @@ impl SystemId {
     pub fn board(self) -> Option<(usize, usize)> {
         match self {
             SystemId::CliffWalking => Some((cliffwalking::ROWS, cliffwalking::COLS)),
-            SystemId::Taxi => Some((5, 5)),
+            SystemId::Taxi => Some((taxi::ROWS, taxi::COLS)),
             _ => None,
         }
     }

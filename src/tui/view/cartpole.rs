@@ -84,14 +84,12 @@ fn draw_sketch(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, sket
 /// A finite system's board, centred, with what it shows under it.
 fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawing: BoardDrawing) {
     let system = app.params().system;
-    // DP's optimum (`v`): value iteration over the table, a fraction of a millisecond
-    let optimum = app
-        .optimum_shown()
-        .then(|| app.params().dp_policy())
-        .flatten();
-    let shown = optimum
-        .as_ref()
-        .map(|(value, policy)| systems::BoardOptimum { value, policy });
+    // DP's optimum (`v`), solved once for the parameters (the curves asked for it first)
+    let optimum = app.optimum_shown().then(|| app.params().dp()).flatten();
+    let shown = optimum.as_ref().map(|dp| systems::BoardOptimum {
+        value: &dp.value,
+        policy: &dp.policy,
+    });
     let mut title = vec![
         Span::styled(format!(" {} ", systems::name(system)), palette.highlight()),
         Span::styled(format!("s {} ", drawing.state), palette.muted()),
