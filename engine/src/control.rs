@@ -9,6 +9,7 @@ use crate::poly::{FitError, Poly};
 use crate::rng::Pcg64;
 use crate::score::ScoreLife;
 use crate::system::System;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::VecDeque;
 use std::time::{Duration, Instant};
@@ -83,7 +84,11 @@ impl<S: System> Approx<S> {
             let i = open[j / n];
             (lives.get(i * n + j % n), states[i])
         });
-        let mut ls = vec![0.0; n];
+        // the lives' real values on rayon too (for M = 3 each is a few 128-bit divisions)
+        let ls: Vec<f64> = (0..lives.len())
+            .into_par_iter()
+            .map(|j| lives.get(j).value())
+            .collect();
         let mut chunks = values.chunks(n);
         states
             .iter()
@@ -93,10 +98,9 @@ impl<S: System> Approx<S> {
                     return Ok(0.0);
                 }
                 let ys = chunks.next().unwrap_or_default();
-                for (k, l) in ls.iter_mut().enumerate() {
-                    *l = lives.get(i * n + k).value();
-                }
-                Ok(Poly::fit(&ls, ys, self.degree)?.min.value)
+                Ok(Poly::fit(&ls[i * n..(i + 1) * n], ys, self.degree)?
+                    .min
+                    .value)
             })
             .collect()
     }

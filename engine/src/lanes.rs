@@ -17,6 +17,28 @@ const REFILLED_LANES: usize = 2;
 /// bookkeeping is seldom done.
 const WIDE_REFILLED_LANES: usize = 4;
 
+/// [`settled`]'s allowance for the rounding of the products d·g and of its own.
+const SETTLE_MARGIN: f64 = 1.0 + 1.0 / (1u64 << 50) as f64;
+
+/// Whether no later term of a rollout can change its total: each is fl(d·g) with
+/// d <= `discount` (the discounts only shrink) and |g| <= `bound`, so below half the spacing
+/// of the doubles next to the total, and adding it rounds back to the total. Stopping there
+/// gives the bits of the rollout run to its horizon. A zero or NaN total never settles.
+#[inline(always)]
+pub(crate) fn settled(total: f64, discount: f64, bound: f64) -> bool {
+    let t = total.abs();
+    // the spacing below |total|, the smaller of the two around it
+    let below = t - f64::from_bits(t.to_bits().wrapping_sub(1));
+    discount * (bound * SETTLE_MARGIN) < 0.5 * below
+}
+
+/// Whether [`settled`] is worth asking: the discounted bound is already tiny beside the
+/// total (a cheap test, so the full one runs on the last steps only).
+#[inline(always)]
+fn near_settled(total: f64, discount: f64, bound: f64) -> bool {
+    discount * bound < total.abs() * (1.0 / (1u64 << 45) as f64)
+}
+
 /// A rollout part way: the state reached after `k` steps, the discounted cost so far and
 /// the discount of step `k`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,6 +134,7 @@ impl<S: System> ScoreLife<S> {
         digit: impl Fn(usize, usize) -> u8,
         transition: impl Fn(&mut [S::State; LANES], &[u8; LANES]) -> [f64; LANES],
     ) {
+        let bound = self.later_cost_bound();
         for (group, out) in out.chunks_mut(LANES).enumerate() {
             let first = group * LANES;
             let n = out.len();
@@ -137,12 +160,21 @@ impl<S: System> ScoreLife<S> {
             let mut totals = rollouts.map(|r| r.total);
             let mut discount = lead.discount;
             for k in lead.k..self.horizon {
-                let actions: [u8; LANES] = std::array::from_fn(|i| digit(first + i.min(n - 1), k));
+                let mut actions = [0u8; LANES];
+                for (i, action) in actions.iter_mut().enumerate() {
+                    *action = digit(first + i.min(n - 1), k);
+                }
                 let costs = transition(&mut states, &actions);
                 for i in 0..LANES {
                     totals[i] += discount * costs[i];
                 }
                 discount *= self.gamma;
+                if let Some(b) = bound
+                    && near_settled(totals[0], discount, b)
+                    && totals.iter().all(|&t| settled(t, discount, b))
+                {
+                    break;
+                }
             }
             out.copy_from_slice(&totals[..n]);
         }
@@ -171,6 +203,8 @@ impl<S: System> ScoreLife<S> {
         let mut discounts = [1.0; L];
         let mut ks = [0; L];
         let mut ended: [bool; L];
+        let mut done = [false; L];
+        let bound = self.later_cost_bound().unwrap_or(f64::INFINITY);
         loop {
             // an idle lane takes the next rollout that is not over already
             for i in 0..L {
@@ -189,13 +223,16 @@ impl<S: System> ScoreLife<S> {
             let Some(busy) = job.iter().position(|&j| j != IDLE) else {
                 return;
             };
-            // idle lanes step a copy of a busy one (dropped after)
+            // idle lanes step a copy of a busy one (dropped after; its total too, so that
+            // a settled old total does not end every step)
             for i in 0..L {
                 if job[i] == IDLE {
-                    (job[i], states[i], ks[i]) = (IDLE, states[busy], ks[busy]);
+                    (states[i], ks[i]) = (states[busy], ks[busy]);
+                    (totals[i], discounts[i]) = (totals[busy], discounts[busy]);
                 }
             }
             // every lane steps until a rollout ends
+            let mut steps = 0u32;
             loop {
                 let actions = std::array::from_fn(|i| {
                     if job[i] == IDLE {
@@ -218,9 +255,15 @@ impl<S: System> ScoreLife<S> {
                     discounts[i] *= self.gamma;
                     ks[i] += 1;
                 }
+                // settling is asked every 8 steps (a later stop gives the same bits); an
+                // infinite bound never settles
+                steps += 1;
+                let ask = steps.is_multiple_of(8);
                 let mut any = false;
                 for i in 0..L {
-                    any |= (ks[i] >= self.horizon) | ended[i];
+                    let settled = ask && settled(totals[i], discounts[i], bound);
+                    done[i] = (ks[i] >= self.horizon) | ended[i] | settled;
+                    any |= done[i];
                 }
                 if any {
                     break;
@@ -228,7 +271,7 @@ impl<S: System> ScoreLife<S> {
             }
             // both costs stop at termination, so a terminated state is absorbing
             for i in 0..L {
-                if job[i] != IDLE && (ks[i] >= self.horizon || ended[i]) {
+                if job[i] != IDLE && done[i] {
                     out[job[i]] = totals[i];
                     job[i] = IDLE;
                 }

@@ -12,6 +12,10 @@
 use crate::rng::Pcg64;
 use num_bigint::BigUint;
 use rand_core::Rng;
+use rayon::prelude::*;
+
+/// Draws below which [`Lives::random`] draws on the calling thread alone.
+const PARALLEL_DRAWS: usize = 1 << 14;
 
 /// The largest number of actions a life value's digits can stand for.
 pub const MAX_BASE: u8 = 16;
@@ -127,10 +131,35 @@ impl Packer {
                 }
             }
         } else {
-            for _ in 0..horizon {
-                let draw = u128::from(rng.next_u64());
-                self.push(((draw * u128::from(base)) >> 64) as u8);
+            let digit =
+                |rng: &mut Pcg64| ((u128::from(rng.next_u64()) * u128::from(base)) >> 64) as u64;
+            let bits = 1 << self.width;
+            let per_word = 64 / bits;
+            if self.len.is_multiple_of(per_word) {
+                // whole words at once, the packer being at a word's start
+                while self.len < end {
+                    let take = (end - self.len).min(per_word);
+                    let mut word = 0;
+                    for i in 0..take {
+                        word |= digit(rng) << (64 - bits * (i + 1));
+                    }
+                    self.words.push(word);
+                    self.len += take;
+                }
+            } else {
+                for _ in 0..horizon {
+                    self.push(digit(rng) as u8);
+                }
             }
+        }
+    }
+
+    /// The draws [`Packer::push_random`] takes for `horizon` digits.
+    fn draws(base: u8, horizon: usize) -> usize {
+        if base.is_power_of_two() {
+            horizon.div_ceil(64 / base.trailing_zeros() as usize)
+        } else {
+            horizon
         }
     }
 
@@ -404,24 +433,46 @@ pub struct Lives {
 }
 
 impl Lives {
-    /// `count` random lives of `horizon` digits, drawn one after another from `rng`.
+    /// `count` random lives of `horizon` digits, drawn one after another from `rng`. Many
+    /// are drawn in parts on rayon, each part from a copy of the stream moved on past the
+    /// draws of the lives before it (a life takes a fixed number of draws), so the digits
+    /// and the stream left in `rng` are those of drawing them one by one.
     pub fn random(base: u8, horizon: usize, count: usize, rng: &mut Pcg64) -> Self {
         let width = width_of(base);
         let stride = (horizon << width).div_ceil(64);
-        let mut packer = Packer::new(base, 0);
-        packer.words.reserve_exact(stride * count);
-        for _ in 0..count {
-            packer.push_random(base, horizon, rng);
-            packer.align();
-        }
-        debug_assert_eq!(packer.words.len(), stride * count);
+        let draws = Packer::draws(base, horizon);
+        let draw_part = |first: usize, lives: usize, rng: &mut Pcg64| {
+            let mut packer = Packer::new(base, 0);
+            packer.words.reserve_exact(stride * lives);
+            for _ in first..first + lives {
+                packer.push_random(base, horizon, rng);
+                packer.align();
+            }
+            packer.words
+        };
+        let words = if count * draws < PARALLEL_DRAWS {
+            draw_part(0, count, rng)
+        } else {
+            let part = PARALLEL_DRAWS.div_ceil(draws);
+            let parts: Vec<Vec<u64>> = (0..count.div_ceil(part))
+                .into_par_iter()
+                .map(|p| {
+                    let mut rng = rng.clone();
+                    rng.advance((p * part * draws) as u128);
+                    draw_part(p * part, part.min(count - p * part), &mut rng)
+                })
+                .collect();
+            rng.advance((count * draws) as u128);
+            parts.concat()
+        };
+        debug_assert_eq!(words.len(), stride * count);
         Self {
             base,
             width,
             horizon,
             stride,
             count,
-            words: packer.words,
+            words,
         }
     }
 

@@ -113,6 +113,7 @@ impl<S: System> ScoreLife<S> {
         let mut x = *state;
         let mut total = 0.0;
         let mut discount = 1.0;
+        let bound = self.later_cost_bound();
         for k in 0..self.horizon {
             if self.absorbed(&x) {
                 break;
@@ -121,8 +122,25 @@ impl<S: System> ScoreLife<S> {
             total += discount * g;
             discount *= self.gamma;
             x = next;
+            if bound.is_some_and(|b| crate::lanes::settled(total, discount, b)) {
+                break;
+            }
         }
         total
+    }
+
+    /// A bound on |g| of every step after a rollout's first, where the cost and the system
+    /// have one and gamma <= 1 (so that the discounts only shrink).
+    #[inline]
+    pub(crate) fn later_cost_bound(&self) -> Option<f64> {
+        if !(0.0..=1.0).contains(&self.gamma) {
+            return None;
+        }
+        match self.cost {
+            Cost::Alive => Some(Cost::ALIVE.abs()),
+            Cost::Reward => self.system.reward_bound(),
+            Cost::Quadratic { .. } => None,
+        }
     }
 
     /// The first `n` steps of the rollout of l from x (fewer if it is absorbed first).

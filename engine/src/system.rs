@@ -63,6 +63,13 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     }
     /// The reward the environment gives for the transition `state --action--> next`.
     fn reward(&self, state: &Self::State, action: u8, next: &Self::State) -> f64;
+    /// A bound on |reward| of every step from a state some step reached (the first step of a
+    /// rollout may start anywhere), where the system has one: a rollout then stops once its
+    /// later terms can no longer change its total, with the same bits (`lanes::settled`).
+    #[inline]
+    fn reward_bound(&self) -> Option<f64> {
+        None
+    }
     /// The steps after which an episode is cut off without terminating.
     fn max_episode_steps(&self) -> usize;
     /// The initial state an episode with this seed starts from.

@@ -291,6 +291,12 @@ impl System for Acrobot {
         if self.terminated(next) { 0.0 } else { -1.0 }
     }
 
+    /// Every reward is -1 or 0.
+    #[inline]
+    fn reward_bound(&self) -> Option<f64> {
+        Some(1.0)
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

@@ -205,6 +205,12 @@ impl System for CartPole {
         !(-X_LIMIT..=X_LIMIT).contains(&x) || !(-THETA_LIMIT..=THETA_LIMIT).contains(&theta)
     }
 
+    /// Every reward is 1.
+    #[inline]
+    fn reward_bound(&self) -> Option<f64> {
+        Some(1.0)
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

@@ -157,6 +157,12 @@ impl System for MountainCar {
         -1.0
     }
 
+    /// Every reward is -1.
+    #[inline]
+    fn reward_bound(&self) -> Option<f64> {
+        Some(1.0)
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

@@ -23,6 +23,10 @@ pub const DT: f64 = 0.05;
 pub const MAX_SPEED: f64 = 8.0;
 /// The largest |torque|.
 pub const MAX_TORQUE: f64 = 2.0;
+/// Above every cost of a step from a state that a step reached: the normalised angle is in
+/// [-π, π), |θ̇| <= 8 and |u| <= 2, so the cost is at most π² + 6.4 + 0.004 = 16.2736...
+/// (with room for its roundings).
+pub const COST_BOUND: f64 = 16.3;
 /// gymnasium's TimeLimit for Pendulum-v1.
 pub const MAX_EPISODE_STEPS: usize = 200;
 
@@ -184,9 +188,13 @@ impl System for Pendulum {
     /// The libm calls of all lanes first (independent, so they overlap), then the rest.
     #[inline(always)]
     fn step_lanes<const L: usize>(&self, states: &mut [State; L], actions: &[u8; L]) {
-        let sin_th = states.map(|s| s[0].sin());
-        for ((s, &a), sin_th) in states.iter_mut().zip(actions).zip(sin_th) {
-            *s = Self::step_given(s, sin_th, self.torque(a));
+        // plain loops: a closure through `map` or `from_fn` may stay a call of its own
+        let mut sin_th = [0.0; L];
+        for i in 0..L {
+            sin_th[i] = states[i][0].sin();
+        }
+        for i in 0..L {
+            states[i] = Self::step_given(&states[i], sin_th[i], self.torque(actions[i]));
         }
     }
 
@@ -197,10 +205,11 @@ impl System for Pendulum {
         states: &mut [State; L],
         actions: &[u8; L],
     ) -> ([f64; L], [bool; L]) {
-        let rewards = std::array::from_fn(|i| {
+        let mut rewards = [0.0; L];
+        for i in 0..L {
             let u_squared = self.applied_squared[usize::from(actions[i]) & (MAX_BASE as usize - 1)];
-            -Self::costs_squared(&states[i], u_squared)
-        });
+            rewards[i] = -Self::costs_squared(&states[i], u_squared);
+        }
         self.step_lanes(states, actions);
         (rewards, [false; L])
     }
@@ -221,6 +230,12 @@ impl System for Pendulum {
     fn reward(&self, state: &State, action: u8, _: &State) -> f64 {
         let u_squared = self.applied_squared[usize::from(action) & (MAX_BASE as usize - 1)];
         -Self::costs_squared(state, u_squared)
+    }
+
+    /// After a step |θ̇| <= 8, so the cost is at most π² + 0.1·8² + 0.001·2².
+    #[inline]
+    fn reward_bound(&self) -> Option<f64> {
+        Some(COST_BOUND)
     }
 
     fn max_episode_steps(&self) -> usize {

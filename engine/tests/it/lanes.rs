@@ -2,6 +2,7 @@
 //! prefixes, batches run side by side in lanes, and random lives drawn into one buffer,
 //! against one sequential `score` per life value, for M = 2, 3, 4 and 16.
 
+use rand_core::Rng;
 use scorelife_engine::cost::{Cost, PAPER_Q};
 use scorelife_engine::life::{Life, Lives};
 use scorelife_engine::rng::numpy_pcg64;
@@ -90,6 +91,33 @@ fn lives_in_one_buffer_are_the_lives_drawn_one_by_one() {
                     "M {m}, {i}"
                 );
             }
+        }
+    }
+}
+
+/// Enough lives to be drawn in parts on rayon: every one, and the stream left behind, as
+/// drawn one by one, for every kind of base (whole words, digits across a draw, one draw a
+/// digit).
+#[test]
+fn many_lives_drawn_in_parts_are_the_lives_drawn_one_by_one() {
+    for m in [2u8, 3, 4, 5, 8, 16] {
+        for (horizon, count) in [(200, 600), (65, 1000), (1, 20_000), (300, 97)] {
+            let mut drawn = numpy_pcg64(17, &[]);
+            let lives = Lives::random(m, horizon, count, &mut drawn);
+            let mut rng = numpy_pcg64(17, &[]);
+            for (i, life) in lives.iter().enumerate() {
+                let alone = Life::random(m, horizon, &mut rng);
+                assert_eq!(
+                    life.prefix(horizon + 2),
+                    alone.prefix(horizon + 2),
+                    "M {m}, H {horizon}, {i}"
+                );
+            }
+            assert_eq!(
+                drawn.next_u64(),
+                rng.next_u64(),
+                "M {m}, H {horizon}: the stream after"
+            );
         }
     }
 }
