@@ -222,6 +222,98 @@ fn classic_control_lanes_are_one_sequential_rollout_per_life() {
     );
 }
 
+/// A rollout stops once no later term can change its total: its bits are those of the
+/// rollout run to the horizon, written out here without that stop, on every continuous
+/// system and cost with a bound, at gammas where the stop comes early, late and never; in
+/// `score`, in batches and in node values. And the stop does come: some totals are final
+/// long before the horizon.
+#[test]
+fn settled_rollouts_are_the_rollouts_run_to_the_horizon() {
+    use scorelife_engine::life::Digits;
+    use scorelife_engine::system::System;
+    use scorelife_engine::systems::acrobot::Acrobot;
+    use scorelife_engine::systems::mountaincar::MountainCar;
+    use scorelife_engine::systems::pendulum::Pendulum;
+
+    /// S(l, x) without the stop: every step to the horizon or to absorption. Returns it
+    /// and whether its total was final 10 steps or more before the horizon.
+    fn to_horizon<S: System>(
+        model: &ScoreLife<S>,
+        life: &impl Digits,
+        x: &S::State,
+    ) -> (f64, bool) {
+        let (mut x, mut total, mut discount, mut changed) = (*x, 0.0f64, 1.0, 0);
+        for k in 0..model.horizon {
+            if model.absorbed(&x) {
+                return (total, false);
+            }
+            let (g, next) = model.step(&x, life.digit(k));
+            let before = total;
+            total += discount * g;
+            if before.to_bits() != total.to_bits() {
+                changed = k;
+            }
+            discount *= model.gamma;
+            x = next;
+        }
+        (total, changed + 10 < model.horizon)
+    }
+
+    fn check<S: System>(system: S, costs: &[Cost], states: &[S::State]) -> usize {
+        let mut early = 0;
+        for &cost in costs {
+            for gamma in [0.3, 0.8, 0.95, 1.0] {
+                let model = ScoreLife::of(system, cost, gamma, 300);
+                let m = model.actions();
+                let lives = Lives::random(m, model.horizon, 41, &mut numpy_pcg64(9, &[]));
+                for state in states {
+                    let what = format!("{}, {cost:?}, gamma {gamma}, {state:?}", system.spec().id);
+                    let full: Vec<(f64, bool)> = lives
+                        .iter()
+                        .map(|l| to_horizon(&model, &l, state))
+                        .collect();
+                    early += full.iter().filter(|(_, e)| *e).count();
+                    let full: Vec<f64> = full.iter().map(|(v, _)| *v).collect();
+                    let alone: Vec<f64> = lives.iter().map(|l| model.score(&l, state)).collect();
+                    assert_eq!(bits(&alone), bits(&full), "score, {what}");
+                    let batch = model.batch(lives.len(), |i| (lives.get(i), *state));
+                    assert_eq!(bits(&batch), bits(&full), "batch, {what}");
+                    let order = if m == 2 { 5 } else { 3 };
+                    let nodes: Vec<f64> = Life::nodes(m, order)
+                        .iter()
+                        .map(|l| to_horizon(&model, l, state).0)
+                        .collect();
+                    assert_eq!(
+                        bits(&model.node_values(state, order)),
+                        bits(&nodes),
+                        "nodes, {what}"
+                    );
+                }
+            }
+        }
+        early
+    }
+
+    let cartpole = CartPole::default();
+    let early = check(
+        cartpole,
+        &[Cost::Alive, Cost::Reward],
+        &[[0.0, 0.0, 0.01, 0.0], [0.5, -0.3, -0.05, 0.4]],
+    ) + check(
+        Pendulum::default(),
+        &[Cost::Reward, Cost::Alive],
+        &[[0.0, 0.0], [3.0, -7.9], [50.0, 8.0]],
+    ) + check(
+        MountainCar,
+        &[Cost::Reward, Cost::Alive],
+        &[[-0.5, 0.0], [0.45, 0.05]],
+    ) + check(Acrobot, &[Cost::Reward], &[[0.0; 4], [2.6, 0.4, 2.0, 3.0]]);
+    assert!(
+        early > 100,
+        "only {early} totals were final before the horizon"
+    );
+}
+
 /// The finite systems' node values step each state's tail once and add its stored terms:
 /// the bits of one sequential `score` per node, from every kind of state (the start, one
 /// next to the goal, the goal itself, a cliff cell), at orders below and at the horizon.
