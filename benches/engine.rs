@@ -219,6 +219,14 @@ fn classic_control(c: &mut Criterion) {
             BenchmarkId::new("approx-paper decision", system.id()),
             |b| b.iter(|| black_box(controller.decide(&state).expect("fit"))),
         );
+        // as the headless modes run it: on a thread of the pool itself
+        let pool = rayon::ThreadPoolBuilder::new()
+            .build()
+            .expect("a rayon pool");
+        group.bench_function(
+            BenchmarkId::new("approx-paper decision on the pool", system.id()),
+            |b| pool.install(|| b.iter(|| black_box(controller.decide(&state).expect("fit")))),
+        );
     }
     group.finish();
 }
