@@ -1,7 +1,8 @@
 //! Rollouts side by side. One rollout is a chain of dependent libm calls and divisions; `LANES`
 //! independent ones advanced together keep the CPU busy and put their arithmetic in vector
 //! registers. Each lane does exactly the operations of [`ScoreLife::score`] in its order, so
-//! every value is the one a lone rollout gives.
+//! every value is the one a lone rollout gives. A rollout whose later terms can no longer change
+//! its total stops there ([`settled`]; docs/design.md §3), with the same bits.
 
 use crate::coords::MAX_DIM;
 use crate::cost::Cost;
