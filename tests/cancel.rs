@@ -1,6 +1,6 @@
 //! Heavy work that is superseded stops: an old order-22 curve is stopped part-way when a
 //! new one is asked for (it comes back with nothing, it does not run to its end), and
-//! quitting does not wait for an order-24 one.
+//! quitting stops an order-24 one.
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -73,18 +73,18 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
 }
 
 #[test]
-fn quitting_does_not_wait_for_an_order_24_curve() {
+fn quitting_stops_an_order_24_curve() {
     let _heavy = HEAVY.lock().unwrap_or_else(|e| e.into_inner());
     let mut app = heavy_app(Preset::ExactPaper, 24);
     std::thread::sleep(Duration::from_millis(300));
     assert!(app.busy(), "the order-24 curve is computing");
-    let start = Instant::now();
     app.update(Action::Quit);
     assert!(app.has_quit());
-    drop(app);
-    let elapsed = start.elapsed();
+    // closing asks the curve to stop and waits a moment for the worker thread: it ends, the
+    // curve stopped at its next chunk, not run on (minutes of work) nor left for the
+    // process to end
     assert!(
-        elapsed < Duration::from_secs(1),
-        "quitting took {elapsed:?}"
+        app.close(),
+        "the order-24 curve stopped when the app closed"
     );
 }

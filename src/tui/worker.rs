@@ -280,21 +280,31 @@ impl Worker {
     }
 }
 
-impl Drop for Worker {
-    fn drop(&mut self) {
+impl Worker {
+    /// Asks the job in hand to stop and waits up to [`CLOSING_WAIT`] for the thread to end:
+    /// whether it ended (the job stopped at its next chunk). A part that does not check (a
+    /// sequential step of a figure) is not waited for: the thread ends with the process.
+    pub fn close(&mut self) -> bool {
         self.shared.closing.store(true, Ordering::Relaxed);
         self.jobs.take();
-        if let Some(thread) = self.thread.take() {
-            // the job stops at its next chunk; a part that does not check (a sequential
-            // step of a figure) is not waited for: the thread ends with the process
-            let start = Instant::now();
-            while !thread.is_finished() && start.elapsed() < CLOSING_WAIT {
-                std::thread::sleep(Duration::from_millis(2));
-            }
-            if thread.is_finished() {
-                let _ = thread.join();
-            }
+        let Some(thread) = self.thread.take() else {
+            return true;
+        };
+        let start = Instant::now();
+        while !thread.is_finished() && start.elapsed() < CLOSING_WAIT {
+            std::thread::sleep(Duration::from_millis(2));
         }
+        let ended = thread.is_finished();
+        if ended {
+            let _ = thread.join();
+        }
+        ended
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.close();
     }
 }
 

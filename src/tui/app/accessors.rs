@@ -77,6 +77,12 @@ impl App {
         self.quit
     }
 
+    /// Closes the worker as dropping the app does: whether its thread ended, the work in
+    /// hand stopped (not left running for the process to end it).
+    pub fn close(mut self) -> bool {
+        self.work.worker.close()
+    }
+
     /// The clock's ticks so far (the spinner's phase).
     pub fn ticks(&self) -> u64 {
         self.ticks
