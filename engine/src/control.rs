@@ -84,11 +84,14 @@ impl<S: System> Approx<S> {
             let i = open[j / n];
             (lives.get(i * n + j % n), states[i])
         });
-        // the lives' real values on rayon too (for M = 3 each is a few 128-bit divisions)
-        let ls: Vec<f64> = (0..lives.len())
-            .into_par_iter()
-            .map(|j| lives.get(j).value())
-            .collect();
+        // the lives' real values: read off the words for M = 2, 4, 16, but a few 128-bit
+        // divisions each for other M, which are worth rayon's threads
+        let value = |j: usize| lives.get(j).value();
+        let ls: Vec<f64> = if self.model.actions().is_power_of_two() {
+            (0..lives.len()).map(value).collect()
+        } else {
+            (0..lives.len()).into_par_iter().map(value).collect()
+        };
         let mut chunks = values.chunks(n);
         states
             .iter()
