@@ -80,10 +80,8 @@ impl<S: System> Approx<S> {
         let open: Vec<usize> = (0..states.len())
             .filter(|&i| !self.model.absorbed(&states[i]))
             .collect();
-        let values = self.model.batch(open.len() * n, |j| {
-            let i = open[j / n];
-            (lives.get(i * n + j % n), states[i])
-        });
+        let from: Vec<(usize, S::State)> = open.iter().map(|&i| (i, states[i])).collect();
+        let values = self.model.batch_of_lives(&lives, n, &from);
         // the lives' real values: read off the words for M = 2, 4, 16, but a few 128-bit
         // divisions each for other M, which are worth rayon's threads
         let value = |j: usize| lives.get(j).value();

@@ -5,7 +5,7 @@
 
 use crate::cost::Cost;
 use crate::lanes::Rollout;
-use crate::life::{Digits, Life};
+use crate::life::{Digits, Life, Lives};
 use crate::system::System;
 use rayon::prelude::*;
 use std::cell::RefCell;
@@ -195,6 +195,78 @@ impl<S: System> ScoreLife<S> {
             panic::resume_unwind(Box::new(Cancelled));
         }
         values
+    }
+
+    /// S of `per` lives from each state: life `block · per + j` of `lives` from the state of
+    /// `(block, state)`, for each of `from` in order, the values as [`ScoreLife::batch`] gives
+    /// them (the same bits). Random lives share their first digits (with M = 2 and 200 lives,
+    /// about three share each prefix of six), so the states after the first `depth` digits are
+    /// stepped once per prefix, a tree of M^depth leaves from each state, and every life goes
+    /// on from its prefix's leaf.
+    pub fn batch_of_lives(
+        &self,
+        lives: &Lives,
+        per: usize,
+        from: &[(usize, S::State)],
+    ) -> Vec<f64> {
+        let m = usize::from(self.actions());
+        // the deepest level with at least two lives a leaf on average
+        let depth = (0..self.horizon.min(16))
+            .take_while(|&d| m.pow(d as u32 + 1) * 2 <= per)
+            .count();
+        let leaves: Vec<Vec<Rollout<S::State>>> = from
+            .iter()
+            .map(|(_, state)| self.prefix_tree(state, depth))
+            .collect();
+        let leaf =
+            |life: &Life<&[u64]>| (0..depth).fold(0, |p, k| p * m + usize::from(life.digit(k)));
+        let stop = stop_check();
+        let mut values = vec![0.0; from.len() * per];
+        let len = task_len(values.len());
+        values
+            .par_chunks_mut(len)
+            .enumerate()
+            .for_each(|(task, out)| {
+                if stop() {
+                    return;
+                }
+                let first = task * len;
+                let jobs: Vec<_> = (first..first + out.len())
+                    .map(|g| {
+                        let (s, j) = (g / per, g % per);
+                        let life = lives.get(from[s].0 * per + j);
+                        let start = leaves[s][leaf(&life)];
+                        (life, start)
+                    })
+                    .collect();
+                self.finish(out, |j| jobs[j].1, |j, k| jobs[j].0.digit(k));
+            });
+        if stop() {
+            panic::resume_unwind(Box::new(Cancelled));
+        }
+        values
+    }
+
+    /// The rollouts from `state` after each of the M^depth digit prefixes of length `depth`
+    /// (fewer steps where one is over first), prefix p = sum of d_k M^(depth-1-k) at index p:
+    /// each shared prefix stepped once, level by level.
+    fn prefix_tree(&self, state: &S::State, depth: usize) -> Vec<Rollout<S::State>> {
+        let m = self.actions();
+        let mut level = vec![Rollout::start(*state)];
+        for _ in 0..depth {
+            let mut below = Vec::with_capacity(level.len() * usize::from(m));
+            for parent in &level {
+                for a in 0..m {
+                    let mut child = *parent;
+                    if !self.over(&child) {
+                        self.advance(&mut child, a);
+                    }
+                    below.push(child);
+                }
+            }
+            level = below;
+        }
+        level
     }
 
     /// S at many life values from one state.

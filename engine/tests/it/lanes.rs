@@ -314,6 +314,53 @@ fn settled_rollouts_are_the_rollouts_run_to_the_horizon() {
     );
 }
 
+/// Lives from a few states with their first digits' steps shared (`batch_of_lives`, the
+/// approximate controller's batch): each value is the lone rollout's, with blocks of lives
+/// skipped, states that end within the shared prefix and ones that never end, on every
+/// continuous system.
+#[test]
+fn lives_sharing_their_first_steps_are_lone_rollouts() {
+    use scorelife_engine::system::System;
+    use scorelife_engine::systems::acrobot::Acrobot;
+    use scorelife_engine::systems::mountaincar::MountainCar;
+    use scorelife_engine::systems::pendulum::Pendulum;
+
+    fn check<S: System>(system: S, costs: &[Cost], states: [S::State; 2]) {
+        for &cost in costs {
+            for (per, horizon) in [(200, 200), (37, 60), (5, 3), (1, 10)] {
+                let model = ScoreLife::of(system, cost, 0.8, horizon);
+                let m = model.actions();
+                let lives = Lives::random(m, horizon, 3 * per, &mut numpy_pcg64(21, &[]));
+                let from = [(0, states[0]), (2, states[1])];
+                let shared = model.batch_of_lives(&lives, per, &from);
+                let alone: Vec<f64> = from
+                    .iter()
+                    .flat_map(|&(block, x)| {
+                        let lives = &lives;
+                        (0..per).map(move |j| model.score(&lives.get(block * per + j), &x))
+                    })
+                    .collect();
+                let what = format!("{}, {cost:?}, {per} lives, H {horizon}", system.spec().id);
+                assert_eq!(bits(&shared), bits(&alone), "{what}");
+            }
+        }
+    }
+
+    // a pole about to fall (ends within the first steps) and one upright
+    check(
+        CartPole::default(),
+        &[Cost::Alive, Cost::Quadratic { q: PAPER_Q }],
+        [[2.3, 1.5, 0.2, 1.0], [0.0, 0.0, 0.01, 0.0]],
+    );
+    check(
+        Pendulum::default(),
+        &[Cost::Reward],
+        [[3.0, -7.9], [0.1, 0.0]],
+    );
+    check(MountainCar, &[Cost::Reward], [[0.49, 0.06], [-0.5, 0.0]]);
+    check(Acrobot, &[Cost::Reward], [[0.0; 4], [2.6, 0.4, 2.0, 3.0]]);
+}
+
 /// The finite systems' node values step each state's tail once and add its stored terms:
 /// the bits of one sequential `score` per node, from every kind of state (the start, one
 /// next to the goal, the goal itself, a cliff cell), at orders below and at the horizon.
