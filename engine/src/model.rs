@@ -154,8 +154,7 @@ impl<S: System> Model for ScoreLife<S> {
         self.batch(count, |i| (life(i), x))
     }
     fn sample_scores(&self, lives: &Lives, state: &Coords) -> Vec<f64> {
-        let x = self.system.state(state);
-        self.batch(lives.len(), |i| (lives.get(i), x))
+        self.batch_of_lives(lives, lives.len(), &[(0, self.system.state(state))])
     }
     fn node_values(&self, state: &Coords, order: u32) -> Vec<f64> {
         ScoreLife::node_values(self, &self.system.state(state), order)
