@@ -172,6 +172,19 @@ impl<S: System> ScoreLife<S> {
         L: Digits,
         F: Fn(usize) -> (L, S::State) + Sync,
     {
+        self.batch_from(count, |i| {
+            let (life, state) = job(i);
+            (life, Rollout::start(state))
+        })
+    }
+
+    /// [`ScoreLife::batch`] of rollouts that may have taken steps already: `job(i)` gives
+    /// the i-th life and its rollout so far, which goes on with the life's digits.
+    fn batch_from<L: Digits>(
+        &self,
+        count: usize,
+        job: impl Fn(usize) -> (L, Rollout<S::State>) + Sync,
+    ) -> Vec<f64> {
         let stop = stop_check();
         let mut values = vec![0.0; count];
         let len = task_len(count);
@@ -183,12 +196,9 @@ impl<S: System> ScoreLife<S> {
                     return;
                 }
                 let first = task * len;
-                let jobs: Vec<(L, S::State)> = (first..first + out.len()).map(&job).collect();
-                self.finish(
-                    out,
-                    |j| Rollout::start(jobs[j].1),
-                    |j, k| jobs[j].0.digit(k),
-                );
+                let jobs: Vec<(L, Rollout<S::State>)> =
+                    (first..first + out.len()).map(&job).collect();
+                self.finish(out, |j| jobs[j].1, |j, k| jobs[j].0.digit(k));
             });
         if stop() {
             // resume_unwind: no panic message, straight back to `cancellable`
@@ -216,43 +226,24 @@ impl<S: System> ScoreLife<S> {
             .count();
         let leaves: Vec<Vec<Rollout<S::State>>> = from
             .iter()
-            .map(|(_, state)| self.prefix_tree(state, depth))
+            .map(|(_, state)| self.prefix_tree(Rollout::start(*state), depth))
             .collect();
         let leaf =
             |life: &Life<&[u64]>| (0..depth).fold(0, |p, k| p * m + usize::from(life.digit(k)));
-        let stop = stop_check();
-        let mut values = vec![0.0; from.len() * per];
-        let len = task_len(values.len());
-        values
-            .par_chunks_mut(len)
-            .enumerate()
-            .for_each(|(task, out)| {
-                if stop() {
-                    return;
-                }
-                let first = task * len;
-                let jobs: Vec<_> = (first..first + out.len())
-                    .map(|g| {
-                        let (s, j) = (g / per, g % per);
-                        let life = lives.get(from[s].0 * per + j);
-                        let start = leaves[s][leaf(&life)];
-                        (life, start)
-                    })
-                    .collect();
-                self.finish(out, |j| jobs[j].1, |j, k| jobs[j].0.digit(k));
-            });
-        if stop() {
-            panic::resume_unwind(Box::new(Cancelled));
-        }
-        values
+        self.batch_from(from.len() * per, |g| {
+            let (s, j) = (g / per, g % per);
+            let life = lives.get(from[s].0 * per + j);
+            let start = leaves[s][leaf(&life)];
+            (life, start)
+        })
     }
 
-    /// The rollouts from `state` after each of the M^depth digit prefixes of length `depth`
+    /// The rollouts from `root` after each of the M^depth digit prefixes of length `depth`
     /// (fewer steps where one is over first), prefix p = sum of d_k M^(depth-1-k) at index p:
-    /// each shared prefix stepped once, level by level.
-    fn prefix_tree(&self, state: &S::State, depth: usize) -> Vec<Rollout<S::State>> {
+    /// each shared prefix stepped once, level by level (the children of p are p M + a).
+    fn prefix_tree(&self, root: Rollout<S::State>, depth: usize) -> Vec<Rollout<S::State>> {
         let m = self.actions();
-        let mut level = vec![Rollout::start(*state)];
+        let mut level = vec![root];
         for _ in 0..depth {
             let mut below = Vec::with_capacity(level.len() * usize::from(m));
             for parent in &level {
@@ -311,39 +302,21 @@ impl<S: System> ScoreLife<S> {
         values[..count]
             .par_chunks_mut(block)
             .enumerate()
-            .for_each_init(
-                || (Vec::new(), Vec::new()),
-                |(level, below), (index, out)| {
-                    if stop() {
-                        return;
+            .for_each(|(index, out)| {
+                if stop() {
+                    return;
+                }
+                // the block's root: the path of the block index's digits
+                let mut root = Rollout::start(*state);
+                for j in (0..above).rev() {
+                    if !self.over(&root) {
+                        self.advance(&mut root, (index / m.pow(j) % m) as u8);
                     }
-                    // the block's root: the path of the block index's digits
-                    let mut root = Rollout::start(*state);
-                    for j in (0..above).rev() {
-                        if !self.over(&root) {
-                            self.advance(&mut root, (index / m.pow(j) % m) as u8);
-                        }
-                    }
-                    // its tree, level by level: the children of node p are p M + a
-                    level.clear();
-                    level.push(root);
-                    for _ in 0..depth {
-                        below.clear();
-                        for parent in level.iter() {
-                            for a in 0..m {
-                                let mut child = *parent;
-                                if !self.over(&child) {
-                                    self.advance(&mut child, a as u8);
-                                }
-                                below.push(child);
-                            }
-                        }
-                        std::mem::swap(level, below);
-                    }
-                    // the tails of zeros
-                    self.finish(out, |j| level[j], |_, _| 0);
-                },
-            );
+                }
+                // its tree, then the tails of zeros
+                let level = self.prefix_tree(root, depth as usize);
+                self.finish(out, |j| level[j], |_, _| 0);
+            });
         if stop() {
             panic::resume_unwind(Box::new(Cancelled));
         }
