@@ -36,8 +36,78 @@ pub(crate) fn settled(total: f64, discount: f64, bound: f64) -> bool {
 /// Whether [`settled`] is worth asking: the discounted bound is already tiny beside the
 /// total (a cheap test, so the full one runs on the last steps only).
 #[inline(always)]
-fn near_settled(total: f64, discount: f64, bound: f64) -> bool {
+pub(crate) fn near_settled(total: f64, discount: f64, bound: f64) -> bool {
     discount * bound < total.abs() * (1.0 / (1u64 << 45) as f64)
+}
+
+/// The most steps before the horizon from which [`settled_under`] is asked: carried much
+/// further, the bounds of a fast system grow faster than the discounts shrink (the
+/// cart-pole's theta_dot^2 term takes its bound to infinity within some fifty steps; on
+/// order-14 nodes at horizon 200 every test from 64 steps failed, every one from 32 held).
+pub(crate) const SETTLE_REACH: usize = 32;
+
+/// The step after `k` (of a rollout with this horizon) at which a settle test under a
+/// quadratic cost is next worth making: where 32, 16, 8, ... steps remain, so that all the
+/// tests together carry bounds at most 63 steps; the horizon after the last.
+#[inline(always)]
+pub(crate) fn settle_checkpoint(k: usize, horizon: usize) -> usize {
+    let remaining = horizon - k;
+    if remaining > SETTLE_REACH {
+        horizon - SETTLE_REACH
+    } else if remaining > 1 {
+        // the largest power of two below `remaining`
+        horizon - (1 << (usize::BITS - 1 - (remaining - 1).leading_zeros()))
+    } else {
+        horizon
+    }
+}
+
+/// Whether the scalar rollout of [`ScoreLife::score`] makes the test with `remaining`
+/// steps left: at the same checkpoints.
+#[inline(always)]
+pub(crate) fn settle_asked(remaining: usize) -> bool {
+    remaining <= SETTLE_REACH && remaining.is_power_of_two()
+}
+
+/// Whether no later term of `L` rollouts under a quadratic cost with the weights'
+/// magnitudes `weights` can change their totals, `remaining` steps before the horizon: the
+/// system's [`System::step_bound`]s carried from each state bound each later state, so
+/// each later term fl(d·g) is at most fl(d·G) with the same discount d (the same products)
+/// and G the cost of the bounds; every one below half the spacing of the doubles next to
+/// its total rounds back to it. A zero or NaN total, an unbounded step or a NaN bound never
+/// settles. The lanes' bounds are carried side by side, so their chains overlap.
+#[inline(never)]
+pub(crate) fn settled_under<S: System, const L: usize>(
+    system: &S,
+    weights: &[f64],
+    gamma: f64,
+    states: &[S::State; L],
+    totals: &[f64; L],
+    mut discount: f64,
+    remaining: usize,
+) -> bool {
+    let halves = totals.map(|t| {
+        let t = t.abs();
+        0.5 * (t - f64::from_bits(t.to_bits().wrapping_sub(1)))
+    });
+    let mut bounds = *states;
+    for _ in 0..remaining {
+        for b in bounds.iter_mut() {
+            let Some(next) = system.step_bound(b) else {
+                return false;
+            };
+            *b = next;
+        }
+        let mut small = true;
+        for i in 0..L {
+            small &= discount * Cost::quadratic(weights, bounds[i].as_ref()) < halves[i];
+        }
+        if !small {
+            return false;
+        }
+        discount *= gamma;
+    }
+    true
 }
 
 /// A rollout part way: the state reached after `k` steps, the discounted cost so far and
@@ -94,26 +164,51 @@ impl<S: System> ScoreLife<S> {
                 // the weights as an array cut to the state's length, which the compiler
                 // knows for the system: the cost's form is chosen once, not at each step
                 let w = q.to_array::<MAX_DIM>();
-                self.finish_in_step(out, start, digit, |states, actions| {
+                let magnitudes = self.quadratic_weight_magnitudes();
+                let transition = |states: &mut [S::State; LANES], actions: &[u8; LANES]| {
                     system.step_lanes(states, actions);
                     states.map(|x| {
                         let x = x.as_ref();
                         Cost::quadratic(&w[..x.len()], x)
                     })
-                })
+                };
+                // asked at the checkpoints only (`settle_checkpoint`)
+                let settle =
+                    |states: &[S::State; LANES], totals: &[f64; LANES], discount, remaining| {
+                        magnitudes.as_ref().is_some_and(|m| {
+                            settled_under(
+                                system,
+                                &m[..states[0].as_ref().len()],
+                                self.gamma,
+                                states,
+                                totals,
+                                discount,
+                                remaining,
+                            )
+                        })
+                    };
+                self.finish_in_step(out, start, digit, transition, |_, _| false, Some(settle))
             }
             // no state is absorbing: every rollout runs to the horizon
-            Cost::Alive if !system.can_terminate() => {
-                self.finish_in_step(out, start, digit, |states, actions| {
+            Cost::Alive if !system.can_terminate() => self.finish_in_step(
+                out,
+                start,
+                digit,
+                |states, actions| {
                     system.step_lanes(states, actions);
                     [Cost::ALIVE; LANES]
-                })
-            }
-            Cost::Reward if !system.can_terminate() => {
-                self.finish_in_step(out, start, digit, |states, actions| {
-                    system.transition_lanes(states, actions).0.map(|r| -r)
-                })
-            }
+                },
+                |totals, discount| self.settled_lanes(totals, discount),
+                None::<fn(&[S::State; LANES], &[f64; LANES], f64, usize) -> bool>,
+            ),
+            Cost::Reward if !system.can_terminate() => self.finish_in_step(
+                out,
+                start,
+                digit,
+                |states, actions| system.transition_lanes(states, actions).0.map(|r| -r),
+                |totals, discount| self.settled_lanes(totals, discount),
+                None::<fn(&[S::State; LANES], &[f64; LANES], f64, usize) -> bool>,
+            ),
             Cost::Alive | Cost::Reward => {
                 let reward = matches!(self.cost, Cost::Reward);
                 if system.seldom_terminates() {
@@ -125,17 +220,32 @@ impl<S: System> ScoreLife<S> {
         }
     }
 
+    /// Whether every lane's total is final under a bounded stage cost ([`settled`]), the
+    /// cheap test on one lane first.
+    #[inline(always)]
+    fn settled_lanes(&self, totals: &[f64; LANES], discount: f64) -> bool {
+        self.later_cost_bound().is_some_and(|b| {
+            near_settled(totals[0], discount, b) && totals.iter().all(|&t| settled(t, discount, b))
+        })
+    }
+
     /// Rollouts that all run to the horizon: groups of `LANES` that have taken the same
     /// number of steps share their step counter and discount (the same product either way).
-    /// `transition` steps the lanes and gives each one's stage cost.
-    fn finish_in_step(
+    /// `transition` steps the lanes and gives each one's stage cost. Whether no later term
+    /// can change any lane's total is asked of `settled` after every step (a cheap test of
+    /// the totals), and of `settled_at` at the [`settle_checkpoint`]s only: an opaque call
+    /// inside the step loop would slow every step.
+    fn finish_in_step<T>(
         &self,
         out: &mut [f64],
         start: impl Fn(usize) -> Rollout<S::State>,
         digit: impl Fn(usize, usize) -> u8,
         transition: impl Fn(&mut [S::State; LANES], &[u8; LANES]) -> [f64; LANES],
-    ) {
-        let bound = self.later_cost_bound();
+        settled: impl Fn(&[f64; LANES], f64) -> bool,
+        settled_at: Option<T>,
+    ) where
+        T: Fn(&[S::State; LANES], &[f64; LANES], f64, usize) -> bool,
+    {
         for (group, out) in out.chunks_mut(LANES).enumerate() {
             let first = group * LANES;
             let n = out.len();
@@ -160,19 +270,30 @@ impl<S: System> ScoreLife<S> {
             let mut states = rollouts.map(|r| r.state);
             let mut totals = rollouts.map(|r| r.total);
             let mut discount = lead.discount;
-            for k in lead.k..self.horizon {
-                let mut actions = [0u8; LANES];
-                for (i, action) in actions.iter_mut().enumerate() {
-                    *action = digit(first + i.min(n - 1), k);
+            let mut k = lead.k;
+            'rollout: while k < self.horizon {
+                let pause = match &settled_at {
+                    Some(_) => settle_checkpoint(k, self.horizon),
+                    None => self.horizon,
+                };
+                while k < pause {
+                    let mut actions = [0u8; LANES];
+                    for (i, action) in actions.iter_mut().enumerate() {
+                        *action = digit(first + i.min(n - 1), k);
+                    }
+                    let costs = transition(&mut states, &actions);
+                    for i in 0..LANES {
+                        totals[i] += discount * costs[i];
+                    }
+                    discount *= self.gamma;
+                    k += 1;
+                    if settled(&totals, discount) {
+                        break 'rollout;
+                    }
                 }
-                let costs = transition(&mut states, &actions);
-                for i in 0..LANES {
-                    totals[i] += discount * costs[i];
-                }
-                discount *= self.gamma;
-                if let Some(b) = bound
-                    && near_settled(totals[0], discount, b)
-                    && totals.iter().all(|&t| settled(t, discount, b))
+                if let Some(settled_at) = &settled_at
+                    && k < self.horizon
+                    && settled_at(&states, &totals, discount, self.horizon - k)
                 {
                     break;
                 }

@@ -3,8 +3,9 @@
 //!
 //! The definition and Theorems 1 and 2: docs/design.md §3.
 
+use crate::coords::MAX_DIM;
 use crate::cost::Cost;
-use crate::lanes::Rollout;
+use crate::lanes::{self, Rollout};
 use crate::life::{Digits, Life, Lives};
 use crate::system::System;
 use rayon::prelude::*;
@@ -114,6 +115,7 @@ impl<S: System> ScoreLife<S> {
         let mut total = 0.0;
         let mut discount = 1.0;
         let bound = self.later_cost_bound();
+        let weights = self.quadratic_weight_magnitudes();
         for k in 0..self.horizon {
             if self.absorbed(&x) {
                 break;
@@ -122,11 +124,37 @@ impl<S: System> ScoreLife<S> {
             total += discount * g;
             discount *= self.gamma;
             x = next;
-            if bound.is_some_and(|b| crate::lanes::settled(total, discount, b)) {
+            if bound.is_some_and(|b| lanes::settled(total, discount, b)) {
+                break;
+            }
+            let remaining = self.horizon - k - 1;
+            if let Some(w) = &weights
+                && lanes::settle_asked(remaining)
+                && lanes::settled_under(
+                    &self.system,
+                    &w[..x.as_ref().len()],
+                    self.gamma,
+                    &[x],
+                    &[total],
+                    discount,
+                    remaining,
+                )
+            {
                 break;
             }
         }
         total
+    }
+
+    /// |q| of a quadratic cost, where rollouts under it may stop early (gamma <= 1, so the
+    /// discounts only shrink; `lanes::settled_under`).
+    pub(crate) fn quadratic_weight_magnitudes(&self) -> Option<[f64; MAX_DIM]> {
+        match self.cost {
+            Cost::Quadratic { q } if (0.0..=1.0).contains(&self.gamma) => {
+                Some(q.to_array::<MAX_DIM>().map(f64::abs))
+            }
+            _ => None,
+        }
     }
 
     /// A bound on |g| of every step after a rollout's first, where the cost and the system

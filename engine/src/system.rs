@@ -70,6 +70,18 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn reward_bound(&self) -> Option<f64> {
         None
     }
+    /// Bounds on the magnitudes of the coordinates after one step, with any action, from any
+    /// state whose coordinates are at most those of `bounds` in magnitude, where the system
+    /// gives them. Each is the step's own floating-point formula evaluated on magnitudes
+    /// (a difference becomes a sum, sin and cos become 1), so it bounds the computed step:
+    /// rounding is monotone. Carried to the horizon they bound a quadratic cost's later
+    /// terms, and a rollout under that cost stops once none of them can change its total
+    /// (`lanes::settled_under`), with the same bits.
+    #[inline]
+    fn step_bound(&self, bounds: &Self::State) -> Option<Self::State> {
+        let _ = bounds;
+        None
+    }
     /// The steps after which an episode is cut off without terminating.
     fn max_episode_steps(&self) -> usize;
     /// The initial state an episode with this seed starts from.

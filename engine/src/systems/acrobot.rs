@@ -297,6 +297,16 @@ impl System for Acrobot {
         Some(1.0)
     }
 
+    /// The angles are wrapped into [-π, π] and the speeds clipped, from a state already so
+    /// (whose step is finite: its denominators stay above 1/2). A state outside, such as a
+    /// rollout's start, has none: huge speeds can give a NaN, which wrapping keeps.
+    #[inline]
+    fn step_bound(&self, bounds: &State) -> Option<State> {
+        const BOX: State = [PI, PI, MAX_VEL_1, MAX_VEL_2];
+        let inside = bounds.iter().zip(BOX).all(|(b, m)| b.abs() <= m);
+        inside.then_some(BOX)
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

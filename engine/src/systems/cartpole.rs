@@ -95,6 +95,8 @@ pub struct CartPole {
     /// u > 0: `force_mag if action == 1 else -force_mag`, which is u itself except that a
     /// zero force is -0.0.
     pushes: [f64; MAX_BASE as usize],
+    /// The largest |push|, for [`euler_bound`].
+    max_push: f64,
 }
 
 impl Default for CartPole {
@@ -116,7 +118,12 @@ impl CartPole {
         for (push, &u) in pushes.iter_mut().zip(forces.as_slice()) {
             *push = if u > 0.0 { u.abs() } else { -u.abs() };
         }
-        Self { forces, pushes }
+        let max_push = pushes.iter().fold(0.0, |m: f64, p| m.max(p.abs()));
+        Self {
+            forces,
+            pushes,
+            max_push,
+        }
     }
 
     pub fn forces(&self) -> Forces {
@@ -146,6 +153,30 @@ fn euler<T: Real>(state: [T; 4], force: T, sin_theta: T, cos_theta: T) -> [T; 4]
         x_dot + c(TAU) * x_acc,
         theta + c(TAU) * theta_dot,
         theta_dot + c(TAU) * theta_acc,
+    ]
+}
+
+/// [`euler`] on magnitudes: bounds on |x|, |x_dot|, |theta|, |theta_dot| after a step from
+/// a state bounded by `bounds` with a force of magnitude at most `force`, each operation of
+/// `euler` in its order on bounds of its operands. |sin|, |cos| <= 1 (libm's values too), a
+/// difference is at most the sum of the magnitudes, the denominator is least where
+/// cos^2 = 1, and a division by a constant becomes a product with a number just above its
+/// reciprocal; since rounding is monotone, each rounded bound bounds the rounded value.
+#[inline(always)]
+fn euler_bound(bounds: [f64; 4], force: f64) -> [f64; 4] {
+    // the least denominator, as `euler` rounds it
+    let least = HALF_LENGTH * (4.0 / 3.0 - MASS_POLE * 1.0 / TOTAL_MASS);
+    let over_total_mass = (1.0 / TOTAL_MASS).next_up();
+    let over_least = (1.0 / least).next_up();
+    let [x, x_dot, theta, theta_dot] = bounds.map(f64::abs);
+    let temp = (force + POLEMASS_LENGTH * (theta_dot * theta_dot)) * over_total_mass;
+    let theta_acc = (GRAVITY + temp) * over_least;
+    let x_acc = temp + POLEMASS_LENGTH * theta_acc * over_total_mass;
+    [
+        x + TAU * x_dot,
+        x_dot + TAU * x_acc,
+        theta + TAU * theta_dot,
+        theta_dot + TAU * theta_acc,
     ]
 }
 
@@ -209,6 +240,11 @@ impl System for CartPole {
     #[inline]
     fn reward_bound(&self) -> Option<f64> {
         Some(1.0)
+    }
+
+    #[inline]
+    fn step_bound(&self, bounds: &State) -> Option<State> {
+        Some(euler_bound(*bounds, self.max_push))
     }
 
     fn max_episode_steps(&self) -> usize {

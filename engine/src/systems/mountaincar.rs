@@ -163,6 +163,12 @@ impl System for MountainCar {
         Some(1.0)
     }
 
+    /// Both coordinates are clipped, from any state (a NaN clips to the lower end).
+    #[inline]
+    fn step_bound(&self, _: &State) -> Option<State> {
+        Some([-MIN_POSITION, MAX_SPEED])
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

@@ -238,6 +238,12 @@ impl System for Pendulum {
         Some(COST_BOUND)
     }
 
+    /// θ̇ is clipped to ±8, and θ moves by the clipped θ̇ times dt.
+    #[inline]
+    fn step_bound(&self, bounds: &State) -> Option<State> {
+        Some([bounds[0].abs() + MAX_SPEED * DT, MAX_SPEED])
+    }
+
     fn max_episode_steps(&self) -> usize {
         MAX_EPISODE_STEPS
     }

@@ -3,6 +3,7 @@
 //! against one sequential `score` per life value, for M = 2, 3, 4 and 16.
 
 use rand_core::Rng;
+use scorelife_engine::coords::Coords;
 use scorelife_engine::cost::{Cost, PAPER_Q};
 use scorelife_engine::life::{Life, Lives};
 use scorelife_engine::rng::numpy_pcg64;
@@ -262,7 +263,9 @@ fn settled_rollouts_are_the_rollouts_run_to_the_horizon() {
     fn check<S: System>(system: S, costs: &[Cost], states: &[S::State]) -> usize {
         let mut early = 0;
         for &cost in costs {
-            for gamma in [0.3, 0.8, 0.95, 1.0] {
+            // 0.86 to 0.9: the last terms of 300 near the spacing of their totals, where
+            // a loosened rule stops too early
+            for gamma in [0.3, 0.8, 0.86, 0.87, 0.88, 0.89, 0.9, 0.95, 1.0] {
                 let model = ScoreLife::of(system, cost, gamma, 300);
                 let m = model.actions();
                 let lives = Lives::random(m, model.horizon, 41, &mut numpy_pcg64(9, &[]));
@@ -294,24 +297,128 @@ fn settled_rollouts_are_the_rollouts_run_to_the_horizon() {
         early
     }
 
+    // quadratic costs, the paper's weights and others (a zero, a large one, two only)
+    let quadratic = |q: [f64; 4]| Cost::Quadratic { q: Coords::of(q) };
     let cartpole = CartPole::default();
+    let pushes = CartPole::new(cartpole::forces(&[-30.0, 0.0, 5.0, 70.0]).unwrap());
+    let cartpole_states = [
+        [0.0, 0.0, 0.01, 0.0],
+        [0.5, -0.3, -0.05, 0.4],
+        [-3.0, 8.0, 2.0, -15.0],
+    ];
     let early = check(
         cartpole,
-        &[Cost::Alive, Cost::Reward],
-        &[[0.0, 0.0, 0.01, 0.0], [0.5, -0.3, -0.05, 0.4]],
-    ) + check(
-        Pendulum::default(),
-        &[Cost::Reward, Cost::Alive],
-        &[[0.0, 0.0], [3.0, -7.9], [50.0, 8.0]],
-    ) + check(
-        MountainCar,
-        &[Cost::Reward, Cost::Alive],
-        &[[-0.5, 0.0], [0.45, 0.05]],
-    ) + check(Acrobot, &[Cost::Reward], &[[0.0; 4], [2.6, 0.4, 2.0, 3.0]]);
+        &[
+            Cost::Alive,
+            Cost::Reward,
+            Cost::Quadratic { q: PAPER_Q },
+            quadratic([0.0, 0.5, 100.0, 3.0]),
+        ],
+        &cartpole_states,
+    ) + check(pushes, &[Cost::Quadratic { q: PAPER_Q }], &cartpole_states)
+        + check(
+            Pendulum::default(),
+            &[Cost::Reward, Cost::Alive, quadratic([1.0, 0.1, 0.0, 0.0])],
+            &[[0.0, 0.0], [3.0, -7.9], [50.0, 8.0]],
+        )
+        + check(
+            MountainCar,
+            &[Cost::Reward, Cost::Alive, quadratic([1.0, 100.0, 0.0, 0.0])],
+            &[[-0.5, 0.0], [0.45, 0.05]],
+        )
+        + check(
+            Acrobot,
+            &[Cost::Reward, Cost::Alive, quadratic([1.0, 1.0, 0.1, 0.1])],
+            &[[0.0; 4], [2.6, 0.4, 2.0, 3.0], [0.1, 0.0, 30.0, -50.0]],
+        );
     assert!(
         early > 100,
         "only {early} totals were final before the horizon"
     );
+}
+
+/// [`System::step_bound`] bounds every step it claims to: states drawn in boxes of all
+/// sizes (their corners too), carried 60 steps under random actions beside the boxes'
+/// bounds, each coordinate at most its bound, on every continuous system.
+#[test]
+fn step_bounds_bound_the_steps() {
+    use scorelife_engine::system::System;
+    use scorelife_engine::systems::acrobot::{self, Acrobot};
+    use scorelife_engine::systems::mountaincar::MountainCar;
+    use scorelife_engine::systems::pendulum::Pendulum;
+
+    fn check<S: System>(system: S, boxes: &[S::State], seed: u64)
+    where
+        S::State: AsMut<[f64]>,
+    {
+        let mut rng = numpy_pcg64(seed, &[]);
+        let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut carried = 0;
+        for bounds in boxes {
+            for draw in 0..200 {
+                // a corner, or a point inside
+                let mut x = *bounds;
+                for c in x.as_mut() {
+                    let r = unit();
+                    *c *= if draw % 4 == 0 {
+                        r.round() * 2.0 - 1.0
+                    } else {
+                        r * 2.0 - 1.0
+                    };
+                }
+                let mut b = *bounds;
+                for step in 0..60 {
+                    let Some(next) = system.step_bound(&b) else {
+                        break;
+                    };
+                    let action = (unit() * f64::from(system.actions())) as u8;
+                    x = system.step(&x, action.min(system.actions() - 1));
+                    b = next;
+                    // an infinite bound claims nothing (a later term under it never settles)
+                    for (v, m) in x.as_ref().iter().zip(b.as_ref()) {
+                        assert!(
+                            v.abs() <= *m || *m == f64::INFINITY,
+                            "{}: step {step} from the box {bounds:?}: {x:?} beyond {b:?}",
+                            system.spec().id
+                        );
+                    }
+                    carried += 1;
+                }
+            }
+        }
+        assert!(
+            carried > 1000,
+            "{}: only {carried} steps bounded",
+            system.spec().id
+        );
+    }
+
+    let cartpole_boxes = [
+        [0.0; 4],
+        [0.05, 0.05, 0.05, 0.05],
+        [2.4, 3.0, 0.21, 3.0],
+        [50.0, 30.0, 10.0, 20.0],
+        [1e3, 1e3, 1e3, 1e3],
+        [1e-300, 1e-300, 1e-300, 1e-300],
+    ];
+    check(CartPole::default(), &cartpole_boxes, 1);
+    let pushes = CartPole::new(cartpole::forces(&[-30.0, 0.0, 5.0, 70.0]).unwrap());
+    check(pushes, &cartpole_boxes, 2);
+    check(
+        Pendulum::default(),
+        &[[0.0, 0.0], [3.2, 8.0], [1e4, 100.0]],
+        3,
+    );
+    check(MountainCar, &[[1.2, 0.07], [0.5, 0.0], [10.0, 1.0]], 4);
+    let box_ = [
+        std::f64::consts::PI,
+        std::f64::consts::PI,
+        acrobot::MAX_VEL_1,
+        acrobot::MAX_VEL_2,
+    ];
+    check(Acrobot, &[box_, [0.1, 0.1, 0.1, 0.1]], 5);
+    // outside its box the acrobot claims nothing
+    assert_eq!(Acrobot.step_bound(&[0.0, 0.0, 1e300, 0.0]), None);
 }
 
 /// Lives from a few states with their first digits' steps shared (`batch_of_lives`, the
