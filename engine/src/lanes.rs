@@ -110,6 +110,10 @@ pub(crate) fn settled_under<S: System, const L: usize>(
     true
 }
 
+/// The test [`ScoreLife::finish_in_step`] makes at its checkpoints: whether the lanes'
+/// states, totals and next discount, this many steps before the horizon, are final.
+type SettledAt<X> = fn(&[X; LANES], &[f64; LANES], f64, usize) -> bool;
+
 /// A rollout part way: the state reached after `k` steps, the discounted cost so far and
 /// the discount of step `k`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -164,7 +168,6 @@ impl<S: System> ScoreLife<S> {
                 // the weights as an array cut to the state's length, which the compiler
                 // knows for the system: the cost's form is chosen once, not at each step
                 let w = q.to_array::<MAX_DIM>();
-                let magnitudes = self.quadratic_weight_magnitudes();
                 let transition = |states: &mut [S::State; LANES], actions: &[u8; LANES]| {
                     system.step_lanes(states, actions);
                     states.map(|x| {
@@ -172,22 +175,14 @@ impl<S: System> ScoreLife<S> {
                         Cost::quadratic(&w[..x.len()], x)
                     })
                 };
-                // asked at the checkpoints only (`settle_checkpoint`)
-                let settle =
-                    |states: &[S::State; LANES], totals: &[f64; LANES], discount, remaining| {
-                        magnitudes.as_ref().is_some_and(|m| {
-                            settled_under(
-                                system,
-                                &m[..states[0].as_ref().len()],
-                                self.gamma,
-                                states,
-                                totals,
-                                discount,
-                                remaining,
-                            )
-                        })
-                    };
-                self.finish_in_step(out, start, digit, transition, |_, _| false, Some(settle))
+                // asked at the checkpoints only (`settle_checkpoint`), where gamma <= 1
+                let settled_at = self.quadratic_weight_magnitudes().map(|m| {
+                    move |states: &[S::State; LANES], totals: &[f64; LANES], discount, remaining| {
+                        let m = &m[..states[0].as_ref().len()];
+                        settled_under(system, m, self.gamma, states, totals, discount, remaining)
+                    }
+                });
+                self.finish_in_step(out, start, digit, transition, |_, _| false, settled_at)
             }
             // no state is absorbing: every rollout runs to the horizon
             Cost::Alive if !system.can_terminate() => self.finish_in_step(
@@ -199,7 +194,7 @@ impl<S: System> ScoreLife<S> {
                     [Cost::ALIVE; LANES]
                 },
                 |totals, discount| self.settled_lanes(totals, discount),
-                None::<fn(&[S::State; LANES], &[f64; LANES], f64, usize) -> bool>,
+                None::<SettledAt<S::State>>,
             ),
             Cost::Reward if !system.can_terminate() => self.finish_in_step(
                 out,
@@ -207,7 +202,7 @@ impl<S: System> ScoreLife<S> {
                 digit,
                 |states, actions| system.transition_lanes(states, actions).0.map(|r| -r),
                 |totals, discount| self.settled_lanes(totals, discount),
-                None::<fn(&[S::State; LANES], &[f64; LANES], f64, usize) -> bool>,
+                None::<SettledAt<S::State>>,
             ),
             Cost::Alive | Cost::Reward => {
                 let reward = matches!(self.cost, Cost::Reward);
