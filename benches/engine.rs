@@ -69,12 +69,12 @@ fn node_values(c: &mut Criterion) {
 fn approx(c: &mut Criterion) {
     let params = Preset::ApproxPaper.params();
     let state = CartPole::reset(0);
-    let mut controller = Approx {
-        model: typed_model(&params),
-        degree: params.degree,
-        samples: params.samples,
-        rng: stream(0, Stream::Controller),
-    };
+    let mut controller = Approx::new(
+        typed_model(&params),
+        params.degree,
+        params.samples,
+        stream(0, Stream::Controller),
+    );
     c.bench_function("approx-paper decision", |b| {
         b.iter(|| black_box(controller.decide(&state).expect("fit")))
     });
@@ -193,12 +193,12 @@ fn action_sets(c: &mut Criterion) {
             |b| b.iter(|| black_box(exact.plan(&state))),
         );
         let params = Preset::ApproxPaper.params().with_actions(forces);
-        let mut controller = Approx {
-            model: typed_model(&params),
-            degree: params.degree,
-            samples: params.samples,
-            rng: stream(0, Stream::Controller),
-        };
+        let mut controller = Approx::new(
+            typed_model(&params),
+            params.degree,
+            params.samples,
+            stream(0, Stream::Controller),
+        );
         group.bench_function(
             BenchmarkId::new("approx-paper decision", format!("M {m}")),
             |b| b.iter(|| black_box(controller.decide(&state).expect("fit"))),

@@ -63,33 +63,88 @@ pub struct Approx<S: System> {
     pub degree: usize,
     pub samples: usize,
     pub rng: Pcg64,
+    /// The next decision's lives, drawn while this one's rollouts ran.
+    ahead: Option<Box<Ahead>>,
+}
+
+/// Lives drawn ahead from a copy of the stream, with the stream before and after them: they
+/// are taken only where drawing now would give the same lives (same stream, base, horizon
+/// and count), so a stream set anew or other parameters simply draw afresh.
+struct Ahead {
+    before: Pcg64,
+    after: Pcg64,
+    base: u8,
+    horizon: usize,
+    count: usize,
+    lives: Lives,
 }
 
 impl<S: System> Approx<S> {
+    pub fn new(model: ScoreLife<S>, degree: usize, samples: usize, rng: Pcg64) -> Self {
+        Self {
+            model,
+            degree,
+            samples,
+            rng,
+            ahead: None,
+        }
+    }
+
+    /// `count` lives from the stream: the ones drawn ahead where they are these, else drawn
+    /// now.
+    fn draw(&mut self, count: usize) -> Lives {
+        let (base, horizon) = (self.model.actions(), self.model.horizon);
+        if let Some(ahead) = self.ahead.take()
+            && ahead.before == self.rng
+            && (ahead.base, ahead.horizon, ahead.count) == (base, horizon, count)
+        {
+            self.rng = ahead.after;
+            return ahead.lives;
+        }
+        Lives::random(base, horizon, count, &mut self.rng)
+    }
+
     /// min over [0, 1] of the fitted S_poly at each state (0 for absorbed states), with the
     /// random life values drawn in state order so the numbers never depend on threads.
     pub fn cost_to_go(&mut self, states: &[S::State]) -> Result<Vec<f64>, FitError> {
         let n = self.samples;
-        let lives = Lives::random(
-            self.model.actions(),
-            self.model.horizon,
-            states.len() * n,
-            &mut self.rng,
-        );
+        let count = states.len() * n;
+        let lives = self.draw(count);
         // the rollouts of the states that are not absorbed, all in one batch
         let open: Vec<usize> = (0..states.len())
             .filter(|&i| !self.model.absorbed(&states[i]))
             .collect();
         let from: Vec<(usize, S::State)> = open.iter().map(|&i| (i, states[i])).collect();
-        let values = self.model.batch_of_lives(&lives, n, &from);
-        // the lives' real values: read off the words for M = 2, 4, 16, but a few 128-bit
-        // divisions each for other M, which are worth rayon's threads
-        let value = |j: usize| lives.get(j).value();
-        let ls: Vec<f64> = if self.model.actions().is_power_of_two() {
-            (0..lives.len()).map(value).collect()
-        } else {
-            (0..lives.len()).into_par_iter().map(value).collect()
-        };
+        // beside the rollouts, on the thread that would wait for the last of them: the
+        // lives' real values (read off the words for M = 2, 4, 16, but a few 128-bit
+        // divisions each for other M, which are worth rayon's threads) and the next
+        // decision's lives
+        let model = &self.model;
+        let before = self.rng.clone();
+        let (values, (ls, ahead)) = rayon::join(
+            || model.batch_of_lives(&lives, n, &from),
+            || {
+                let value = |j: usize| lives.get(j).value();
+                let ls: Vec<f64> = if model.actions().is_power_of_two() {
+                    (0..lives.len()).map(value).collect()
+                } else {
+                    (0..lives.len()).into_par_iter().map(value).collect()
+                };
+                let mut after = before.clone();
+                let (base, horizon) = (model.actions(), model.horizon);
+                let next = Lives::random(base, horizon, count, &mut after);
+                let ahead = Ahead {
+                    before,
+                    after,
+                    base,
+                    horizon,
+                    count,
+                    lives: next,
+                };
+                (ls, ahead)
+            },
+        );
+        self.ahead = Some(Box::new(ahead));
         let mut chunks = values.chunks(n);
         states
             .iter()

@@ -176,12 +176,7 @@ impl<S: System> Model for ScoreLife<S> {
         Arc::new(ScoreLife::with_horizon(self, horizon))
     }
     fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
-        Box::new(Approx {
-            model: *self,
-            degree,
-            samples,
-            rng,
-        })
+        Box::new(Approx::new(*self, degree, samples, rng))
     }
     fn exact(
         &self,

@@ -503,3 +503,44 @@ fn finite_node_values_are_sequential_rollouts() {
         }
     }
 }
+
+/// The approximate controller draws each decision's lives while the one before runs its
+/// rollouts; they are the lives drawn at the decision itself: every decision, and the stream
+/// left behind, is a fresh controller's on the same stream, also after the stream is set anew,
+/// the samples change, or something else draws from the stream between decisions.
+#[test]
+fn lives_drawn_ahead_are_the_lives_drawn_at_each_decision() {
+    use scorelife_engine::control::{Approx, Diagnostics};
+    use scorelife_engine::system::System;
+
+    let model = ScoreLife::new(Cost::Alive, 0.8, 200);
+    let mut ahead = Approx::new(model, 2, 60, numpy_pcg64(4, &[]));
+    let mut x = CartPole::reset(1);
+    for step in 0..30u64 {
+        match step {
+            10 => ahead.rng = numpy_pcg64(9, &[]),
+            20 => ahead.samples = 35,
+            25 => {
+                ahead.rng.next_u64();
+            }
+            _ => {}
+        }
+        let mut fresh = Approx::new(model, 2, ahead.samples, ahead.rng.clone());
+        let decision = ahead.decide(&x).expect("fit");
+        let expected = fresh.decide(&x).expect("fit");
+        let q = |d: &Diagnostics| match d {
+            Diagnostics::Approx { q } => bits(q),
+            other => panic!("not an approximate decision: {other:?}"),
+        };
+        assert_eq!(
+            q(&decision.diagnostics),
+            q(&expected.diagnostics),
+            "step {step}"
+        );
+        assert_eq!(ahead.rng, fresh.rng, "the stream after step {step}");
+        x = model.system.step(&x, decision.action);
+        if model.system.terminated(&x) {
+            x = CartPole::reset(step);
+        }
+    }
+}

@@ -580,12 +580,7 @@ fn the_approximate_controller_weighs_all_m_actions() {
     for u in [THREE, FOUR] {
         let system = CartPole::new(forces(u));
         let model = ScoreLife::of(system, Cost::Alive, 0.8, 100);
-        let mut controller = Approx {
-            model,
-            degree: 2,
-            samples: 50,
-            rng: rng(3),
-        };
+        let mut controller = Approx::new(model, 2, 50, rng(3));
         for state in states() {
             let decision = controller.decide(&state).expect("fit");
             let Diagnostics::Approx { q } = &decision.diagnostics else {

@@ -223,12 +223,7 @@ fn the_exact_controller_plans_the_smallest_node_and_runs_its_digits() {
 #[test]
 fn the_approximate_controller_weighs_every_action() {
     let model = alive();
-    let mut approx = Approx {
-        model,
-        degree: 2,
-        samples: 40,
-        rng: numpy_pcg64(3, &[]),
-    };
+    let mut approx = Approx::new(model, 2, 40, numpy_pcg64(3, &[]));
     let mut erased = Arc::new(model).approx(2, 40, numpy_pcg64(3, &[]));
     // the first decision by hand: the 3 x 40 lives drawn in action order, a quadratic fit of
     // the plain rollouts from each f(x, a), Q(a) = g + gamma min S_poly
