@@ -654,9 +654,32 @@ pub fn one_line_empty(error: &clap::Error, empty_given: bool) -> Option<String> 
 
 /// `--completions SHELL`: the completion script.
 pub fn completions(shell: clap_complete::Shell) -> Vec<u8> {
+    let mut command = Cli::command();
     let mut out = Vec::new();
-    clap_complete::generate(shell, &mut Cli::command(), "scorelife-tui", &mut out);
-    out
+    clap_complete::generate(shell, &mut command, "scorelife-tui", &mut out);
+    if shell == clap_complete::Shell::Zsh {
+        zsh_value_names_escaped(&command, out)
+    } else {
+        out
+    }
+}
+
+/// zsh's `_arguments` spec `--flag=[help]:message:action` splits at colons, and
+/// clap_complete leaves those of a value name bare (`--basin-x`'s `VAR:LO:HI` then reads as
+/// the message `VAR` and the action `LO`): they are escaped here, as it escapes the help's.
+fn zsh_value_names_escaped(command: &Command, script: Vec<u8>) -> Vec<u8> {
+    let Ok(mut text) = String::from_utf8(script) else {
+        unreachable!("clap_complete writes UTF-8");
+    };
+    for arg in command.get_arguments() {
+        for name in arg.get_value_names().into_iter().flatten() {
+            if name.contains(':') {
+                let escaped = name.replace(':', "\\:");
+                text = text.replace(&format!("]:{name}:"), &format!("]:{escaped}:"));
+            }
+        }
+    }
+    text.into_bytes()
 }
 
 /// `--man`: the man page.

@@ -371,6 +371,16 @@ fn completions_for_every_shell_and_a_man_page() {
             "{shell}"
         );
     }
+    // zsh splits an option's spec at bare colons: a value name's are escaped
+    let out = bin().args(["--completions", "zsh"]).output().expect("run");
+    let zsh = String::from_utf8(out.stdout).expect("utf-8");
+    for flag in ["--basin-x", "--basin-y"] {
+        let spec = zsh
+            .lines()
+            .find(|l| l.starts_with(&format!("'{flag}=")))
+            .unwrap_or_else(|| panic!("no {flag} in the zsh script"));
+        assert!(spec.ends_with(r":VAR\:LO\:HI:_default' \"), "{spec}");
+    }
     let out = bin().arg("--man").output().expect("run");
     assert!(out.status.success());
     let man = String::from_utf8(out.stdout).expect("utf-8");
