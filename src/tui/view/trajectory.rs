@@ -14,10 +14,15 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
     for s in panel.series.iter().rev().filter(|s| !s.name.is_empty()) {
         title.push(Span::styled(format!("━ {} ", s.name), palette.role(s.role)));
     }
-    title.push(Span::styled(
+    // the step where it fits whole (the status line shows it too), never cut to "step…"
+    let step = Span::styled(
         format!("· step {} ", app.episode().steps()),
         palette.muted(),
-    ));
+    );
+    let room = usize::from(area.width.saturating_sub(2));
+    if Line::from(title.clone()).width() + step.width() <= room {
+        title.push(step);
+    }
     let block = palette.block_fit(Line::from(title), area);
     let inner = block.inner(area);
     frame.render_widget(block, area);
