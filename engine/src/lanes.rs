@@ -396,3 +396,39 @@ impl<S: System> ScoreLife<S> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lanes and the scalar rollout test for a final total at the same steps, 32, 16, ...,
+    /// 1 before the horizon, from wherever a rollout starts.
+    #[test]
+    fn checkpoints_are_the_halving_steps_before_the_horizon() {
+        for horizon in [1, 2, 7, 32, 33, 100, 200] {
+            for start in 0..horizon {
+                let mut lanes = Vec::new();
+                let mut k = start;
+                while k < horizon {
+                    k = settle_checkpoint(k, horizon);
+                    if k < horizon {
+                        lanes.push(horizon - k);
+                    }
+                }
+                // `score` asks after step k with horizon - k - 1 steps left
+                let scalar: Vec<usize> = (start..horizon)
+                    .map(|k| horizon - k - 1)
+                    .filter(|&r| settle_asked(r))
+                    .collect();
+                assert_eq!(lanes, scalar, "horizon {horizon}, from step {start}");
+            }
+        }
+        assert_eq!(
+            (0..100)
+                .map(|k| 100 - k - 1)
+                .filter(|&r| settle_asked(r))
+                .collect::<Vec<_>>(),
+            [32, 16, 8, 4, 2, 1]
+        );
+    }
+}
