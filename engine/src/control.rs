@@ -73,9 +73,6 @@ pub struct Approx<S: System> {
 struct Ahead {
     before: Pcg64,
     after: Pcg64,
-    base: u8,
-    horizon: usize,
-    count: usize,
     lives: Lives,
 }
 
@@ -96,7 +93,7 @@ impl<S: System> Approx<S> {
         let (base, horizon) = (self.model.actions(), self.model.horizon);
         if let Some(ahead) = self.ahead.take()
             && ahead.before == self.rng
-            && (ahead.base, ahead.horizon, ahead.count) == (base, horizon, count)
+            && ahead.lives.are(base, horizon, count)
         {
             self.rng = ahead.after;
             return ahead.lives;
@@ -131,15 +128,11 @@ impl<S: System> Approx<S> {
                     (0..lives.len()).into_par_iter().map(value).collect()
                 };
                 let mut after = before.clone();
-                let (base, horizon) = (model.actions(), model.horizon);
-                let next = Lives::random(base, horizon, count, &mut after);
+                let lives = Lives::random(model.actions(), model.horizon, count, &mut after);
                 let ahead = Ahead {
                     before,
                     after,
-                    base,
-                    horizon,
-                    count,
-                    lives: next,
+                    lives,
                 };
                 (ls, ahead)
             },

@@ -27,10 +27,15 @@ const SETTLE_MARGIN: f64 = 1.0 + 1.0 / (1u64 << 50) as f64;
 /// gives the bits of the rollout run to its horizon. A zero or NaN total never settles.
 #[inline(always)]
 pub(crate) fn settled(total: f64, discount: f64, bound: f64) -> bool {
+    discount * (bound * SETTLE_MARGIN) < half_spacing(total)
+}
+
+/// Half the spacing below |total| (the smaller of the two around it): a term below it rounds
+/// away when added to the total. NaN for a zero or NaN total, which then never settles.
+#[inline(always)]
+fn half_spacing(total: f64) -> f64 {
     let t = total.abs();
-    // the spacing below |total|, the smaller of the two around it
-    let below = t - f64::from_bits(t.to_bits().wrapping_sub(1));
-    discount * (bound * SETTLE_MARGIN) < 0.5 * below
+    0.5 * (t - f64::from_bits(t.to_bits().wrapping_sub(1)))
 }
 
 /// Whether [`settled`] is worth asking: the discounted bound is already tiny beside the
@@ -86,10 +91,7 @@ pub(crate) fn settled_under<S: System, const L: usize>(
     mut discount: f64,
     remaining: usize,
 ) -> bool {
-    let halves = totals.map(|t| {
-        let t = t.abs();
-        0.5 * (t - f64::from_bits(t.to_bits().wrapping_sub(1)))
-    });
+    let halves = totals.map(half_spacing);
     let mut bounds = *states;
     for _ in 0..remaining {
         for b in bounds.iter_mut() {

@@ -480,6 +480,11 @@ impl Lives {
         self.count
     }
 
+    /// Whether these are `count` lives of base `base` and `horizon` digits.
+    pub fn are(&self, base: u8, horizon: usize, count: usize) -> bool {
+        (self.base, self.horizon, self.count) == (base, horizon, count)
+    }
+
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

@@ -150,18 +150,25 @@ impl<S: System> ScoreLife<S> {
     /// discounts only shrink; `lanes::settled_under`).
     pub(crate) fn quadratic_weight_magnitudes(&self) -> Option<[f64; MAX_DIM]> {
         match self.cost {
-            Cost::Quadratic { q } if (0.0..=1.0).contains(&self.gamma) => {
+            Cost::Quadratic { q } if self.discounts_shrink() => {
                 Some(q.to_array::<MAX_DIM>().map(f64::abs))
             }
             _ => None,
         }
     }
 
+    /// Whether each discount is at most the one before (0 <= gamma <= 1), which every early
+    /// stop of a rollout relies on.
+    #[inline]
+    fn discounts_shrink(&self) -> bool {
+        (0.0..=1.0).contains(&self.gamma)
+    }
+
     /// A bound on |g| of every step after a rollout's first, where the cost and the system
     /// have one and gamma <= 1 (so that the discounts only shrink).
     #[inline]
     pub(crate) fn later_cost_bound(&self) -> Option<f64> {
-        if !(0.0..=1.0).contains(&self.gamma) {
+        if !self.discounts_shrink() {
             return None;
         }
         match self.cost {

@@ -20,7 +20,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         palette.muted(),
     );
     let room = usize::from(area.width.saturating_sub(2));
-    if Line::from(title.clone()).width() + step.width() <= room {
+    if title.iter().map(Span::width).sum::<usize>() + step.width() <= room {
         title.push(step);
     }
     let block = palette.block_fit(Line::from(title), area);
