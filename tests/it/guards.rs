@@ -22,9 +22,10 @@ fn heavy_headless_work_says_so_before_it_starts() {
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert!(stderr.contains("cannot write in folder /proc"), "{stderr}");
 
-    // the note itself, before days of work (stopped after a moment; nothing is written)
+    // the note itself, before days of work: the run is stopped once its first line is read
+    // (whatever the machine's speed), and nothing is written
     let dir = tempfile::tempdir().unwrap();
-    let out = bin()
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("scorelife-tui"))
         .args([
             "--preset",
             "exact-paper",
@@ -35,14 +36,18 @@ fn heavy_headless_work_says_so_before_it_starts() {
         ])
         .arg("--json")
         .arg(dir.path().join("out.json"))
-        .timeout(std::time::Duration::from_secs(3))
-        .output()
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
         .unwrap();
-    assert!(!out.status.success());
-    let stderr = String::from_utf8(out.stderr).unwrap();
+    let mut first = String::new();
+    let stderr = child.stderr.take().unwrap();
+    std::io::BufRead::read_line(&mut std::io::BufReader::new(stderr), &mut first).unwrap();
+    child.kill().unwrap();
+    assert!(!child.wait().unwrap().success());
     assert!(
-        stderr.starts_with("note: this run needs about 4.2e11 rollout steps (about "),
-        "{stderr}"
+        first.starts_with("note: this run needs about 4.2e11 rollout steps (about "),
+        "{first}"
     );
     assert!(std::fs::read_dir(dir.path()).unwrap().next().is_none());
 

@@ -475,9 +475,17 @@ fn another_user_s_file_in_a_sticky_folder_is_refused_before_the_work() {
     let path = sticky.join("theirs.json");
     fs::write(&path, "old").unwrap();
     fs::set_permissions(&path, fs::Permissions::from_mode(0o666)).unwrap();
-    let out = bin()
-        .uid(65534)
-        .gid(65534)
+    // nobody runs a copy of the program in the test's own folder: the checkout may live
+    // in a folder only root can enter (a home folder of mode 0700)
+    let program = dir.path().join("scorelife-tui");
+    fs::copy(cargo_bin("scorelife-tui"), &program).unwrap();
+    fs::set_permissions(&program, fs::Permissions::from_mode(0o755)).unwrap();
+    let nobody = || {
+        let mut cmd = std::process::Command::new(&program);
+        cmd.uid(65534).gid(65534);
+        cmd
+    };
+    let out = nobody()
         .args(SMALL)
         .arg("--json")
         .arg(&path)
@@ -500,9 +508,7 @@ fn another_user_s_file_in_a_sticky_folder_is_refused_before_the_work() {
     let own = sticky.join("own.json");
     fs::write(&own, "old").unwrap();
     std::os::unix::fs::chown(&own, Some(65534), Some(65534)).unwrap();
-    let out = bin()
-        .uid(65534)
-        .gid(65534)
+    let out = nobody()
         .args(SMALL)
         .arg("--json")
         .arg(&own)
