@@ -2,6 +2,7 @@
 //!
 //! Both controllers as decided: docs/design.md §6.
 
+use crate::bound::{ScoreMin, Search};
 use crate::coords::Coords;
 use crate::faber::{Faber, Minimum};
 use crate::life::{Life, Lives};
@@ -34,6 +35,14 @@ pub enum Diagnostics {
     /// (this action first) and whether it was made at this step.
     Exact {
         min: Minimum,
+        planned: Vec<u8>,
+        replanned: bool,
+    },
+    /// The plan the action was taken from: the certified search's l* (or the best life
+    /// found when its budget ran out), the digits still to execute (this action first) and
+    /// whether it was made at this step.
+    Bound {
+        min: ScoreMin,
         planned: Vec<u8>,
         replanned: bool,
     },
@@ -263,5 +272,62 @@ impl<S: System> Controller for Exact<S> {
     fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
         let state = self.model.system.state(state);
         Exact::decide(self, &state)
+    }
+}
+
+/// The bound controller: the certified minimum of S over the horizon from the current
+/// state ([`crate::bound`]), its first `replan` digits executed, then a search anew.
+pub struct Bound<S: System> {
+    pub model: ScoreLife<S>,
+    pub search: Search,
+    pub replan: usize,
+    plan: VecDeque<u8>,
+    last: Option<ScoreMin>,
+}
+
+impl<S: System> Bound<S> {
+    pub fn new(model: ScoreLife<S>, search: Search, replan: usize) -> Self {
+        Self {
+            model,
+            search,
+            replan,
+            plan: VecDeque::new(),
+            last: None,
+        }
+    }
+
+    /// The decision at a typed state.
+    pub fn decide(&mut self, state: &S::State) -> Decision {
+        let start = Instant::now();
+        let replanned = self.plan.is_empty() || self.last.is_none();
+        let min = match self.last.take() {
+            Some(min) if !replanned => min,
+            _ => {
+                let min = self.model.min_score(state, self.search);
+                // past the digits S reads (its rollout ended), zeros
+                let digits = min.digits.iter().copied().chain(std::iter::repeat(0));
+                self.plan = digits.take(self.replan).collect();
+                min
+            }
+        };
+        let planned: Vec<u8> = self.plan.iter().copied().collect();
+        let action = self.plan.pop_front().unwrap_or(0);
+        self.last = Some(min.clone());
+        Decision {
+            action,
+            diagnostics: Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            },
+            elapsed: start.elapsed(),
+        }
+    }
+}
+
+impl<S: System> Controller for Bound<S> {
+    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
+        let state = self.model.system.state(state);
+        Ok(Bound::decide(self, &state))
     }
 }

@@ -97,6 +97,38 @@ fn value_iteration(table: &Table, g: &[f64], gamma: f64) -> (Vec<f64>, usize, bo
     (v, MAX_SWEEPS, false)
 }
 
+/// V_0, ..., V_n: the first n sweeps of value iteration from V_0 = 0 (as
+/// [`value_iteration`] makes them), V_k(s) being the best k-step cost from s of any
+/// feedback policy. The certified search bounds its tails with them.
+pub fn sweeps(table: &'static Table, cost: Cost, gamma: f64, n: usize) -> Vec<Vec<f64>> {
+    let g = stage_costs(table, cost);
+    let mut values = Vec::with_capacity(n + 1);
+    values.push(vec![0.0; table.states()]);
+    for k in 0..n {
+        let v = &values[k];
+        let next = (0..table.states())
+            .map(|s| {
+                if table.terminal[s] {
+                    0.0
+                } else {
+                    (0..table.actions)
+                        .map(|a| q(table, &g, gamma, v, s, a))
+                        .fold(f64::INFINITY, f64::min)
+                }
+            })
+            .collect();
+        values.push(next);
+    }
+    values
+}
+
+/// The largest |g(s, a)| of the table under `cost`.
+pub fn largest_cost(table: &'static Table, cost: Cost) -> f64 {
+    stage_costs(table, cost)
+        .iter()
+        .fold(0.0, |largest, g| largest.max(g.abs()))
+}
+
 /// pi*(s) = argmin_a Q(s, a) under `v` (ties: the lowest action), 0 at a terminal state.
 fn policy(table: &Table, g: &[f64], gamma: f64, v: &[f64]) -> Vec<u8> {
     (0..table.states())

@@ -14,6 +14,7 @@
 //! presets: the one layer that knows them).
 
 pub mod actions;
+pub mod bound;
 pub mod control;
 pub mod coords;
 pub mod cost;

@@ -5,7 +5,8 @@
 //! method is one dynamic call into the monomorphised [`ScoreLife`] of the system, whose
 //! rollouts then make direct calls: batches stay as fast as the generic code is.
 
-use crate::control::{Approx, Controller, Exact, Optimizer};
+use crate::bound::{ScoreMin, Search};
+use crate::control::{Approx, Bound, Controller, Exact, Optimizer};
 use crate::coords::Coords;
 use crate::cost::Cost;
 use crate::life::{Digits, Life, Lives};
@@ -64,6 +65,10 @@ pub trait Model: Debug + Send + Sync {
     fn prefix(&self, life: &Life, state: &Coords, n: usize) -> (f64, f64, Coords);
     /// The same function with another horizon.
     fn with_horizon(&self, horizon: usize) -> Arc<dyn Model>;
+    /// min_l S(l, x), certified by branch and bound unless the budget runs out.
+    fn min_score(&self, state: &Coords, search: Search) -> ScoreMin;
+    /// The bound controller on this function.
+    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller>;
     /// The approximate controller on this function.
     fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller>;
     /// The exact controller on this function.
@@ -174,6 +179,12 @@ impl<S: System> Model for ScoreLife<S> {
     }
     fn with_horizon(&self, horizon: usize) -> Arc<dyn Model> {
         Arc::new(ScoreLife::with_horizon(self, horizon))
+    }
+    fn min_score(&self, state: &Coords, search: Search) -> ScoreMin {
+        ScoreLife::min_score(self, &self.system.state(state), search)
+    }
+    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller> {
+        Box::new(Bound::new(*self, search, replan))
     }
     fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
         Box::new(Approx::new(*self, degree, samples, rng))

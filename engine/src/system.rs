@@ -70,6 +70,10 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn reward_bound(&self) -> Option<f64> {
         None
     }
+    /// A lower bound on the cost -r of every step taken (the reward negated), which the
+    /// certified search continues a prefix's cost with ([`crate::bound`]): each system
+    /// states its own, so no system borrows another's.
+    fn least_reward_cost(&self) -> f64;
     /// Bounds on the magnitudes of the coordinates after one step, with any action, from any
     /// state whose coordinates are at most those of `bounds` in magnitude, where the system
     /// gives them. Each is the step's own floating-point formula evaluated on magnitudes

@@ -297,6 +297,11 @@ impl System for Acrobot {
         Some(1.0)
     }
 
+    /// A step is rewarded -1, or 0 on the step that reaches the goal: it costs 0 or 1.
+    fn least_reward_cost(&self) -> f64 {
+        0.0
+    }
+
     /// The angles are wrapped into [-π, π] and the speeds clipped, from a state already so
     /// (whose step is finite: its denominators stay above 1/2). A state outside, such as a
     /// rollout's start, has none: huge speeds can give a NaN, which wrapping keeps.

@@ -242,6 +242,11 @@ impl System for CartPole {
         Some(1.0)
     }
 
+    /// Every step is rewarded 1: it costs -1.
+    fn least_reward_cost(&self) -> f64 {
+        -1.0
+    }
+
     #[inline]
     fn step_bound(&self, bounds: &State) -> Option<State> {
         Some(euler_bound(*bounds, self.max_push))

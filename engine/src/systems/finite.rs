@@ -189,6 +189,14 @@ impl System for Tabular {
         Some(self.table)
     }
 
+    /// The least -r in the table.
+    fn least_reward_cost(&self) -> f64 {
+        self.table
+            .outcomes
+            .iter()
+            .fold(f64::INFINITY, |least, o| least.min(-o.reward))
+    }
+
     fn action_label(&self, action: u8) -> String {
         self.table
             .labels

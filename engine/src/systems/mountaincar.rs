@@ -163,6 +163,11 @@ impl System for MountainCar {
         Some(1.0)
     }
 
+    /// Every step is rewarded -1, the one reaching the flag included: it costs 1.
+    fn least_reward_cost(&self) -> f64 {
+        1.0
+    }
+
     /// Both coordinates are clipped, from any state (a NaN clips to the lower end).
     #[inline]
     fn step_bound(&self, _: &State) -> Option<State> {

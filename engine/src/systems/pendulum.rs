@@ -238,6 +238,11 @@ impl System for Pendulum {
         Some(COST_BOUND)
     }
 
+    /// The reward is minus a sum of squares: a step costs at least 0.
+    fn least_reward_cost(&self) -> f64 {
+        0.0
+    }
+
     /// θ̇ is clipped to ±8, and θ moves by the clipped θ̇ times dt.
     #[inline]
     fn step_bound(&self, bounds: &State) -> Option<State> {

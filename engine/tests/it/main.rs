@@ -6,6 +6,7 @@
 
 mod common;
 
+mod bound;
 mod classic_control;
 mod dp;
 mod finite;

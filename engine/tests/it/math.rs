@@ -796,6 +796,15 @@ fn episode_bits(params: &Params, steps: usize) -> Vec<u64> {
                 out.extend(planned.iter().map(|&a| u64::from(a)));
                 out.push(u64::from(*replanned));
             }
+            Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            } => {
+                out.extend([min.lower, min.upper].map(f64::to_bits));
+                out.extend(planned.iter().map(|&a| u64::from(a)));
+                out.push(u64::from(*replanned));
+            }
             Diagnostics::Dp { value, q } => {
                 out.push(value.to_bits());
                 out.extend(bits(q));

@@ -68,6 +68,9 @@ impl System for Rail {
     fn reward(&self, _: &[f64; 2], _: u8, next: &[f64; 2]) -> f64 {
         if next[0] < 0.0 { 2.0 } else { 1.0 }
     }
+    fn least_reward_cost(&self) -> f64 {
+        -2.0
+    }
     fn max_episode_steps(&self) -> usize {
         40
     }
