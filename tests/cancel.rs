@@ -55,7 +55,8 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
         std::thread::sleep(Duration::from_millis(2));
     }
     assert_eq!(curve_order(&app), Some(10), "the order-10 curve is shown");
-    assert!(!app.busy(), "nothing else is computing");
+    // no other curve is computing (the new curve's search of min S follows it)
+    assert!(!app.busy_with(Kind::Curve), "nothing else is computing");
     // every superseded request came back without being shown, and the order-22 curve was
     // stopped part-way, not run to its end (hundreds of millions of steps) and dropped. An
     // order between, a few thousand rollouts, may finish before the next key press reaches

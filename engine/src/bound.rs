@@ -72,19 +72,19 @@ impl Search {
 /// bits), the best life value among those evaluated.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ScoreMin {
-    /// S at l*: the same as `upper`.
-    pub value: f64,
-    pub lower: f64,
-    pub upper: f64,
     /// Whether upper - lower <= the tolerance.
     pub certified: bool,
-    /// Prefixes expanded.
-    pub expanded: u64,
     /// l*'s digits up to the horizon or to the step that terminates its rollout (then
     /// zeros for ever, which S no longer reads).
     pub digits: Vec<u8>,
+    /// Prefixes expanded.
+    pub expanded: u64,
     /// The f64 nearest l*.
     pub l: f64,
+    pub lower: f64,
+    pub upper: f64,
+    /// S at l*: the same as `upper`.
+    pub value: f64,
 }
 
 impl ScoreMin {

@@ -3,7 +3,7 @@
 use crate::coords::Coords;
 use crate::dp::Here;
 use crate::faber::{Faber, Minimum};
-use crate::life::Lives;
+use crate::life::{Life, Lives};
 use crate::model::Model;
 use crate::poly::{FitError, Poly};
 use crate::rng::{Stream, stream};
@@ -19,7 +19,13 @@ pub struct Curve {
     /// The minimum of the expansion: the smallest node (its `order` digits, then action 0
     /// for ever), not the minimum of S where that tail of zeros costs more.
     pub exact_min: Minimum,
+    /// The nodes equal bit for bit to the smallest, the reported one included: a minimum
+    /// shared by several nodes is not one life value.
+    pub exact_ties: usize,
     pub poly: Poly,
+    /// S at the polynomial's own minimiser (a rollout of the first H base-M digits of its
+    /// l, exactly), beside the fit's value there.
+    pub poly_score: f64,
     /// [l, S(l, x)] at random life values (the Monte-Carlo view).
     pub samples: Vec<[f64; 2]>,
     /// Dynamic programming's optimum at the state, on a finite system (`--json` writes it
@@ -53,6 +59,10 @@ impl Curve {
             .map(|(k, &v)| [k as f64 / intervals, v])
             .collect();
         let (_, exact_min) = Faber::global_min(&values);
+        let exact_ties = values
+            .iter()
+            .filter(|v| v.to_bits() == exact_min.value.to_bits())
+            .count();
 
         let m = model.actions();
         let mut rng = stream(spec.seed, Stream::Curve);
@@ -61,13 +71,17 @@ impl Curve {
         let ys = model.sample_scores(&lives, state);
         let poly = Poly::fit(&ls, &ys, spec.degree)?;
         let samples = ls.iter().zip(&ys).map(|(&l, &y)| [l, y]).collect();
+        let poly_life = Life::from_f64(m, poly.min.l, model.horizon());
+        let poly_score = model.score(&poly_life, state);
 
         Ok(Self {
             state: *state,
             nodes,
             faber: Faber::from_nodes(m, &values),
             exact_min,
+            exact_ties,
             poly,
+            poly_score,
             samples,
             optimum: None,
         })

@@ -1,6 +1,7 @@
 //! Every parameter of a session, the paper's presets, and their validation.
 
 use crate::actions::ActionSet;
+use crate::bound::{MAX_BUDGET, ScoreMin, Search};
 use crate::control::{Controller, Optimizer};
 use crate::coords::Coords;
 use crate::cost::Cost;
@@ -47,6 +48,9 @@ impl CostKind {
 pub enum ControllerKind {
     Approx,
     Exact,
+    /// The certified minimum of S over the horizon (branch and bound), replanned every
+    /// `replan` steps.
+    Bound,
     /// pi*, dynamic programming's optimal policy (finite systems only).
     Dp,
 }
@@ -57,6 +61,7 @@ impl ControllerKind {
         match self {
             ControllerKind::Approx => "approx",
             ControllerKind::Exact => "exact",
+            ControllerKind::Bound => "bound",
             ControllerKind::Dp => "dp",
         }
     }
@@ -95,6 +100,10 @@ pub struct Params {
     pub controller: ControllerKind,
     pub optimizer: Optimizer,
     pub replan: usize,
+    /// The certified search's absolute tolerance on min S (finite, > 0).
+    pub tolerance: f64,
+    /// The most prefixes the certified search expands (1..=2^32).
+    pub budget: u64,
     /// The initial state given on the command line; it wins over `seed`.
     pub state: Option<Coords>,
     pub seed: u64,
@@ -120,11 +129,20 @@ pub enum ParamError {
         samples: usize,
         degree: usize,
     },
-    /// A replan outside 1..=order.
+    /// A replan outside 1..=order (the exact controller's), or 1..=horizon (the others').
     Replan {
         replan: usize,
         order: u32,
     },
+    /// A replan of the bound controller outside 1..=horizon.
+    ReplanHorizon {
+        replan: usize,
+        horizon: usize,
+    },
+    /// A tolerance that is not a finite positive number.
+    Tolerance(f64),
+    /// A budget outside 1..=2^32.
+    Budget(u64),
     /// A weight of `q` that is negative or not finite.
     Q(f64, SystemId),
     /// A coordinate of the initial state that is not finite, or outside the range the
@@ -303,7 +321,9 @@ impl ParamError {
             ParamError::Horizon(_) => "horizon",
             ParamError::Degree(_) => "degree",
             ParamError::Samples { .. } => "samples",
-            ParamError::Replan { .. } => "replan",
+            ParamError::Replan { .. } | ParamError::ReplanHorizon { .. } => "replan",
+            ParamError::Tolerance(_) => "tolerance",
+            ParamError::Budget(_) => "budget",
             ParamError::Q(..) => "q",
             ParamError::State(..) => "state",
             ParamError::List { parameter, .. } => parameter,
@@ -316,7 +336,12 @@ impl ParamError {
     /// The bad value, as written.
     pub fn value(&self) -> String {
         match self {
-            ParamError::Gamma(v) | ParamError::Q(v, _) | ParamError::State(v, _) => v.to_string(),
+            ParamError::Gamma(v)
+            | ParamError::Q(v, _)
+            | ParamError::State(v, _)
+            | ParamError::Tolerance(v) => v.to_string(),
+            ParamError::Budget(v) => v.to_string(),
+            ParamError::ReplanHorizon { replan, .. } => replan.to_string(),
             ParamError::List { value, .. } => value.clone(),
             ParamError::Actions(actions, _) => actions.clone(),
             ParamError::Cost(cost, _) => cost.name().into(),
@@ -346,6 +371,11 @@ impl ParamError {
             ParamError::Replan { order, .. } => {
                 format!("an integer in 1..={order} (at most the order)")
             }
+            ParamError::ReplanHorizon { horizon, .. } => {
+                format!("an integer in 1..={horizon} (at most the horizon)")
+            }
+            ParamError::Tolerance(_) => "a finite number above 0".into(),
+            ParamError::Budget(_) => format!("an integer in 1..={MAX_BUDGET}"),
             ParamError::Q(_, system)
             | ParamError::List {
                 parameter: "q",
@@ -360,7 +390,7 @@ impl ParamError {
             } => actions_allowed(*system),
             ParamError::Cost(_, system) => cost_allowed(*system),
             ParamError::Dp(system) => format!(
-                "approx or exact on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
+                "approx, exact or bound on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
                 system.id()
             ),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
@@ -407,6 +437,8 @@ impl Preset {
             controller: ControllerKind::Approx,
             optimizer: Optimizer::Global,
             replan: PRESET_REPLAN,
+            tolerance: crate::bound::DEFAULT_TOLERANCE,
+            budget: crate::bound::DEFAULT_BUDGET,
             state: None,
             seed: 0,
         };
@@ -554,6 +586,7 @@ impl Params {
         match self.controller {
             ControllerKind::Approx => model.approx(self.degree, self.samples, rng),
             ControllerKind::Exact => model.exact(self.order, self.replan, self.optimizer, rng),
+            ControllerKind::Bound => model.bound(self.search(), self.replan),
             ControllerKind::Dp => match self.system.table() {
                 Some(table) => Box::new(DpController {
                     table,
@@ -563,6 +596,16 @@ impl Params {
                 None => model.exact(self.order, self.replan, self.optimizer, rng),
             },
         }
+    }
+
+    /// How the certified search runs: these parameters' tolerance and budget.
+    pub fn search(&self) -> Search {
+        Search::new(self.tolerance, self.budget)
+    }
+
+    /// min_l S(l, x) at `state`, certified unless the budget runs out ([`crate::bound`]).
+    pub fn score_min(&self, state: &Coords) -> ScoreMin {
+        self.model().min_score(state, self.search())
     }
 
     /// Dynamic programming's optimum on a finite system (None on a continuous one), solved
@@ -629,11 +672,26 @@ impl Params {
                 degree: self.degree,
             });
         }
-        if !(1..=self.order as usize).contains(&self.replan) {
+        // the replan <= order rule is the exact controller's alone: the others plan over
+        // the horizon
+        if self.controller == ControllerKind::Bound {
+            if !(1..=self.horizon).contains(&self.replan) {
+                return Err(ParamError::ReplanHorizon {
+                    replan: self.replan,
+                    horizon: self.horizon,
+                });
+            }
+        } else if !(1..=self.order as usize).contains(&self.replan) {
             return Err(ParamError::Replan {
                 replan: self.replan,
                 order: self.order,
             });
+        }
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(ParamError::Tolerance(self.tolerance));
+        }
+        if !(1..=MAX_BUDGET).contains(&self.budget) {
+            return Err(ParamError::Budget(self.budget));
         }
         let system = self.system;
         let rules = system.action_rules();

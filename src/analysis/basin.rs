@@ -522,6 +522,7 @@ fn controller_title(kind: ControllerKind) -> &'static str {
     match kind {
         ControllerKind::Approx => "approximate controller",
         ControllerKind::Exact => "exact controller",
+        ControllerKind::Bound => "bound controller",
         ControllerKind::Dp => "dynamic programming",
     }
 }

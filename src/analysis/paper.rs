@@ -125,7 +125,7 @@ pub(super) fn faber(params: &Params) -> Sheet {
 pub(super) fn fit(name: FigureName, params: &Params, what: &str) -> Result<Sheet, Error> {
     let x = params.initial_state();
     let curve = params.curve(&x)?;
-    let panel = score_panel(params, &curve, Window::default(), None);
+    let panel = score_panel(params, &curve, Window::default(), None, None);
     Ok(Sheet {
         title: format!(
             "{} · x = {} · {} · γ {} · H {} · {} samples · {units}",

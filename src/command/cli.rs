@@ -7,6 +7,7 @@ use crate::command::mode::{
     Mode, ScriptOptions, Size, Start,
 };
 use crate::command::{help, output};
+use crate::engine::bound::MAX_BUDGET;
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, PRESET_REPLAN, ParamError,
@@ -66,16 +67,26 @@ pub struct Cli {
     /// Random life values per polynomial fit.
     #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
-    /// Controller: approx or exact (Score-life's), or dp (dynamic programming's pi*, on
+    /// Controller: approx or exact (Score-life's), bound (the certified minimum of S, its
+    /// first --replan digits executed), or dp (dynamic programming's pi*, on
     /// CliffWalking-v1 and Taxi-v4).
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_controller, || names(&CONTROLLERS)), hide_possible_values = true)]
     pub controller: Option<ControllerKind>,
     /// Exact controller's optimizer: global or paper.
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_optimizer, || names(&OPTIMIZERS)), hide_possible_values = true)]
     pub optimizer: Option<Optimizer>,
-    /// Digits of l* executed before replanning, 1..=order.
+    /// Digits of l* executed before replanning: 1..=order for the exact controller,
+    /// 1..=horizon for bound [default: min(10, order); bound's min(10, horizon)].
     #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
     pub replan: Option<usize>,
+    /// The certified minimum's absolute tolerance: min S is certified once the best value
+    /// found is within it of the lower bound [default: 1e-9].
+    #[arg(long, value_name = "EPS", value_parser = parse_tolerance, allow_hyphen_values = true)]
+    pub tolerance: Option<f64>,
+    /// The certified search's budget: the most prefixes it expands, 1..=2^32 [default:
+    /// 65536]; a search that spends it reports its bracket, not certified.
+    #[arg(long, value_name = "N", value_parser = parse_budget, allow_hyphen_values = true)]
+    pub budget: Option<u64>,
     /// Initial state x,xd,th,thd (wins over --seed).
     #[arg(long, value_name = "x,xd,th,thd", allow_hyphen_values = true)]
     pub state: Option<String>,
@@ -189,10 +200,17 @@ impl Cli {
             samples: self.samples.unwrap_or(base.samples),
             controller: self.controller.unwrap_or(base.controller),
             optimizer: self.optimizer.unwrap_or(base.optimizer),
-            // an unset replan follows a smaller order down (it may not exceed it)
-            replan: self
-                .replan
-                .unwrap_or(base.replan.min(self.order.unwrap_or(base.order) as usize)),
+            // an unset replan follows a smaller order down (it may not exceed it); the bound
+            // controller's plans the horizon: min(10, horizon)
+            replan: self.replan.unwrap_or_else(|| {
+                if self.controller.unwrap_or(base.controller) == ControllerKind::Bound {
+                    PRESET_REPLAN.min(self.horizon.unwrap_or(base.horizon))
+                } else {
+                    base.replan.min(self.order.unwrap_or(base.order) as usize)
+                }
+            }),
+            tolerance: self.tolerance.unwrap_or(base.tolerance),
+            budget: self.budget.unwrap_or(base.budget),
             state: state.or(base.state),
             seed: self.seed.unwrap_or(base.seed),
         };
@@ -433,6 +451,8 @@ impl Cli {
         self.controller = self.controller.or(other.controller);
         self.optimizer = self.optimizer.or(other.optimizer);
         self.replan = self.replan.or(other.replan);
+        self.tolerance = self.tolerance.or(other.tolerance);
+        self.budget = self.budget.or(other.budget);
         self.state = self.state.or(other.state);
         self.seed = self.seed.or(other.seed);
         self.steps = self.steps.or(other.steps);
@@ -752,7 +772,7 @@ pub fn flag_text(params: &Params, flag: &str) -> String {
 
 /// The parameters a `--params` file may hold: those of `--json`'s `params`, by flag name
 /// (the explorer's typed values keep all of them but `steps`).
-pub const PARAMS_FLAGS: [&str; 16] = [
+pub const PARAMS_FLAGS: [&str; 18] = [
     "system",
     "preset",
     "actions",
@@ -766,6 +786,8 @@ pub const PARAMS_FLAGS: [&str; 16] = [
     "controller",
     "optimizer",
     "replan",
+    "tolerance",
+    "budget",
     "state",
     "seed",
     "steps",
@@ -780,9 +802,10 @@ const COSTS: [(&str, CostKind); 3] = [
     ("alive", CostKind::Alive),
     ("reward", CostKind::Reward),
 ];
-const CONTROLLERS: [(&str, ControllerKind); 3] = [
+const CONTROLLERS: [(&str, ControllerKind); 4] = [
     ("approx", ControllerKind::Approx),
     ("exact", ControllerKind::Exact),
+    ("bound", ControllerKind::Bound),
     ("dp", ControllerKind::Dp),
 ];
 const OPTIMIZERS: [(&str, Optimizer); 2] =
@@ -911,7 +934,31 @@ fn parse_samples(text: &str) -> Result<usize, String> {
 }
 
 fn parse_replan(text: &str) -> Result<usize, String> {
-    in_range(text, 1, MAX_ORDER as usize, "an integer in 1..=order")
+    in_range(
+        text,
+        1,
+        MAX_HORIZON,
+        "an integer in 1..=order (bound: 1..=horizon)",
+    )
+}
+
+fn parse_tolerance(text: &str) -> Result<f64, String> {
+    let allowed = "a finite number above 0";
+    let tolerance: f64 = number(text, allowed)?;
+    if tolerance.is_finite() && tolerance > 0.0 {
+        Ok(tolerance)
+    } else {
+        Err(format!("expected {allowed}"))
+    }
+}
+
+fn parse_budget(text: &str) -> Result<u64, String> {
+    in_range(
+        text,
+        1,
+        MAX_BUDGET,
+        &format!("an integer in 1..={MAX_BUDGET} (prefixes expanded)"),
+    )
 }
 
 fn parse_seed(text: &str) -> Result<u64, String> {

@@ -119,6 +119,25 @@ impl Estimate {
         }
     }
 
+    /// The certified search at `state`: M steps an expansion and a rollout with zeros
+    /// every 64th, for as many expansions as a pilot search of at most 256 needed where
+    /// it certified, else the whole budget; the memory of every prefix the budget allows.
+    pub fn search_at(params: &Params, state: &Coords) -> Self {
+        let pilot = crate::engine::bound::Search::new(params.tolerance, params.budget.min(256));
+        let found = params.model().min_score(state, pilot);
+        let budget = if found.certified {
+            found.expanded as f64
+        } else {
+            params.budget as f64
+        };
+        let per_expansion = f64::from(params.base()) + params.horizon as f64 / 64.0;
+        let state_bytes = 8 * params.system.spec().dim();
+        Self {
+            steps: budget * per_expansion * step_cost(params.system),
+            bytes: search_bytes(params, state_bytes),
+        }
+    }
+
     /// One decision of the parameters' controller at `state`.
     pub fn decision_at(params: &Params, state: &Coords) -> Self {
         let lengths = lengths(params, state);
@@ -127,6 +146,15 @@ impl Estimate {
                 steps: nodes(params) * lengths.node / params.replan.max(1) as f64,
                 bytes: nodes(params) * BYTES_PER_NODE,
             },
+            // at most the budget's expansions of M children each, and an expanded prefix in
+            // 64 rolled out with zeros, once a replan
+            ControllerKind::Bound => {
+                let search = Self::search_at(params, state);
+                Self {
+                    steps: search.steps / params.replan.max(1) as f64,
+                    ..search
+                }
+            }
             // value iteration on a table of at most a few thousand entries
             ControllerKind::Dp => Self {
                 steps: 0.0,
@@ -155,9 +183,12 @@ impl Estimate {
         }
     }
 
-    /// `steps` controller steps, then the curve where they end.
+    /// `steps` controller steps, then the curve where they end and the certified search
+    /// there (as at the start: the pilot's state).
     pub fn run(params: &Params, steps: usize) -> Self {
-        Self::curve(params).then(Self::episode(params, steps))
+        Self::curve(params)
+            .then(Self::episode(params, steps))
+            .then(Self::search_at(params, &params.initial_state()))
     }
 
     /// The basin map: an episode of both controllers from each of `cells` states.
@@ -240,9 +271,14 @@ impl Estimate {
         match available_memory() {
             Some(available) if self.bytes > available => Err(format!(
                 "{what}: the work needs about {:.1} GB of memory and {:.1} GB are available; \
-                 expected fewer samples, a lower order or a shorter horizon",
+                 expected {}",
                 self.bytes / 1e9,
-                available / 1e9
+                available / 1e9,
+                if what.starts_with("--budget") {
+                    "a smaller budget"
+                } else {
+                    "fewer samples, a lower order or a shorter horizon"
+                }
             )),
             _ => Ok(()),
         }
@@ -252,7 +288,10 @@ impl Estimate {
 /// The flags that set the memory a run of `params` needs, as the user would name them.
 pub fn memory_flags(params: &Params) -> String {
     let samples = params.samples as f64 * life_bytes(params);
-    if samples >= nodes(params) * BYTES_PER_NODE {
+    let search = search_bytes(params, 8 * params.system.spec().dim());
+    if search >= samples.max(nodes(params) * BYTES_PER_NODE) {
+        format!("--budget {}", params.budget)
+    } else if samples >= nodes(params) * BYTES_PER_NODE {
         format!("--samples {} --horizon {}", params.samples, params.horizon)
     } else {
         format!("--order {}", params.order)
@@ -281,6 +320,11 @@ pub fn available_memory() -> Option<f64> {
         (Some(a), Some(b)) => Some(a.min(b)),
         (a, b) => a.or(b),
     }
+}
+
+/// The most bytes the certified search may hold.
+fn search_bytes(params: &Params, state_bytes: usize) -> f64 {
+    crate::engine::bound::bytes_needed(params.budget, params.base(), state_bytes) as f64
 }
 
 fn nodes(params: &Params) -> f64 {

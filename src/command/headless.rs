@@ -128,8 +128,9 @@ fn write_json(
     episode: &Episode,
     curve: &Curve,
 ) -> Result<(), String> {
+    let score_min = params.score_min(&curve.state);
     target.write_with("json", |out| {
-        report::write_json(out, params, steps, episode, curve)
+        report::write_json(out, params, steps, episode, curve, &score_min)
     })
 }
 

@@ -47,6 +47,10 @@ pub enum Action {
     FigureParams,
     Basin,
     Export,
+    /// Put the l cursor on l*, the certified minimiser of S.
+    CursorToMin,
+    /// Run the certified search again with twice the budget.
+    DeeperSearch,
 }
 
 /// A key as the table names it.
@@ -213,6 +217,16 @@ pub const KEYMAP: &[Binding] = &[
     ),
     bind(&[Char('b')], Action::Basin, "basin map of both controllers"),
     bind(&[Char('e')], Action::Export, "export the view as SVG"),
+    bind(
+        &[Char('l')],
+        Action::CursorToMin,
+        "move the l cursor to l*, the argmin of S",
+    ),
+    bind(
+        &[Char('B')],
+        Action::DeeperSearch,
+        "search min S again, twice the budget",
+    ),
 ];
 
 /// What the mouse does, as the table's listings (the overlay, docs/keys.md, --help) end:

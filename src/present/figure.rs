@@ -1,6 +1,7 @@
 //! What is drawn, independent of the medium: the explorer (ratatui) and the SVG exporter
 //! (plotters) both render these panels, so the screen and the file show the same numbers.
 
+use crate::engine::bound::ScoreMin;
 use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
@@ -41,6 +42,8 @@ pub enum Role {
     /// Dynamic programming's optimum l_pi*(x) with S there, or V* as a line (in the
     /// reference colour).
     Optimum,
+    /// The certified minimum of S: l* with S there (in the foreground colour).
+    ScoreMin,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -202,6 +205,7 @@ pub fn score_panel(
     curve: &Curve,
     window: Window,
     fine: Option<&[[f64; 2]]>,
+    score_min: Option<&ScoreMin>,
 ) -> Panel {
     let inside = |p: &&[f64; 2]| window.contains(p[0]);
     let line: Vec<[f64; 2]> = fine
@@ -218,6 +222,7 @@ pub fn score_panel(
         .collect();
     let samples: Vec<[f64; 2]> = curve.samples.iter().filter(inside).copied().collect();
     let exact = [curve.exact_min.l, curve.exact_min.value];
+    // the fit's own minimum, on the fit's line (the minima panel reads S there)
     let poly_min = [curve.poly.min.l, curve.poly.min.value];
     let best = curve
         .samples
@@ -273,6 +278,7 @@ pub fn score_panel(
                 .optimum
                 .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
         )
+        .chain(score_min.map(|m| marker("min S", Role::ScoreMin, Some([m.l, m.value]))))
         .collect(),
     }
 }

@@ -37,7 +37,7 @@ pub fn render(
     height: u32,
 ) -> Result<String, String> {
     check_size(width, height)?;
-    let score = figure::score_panel(params, curve, window, None);
+    let score = figure::score_panel(params, curve, window, None, None);
     let [position, angle] = figure::trajectory_panels(params.system, episode, false);
     let drawing = systems::drawing(params.system, &episode.state);
     document(theme, width, height, |root, style| {
@@ -365,6 +365,12 @@ fn parameter_items(params: &Params) -> Vec<String> {
     let controller = match params.controller {
         ControllerKind::Approx => "controller approx".to_string(),
         ControllerKind::Dp => "controller dp (value iteration)".to_string(),
+        ControllerKind::Bound => format!(
+            "controller bound (tolerance {}, budget {}, replan {})",
+            number(params.tolerance),
+            params.budget,
+            params.replan
+        ),
         ControllerKind::Exact => format!(
             "controller exact ({} optimizer, replan {})",
             match params.optimizer {

@@ -175,6 +175,7 @@ impl Theme {
             Role::Limit => self.limit,
             Role::Reference | Role::Optimum => self.reference,
             Role::BestSample => self.samples,
+            Role::ScoreMin => self.foreground,
         }
     }
 

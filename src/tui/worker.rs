@@ -9,6 +9,7 @@
 
 use crate::analysis::basin::{self, Grid};
 use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
+use crate::engine::bound::ScoreMin;
 use crate::engine::control::{Controller, Decision};
 use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
@@ -43,7 +44,9 @@ fn screen_copy(curve: &Curve) -> Curve {
             levels: Vec::new(),
         },
         exact_min: curve.exact_min,
+        exact_ties: curve.exact_ties,
         poly: curve.poly.clone(),
+        poly_score: curve.poly_score,
         samples: curve.samples.clone(),
         optimum: curve.optimum,
     }
@@ -59,6 +62,8 @@ pub enum Kind {
     SelfSim,
     Figure,
     Basin,
+    /// The certified minimum of S at the curve's state.
+    Search,
 }
 
 pub enum Job {
@@ -97,6 +102,12 @@ pub enum Job {
         params: Box<Params>,
         steps: usize,
     },
+    /// min_l S(l, x) at a state by the certified search, with the parameters' budget.
+    Search {
+        ticket: Ticket,
+        params: Box<Params>,
+        state: Coords,
+    },
     /// One row of the basin map (both controllers), episodes of `steps` steps at most. The
     /// app asks for the next row when one arrives, so other work runs between rows.
     BasinRow {
@@ -117,6 +128,7 @@ impl Job {
             Job::SelfSim { .. } => Kind::SelfSim,
             Job::Figure { .. } => Kind::Figure,
             Job::BasinRow { .. } => Kind::Basin,
+            Job::Search { .. } => Kind::Search,
         }
     }
 
@@ -128,7 +140,8 @@ impl Job {
             | Job::Decide { ticket, .. }
             | Job::SelfSim { ticket, .. }
             | Job::Figure { ticket, .. }
-            | Job::BasinRow { ticket, .. } => ticket,
+            | Job::BasinRow { ticket, .. }
+            | Job::Search { ticket, .. } => ticket,
         }
     }
 }
@@ -182,6 +195,13 @@ pub enum Outcome {
         result: Result<[basin::Cells; 2], String>,
         elapsed: Duration,
     },
+    Search {
+        generation: u64,
+        params: Box<Params>,
+        state: Coords,
+        min: ScoreMin,
+        elapsed: Duration,
+    },
     /// A job superseded before it started or stopped part-way: nothing of it comes back.
     Skipped { kind: Kind, generation: u64 },
 }
@@ -195,6 +215,7 @@ impl Outcome {
             Outcome::SelfSim { .. } => Kind::SelfSim,
             Outcome::Figure { .. } => Kind::Figure,
             Outcome::BasinRow { .. } => Kind::Basin,
+            Outcome::Search { .. } => Kind::Search,
             Outcome::Skipped { kind, .. } => *kind,
         }
     }
@@ -431,6 +452,16 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
                 generation,
                 name,
                 result,
+                elapsed: start.elapsed(),
+            }
+        }
+        Job::Search { params, state, .. } => {
+            let min = params.score_min(&state);
+            Outcome::Search {
+                generation,
+                params,
+                state,
+                min,
                 elapsed: start.elapsed(),
             }
         }

@@ -183,7 +183,7 @@ fn dynamic_programming_on_a_continuous_system_is_refused_in_one_line() {
     for system in ["CartPole-v1", "Pendulum-v1", "MountainCar-v0", "Acrobot-v1"] {
         fails(
             &["--system", system, "--controller", "dp"],
-            "--controller dp: expected approx or exact on",
+            "--controller dp: expected approx, exact or bound on",
         );
         let dir = tempfile::tempdir().expect("temp dir");
         let target = dir.path().join("dp.svg");
@@ -260,13 +260,7 @@ fn cliffwalking_explorer_marks_the_optimum_and_draws_pi_star() {
     assert_eq!(app.episode().steps(), 3);
     let screen = crate::common::screen(&app, 132, 40);
     // the chart's DP marker and readout, pi*'s arrows on the board, V* at the agent
-    for text in [
-        "★ DP l_π*",
-        "DP     V*",
-        "node − V*",
-        "→  →  →",
-        "· π* right",
-    ] {
+    for text in ["★ DP l_π*", "DP     V*", "min−V*", "→  →  →", "· π* right"] {
         assert!(screen.contains(text), "{text}\n{screen}");
     }
     crate::common::assert_snapshot!(screen);

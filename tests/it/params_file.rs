@@ -175,7 +175,7 @@ fn named_flags() -> Vec<(&'static str, Vec<&'static str>)> {
     vec![
         ("figure", figures),
         ("preset", vec!["approx-paper", "exact-paper"]),
-        ("controller", vec!["approx", "exact", "dp"]),
+        ("controller", vec!["approx", "exact", "bound", "dp"]),
         ("cost", vec!["quadratic", "alive", "reward"]),
         ("optimizer", vec!["global", "paper"]),
         ("system", SystemId::ALL.iter().map(|s| s.id()).collect()),

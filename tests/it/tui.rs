@@ -144,8 +144,11 @@ fn a_modified_preset_is_marked_until_a_preset_is_chosen() {
     press(&mut app, &[Action::SwitchController]);
     assert_eq!(preset_row(&app), "approx-paper*");
     assert!(parameter_rows(&screen(&app, 120, 40))[0].contains("preset      approx-paper*"));
-    // back to the preset's value: not modified any more
-    press(&mut app, &[Action::SwitchController]);
+    // back to the preset's value (through exact and bound): not modified any more
+    press(
+        &mut app,
+        &[Action::SwitchController, Action::SwitchController],
+    );
     assert_eq!(preset_row(&app), "approx-paper");
     // the seed is not a preset's
     select(&mut app, Param::Seed);

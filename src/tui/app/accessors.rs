@@ -34,6 +34,26 @@ impl App {
         self.work.latest()
     }
 
+    /// The certified search of the latest curve's state and function (its system, actions,
+    /// cost, gamma and horizon), once it has answered.
+    pub fn search_of_curve(&self) -> Option<&super::SearchView> {
+        let latest = self.work.latest();
+        let (curve, params) = latest.curve.as_ref()?;
+        let view = latest.search.as_ref()?;
+        let p = &view.params;
+        let same = view.state == curve.state
+            && (p.system, p.actions, p.cost, p.q, p.gamma, p.horizon)
+                == (
+                    params.system,
+                    params.actions,
+                    params.cost,
+                    params.q,
+                    params.gamma,
+                    params.horizon,
+                );
+        same.then_some(view)
+    }
+
     pub fn lens(&self) -> &Lens {
         &self.lens
     }

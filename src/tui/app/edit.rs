@@ -133,13 +133,19 @@ impl App {
                 Effect::Curve
             }
             Param::Controller => {
-                // dp where there is a table to solve: approx, exact, dp
+                // dp where there is a table to solve: approx, exact, bound, dp
                 let finite = next.system.is_finite();
                 next.controller = match next.controller {
                     ControllerKind::Approx => ControllerKind::Exact,
-                    ControllerKind::Exact if finite => ControllerKind::Dp,
-                    ControllerKind::Exact | ControllerKind::Dp => ControllerKind::Approx,
+                    ControllerKind::Exact => ControllerKind::Bound,
+                    ControllerKind::Bound if finite => ControllerKind::Dp,
+                    ControllerKind::Bound | ControllerKind::Dp => ControllerKind::Approx,
                 };
+                // the bound controller's replan may run to the horizon, the exact one's
+                // to the order
+                if next.controller != ControllerKind::Bound {
+                    next.replan = next.replan.min(next.order as usize);
+                }
                 Effect::Controller
             }
             Param::Optimizer => {

@@ -95,6 +95,8 @@ impl App {
                 return Some(Command::AskExportPath);
             }
             Action::Export => return Some(Command::Export),
+            Action::CursorToMin => self.cursor_to_min(),
+            Action::DeeperSearch => self.search_deeper(),
         }
         None
     }

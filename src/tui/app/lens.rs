@@ -75,6 +75,29 @@ impl App {
             .clamp(self.lens.window.lo, self.lens.window.hi);
     }
 
+    /// Puts the l cursor on l*, the certified search's minimiser, moving the window to it
+    /// where it lies outside.
+    pub(super) fn cursor_to_min(&mut self) {
+        let Some(view) = self.work.search.latest() else {
+            self.complain("min S: the search has not answered yet");
+            return;
+        };
+        let (l, value, certified) = (view.min.l, view.min.value, view.min.certified);
+        self.lens.cursor = l;
+        if !self.lens.window.contains(l) {
+            self.set_window();
+            self.request_fine();
+        }
+        self.say(format!(
+            "cursor at l* {l}: S {value}{}",
+            if certified {
+                ", certified"
+            } else {
+                ", the best life found (not certified)"
+            }
+        ));
+    }
+
     /// Puts the l cursor on `l`, kept in the window (a click on the chart).
     pub fn set_cursor_at(&mut self, l: f64) {
         if l.is_finite() {

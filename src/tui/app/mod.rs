@@ -26,7 +26,9 @@ use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
 use crate::analysis::{FigureName, SelfSimilarity, Spectrum};
 use crate::command::mode::{Start, default_replan_choice};
+use crate::engine::bound::ScoreMin;
 use crate::engine::control::Controller;
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
@@ -261,6 +263,17 @@ pub struct Latest<'a> {
     /// The basin map of the current parameters, as far as it is computed (kept when
     /// finished until a parameter changes).
     pub basin: &'a Option<BasinView>,
+    /// The certified minimum of S at the latest curve's state, once searched.
+    pub search: &'a Option<SearchView>,
+}
+
+/// A certified search's result, and what it was run with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchView {
+    pub params: Params,
+    pub state: Coords,
+    pub min: ScoreMin,
+    pub elapsed: Duration,
 }
 
 /// The latest curve and what comes with it (all of it from one outcome).
@@ -383,6 +396,7 @@ struct Work {
     selfsim: Slot<Option<SelfSimView>>,
     figure: Slot<Option<(FigureName, Result<Sheet, String>)>>,
     basin: Slot<Option<BasinView>>,
+    search: Slot<Option<SearchView>>,
     worker: Worker,
 }
 

@@ -1,11 +1,14 @@
 //! Background work: the requests sent to the worker, the episode's steps taken through it,
 //! and the outcomes that come back (`poll`, `wait_idle`, `wait_for`).
 
-use super::{App, CurveResult, FigureParams, Fine, Latest, PreSteps, SelfSimView, Status, Work};
+use super::{
+    App, CurveResult, FigureParams, Fine, Latest, PreSteps, SearchView, SelfSimView, Status, Work,
+};
 use crate::analysis::basin::Cells;
 use crate::analysis::{FigureName, Spectrum};
 use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
+use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
@@ -16,6 +19,8 @@ use std::time::Duration;
 
 impl App {
     pub(super) fn request_curve(&mut self) {
+        // a search of the old curve's state or parameters is no longer wanted
+        self.work.search.supersede();
         let estimate = Estimate::curve_at(&self.params, &self.episode.state);
         // memory that is not there refuses the work: an allocation failure would abort
         // with the terminal raw
@@ -47,6 +52,50 @@ impl App {
         });
         self.request_fine();
         self.request_selfsim();
+    }
+
+    /// The certified minimum of S at the curve's state, after the curve (none if the latest
+    /// search is of these parameters and this state already: a step back, a redraw).
+    pub(super) fn request_search(&mut self, params: Params, state: Coords) {
+        if let Some(view) = self.work.search.latest()
+            && view.params == params
+            && view.state == state
+        {
+            return;
+        }
+        let estimate = Estimate::search_at(&params, &state);
+        if let Err(refused) = estimate.check_memory(&memory_flags(&params)) {
+            self.complain(refused);
+            return;
+        }
+        let ticket = self.work.search.request();
+        self.work.worker.send(Job::Search {
+            ticket,
+            params: Box::new(params),
+            state,
+        });
+    }
+
+    /// The latest search again with twice its budget (where it was not certified).
+    pub(super) fn search_deeper(&mut self) {
+        let Some(view) = self.work.search.latest() else {
+            self.complain("no search of min S yet");
+            return;
+        };
+        if view.min.certified {
+            self.say("min S is certified already: a larger budget changes nothing");
+            return;
+        }
+        let budget = (view.params.budget * 2).min(crate::engine::bound::MAX_BUDGET);
+        let mut params = self.params.clone();
+        params.budget = budget;
+        if params.validate().is_err() {
+            return;
+        }
+        let state = view.state;
+        self.params = params.clone();
+        self.say(format!("searching min S with budget {budget}"));
+        self.request_search(params, state);
     }
 
     /// Theorem 2 at the current step, while its view is on (every new curve asks for it:
@@ -375,6 +424,22 @@ impl App {
             Outcome::BasinRow {
                 generation, result, ..
             } => self.take_basin_row(generation, result),
+            Outcome::Search {
+                generation,
+                params,
+                state,
+                min,
+                elapsed,
+            } => {
+                if let Some(latest) = self.work.search.land(generation) {
+                    *latest = Some(SearchView {
+                        params: *params,
+                        state,
+                        min,
+                        elapsed,
+                    });
+                }
+            }
         }
     }
 
@@ -393,12 +458,15 @@ impl App {
         match result {
             Ok(pair) => {
                 let (curve, display, spectrum) = *pair;
+                let state = curve.state;
+                let searched = params.clone();
                 *latest = CurveResult {
                     curve: Some((curve, params)),
                     display: Some(display),
                     spectrum: Some(spectrum),
                     time: Some(elapsed),
                 };
+                self.request_search(searched, state);
             }
             Err(e) => self.complain(format!("curve: {e}")),
         }
@@ -494,6 +562,7 @@ impl Work {
             Kind::SelfSim => self.selfsim.busy(),
             Kind::Figure => self.figure.busy(),
             Kind::Basin => self.basin.busy(),
+            Kind::Search => self.search.busy(),
         }
     }
 
@@ -505,6 +574,7 @@ impl Work {
             || self.selfsim.busy()
             || self.figure.busy()
             || self.basin.busy()
+            || self.search.busy()
     }
 
     /// How the jobs of `kind` were answered so far.
@@ -516,6 +586,7 @@ impl Work {
             Kind::SelfSim => self.selfsim.answers(),
             Kind::Figure => self.figure.answers(),
             Kind::Basin => self.basin.answers(),
+            Kind::Search => self.search.answers(),
         }
     }
 
@@ -529,6 +600,7 @@ impl Work {
             Kind::SelfSim => self.selfsim.skipped(),
             Kind::Figure => self.figure.skipped(),
             Kind::Basin => self.basin.skipped(),
+            Kind::Search => self.search.skipped(),
         }
     }
 
@@ -540,6 +612,7 @@ impl Work {
         self.selfsim.abandon();
         self.figure.abandon();
         self.basin.abandon();
+        self.search.abandon();
     }
 
     /// The latest result of each kind, as the slots keep them.
@@ -555,6 +628,7 @@ impl Work {
             selfsim: self.selfsim.latest(),
             sheet: self.figure.latest(),
             basin: self.basin.latest(),
+            search: self.search.latest(),
         }
     }
 }

@@ -3,6 +3,7 @@
 use super::num;
 use super::palette::{Palette, fit_line};
 use crate::engine::control::Diagnostics;
+use crate::engine::curve::Curve;
 use crate::present::figure::Role;
 use crate::tui::app::App;
 use ratatui::Frame;
@@ -18,30 +19,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     let muted = palette.muted();
     let mut lines = Vec::new();
     if let Some((curve, _)) = &app.latest().curve {
-        // the smallest node (digits, then action 0 for ever), not the minimum of S
-        lines.push(Line::from(vec![
-            Span::styled("◆ ", palette.role(Role::ExactMin)),
-            Span::styled("node   l  ", muted),
-            Span::raw(num(curve.exact_min.l, 6)),
-            Span::styled("  S  ", muted),
-            Span::raw(num(curve.exact_min.value, 6)),
-        ]));
-        if let Some(optimum) = curve.optimum {
-            lines.push(Line::from(vec![
-                Span::styled("★ ", palette.role(Role::Optimum)),
-                Span::styled("DP     V* ", muted),
-                Span::raw(num(optimum.value, 6)),
-                Span::styled("  node − V* ", muted),
-                Span::raw(num(curve.exact_min.value - optimum.value, 4)),
-            ]));
-        }
-        lines.push(Line::from(vec![
-            Span::styled("◇ ", palette.role(Role::PolyMin)),
-            Span::styled("poly   l  ", muted),
-            Span::raw(num(curve.poly.min.l, 6)),
-            Span::styled("  S  ", muted),
-            Span::raw(num(curve.poly.min.value, 6)),
-        ]));
+        lines.extend(minima(app, curve, inner, palette));
     }
     let room = (inner.height as usize).saturating_sub(lines.len());
     let steps = app
@@ -78,8 +56,134 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                 ));
                 spans.push(Span::raw(app.digits_text(planned)));
             }
+            Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            } => {
+                spans.push(Span::styled("  S* ", muted));
+                spans.push(Span::raw(num(min.value, 5)));
+                spans.push(Span::styled(if min.certified { " ✓" } else { " ?" }, muted));
+                spans.push(Span::styled(
+                    if *replanned { " plan " } else { " rest " },
+                    muted,
+                ));
+                spans.push(Span::raw(app.digits_text(planned)));
+            }
         }
         lines.push(fit_line(Line::from(spans), usize::from(inner.width)));
     }
     frame.render_widget(Paragraph::new(lines), inner);
+}
+
+/// The minima panel's lines: min S with its bracket (once searched), then each minimiser's
+/// S (a rollout at its l) and how far above min S it is: the smallest node (digits, then
+/// action 0 for ever; its ties counted), the polynomial's minimiser (the fit's own value
+/// beside it where the width allows), the best sample and, on a finite system, dynamic
+/// programming's V*.
+fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'static>> {
+    let width = usize::from(area.width);
+    // a short panel (80x24) keeps room for decisions: min S on one line, no sample row
+    let compact = area.height < 10;
+    let muted = palette.muted();
+    let search = app.search_of_curve().map(|view| &view.min);
+    let row = |glyph: &str, role: Role, name: &str, value: f64| {
+        let mut spans = vec![
+            Span::styled(format!("{glyph} "), palette.role(role)),
+            Span::styled(format!("{name:<6} S "), muted),
+            Span::raw(num(value, 6)),
+        ];
+        if let Some(min) = search {
+            let above = value - min.value;
+            let sign = if above >= 0.0 { "+" } else { "" };
+            spans.push(Span::raw(format!(" {sign}{}", num(above, 3))));
+        }
+        spans
+    };
+    let mut lines = Vec::new();
+    match search {
+        Some(min) if compact => {
+            let mut spans = vec![
+                Span::styled("▲ ", palette.role(Role::ScoreMin)),
+                Span::styled("min S  ", muted),
+            ];
+            if min.certified {
+                spans.push(Span::raw(num(min.value, 6)));
+                spans.push(Span::styled(" certified", muted));
+            } else {
+                spans.push(Span::styled("∈ [", muted));
+                spans.push(Span::raw(num(min.lower, 5)));
+                spans.push(Span::styled(", ", muted));
+                spans.push(Span::raw(num(min.upper, 5)));
+                spans.push(Span::styled("]", muted));
+            }
+            lines.push(Line::from(spans));
+        }
+        Some(min) => {
+            lines.push(Line::from(vec![
+                Span::styled("▲ ", palette.role(Role::ScoreMin)),
+                Span::styled("min S  ", muted),
+                Span::raw(num(min.value, 6)),
+                Span::styled(" l* ", muted),
+                Span::raw(num(min.l, 5)),
+            ]));
+            lines.push(Line::from(if min.certified {
+                vec![Span::styled(
+                    format!("  certified · {} prefixes", min.expanded),
+                    muted,
+                )]
+            } else {
+                vec![
+                    Span::styled("  ∈ [", muted),
+                    Span::raw(num(min.lower, 5)),
+                    Span::styled(", ", muted),
+                    Span::raw(num(min.upper, 5)),
+                    Span::styled("] budget spent (B)", muted),
+                ]
+            }));
+        }
+        None => lines.push(Line::from(vec![
+            Span::styled("▲ ", palette.role(Role::ScoreMin)),
+            Span::styled(format!("min S  {} searching…", super::spinner(app)), muted),
+        ])),
+    }
+    let mut node = row("◆", Role::ExactMin, "node", curve.exact_min.value);
+    if curve.exact_ties > 1 {
+        node.push(Span::styled(format!(" ×{}", curve.exact_ties), muted));
+    }
+    lines.push(Line::from(node));
+    let mut poly = row("◇", Role::PolyMin, "poly", curve.poly_score);
+    let fit = [
+        Span::styled(" fit ", muted),
+        Span::raw(num(curve.poly.min.value, 4)),
+    ];
+    let used: usize = poly.iter().map(Span::width).sum();
+    if used + fit.iter().map(Span::width).sum::<usize>() <= width {
+        poly.extend(fit);
+    }
+    lines.push(Line::from(poly));
+    let best = curve
+        .samples
+        .iter()
+        .map(|p| p[1])
+        .filter(|v| v.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    if best.is_finite() && !compact {
+        lines.push(Line::from(row("○", Role::BestSample, "sample", best)));
+    }
+    if let Some(optimum) = curve.optimum {
+        let mut dp = vec![
+            Span::styled("★ ", palette.role(Role::Optimum)),
+            Span::styled("DP     V* ", muted),
+            Span::raw(num(optimum.value, 6)),
+        ];
+        let (name, gap) = match search {
+            Some(min) => (" min−V* ", min.value - optimum.value),
+            None => (" node−V* ", curve.exact_min.value - optimum.value),
+        };
+        dp.push(Span::styled(name, muted));
+        dp.push(Span::raw(num(gap, 3)));
+        lines.push(Line::from(dp));
+    }
+    lines
 }

@@ -132,6 +132,7 @@ pub(super) fn symbol(series: &Series) -> char {
         (Role::PolyMin, _) => '◇',
         (Role::BestSample, _) => '○',
         (Role::Optimum, _) => '★',
+        (Role::ScoreMin, _) => '▲',
         (_, Kind::Scatter) => '•',
         (Role::Cursor, _) => '│',
         _ => '━',

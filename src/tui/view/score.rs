@@ -30,7 +30,8 @@ fn chart(app: &App, area: Rect) -> Option<Chart> {
         return None;
     };
     let fine = app.latest().fine.as_ref().map(|f| f.display.as_slice());
-    let mut panel = figure::score_panel(params, curve, app.lens().window, fine);
+    let search = app.search_of_curve().map(|view| &view.min);
+    let mut panel = figure::score_panel(params, curve, app.lens().window, fine, search);
     panel.y.bounds = readable(panel.y.bounds);
     let inner = Block::bordered().inner(area);
     let [legend, chart, readout] = inner.layout(&Layout::vertical([
@@ -145,10 +146,22 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
 
     // the box's inner width, as wide as the legend's row
     let fit = |line: Line<'static>| fit_line(line, usize::from(legend_area.width));
-    frame.render_widget(
-        Paragraph::new(fit(legend(&panel.series, palette))),
-        legend_area,
-    );
+    // the markers' shorter names, so that every one of them is read on the legend's row
+    let short: Vec<_> = panel
+        .series
+        .iter()
+        .map(|s| {
+            let name = match s.role {
+                Role::ExactMin => "node",
+                Role::BestSample => "best",
+                Role::PolyMin => "poly",
+                _ => s.name.as_str(),
+            };
+            // the legend reads names and looks, not points
+            figure::Series::new(name, s.role, s.kind, Vec::new())
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(fit(legend(&short, palette))), legend_area);
 
     // the cursor goes first so every curve is drawn over it
     panel

@@ -87,6 +87,27 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                     spans.push(Span::styled(" (new)", palette.muted()));
                 }
             }
+            Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            } => {
+                spans.push(Span::styled("  min S ", palette.muted()));
+                spans.push(Span::raw(num(min.value, 5)));
+                spans.push(Span::styled(
+                    if min.certified {
+                        " certified".to_string()
+                    } else {
+                        format!(" ∈ [{}, …] budget spent", num(min.lower, 5))
+                    },
+                    palette.muted(),
+                ));
+                spans.push(Span::styled(" plan ", palette.muted()));
+                spans.push(Span::raw(app.digits_text(planned)));
+                if *replanned {
+                    spans.push(Span::styled(" (new)", palette.muted()));
+                }
+            }
         }
         spans.push(sep());
         spans.push(Span::styled("decision ", palette.muted()));
