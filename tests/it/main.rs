@@ -11,6 +11,7 @@ mod common;
 
 mod basin;
 mod basin_view;
+mod bound;
 mod classic;
 mod cli;
 mod export;
