@@ -18,10 +18,10 @@ use crate::dp;
 use crate::life::Life;
 use crate::score::{Cancelled, ScoreLife, stop_check};
 use crate::system::System;
+use rustc_hash::FxHashMap;
 use serde::Serialize;
 use std::cmp::Ordering;
-use std::collections::HashMap;
-use std::collections::hash_map::Entry;
+use std::collections::hash_map::Entry as Slot;
 use std::panic;
 
 /// The default absolute gap between the bracket's ends at which a minimum is certified.
@@ -183,23 +183,31 @@ struct Best {
     zeros: usize,
 }
 
+/// An open prefix in the heap: its sort keys beside its index, so that ordering reads the
+/// arena only to break a tie between prefixes of one bound and one depth.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    lower: f64,
+    depth: usize,
+    index: usize,
+}
+
 /// The open prefixes in search order: the smallest lower bound first, then the deepest,
-/// then the smallest digits (a binary heap on the arena's prefixes).
+/// then the smallest digits (a binary heap).
 struct Open {
-    heap: Vec<usize>,
+    heap: Vec<Entry>,
 }
 
 impl Open {
-    /// Whether prefix `a` comes before prefix `b`.
-    fn before<X>(arena: &[Prefix<X>], a: usize, b: usize) -> bool {
-        let (pa, pb) = (&arena[a], &arena[b]);
-        match pa.lower.total_cmp(&pb.lower) {
+    /// Whether entry `a` comes before entry `b`.
+    fn before<X>(arena: &[Prefix<X>], a: &Entry, b: &Entry) -> bool {
+        match a.lower.total_cmp(&b.lower) {
             Ordering::Less => true,
             Ordering::Greater => false,
-            Ordering::Equal => match pa.depth.cmp(&pb.depth) {
+            Ordering::Equal => match a.depth.cmp(&b.depth) {
                 Ordering::Greater => true,
                 Ordering::Less => false,
-                Ordering::Equal => Self::digits_before(arena, a, b),
+                Ordering::Equal => Self::digits_before(arena, a.index, b.index),
             },
         }
     }
@@ -218,11 +226,16 @@ impl Open {
     }
 
     fn push<X>(&mut self, arena: &[Prefix<X>], index: usize) {
-        self.heap.push(index);
+        let p = &arena[index];
+        self.heap.push(Entry {
+            lower: p.lower,
+            depth: p.depth,
+            index,
+        });
         let mut i = self.heap.len() - 1;
         while i > 0 {
             let up = (i - 1) / 2;
-            if !Self::before(arena, self.heap[i], self.heap[up]) {
+            if !Self::before(arena, &self.heap[i], &self.heap[up]) {
                 break;
             }
             self.heap.swap(i, up);
@@ -231,13 +244,13 @@ impl Open {
     }
 
     fn peek(&self) -> Option<usize> {
-        self.heap.first().copied()
+        self.heap.first().map(|e| e.index)
     }
 
     fn pop<X>(&mut self, arena: &[Prefix<X>]) -> Option<usize> {
         let last = self.heap.pop()?;
         if self.heap.is_empty() {
-            return Some(last);
+            return Some(last.index);
         }
         let top = std::mem::replace(&mut self.heap[0], last);
         let n = self.heap.len();
@@ -245,10 +258,10 @@ impl Open {
         loop {
             let (l, r) = (2 * i + 1, 2 * i + 2);
             let mut first = i;
-            if l < n && Self::before(arena, self.heap[l], self.heap[first]) {
+            if l < n && Self::before(arena, &self.heap[l], &self.heap[first]) {
                 first = l;
             }
-            if r < n && Self::before(arena, self.heap[r], self.heap[first]) {
+            if r < n && Self::before(arena, &self.heap[r], &self.heap[first]) {
                 first = r;
             }
             if first == i {
@@ -257,7 +270,7 @@ impl Open {
             self.heap.swap(i, first);
             i = first;
         }
-        Some(top)
+        Some(top.index)
     }
 }
 
@@ -280,11 +293,15 @@ struct Bnb<'a, S: System> {
     arena: Vec<Prefix<S::State>>,
     open: Open,
     /// The smallest C(p) seen at each (depth, state), and its prefix.
-    seen: HashMap<Key, (f64, usize)>,
+    seen: FxHashMap<Key, (f64, usize)>,
     best: Best,
     /// The smallest lower bound among pruned prefixes.
     pruned: f64,
     expanded: u64,
+    /// The last lower bound continued at each depth, by the bits of C(p): under a negative
+    /// floor every prefix at a depth is continued by the same terms, so prefixes with one
+    /// cost so far (the alive cost's survivors, all of them) share one bound.
+    continued: Vec<(u64, f64)>,
 }
 
 const ROOT: usize = 0;
@@ -323,7 +340,7 @@ impl<S: System> ScoreLife<S> {
             tails,
             arena: vec![root],
             open: Open { heap: Vec::new() },
-            seen: HashMap::new(),
+            seen: FxHashMap::default(),
             best: Best {
                 value: f64::INFINITY,
                 prefix: ROOT,
@@ -332,6 +349,7 @@ impl<S: System> ScoreLife<S> {
             },
             pruned: f64::INFINITY,
             expanded: 0,
+            continued: vec![(f64::NAN.to_bits(), f64::NAN); self.horizon + 1],
         };
         bnb.arena[ROOT].lower = bnb.tails.lower_bound(self, &bnb.arena[ROOT]);
         bnb.try_zeros(ROOT);
@@ -478,18 +496,18 @@ impl<S: System> Bnb<'_, S> {
             let at = self.arena.len();
             if self.search.dominance {
                 match self.seen.entry(key(child.depth, &child.state)) {
-                    Entry::Occupied(mut held) => {
+                    Slot::Occupied(mut held) => {
                         if held.get().0 <= child.total {
                             continue;
                         }
                         held.insert((child.total, at));
                     }
-                    Entry::Vacant(slot) => {
+                    Slot::Vacant(slot) => {
                         slot.insert((child.total, at));
                     }
                 }
             }
-            let lower = self.tails.lower_bound(model, &child);
+            let lower = self.lower_bound(&child);
             self.arena.push(Prefix { lower, ..child });
             if lower >= self.best.value - self.search.tolerance {
                 self.pruned = self.pruned.min(lower);
@@ -497,6 +515,21 @@ impl<S: System> Bnb<'_, S> {
                 self.open.push(&self.arena, at);
             }
         }
+    }
+
+    /// [`Tails::lower_bound`] of a child, the bound continued under a negative floor taken
+    /// from the last prefix at its depth with the same cost so far (the same bits).
+    fn lower_bound(&mut self, p: &Prefix<S::State>) -> f64 {
+        if !matches!(self.tails, Tails::Floor(b) if b < 0.0) {
+            return self.tails.lower_bound(self.model, p);
+        }
+        let (bits, lower) = self.continued[p.depth];
+        if bits == p.total.to_bits() {
+            return lower;
+        }
+        let lower = self.tails.lower_bound(self.model, p);
+        self.continued[p.depth] = (p.total.to_bits(), lower);
+        lower
     }
 
     /// Offers a complete sequence's value: the best so far if strictly below it (the first

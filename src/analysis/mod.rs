@@ -5,6 +5,7 @@
 //! and builds its sheet, and the pieces the sheets share.
 
 pub mod basin;
+pub mod bound;
 pub mod dp;
 pub mod paper;
 pub mod selfsim;
@@ -61,9 +62,11 @@ pub enum FigureName {
     Basin,
     /// Score-life against dynamic programming on a finite system ([`dp`]).
     Dp,
+    /// The certified minimum of S and what certainty costs ([`bound`]).
+    Bound,
 }
 
-pub const FIGURES: [(&str, FigureName); 8] = [
+pub const FIGURES: [(&str, FigureName); 9] = [
     ("origin", FigureName::Origin),
     ("faber", FigureName::Faber),
     ("poly", FigureName::Poly),
@@ -72,6 +75,7 @@ pub const FIGURES: [(&str, FigureName); 8] = [
     ("quadratic", FigureName::Quadratic),
     ("selfsim", FigureName::Selfsim),
     ("spectrum", FigureName::Spectrum),
+    ("bound", FigureName::Bound),
 ];
 
 /// `--figure dp`: not among [`FIGURES`], as only the finite systems have it.
@@ -132,6 +136,8 @@ impl FigureName {
             FigureName::Episodes | FigureName::Basin | FigureName::Dp => {
                 Preset::ApproxPaper.params()
             }
+            // the paper's exact experiment: quadratic cost, gamma 0.5, horizon 100
+            FigureName::Bound => Preset::ExactPaper.params(),
             FigureName::Quadratic => Preset::ApproxPaper.params(),
             FigureName::Selfsim => Params {
                 optimizer: Optimizer::Global,
@@ -149,7 +155,7 @@ impl FigureName {
     pub fn yours(self, params: &Params, at: Coords) -> Params {
         match self {
             FigureName::Episodes | FigureName::Selfsim | FigureName::Basin => params.clone(),
-            FigureName::Dp => Params {
+            FigureName::Dp | FigureName::Bound => Params {
                 state: Some(at),
                 ..params.clone()
             },
@@ -178,9 +184,11 @@ impl FigureName {
             FigureName::Gammas => "Fig. 5",
             FigureName::Episodes => "Figs. 4 and 6",
             FigureName::Quadratic => "Fig. 7",
-            FigureName::Selfsim | FigureName::Spectrum | FigureName::Basin | FigureName::Dp => {
-                "beyond the paper"
-            }
+            FigureName::Selfsim
+            | FigureName::Spectrum
+            | FigureName::Basin
+            | FigureName::Dp
+            | FigureName::Bound => "beyond the paper",
         }
     }
 
@@ -237,6 +245,7 @@ pub fn build_with(
         FigureName::Selfsim => selfsim::sheet(params, steps),
         FigureName::Spectrum => Ok(spectrum::sheet(params)),
         FigureName::Dp => dp::sheet(params),
+        FigureName::Bound => bound::sheet(params),
         FigureName::Basin => {
             let grid = basin::Grid {
                 base: basin::Grid::base_of(params),

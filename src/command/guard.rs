@@ -233,6 +233,16 @@ impl Estimate {
             FigureName::Basin => Self::basin(params, basin::Grid::of(params.system).cells(), steps),
             // every state's nodes and approximate decision (about a curve each)
             FigureName::Dp => curves(params.system.table().map_or(1, |t| t.states()) as f64),
+            // a search per state of a table, then one per gamma of the sweep
+            FigureName::Bound => {
+                let searches = params.system.table().map_or(0, |t| t.states())
+                    + crate::analysis::bound::GAMMAS.len();
+                let one = Self::search_at(params, &params.initial_state());
+                Self {
+                    steps: one.steps * searches as f64,
+                    ..one
+                }
+            }
         }
     }
 

@@ -269,7 +269,19 @@ pub fn score_panel(
             ),
             // the smallest node, digits then action 0 for ever: not the minimum of S
             marker("node min", Role::ExactMin, Some(exact)),
-            marker("poly min", Role::PolyMin, Some(poly_min)),
+            // drawn at the fit's own value; S there (a rollout at its l) in its name
+            marker(
+                &format!(
+                    "poly min (S there {})",
+                    crate::present::format::number(
+                        curve.poly_score,
+                        4,
+                        crate::present::format::FIGURE
+                    )
+                ),
+                Role::PolyMin,
+                Some(poly_min),
+            ),
             marker("best sample", Role::BestSample, best),
         ]
         .into_iter()

@@ -454,6 +454,15 @@ fn range(bounds: [f64; 2]) -> std::ops::Range<f64> {
 /// A series' legend text; the minima carry their values.
 fn legend_text(series: &Series) -> String {
     match (series.kind, series.points.first()) {
+        // the fit's minimum is the fit's value, not S
+        (Kind::Marker, Some(p)) if series.role == Role::PolyMin => {
+            format!(
+                "{}: fit = {} at l = {}",
+                series.name,
+                number(p[1]),
+                number(p[0])
+            )
+        }
         (Kind::Marker, Some(p)) => {
             format!(
                 "{}: S = {} at l = {}",

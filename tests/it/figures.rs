@@ -42,7 +42,7 @@ fn polylines(svg: &str) -> usize {
 #[test]
 fn every_figure_renders_with_its_series() {
     let theme = Theme::builtin("light").expect("light theme");
-    let expected: [(&str, &[&str]); 8] = [
+    let expected: [(&str, &[&str]); 9] = [
         (
             "origin",
             &["S(l, x)", "f(x, 0) (push left)", "f(x, 1) (push right)"],
@@ -70,6 +70,7 @@ fn every_figure_renders_with_its_series() {
             &["S(l, x_N) directly", "window of S(·, x_0), rescaled"],
         ),
         ("spectrum", &["max |α_ij| at level j", "γ^j (γ = 0.5)"]),
+        ("bound", &["certified", "log(1/γ)/log M"]),
     ];
     for (name, wanted) in expected {
         let figure = FigureName::parse(name).expect("known figure");
