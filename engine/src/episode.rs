@@ -5,8 +5,8 @@ use crate::control::{Controller, Decision};
 use crate::coords::Coords;
 use crate::model::Model;
 use crate::poly::FitError;
-use crate::systems::SystemId;
 use crate::systems::pendulum::angle_normalize;
+use crate::systems::{Success, SystemId};
 use serde::Serialize;
 use std::sync::Arc;
 
@@ -34,11 +34,6 @@ pub struct Episode {
     pub decisions: Vec<Decision>,
     pub terminated: bool,
 }
-
-/// The pendulum counts as upright within this angle (rad) of it, about 11.5°.
-pub const HELD_ANGLE: f64 = 0.2;
-/// The pendulum's last states that must all be upright for it to count as held (2.5 s).
-pub const HELD_STEPS: usize = 50;
 
 impl Episode {
     pub fn new(model: Arc<dyn Model>, initial: Coords) -> Self {
@@ -91,22 +86,30 @@ impl Episode {
             .map(|(t, next)| self.model.reward(&t.state, t.action, next))
     }
 
-    /// Whether the episode did what its task asks, as the README's results tables count it:
-    /// the cart-pole balanced to its time limit; the pendulum upright and held, within
-    /// [`HELD_ANGLE`] of upright (its angle normalised) in each of its last [`HELD_STEPS`]
-    /// states; the car at the flag, the acrobot's tip above the line, a finite system's goal
-    /// reached (terminated).
+    /// Whether the episode did what its task asks (its system's [`Success`] rule), its
+    /// time limit the cap: the results tables count so.
     pub fn succeeded(&self) -> bool {
-        match SystemId::parse(self.model.spec().id) {
-            Some(SystemId::CartPole) => self.truncated(),
-            Some(SystemId::Pendulum) => {
-                let states: Vec<&Coords> = self.states().collect();
-                states.len() > HELD_STEPS
-                    && states[states.len() - HELD_STEPS..]
+        self.succeeded_within(self.model.max_episode_steps())
+    }
+
+    /// Whether the episode did what its task asks with `cap` steps at most (a basin map's
+    /// `--steps`): the cart-pole balanced for all `cap` steps; the pendulum within the
+    /// rule's angle of upright (normalised) in each of its last states, an episode shorter
+    /// than that failing; every other system at its goal (terminated, which a run capped
+    /// at `cap` can only be on or before it).
+    pub fn succeeded_within(&self, cap: usize) -> bool {
+        let success = SystemId::parse(self.model.spec().id)
+            .map_or(Success::Terminates, |s| s.descriptor().success);
+        match success {
+            Success::LastsToCap => !self.terminated && self.steps() >= cap,
+            Success::HeldUpright { angle, states } => {
+                let all: Vec<&Coords> = self.states().collect();
+                self.steps() >= states
+                    && all[all.len() - states..]
                         .iter()
-                        .all(|s| angle_normalize(s[0]).abs() <= HELD_ANGLE)
+                        .all(|s| angle_normalize(s[0]).abs() <= angle)
             }
-            _ => self.terminated,
+            Success::Terminates => self.terminated,
         }
     }
 

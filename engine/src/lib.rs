@@ -11,7 +11,7 @@
 //! representations), `control` (the controllers), `model` (S(l, x) and the controllers of a
 //! system chosen at run time, behind one trait), `curve` (both representations at one state,
 //! of a model), `episode` (what a controller does), `params` (a session's parameters and
-//! presets: the one layer that knows them).
+//! presets: the one layer that knows them), `overrides` (parameters given, applied to a base).
 
 pub mod actions;
 pub mod control;
@@ -24,6 +24,7 @@ pub mod faber;
 mod lanes;
 pub mod life;
 pub mod model;
+pub mod overrides;
 pub mod params;
 pub mod poly;
 pub mod real;

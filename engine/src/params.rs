@@ -653,7 +653,8 @@ impl Params {
             let parts: Vec<String> = values.iter().map(ToString::to_string).collect();
             parts.join(",")
         };
-        if self.q.len() != dim {
+        // a finite system's one weight weighs nothing: only its own (as `--json` writes it)
+        if self.q.len() != dim || (system.is_finite() && self.q != system.default_q()) {
             return Err(ParamError::List {
                 parameter: "q",
                 value: list(&self.q),

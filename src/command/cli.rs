@@ -6,8 +6,10 @@ use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
     Mode, ScriptOptions, Size, Start,
 };
-use crate::command::{help, output};
+use crate::command::{help, output, params_file};
 use crate::engine::control::Optimizer;
+use crate::engine::coords::Coords;
+use crate::engine::overrides::Overrides;
 use crate::engine::params::{
     ControllerKind, CostKind, GAMMA_RANGE, MAX_HORIZON, MAX_ORDER, PRESET_REPLAN, ParamError,
     Params, Preset,
@@ -142,62 +144,79 @@ pub struct Cli {
     /// Print the man page (roff) on stdout and exit.
     #[arg(long, exclusive = true)]
     pub man: bool,
+    /// What `--params FILE` gave, and the file: under every flag given.
+    #[arg(skip)]
+    pub from_file: Option<(PathBuf, Overrides)>,
 }
 
 impl Cli {
-    /// The preset's parameters with every given flag on top, validated.
+    /// The system the lists of numbers are read against: the one given, else the file's.
+    fn system(&self) -> SystemId {
+        let file = self.from_file.as_ref().and_then(|(_, o)| o.system);
+        self.system.or(file).unwrap_or_default()
+    }
+
+    /// The flags given, each read as its flag reads it (the lists against the system's
+    /// coordinates and actions), without the file's.
+    fn flags(&self) -> Result<Overrides, ParamError> {
+        let system = self.system();
+        let list = |text: &Option<String>, parse: fn(SystemId, &str) -> Result<Coords, _>| {
+            text.as_deref()
+                .map(|text| parse(system, text).map(|c| c.to_vec()))
+                .transpose()
+        };
+        Ok(Overrides {
+            system: self.system,
+            preset: self.preset,
+            actions: self
+                .actions
+                .as_deref()
+                .map(|text| system.parse_actions(text).map(|a| a.as_slice().to_vec()))
+                .transpose()?,
+            cost: self.cost,
+            q: list(&self.q, SystemId::parse_q)?,
+            gamma: self.gamma,
+            horizon: self.horizon,
+            order: self.order,
+            degree: self.degree,
+            samples: self.samples,
+            controller: self.controller,
+            optimizer: self.optimizer,
+            replan: self.replan,
+            state: list(&self.state, SystemId::parse_state)?,
+            seed: self.seed,
+            steps: self.steps,
+        })
+    }
+
+    /// Every parameter given: the flags, over the file's.
+    pub fn overrides(&self) -> Result<Overrides, ParamError> {
+        let file = self.from_file.clone().map(|(_, o)| o).unwrap_or_default();
+        Ok(self.flags()?.or(file))
+    }
+
+    /// The preset's parameters (a figure's, where one is asked for and no preset) with
+    /// every parameter given on top, validated.
     pub fn params(&self) -> Result<Params, ParamError> {
-        // the lists of numbers are read against the system's coordinates and actions
-        let system = self.system.unwrap_or_default();
-        let actions = self
-            .actions
-            .as_deref()
-            .map(|text| system.parse_actions(text))
-            .transpose()?;
-        let q = self
-            .q
-            .as_deref()
-            .map(|text| system.parse_q(text))
-            .transpose()?;
-        let state = self
-            .state
-            .as_deref()
-            .map(|text| system.parse_state(text))
-            .transpose()?;
-        // a figure brings the paper's parameters for it; an explicit preset replaces them
-        let base = match (self.preset, self.figure) {
-            (Some(preset), _) => preset.params(),
-            (None, Some(figure)) => figure.defaults(),
-            (None, None) => Preset::ApproxPaper.params(),
+        let base = match self.figure {
+            Some(figure) => figure.defaults(),
+            None => Preset::ApproxPaper.params(),
+        };
+        self.overrides()?.params(base)
+    }
+
+    /// A parameter error in one line: the flag's, or the file's where it gave the value.
+    fn params_error(&self, error: &ParamError) -> String {
+        let from_flags = self.flags().map(|f| f.given()).unwrap_or_default();
+        match &self.from_file {
+            Some((path, file))
+                if file.given().contains(&error.parameter())
+                    && !from_flags.contains(&error.parameter()) =>
+            {
+                format!("--params {}: {}", path.display(), flag_error(error))
+            }
+            _ => flag_error(error),
         }
-        .on(system);
-        // another action set brings its own order and replanning interval
-        let base = match actions {
-            Some(actions) => base.with_actions(actions),
-            None => base,
-        };
-        let params = Params {
-            system: base.system,
-            preset: base.preset,
-            actions: base.actions,
-            cost: self.cost.unwrap_or(base.cost),
-            q: q.unwrap_or(base.q),
-            gamma: self.gamma.unwrap_or(base.gamma),
-            horizon: self.horizon.unwrap_or(base.horizon),
-            order: self.order.unwrap_or(base.order),
-            degree: self.degree.unwrap_or(base.degree),
-            samples: self.samples.unwrap_or(base.samples),
-            controller: self.controller.unwrap_or(base.controller),
-            optimizer: self.optimizer.unwrap_or(base.optimizer),
-            // an unset replan follows a smaller order down (it may not exceed it)
-            replan: self
-                .replan
-                .unwrap_or(base.replan.min(self.order.unwrap_or(base.order) as usize)),
-            state: state.or(base.state),
-            seed: self.seed.unwrap_or(base.seed),
-        };
-        params.validate()?;
-        Ok(params)
     }
 }
 
@@ -211,8 +230,10 @@ impl Cli {
     }
 
     fn mode_of_flags(self) -> Result<Mode, String> {
-        let steps = self.steps.unwrap_or(0);
-        let params = self.params().map_err(|e| flag_error(&e))?;
+        let given = self.overrides().map_err(|e| self.params_error(&e))?;
+        let steps = given.steps.unwrap_or(0);
+        let replan_choice = given.replan.unwrap_or(PRESET_REPLAN);
+        let params = self.params().map_err(|e| self.params_error(&e))?;
         // every flag given is checked, whether or not the mode uses it
         if let Some(theme) = &self.theme {
             Theme::load(theme)?;
@@ -244,7 +265,7 @@ impl Cli {
             return Ok(Mode::Script(ScriptOptions {
                 start: Start {
                     params,
-                    replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
+                    replan_choice,
                     steps,
                     export_dir,
                 },
@@ -340,7 +361,7 @@ impl Cli {
         Ok(Mode::Explore(ExploreOptions {
             start: Start {
                 params,
-                replan_choice: self.replan.unwrap_or(PRESET_REPLAN),
+                replan_choice,
                 steps,
                 export_dir,
             },
@@ -351,48 +372,15 @@ impl Cli {
 
 impl Cli {
     /// The flags with those of `--params FILE` under them: every parameter (and `--steps`)
-    /// not given on the command line is read from the file, by its flag's own parser.
+    /// not given on the command line is the file's.
     pub fn with_params_file(mut self) -> Result<Self, String> {
         let Some(path) = self.params_file.take() else {
             return Ok(self);
         };
-        let shown = path.display();
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("--params {shown}: cannot read it: {e}"))?;
-        let document: Value = serde_json::from_str(&text)
-            .map_err(|e| format!("--params {shown}: expected a JSON document: {e}"))?;
-        let from_file =
-            Self::from_params_json(&document).map_err(|e| format!("--params {shown}: {e}"))?;
-        // the flags given win
-        Ok(self.under(from_file))
-    }
-
-    /// The flags a `params` object stands for (that of a `--json` document, or of a basin
-    /// JSON's first controller), each parsed as on the command line.
-    fn from_params_json(document: &Value) -> Result<Self, String> {
-        let params = document
-            .get("params")
-            .or_else(|| document.pointer("/controllers/0/params"))
-            .and_then(Value::as_object)
-            .ok_or("expected a --json document (or a --figure basin JSON) with its `params`")?;
-        let mut argv = vec!["scorelife-tui".to_string()];
-        for (key, value) in params {
-            if !PARAMS_FLAGS.contains(&key.as_str()) {
-                return Err(format!(
-                    "params.{key}: expected only {}",
-                    PARAMS_FLAGS.join(", ")
-                ));
-            }
-            let Some(text) = flag_value(key, value)? else {
-                continue;
-            };
-            argv.push(format!("--{key}"));
-            argv.push(text);
-        }
-        Self::try_parse_from(&argv).map_err(|e| {
-            one_line(&e)
-                .unwrap_or_else(|| e.to_string().lines().next().unwrap_or_default().to_string())
-        })
+        let overrides =
+            params_file::read(&path).map_err(|e| format!("--params {}: {e}", path.display()))?;
+        self.from_file = Some((path, overrides));
+        Ok(self)
     }
 
     /// The command line's parameters with one flag given anew (the explorer's typed
@@ -405,38 +393,13 @@ impl Cli {
         flag: &str,
         text: &str,
     ) -> Result<Params, String> {
-        let mut current = serde_json::json!(params);
-        if let Some(map) = current.as_object_mut() {
-            map.retain(|key, _| keep.contains(&key.as_str()) && key != flag);
-        }
-        let base = Self::from_params_json(&serde_json::json!({ "params": current }))?;
-        let given =
-            Self::try_parse_from(["scorelife-tui", &format!("--{flag}"), text]).map_err(|e| {
+        let kept = Overrides::of(params).only(|key| keep.contains(&key) && key != flag);
+        let mut given = Self::try_parse_from(["scorelife-tui", &format!("--{flag}"), text])
+            .map_err(|e| {
                 one_line(&e).unwrap_or_else(|| format!("--{flag} {text}: {}", e.kind()))
             })?;
-        given.under(base).params().map_err(|e| flag_error(&e))
-    }
-
-    /// These flags, with `other`'s where these have none.
-    fn under(mut self, other: Self) -> Self {
-        self.params_file = None;
-        self.system = self.system.or(other.system);
-        self.preset = self.preset.or(other.preset);
-        self.actions = self.actions.or(other.actions);
-        self.gamma = self.gamma.or(other.gamma);
-        self.horizon = self.horizon.or(other.horizon);
-        self.cost = self.cost.or(other.cost);
-        self.q = self.q.or(other.q);
-        self.order = self.order.or(other.order);
-        self.degree = self.degree.or(other.degree);
-        self.samples = self.samples.or(other.samples);
-        self.controller = self.controller.or(other.controller);
-        self.optimizer = self.optimizer.or(other.optimizer);
-        self.replan = self.replan.or(other.replan);
-        self.state = self.state.or(other.state);
-        self.seed = self.seed.or(other.seed);
-        self.steps = self.steps.or(other.steps);
-        self
+        given.from_file = Some((PathBuf::new(), kept));
+        given.params().map_err(|e| flag_error(&e))
     }
 
     /// No output overwrites an input (`--script`, a `--theme` file) or another output.

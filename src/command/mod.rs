@@ -8,5 +8,6 @@ pub mod help;
 pub mod keymap;
 pub mod mode;
 pub mod output;
+pub mod params_file;
 pub mod progress;
 pub mod report;

@@ -9,6 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_square;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
+use crate::systems::{BasinAxis, Descriptor, Success};
 use std::f64::consts::PI;
 
 /// (theta1, theta2, dtheta1, dtheta2).
@@ -323,3 +324,40 @@ impl System for Acrobot {
         }
     }
 }
+
+/// gymnasium's reset: every coordinate uniform in [-0.1, 0.1).
+static RESET_BOX: [Range; 4] = [RESET_RANGE; 4];
+const RESET_RANGE: Range = Range {
+    lo: -0.1,
+    hi: 0.1,
+    text: "-0.1..0.1",
+};
+
+/// What the engine knows of the acrobot beyond its dynamics.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: ACTION_RULES,
+    default_actions: actions,
+    fixed_actions: Some("torques -1, 0, +1 N·m"),
+    default_q: crate::coords::Coords::of([1.0; 4]),
+    state_bounds: &BOUNDS,
+    reset_box: &RESET_BOX,
+    success: Success::Terminates,
+    // the two angles, each over its wrap
+    basin_axes: Some([
+        BasinAxis {
+            index: 0,
+            lo: -PI,
+            hi: PI,
+        },
+        BasinAxis {
+            index: 1,
+            lo: -PI,
+            hi: PI,
+        },
+    ]),
+    // one rk4 step evaluates the book's equations four times
+    step_cost: 20.0,
+    board: None,
+    model: |_, cost, gamma, horizon| crate::systems::typed(Acrobot, cost, gamma, horizon),
+};

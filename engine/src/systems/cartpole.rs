@@ -10,7 +10,8 @@ use crate::life::MAX_BASE;
 use crate::real::{Lanes, Real};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::score::ScoreLife;
-use crate::system::{Coordinate, Spec, System};
+use crate::system::{Coordinate, Range, Spec, System};
+use crate::systems::{BasinAxis, Descriptor, Success};
 
 /// (x, x_dot, theta, theta_dot).
 pub type State = [f64; 4];
@@ -259,3 +260,41 @@ impl System for CartPole {
         self.forces.as_slice()[usize::from(action)].to_string()
     }
 }
+
+/// gymnasium's reset box: every coordinate uniform in [-0.05, 0.05).
+static RESET_BOX: [Range; 4] = [RESET_RANGE; 4];
+const RESET_RANGE: Range = Range {
+    lo: -0.05,
+    hi: 0.05,
+    text: "-0.05..0.05",
+};
+
+/// What the engine knows of the cart-pole beyond its dynamics.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: FORCE_RULES,
+    default_actions: || GYMNASIUM_FORCES,
+    fixed_actions: None,
+    default_q: crate::cost::PAPER_Q,
+    state_bounds: &[],
+    reset_box: &RESET_BOX,
+    success: Success::LastsToCap,
+    // the pole's angle against its rate, where the paper's claim is decided
+    basin_axes: Some([
+        BasinAxis {
+            index: 2,
+            lo: -0.2,
+            hi: 0.2,
+        },
+        BasinAxis {
+            index: 3,
+            lo: -2.0,
+            hi: 2.0,
+        },
+    ]),
+    step_cost: 1.0,
+    board: None,
+    model: |actions, cost, gamma, horizon| {
+        crate::systems::typed(CartPole::new(actions), cost, gamma, horizon)
+    },
+};

@@ -8,6 +8,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
+use crate::systems::{Board, Descriptor, Success};
 use std::sync::LazyLock;
 
 pub const ROWS: usize = 4;
@@ -72,3 +73,25 @@ pub static TABLE: LazyLock<Table> = LazyLock::new(|| {
 pub fn system() -> Tabular {
     Tabular { table: &TABLE }
 }
+
+/// What the engine knows of CliffWalking beyond its table.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: super::finite::FIXED_RULES,
+    default_actions: || TABLE.action_set(),
+    fixed_actions: Some("0 up, 1 right, 2 down, 3 left"),
+    default_q: crate::coords::Coords::of([0.0]),
+    state_bounds: &[],
+    reset_box: &[],
+    success: Success::Terminates,
+    basin_axes: None,
+    step_cost: 1.0,
+    board: Some(Board {
+        table: &TABLE,
+        rows: ROWS,
+        cols: COLS,
+        at_cell: |_, row, col| row * COLS + col,
+        cell_of: |state| (state / COLS, state % COLS),
+    }),
+    model: |_, cost, gamma, horizon| crate::systems::typed(system(), cost, gamma, horizon),
+};

@@ -1,12 +1,14 @@
-//! The controlled systems, each one file implementing [`crate::system::System`], and
-//! [`SystemId`], the one place that maps a system chosen at run time to its code.
+//! The controlled systems, each one file implementing [`crate::system::System`] and giving
+//! its [`Descriptor`], and [`SystemId`], the registry that maps a system chosen at run time
+//! to its descriptor.
 //!
-//! Adding a system: its file here (the `System` impl, its `Spec`, its reset), a variant of
-//! `SystemId` with an arm in each method below, and its drawing in the front end.
+//! Adding a system: its file here (the `System` impl, its `Spec`, its reset, its
+//! `DESCRIPTOR`) and its line in the `registry!` below; the front end adds its presentation.
 
 pub mod acrobot;
 pub mod cartpole;
 pub mod cliffwalking;
+pub mod descriptor;
 pub mod finite;
 pub mod mountaincar;
 pub mod pendulum;
@@ -14,51 +16,60 @@ pub mod taxi;
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
-use crate::cost::{Cost, PAPER_Q};
+use crate::cost::Cost;
 use crate::model::Model;
 use crate::score::ScoreLife;
 use crate::system::{Range, Spec, System};
-use acrobot::Acrobot;
-use cartpole::CartPole;
-use mountaincar::MountainCar;
-use pendulum::Pendulum;
+pub use descriptor::{BasinAxis, Board, Descriptor, Success};
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
-/// A system by its gymnasium id.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum SystemId {
-    #[default]
-    CartPole,
-    Pendulum,
-    MountainCar,
-    Acrobot,
+/// The registry: one line per system, its variant and the module holding its descriptor.
+macro_rules! registry {
+    ($($(#[$doc:meta])* $variant:ident => $module:ident,)*) => {
+        /// A system by its gymnasium id.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum SystemId {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl SystemId {
+            /// Every system, in the registry's order.
+            pub const ALL: [SystemId; [$(stringify!($variant)),*].len()] =
+                [$(SystemId::$variant,)*];
+
+            /// Everything the engine knows of the system.
+            pub fn descriptor(self) -> &'static Descriptor {
+                match self {
+                    $(SystemId::$variant => &$module::DESCRIPTOR,)*
+                }
+            }
+        }
+    };
+}
+
+registry! {
+    CartPole => cartpole,
+    Pendulum => pendulum,
+    MountainCar => mountaincar,
+    Acrobot => acrobot,
     /// A finite system (docs/design.md §14).
-    CliffWalking,
+    CliffWalking => cliffwalking,
     /// A finite system (docs/design.md §14).
-    Taxi,
+    Taxi => taxi,
+}
+
+/// The cart-pole, the paper's system.
+impl Default for SystemId {
+    fn default() -> Self {
+        SystemId::CartPole
+    }
 }
 
 impl SystemId {
-    pub const ALL: [SystemId; 6] = [
-        SystemId::CartPole,
-        SystemId::Pendulum,
-        SystemId::MountainCar,
-        SystemId::Acrobot,
-        SystemId::CliffWalking,
-        SystemId::Taxi,
-    ];
-
     /// Its coordinates, time step and id.
     pub fn spec(self) -> &'static Spec {
-        match self {
-            SystemId::CartPole => &cartpole::SPEC,
-            SystemId::Pendulum => &pendulum::SPEC,
-            SystemId::MountainCar => &mountaincar::SPEC,
-            SystemId::Acrobot => &acrobot::SPEC,
-            SystemId::CliffWalking => &cliffwalking::SPEC,
-            SystemId::Taxi => &taxi::SPEC,
-        }
+        self.descriptor().spec
     }
 
     /// gymnasium's id (`CartPole-v1`).
@@ -73,59 +84,28 @@ impl SystemId {
 
     /// The rules of its action values.
     pub fn action_rules(self) -> ActionRules {
-        match self {
-            SystemId::CartPole => cartpole::FORCE_RULES,
-            SystemId::Pendulum => pendulum::TORQUE_RULES,
-            SystemId::MountainCar => mountaincar::ACTION_RULES,
-            SystemId::Acrobot => acrobot::ACTION_RULES,
-            SystemId::CliffWalking | SystemId::Taxi => finite::FIXED_RULES,
-        }
+        self.descriptor().action_rules
     }
 
     /// gymnasium's own action set.
     pub fn default_actions(self) -> ActionSet {
-        match self {
-            SystemId::CartPole => cartpole::GYMNASIUM_FORCES,
-            SystemId::Pendulum => pendulum::EXTREME_TORQUES,
-            SystemId::MountainCar => mountaincar::actions(),
-            SystemId::Acrobot => acrobot::actions(),
-            SystemId::CliffWalking => cliffwalking::TABLE.action_set(),
-            SystemId::Taxi => taxi::TABLE.action_set(),
-        }
+        (self.descriptor().default_actions)()
     }
 
     /// The quadratic cost's default weights, one per coordinate.
     pub fn default_q(self) -> Coords {
-        match self {
-            SystemId::CartPole => PAPER_Q,
-            SystemId::Pendulum | SystemId::MountainCar | SystemId::Acrobot => {
-                Coords::new(&[1.0; 4][..self.spec().dim()]).unwrap_or_default()
-            }
-            // no quadratic cost on an index; one weight so the parameters have a q
-            SystemId::CliffWalking | SystemId::Taxi => Coords::of([0.0]),
-        }
+        self.descriptor().default_q
     }
 
     /// Where the actions cannot be chosen (`--actions` is refused), what they are.
     pub fn fixed_actions(self) -> Option<&'static str> {
-        match self {
-            SystemId::MountainCar => Some("0 push left, 1 no push, 2 push right"),
-            SystemId::Acrobot => Some("torques -1, 0, +1 N·m"),
-            SystemId::CliffWalking => Some("0 up, 1 right, 2 down, 3 left"),
-            SystemId::Taxi => Some("0 south, 1 north, 2 east, 3 west, 4 pickup, 5 dropoff"),
-            _ => None,
-        }
+        self.descriptor().fixed_actions
     }
 
     /// The range of each coordinate a state given by hand must keep to, where the
     /// environment bounds it (None: any finite number).
     pub fn state_bounds(self) -> &'static [Option<Range>] {
-        match self {
-            SystemId::Pendulum => &pendulum::BOUNDS,
-            SystemId::MountainCar => &mountaincar::BOUNDS,
-            SystemId::Acrobot => &acrobot::BOUNDS,
-            _ => &[],
-        }
+        self.descriptor().state_bounds
     }
 
     /// S(l, x) of this system with these actions: the one dispatch of a run, after which
@@ -137,70 +117,53 @@ impl SystemId {
         gamma: f64,
         horizon: usize,
     ) -> Arc<dyn Model> {
-        match self {
-            SystemId::CartPole => typed(CartPole::new(actions), cost, gamma, horizon),
-            SystemId::Pendulum => typed(Pendulum::new(actions), cost, gamma, horizon),
-            SystemId::MountainCar => typed(MountainCar, cost, gamma, horizon),
-            SystemId::Acrobot => typed(Acrobot, cost, gamma, horizon),
-            SystemId::CliffWalking => typed(cliffwalking::system(), cost, gamma, horizon),
-            SystemId::Taxi => typed(taxi::system(), cost, gamma, horizon),
-        }
+        (self.descriptor().model)(actions, cost, gamma, horizon)
     }
-}
 
-impl SystemId {
     /// A finite system's table (None for a continuous one).
     pub fn table(self) -> Option<&'static finite::Table> {
-        match self {
-            SystemId::CliffWalking => Some(&cliffwalking::TABLE),
-            SystemId::Taxi => Some(&taxi::TABLE),
-            _ => None,
-        }
+        self.descriptor().board.as_ref().map(|b| &**b.table)
     }
 
     /// A finite system's board, (rows, columns): CliffWalking's grid, the taxi's 5 × 5.
     pub fn board(self) -> Option<(usize, usize)> {
-        match self {
-            SystemId::CliffWalking => Some((cliffwalking::ROWS, cliffwalking::COLS)),
-            SystemId::Taxi => Some((taxi::ROWS, taxi::COLS)),
-            _ => None,
-        }
+        self.descriptor().board.as_ref().map(|b| (b.rows, b.cols))
     }
 
     /// The state with the agent at (row, col) and the rest of `base` (Taxi's passenger and
     /// destination); `base` itself on a system without a board.
     pub fn at_cell(self, base: usize, row: usize, col: usize) -> usize {
-        match self {
-            SystemId::CliffWalking => row * cliffwalking::COLS + col,
-            SystemId::Taxi => {
-                let (_, _, passenger, destination) = taxi::decode(base);
-                taxi::encode(row, col, passenger, destination)
-            }
-            _ => base,
-        }
+        self.descriptor()
+            .board
+            .as_ref()
+            .map_or(base, |b| (b.at_cell)(base, row, col))
     }
 
     /// The agent's (row, col) in a finite system's state.
     pub fn cell_of(self, state: usize) -> Option<(usize, usize)> {
-        match self {
-            SystemId::CliffWalking => {
-                Some((state / cliffwalking::COLS, state % cliffwalking::COLS))
-            }
-            SystemId::Taxi => {
-                let (row, col, _, _) = taxi::decode(state);
-                Some((row, col))
-            }
-            _ => None,
-        }
+        self.descriptor().board.as_ref().map(|b| (b.cell_of)(state))
     }
 
     /// Whether the state is one index of a table (whose actions are fixed).
     pub fn is_finite(self) -> bool {
-        self.table().is_some()
+        self.descriptor().board.is_some()
+    }
+
+    /// Whether `state` is one the episode ends in (a finite system's goal, a fallen pole):
+    /// an episode from it would take no step.
+    pub fn is_terminal(self, state: &Coords) -> bool {
+        let model = self.model(self.default_actions(), Cost::Alive, 0.5, 1);
+        model.terminated(state)
     }
 }
 
-fn typed<S: System>(system: S, cost: Cost, gamma: f64, horizon: usize) -> Arc<dyn Model> {
+/// A typed system behind the one trait object a run dispatches through.
+pub(crate) fn typed<S: System>(
+    system: S,
+    cost: Cost,
+    gamma: f64,
+    horizon: usize,
+) -> Arc<dyn Model> {
     Arc::new(ScoreLife::of(system, cost, gamma, horizon))
 }
 

@@ -9,6 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_clip;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
+use crate::systems::{BasinAxis, Descriptor, Success};
 
 /// (position, velocity).
 pub type State = [f64; 2];
@@ -183,3 +184,45 @@ impl System for MountainCar {
             .map_or_else(|| action.to_string(), |n| (*n).to_string())
     }
 }
+
+/// gymnasium's reset: the position uniform in [-0.6, -0.4), at rest.
+static RESET_BOX: [Range; 2] = [
+    Range {
+        lo: -0.6,
+        hi: -0.4,
+        text: "-0.6..-0.4",
+    },
+    Range {
+        lo: 0.0,
+        hi: 0.0,
+        text: "0",
+    },
+];
+
+/// What the engine knows of the mountain car beyond its dynamics.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: ACTION_RULES,
+    default_actions: actions,
+    fixed_actions: Some("0 push left, 1 no push, 2 push right"),
+    default_q: crate::coords::Coords::of([1.0, 1.0]),
+    state_bounds: &BOUNDS,
+    reset_box: &RESET_BOX,
+    success: Success::Terminates,
+    // the whole track against the whole speed range
+    basin_axes: Some([
+        BasinAxis {
+            index: 0,
+            lo: MIN_POSITION,
+            hi: MAX_POSITION,
+        },
+        BasinAxis {
+            index: 1,
+            lo: -MAX_SPEED,
+            hi: MAX_SPEED,
+        },
+    ]),
+    step_cost: 1.0,
+    board: None,
+    model: |_, cost, gamma, horizon| crate::systems::typed(MountainCar, cost, gamma, horizon),
+};

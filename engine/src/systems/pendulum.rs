@@ -10,6 +10,7 @@ use crate::life::MAX_BASE;
 use crate::real::{fmod_positive, numpy_clip, numpy_square};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
+use crate::systems::{BasinAxis, Descriptor, Success};
 use std::f64::consts::PI;
 
 /// (theta, theta_dot): the angle from upright (not wrapped) and its rate.
@@ -256,3 +257,55 @@ impl System for Pendulum {
         self.torques.as_slice()[usize::from(action)].to_string()
     }
 }
+
+/// gymnasium's reset: θ uniform in [-π, π), θ̇ in [-1, 1).
+static RESET_BOX: [Range; 2] = [
+    Range {
+        lo: -PI,
+        hi: PI,
+        text: "-π..π",
+    },
+    Range {
+        lo: -1.0,
+        hi: 1.0,
+        text: "-1..1",
+    },
+];
+
+/// The pendulum counts as upright within this angle (rad) of it, about 11.5°.
+pub const HELD_ANGLE: f64 = 0.2;
+/// The pendulum's last states that must all be upright for it to count as held (2.5 s).
+pub const HELD_STATES: usize = 50;
+
+/// What the engine knows of the pendulum beyond its dynamics.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: TORQUE_RULES,
+    default_actions: || EXTREME_TORQUES,
+    fixed_actions: None,
+    default_q: crate::coords::Coords::of([1.0, 1.0]),
+    state_bounds: &BOUNDS,
+    reset_box: &RESET_BOX,
+    success: Success::HeldUpright {
+        angle: HELD_ANGLE,
+        states: HELD_STATES,
+    },
+    // its free angle over one turn, its speed over the clip
+    basin_axes: Some([
+        BasinAxis {
+            index: 0,
+            lo: -PI,
+            hi: PI,
+        },
+        BasinAxis {
+            index: 1,
+            lo: -MAX_SPEED,
+            hi: MAX_SPEED,
+        },
+    ]),
+    step_cost: 1.0,
+    board: None,
+    model: |actions, cost, gamma, horizon| {
+        crate::systems::typed(Pendulum::new(actions), cost, gamma, horizon)
+    },
+};

@@ -10,6 +10,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
+use crate::systems::{Board, Descriptor, Success};
 use std::sync::LazyLock;
 
 pub const ROWS: usize = 5;
@@ -129,3 +130,32 @@ pub static TABLE: LazyLock<Table> =
 pub fn system() -> Tabular {
     Tabular { table: &TABLE }
 }
+
+/// What the engine knows of Taxi beyond its table.
+pub static DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SPEC,
+    action_rules: super::finite::FIXED_RULES,
+    default_actions: || TABLE.action_set(),
+    fixed_actions: Some("0 south, 1 north, 2 east, 3 west, 4 pickup, 5 dropoff"),
+    default_q: crate::coords::Coords::of([0.0]),
+    state_bounds: &[],
+    reset_box: &[],
+    // the only terminating transition is the delivery
+    success: Success::Terminates,
+    basin_axes: None,
+    step_cost: 1.0,
+    board: Some(Board {
+        table: &TABLE,
+        rows: ROWS,
+        cols: COLS,
+        at_cell: |base, row, col| {
+            let (_, _, passenger, destination) = decode(base);
+            encode(row, col, passenger, destination)
+        },
+        cell_of: |state| {
+            let (row, col, _, _) = decode(state);
+            (row, col)
+        },
+    }),
+    model: |_, cost, gamma, horizon| crate::systems::typed(system(), cost, gamma, horizon),
+};
