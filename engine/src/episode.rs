@@ -36,14 +36,17 @@ pub struct Episode {
 }
 
 impl Episode {
+    /// An episode from `initial`; one from a state it would end in (a basin map's cell on
+    /// the goal) has ended already, with no step.
     pub fn new(model: Arc<dyn Model>, initial: Coords) -> Self {
+        let terminated = model.terminated(&initial);
         Self {
             model,
             initial,
             state: initial,
             trajectory: Vec::new(),
             decisions: Vec::new(),
-            terminated: false,
+            terminated,
         }
     }
 

@@ -144,6 +144,9 @@ pub enum ParamError {
     Cost(CostKind, SystemId),
     /// The dp controller on a system without a table.
     Dp(SystemId),
+    /// An initial state the episode has already ended in (a finite system's goal, a car at
+    /// the flag): an episode from it takes no step. The value is the state as written.
+    Terminal(String, SystemId),
 }
 
 /// The numbers of a comma-separated list, if each is a finite number.
@@ -310,6 +313,7 @@ impl ParamError {
             ParamError::Actions(..) => "actions",
             ParamError::Cost(..) => "cost",
             ParamError::Dp(_) => "controller",
+            ParamError::Terminal(..) => "state",
         }
     }
 
@@ -318,7 +322,7 @@ impl ParamError {
         match self {
             ParamError::Gamma(v) | ParamError::Q(v, _) | ParamError::State(v, _) => v.to_string(),
             ParamError::List { value, .. } => value.clone(),
-            ParamError::Actions(actions, _) => actions.clone(),
+            ParamError::Actions(actions, _) | ParamError::Terminal(actions, _) => actions.clone(),
             ParamError::Cost(cost, _) => cost.name().into(),
             ParamError::Dp(_) => "dp".into(),
             ParamError::Order { order, .. } => order.to_string(),
@@ -362,6 +366,11 @@ impl ParamError {
             ParamError::Dp(system) => format!(
                 "approx or exact on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
                 system.id()
+            ),
+            ParamError::Terminal(_, system) => format!(
+                "a state the episode has not ended in ({} ends in this one): {}",
+                system.id(),
+                state_allowed(*system)
             ),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
                 state_allowed(*system)
@@ -687,6 +696,9 @@ impl Params {
                         system,
                     });
                 }
+            }
+            if system.is_terminal(&state) {
+                return Err(ParamError::Terminal(list(&state), system));
             }
         }
         Ok(())

@@ -12,7 +12,7 @@ use crate::analysis::{Error, exact_counterpart};
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::system::Coordinate;
-use crate::engine::systems::SystemId;
+use crate::engine::systems::{BasinAxis, SystemId};
 use crate::present::figure::{Axis, Heatmap, Kind, Panel, Role, Series, Sheet};
 use rayon::prelude::*;
 use serde::{Serialize, Serializer};
@@ -57,6 +57,17 @@ impl Var {
     pub fn label(self) -> String {
         self.coordinate().label()
     }
+
+    /// Whether a state given by hand may hold this value here (the environment's range).
+    fn allows(self, value: f64) -> bool {
+        let bounds = self
+            .system
+            .state_bounds()
+            .get(self.index)
+            .copied()
+            .flatten();
+        bounds.is_none_or(|range| range.contains(value))
+    }
 }
 
 /// By its name.
@@ -68,8 +79,6 @@ impl Serialize for Var {
 
 /// The cells a grid side may have.
 pub const CELLS_RANGE: std::ops::RangeInclusive<usize> = 2..=200;
-/// gymnasium's reset box: every coordinate uniform in [-0.05, 0.05).
-pub const RESET_BOX: f64 = 0.05;
 
 /// One side of the grid: `cells` values of `var` from `lo` to `hi`, both included.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,11 +98,23 @@ impl GridAxis {
             .collect()
     }
 
-    /// What `--basin-x`/`--basin-y` accept on a system, for error messages.
+    /// What `--basin-x`/`--basin-y` accept on a system, for error messages: the ranges
+    /// are those `--state` keeps the coordinates to.
     pub fn allowed(system: SystemId) -> String {
         let names: Vec<&str> = Var::all(system).map(Var::name).collect();
+        let ranges: Vec<String> = Var::all(system)
+            .filter_map(|v| {
+                let range = system.state_bounds().get(v.index).copied().flatten()?;
+                Some(format!("{} in {}", v.name(), range.text))
+            })
+            .collect();
+        let within = if ranges.is_empty() {
+            String::new()
+        } else {
+            format!(", within {}", ranges.join(", "))
+        };
         format!(
-            "VAR:LO:HI with VAR one of {} and finite numbers LO < HI",
+            "VAR:LO:HI with VAR one of {} and finite numbers LO < HI{within}",
             names.join(", ")
         )
     }
@@ -109,7 +130,12 @@ impl GridAxis {
         let number = |t: &str| t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
         match (number(lo), number(hi)) {
             // the grid's values lo + (hi - lo) i / (n - 1) must be finite too
-            (Some(lo), Some(hi)) if lo < hi && (hi - lo).is_finite() => Ok((var, lo, hi)),
+            // every cell a state `--state` would take
+            (Some(lo), Some(hi))
+                if lo < hi && (hi - lo).is_finite() && [lo, hi].iter().all(|v| var.allows(*v)) =>
+            {
+                Ok((var, lo, hi))
+            }
             _ => Err(allowed()),
         }
     }
@@ -124,71 +150,46 @@ pub struct Grid {
 }
 
 impl Default for Grid {
-    /// θ from -0.2 to 0.2 rad against θ̇ from -2 to 2 rad/s, 21 × 21, from the origin.
+    /// The cart-pole's grid: θ from -0.2 to 0.2 rad against θ̇ from -2 to 2 rad/s.
     fn default() -> Self {
-        Self {
-            x: GridAxis {
-                var: Var {
-                    system: SystemId::CartPole,
-                    index: 2,
-                },
-                lo: -0.2,
-                hi: 0.2,
-                cells: 21,
-            },
-            y: GridAxis {
-                var: Var {
-                    system: SystemId::CartPole,
-                    index: 3,
-                },
-                lo: -2.0,
-                hi: 2.0,
-                cells: 21,
-            },
-            base: Coords::zeros(4),
-        }
+        Self::of(SystemId::CartPole)
     }
 }
 
 impl Grid {
-    /// A system's default grid: the cart-pole's θ × θ̇ above; elsewhere its first two
-    /// coordinates over the ranges the environment keeps them in (an angle it leaves free
-    /// over [-π, π]), 21 × 21, from the origin.
+    /// A system's default grid: its descriptor's two axes, 21 × 21, from the origin; a
+    /// finite system's board, every cell (columns across, rows up).
     pub fn of(system: SystemId) -> Self {
-        if system == SystemId::CartPole {
-            return Self::default();
-        }
-        // a finite system's board, every cell: columns across, rows up
-        if let Some((rows, cols)) = system.board() {
-            let axis = |n: usize| GridAxis {
-                var: Var { system, index: 0 },
-                lo: 0.0,
-                hi: (n - 1) as f64,
-                cells: n,
-            };
-            return Self {
-                x: axis(cols),
-                y: axis(rows),
-                base: Coords::zeros(1),
-            };
-        }
-        let bounds = system.state_bounds();
-        let axis = |index: usize| {
-            let (lo, hi) = match bounds.get(index).copied().flatten() {
-                Some(range) => (range.lo, range.hi),
-                None => (-std::f64::consts::PI, std::f64::consts::PI),
-            };
-            GridAxis {
-                var: Var { system, index },
-                lo,
-                hi,
-                cells: 21,
-            }
+        let axis = |a: BasinAxis| GridAxis {
+            var: Var {
+                system,
+                index: a.index,
+            },
+            lo: a.lo,
+            hi: a.hi,
+            cells: 21,
         };
-        Self {
-            x: axis(0),
-            y: axis(1),
-            base: Coords::zeros(system.spec().dim()),
+        match system.basin_axes() {
+            Some([x, y]) => Self {
+                x: axis(x),
+                y: axis(y),
+                base: Coords::zeros(system.spec().dim()),
+            },
+            // a finite system's board, every cell: columns across, rows up
+            None => {
+                let (rows, cols) = system.board().unwrap_or((1, 1));
+                let side = |n: usize| GridAxis {
+                    var: Var { system, index: 0 },
+                    lo: 0.0,
+                    hi: n.saturating_sub(1) as f64,
+                    cells: n,
+                };
+                Self {
+                    x: side(cols),
+                    y: side(rows),
+                    base: Coords::zeros(1),
+                }
+            }
         }
     }
 
@@ -278,21 +279,35 @@ pub fn controllers(params: &Params) -> [Params; 2] {
 }
 
 /// The episode from `state`, `steps` steps at most (and the system's time limit): its
-/// length and its return (gymnasium's rewards summed).
-pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<(usize, f64), Error> {
+/// length, its return (gymnasium's rewards summed) and whether it did what the task asks
+/// with `steps` the cap (the system's success rule).
+pub fn cell(params: &Params, state: Coords, steps: usize) -> Result<Run, Error> {
     let params = Params {
         state: Some(state),
         ..params.clone()
     };
     let episode = params.run_episode(steps)?;
-    Ok((episode.steps(), episode.reward()))
+    Ok((
+        episode.steps(),
+        episode.reward(),
+        episode.succeeded_within(steps),
+    ))
 }
 
-/// One row of a controller's map: each cell's episode length and return.
-pub type Cells = (Vec<usize>, Vec<f64>);
+/// One cell's episode: its length, its return, its success.
+pub type Run = (usize, f64, bool);
 
-fn cells(runs: &[(usize, f64)]) -> Cells {
-    runs.iter().copied().unzip()
+/// One row of a controller's map: each cell's episode length, return and success.
+pub type Cells = (Vec<usize>, Vec<f64>, Vec<bool>);
+
+fn cells(runs: &[Run]) -> Cells {
+    let mut row: Cells = (Vec::new(), Vec::new(), Vec::new());
+    for &(length, ret, success) in runs {
+        row.0.push(length);
+        row.1.push(ret);
+        row.2.push(success);
+    }
+    row
 }
 
 /// Called from any thread with (cells done, cells in all).
@@ -333,7 +348,7 @@ fn run_cells(
     steps: usize,
     progress: Progress,
     cancel: Cancel,
-) -> Result<Vec<(usize, f64)>, Error> {
+) -> Result<Vec<Run>, Error> {
     let done = AtomicUsize::new(0);
     jobs.par_iter()
         .map(|(params, state)| {
@@ -356,6 +371,8 @@ pub struct Map {
     pub lengths: Vec<Vec<usize>>,
     /// Each episode's return (its rewards summed), laid out as `lengths`.
     pub returns: Vec<Vec<f64>>,
+    /// Whether each episode did what the task asks, laid out as `lengths`.
+    pub success: Vec<Vec<bool>>,
 }
 
 impl Map {
@@ -367,14 +384,16 @@ impl Map {
                 params,
                 lengths: Vec::new(),
                 returns: Vec::new(),
+                success: Vec::new(),
             })
             .collect()
     }
 
     /// A row more, as [`row`] gives it.
-    pub fn push_row(&mut self, (lengths, returns): Cells) {
+    pub fn push_row(&mut self, (lengths, returns, success): Cells) {
         self.lengths.push(lengths);
         self.returns.push(returns);
+        self.success.push(success);
     }
 
     /// The controller's name, `approx` or `exact` (the JSON's `name`).
@@ -382,18 +401,14 @@ impl Map {
         self.params.controller.name()
     }
 
-    /// How many cells last the whole `steps`.
-    pub fn reaching(&self, steps: usize) -> usize {
-        self.lengths
-            .iter()
-            .flatten()
-            .filter(|&&l| l >= steps)
-            .count()
+    /// How many cells' episodes did what the task asks.
+    pub fn successes(&self) -> usize {
+        self.success.iter().flatten().filter(|&&s| s).count()
     }
 
-    pub fn fraction(&self, steps: usize) -> f64 {
+    pub fn fraction(&self) -> f64 {
         let cells = self.lengths.iter().map(Vec::len).sum::<usize>();
-        self.reaching(steps) as f64 / cells.max(1) as f64
+        self.successes() as f64 / cells.max(1) as f64
     }
 }
 
@@ -428,12 +443,16 @@ impl Basin {
             .into_iter()
             .zip(all.chunks(states.len()))
             .map(|(params, runs)| {
-                let (lengths, returns) = runs.chunks(grid.x.cells).map(cells).unzip();
-                Map {
+                let mut map = Map {
                     params,
-                    lengths,
-                    returns,
+                    lengths: Vec::new(),
+                    returns: Vec::new(),
+                    success: Vec::new(),
+                };
+                for row in runs.chunks(grid.x.cells) {
+                    map.push_row(cells(row));
                 }
+                map
             })
             .collect();
         Ok(Self { grid, steps, maps })
@@ -449,7 +468,7 @@ impl Basin {
             .map(|m| {
                 let mut params = json!(m.params);
                 params["steps"] = json!(self.steps);
-                json!({"name": m.name(), "params": params, "lengths": m.lengths, "returns": m.returns})
+                json!({"name": m.name(), "params": params, "lengths": m.lengths, "returns": m.returns, "success": m.success})
             })
             .collect();
         json!({
@@ -543,17 +562,18 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
         })
         .collect();
     let computed = values.iter().flatten().flatten().count();
-    let reaching = map.reaching(steps);
+    let successes = map.successes();
+    let goal = crate::present::systems::success_words(grid.x.var.system, steps);
     let title = if computed == grid.cells() {
         format!(
-            "{}: {reaching}/{} cells reach {steps} ({:.1}%)",
+            "{}: {successes}/{} cells {goal} ({:.1}%)",
             controller_title(map.params.controller),
             grid.cells(),
-            100.0 * reaching as f64 / grid.cells() as f64
+            100.0 * successes as f64 / grid.cells() as f64
         )
     } else {
         format!(
-            "{}: {computed}/{} cells done, {reaching} reach {steps}",
+            "{}: {computed}/{} cells done, {successes} {goal}",
             controller_title(map.params.controller),
             grid.cells()
         )
@@ -568,7 +588,11 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
     let [xb, yb] = [heatmap.x_edges(), heatmap.y_edges()];
     // a board has no reset box: its cells are the states
     let board = grid.x.var.system.is_finite();
-    let mut series = if board { Vec::new() } else { reset_box(xb, yb) };
+    let mut series = if board {
+        Vec::new()
+    } else {
+        reset_box(grid, xb, yb)
+    };
     let at = |state: &Coords| {
         if board {
             grid.cell_of(state)
@@ -601,16 +625,38 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
     }
 }
 
-/// gymnasium's reset box (±0.05 in both coordinates) as a closed line, clipped to the map.
-fn reset_box(xb: [f64; 2], yb: [f64; 2]) -> Vec<Series> {
+/// gymnasium's reset box over the map's two coordinates (the cart-pole's ±0.05, the car's
+/// positions at rest, ...) as a closed line, clipped to the map; nothing where it misses
+/// the map.
+fn reset_box(grid: &Grid, xb: [f64; 2], yb: [f64; 2]) -> Vec<Series> {
+    let reset = grid.x.var.system.descriptor().reset_box;
+    let (Some(rx), Some(ry)) = (reset.get(grid.x.var.index()), reset.get(grid.y.var.index()))
+    else {
+        return Vec::new();
+    };
     let clip = |v: f64, [lo, hi]: [f64; 2]| v.clamp(lo, hi);
-    let [x0, x1] = [-RESET_BOX, RESET_BOX].map(|v| clip(v, xb));
-    let [y0, y1] = [-RESET_BOX, RESET_BOX].map(|v| clip(v, yb));
-    if x0 >= x1 || y0 >= y1 {
+    let [x0, x1] = [rx.lo, rx.hi].map(|v| clip(v, xb));
+    let [y0, y1] = [ry.lo, ry.hi].map(|v| clip(v, yb));
+    // a range of one value (the car's speed at rest) is a line; outside the map, nothing
+    let outside = |lo: f64, hi: f64, r: &crate::engine::system::Range, [a, b]: [f64; 2]| {
+        lo > hi || r.hi < a || r.lo > b || (lo == hi && r.lo != r.hi)
+    };
+    if outside(x0, x1, rx, xb) || outside(y0, y1, ry, yb) || (x0 == x1 && y0 == y1) {
         return Vec::new();
     }
+    let name = if rx.lo == -rx.hi && rx == ry {
+        format!("gymnasium's reset box (±{})", rx.hi)
+    } else {
+        format!(
+            "gymnasium's reset box ({} {}, {} {})",
+            grid.x.var.coordinate().symbol,
+            rx.text,
+            grid.y.var.coordinate().symbol,
+            ry.text
+        )
+    };
     vec![Series::new(
-        "gymnasium's reset box (±0.05)",
+        name,
         Role::Reference,
         Kind::Line,
         vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]],

@@ -465,6 +465,20 @@ impl Cli {
     /// The basin grid of `--figure basin`: the flags on top of the default grid, around
     /// the given `--state` (zeros if none). The flags without `--figure basin` are an error.
     pub fn basin_grid(&self, params: &Params) -> Result<Grid, String> {
+        // a finite system's map is its board, every cell: no axis to name or parse
+        if params.system.is_finite()
+            && let Some(flag) = self.basin_flags().first()
+        {
+            let beside = if self.figure == Some(FigureName::Basin) {
+                ""
+            } else {
+                ", and only beside --figure basin"
+            };
+            return Err(format!(
+                "{flag}: expected no grid on {} (its basin map is every cell of the board{beside})",
+                params.system.id()
+            ));
+        }
         // the axes name the system's coordinates
         let range = |flag: &str, text: &Option<String>| {
             text.as_deref()
@@ -485,13 +499,6 @@ impl Cli {
             };
         }
         if params.system.is_finite() {
-            // a finite system's map is its board, every cell
-            if let Some(flag) = self.basin_flags().first() {
-                return Err(format!(
-                    "{flag}: expected no grid on {} (its basin map is every cell of the board)",
-                    params.system.id()
-                ));
-            }
             return Ok(Grid {
                 base: Grid::base_of(params),
                 ..Grid::of(params.system)

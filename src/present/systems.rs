@@ -79,6 +79,19 @@ pub fn reward_rule(system: SystemId) -> &'static str {
     }
 }
 
+/// What the cells of a basin map that succeed did, by the task's rule, with `cap` steps at
+/// most: "reach 500", "reach the flag".
+pub fn success_words(system: SystemId, cap: usize) -> String {
+    match system {
+        SystemId::CartPole => format!("reach {cap}"),
+        SystemId::Pendulum => "end held upright".into(),
+        SystemId::MountainCar => "reach the flag".into(),
+        SystemId::Acrobot => "swing the tip above the line".into(),
+        SystemId::CliffWalking => "reach the goal".into(),
+        SystemId::Taxi => "deliver the passenger".into(),
+    }
+}
+
 /// The x axis of a plot over an episode's steps, with its unit of time:
 /// `step (0.02 s each)`.
 pub fn step_label(system: SystemId) -> String {

@@ -9,7 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_square;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, Success};
 use std::f64::consts::PI;
 
 /// (theta1, theta2, dtheta1, dtheta2).
@@ -343,21 +343,22 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &BOUNDS,
     reset_box: &RESET_BOX,
     success: Success::Terminates,
-    // the two angles, each over its wrap
-    basin_axes: Some([
-        BasinAxis {
-            index: 0,
-            lo: -PI,
-            hi: PI,
-        },
-        BasinAxis {
-            index: 1,
-            lo: -PI,
-            hi: PI,
-        },
-    ]),
     // one rk4 step evaluates the book's equations four times
     step_cost: 20.0,
-    board: None,
+    layout: Layout::Continuous {
+        // the two angles, each over its wrap
+        basin_axes: [
+            BasinAxis {
+                index: 0,
+                lo: -PI,
+                hi: PI,
+            },
+            BasinAxis {
+                index: 1,
+                lo: -PI,
+                hi: PI,
+            },
+        ],
+    },
     model: |_, cost, gamma, horizon| crate::systems::typed(Acrobot, cost, gamma, horizon),
 };

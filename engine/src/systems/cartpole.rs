@@ -11,7 +11,7 @@ use crate::real::{Lanes, Real};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::score::ScoreLife;
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, Success};
 
 /// (x, x_dot, theta, theta_dot).
 pub type State = [f64; 4];
@@ -279,21 +279,22 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &RESET_BOX,
     success: Success::LastsToCap,
-    // the pole's angle against its rate, where the paper's claim is decided
-    basin_axes: Some([
-        BasinAxis {
-            index: 2,
-            lo: -0.2,
-            hi: 0.2,
-        },
-        BasinAxis {
-            index: 3,
-            lo: -2.0,
-            hi: 2.0,
-        },
-    ]),
     step_cost: 1.0,
-    board: None,
+    layout: Layout::Continuous {
+        // the pole's angle against its rate, where the paper's claim is decided
+        basin_axes: [
+            BasinAxis {
+                index: 2,
+                lo: -0.2,
+                hi: 0.2,
+            },
+            BasinAxis {
+                index: 3,
+                lo: -2.0,
+                hi: 2.0,
+            },
+        ],
+    },
     model: |actions, cost, gamma, horizon| {
         crate::systems::typed(CartPole::new(actions), cost, gamma, horizon)
     },

@@ -8,7 +8,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
-use crate::systems::{Board, Descriptor, Success};
+use crate::systems::{Board, Descriptor, Layout, Success};
 use std::sync::LazyLock;
 
 pub const ROWS: usize = 4;
@@ -84,9 +84,8 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &[],
     success: Success::Terminates,
-    basin_axes: None,
     step_cost: 1.0,
-    board: Some(Board {
+    layout: Layout::Board(Board {
         table: &TABLE,
         rows: ROWS,
         cols: COLS,

@@ -32,13 +32,10 @@ pub struct Descriptor {
     pub reset_box: &'static [Range],
     /// What its task counts as done (docs/design.md §13).
     pub success: Success,
-    /// The default basin map of a continuous system: two coordinates and their ranges
-    /// (None for a finite one, whose map is its board).
-    pub basin_axes: Option<[BasinAxis; 2]>,
     /// What one rollout step costs, in cart-pole steps (measured; estimates scale by it).
     pub step_cost: f64,
-    /// A finite system's table and board (None for a continuous one).
-    pub board: Option<Board>,
+    /// A continuous state with its default basin axes, or a finite system's table and board.
+    pub layout: Layout,
     /// S(l, x) of the system with these actions and this cost.
     pub model: fn(ActionSet, Cost, f64, usize) -> Arc<dyn Model>,
 }
@@ -54,6 +51,14 @@ pub enum Success {
     /// The goal reached: the episode terminates on or before its cap (the flag, the line,
     /// the cliff's goal, the taxi's delivery).
     Terminates,
+}
+
+/// What a state is: coordinates, or one index of a table on a board.
+pub enum Layout {
+    /// Coordinates; the default basin map varies these two over their ranges.
+    Continuous { basin_axes: [BasinAxis; 2] },
+    /// One index of a table, the agent on a board (the basin map is every cell).
+    Board(Board),
 }
 
 /// One default axis of a basin map: a coordinate and its range.

@@ -20,7 +20,7 @@ use crate::cost::Cost;
 use crate::model::Model;
 use crate::score::ScoreLife;
 use crate::system::{Range, Spec, System};
-pub use descriptor::{BasinAxis, Board, Descriptor, Success};
+pub use descriptor::{BasinAxis, Board, Descriptor, Layout, Success};
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
@@ -120,33 +120,47 @@ impl SystemId {
         (self.descriptor().model)(actions, cost, gamma, horizon)
     }
 
+    /// A finite system's table and board (None for a continuous one).
+    fn board_of(self) -> Option<&'static Board> {
+        match &self.descriptor().layout {
+            Layout::Board(board) => Some(board),
+            Layout::Continuous { .. } => None,
+        }
+    }
+
+    /// The default basin axes of a continuous system (None for a finite one).
+    pub fn basin_axes(self) -> Option<[BasinAxis; 2]> {
+        match self.descriptor().layout {
+            Layout::Continuous { basin_axes } => Some(basin_axes),
+            Layout::Board(_) => None,
+        }
+    }
+
     /// A finite system's table (None for a continuous one).
     pub fn table(self) -> Option<&'static finite::Table> {
-        self.descriptor().board.as_ref().map(|b| &**b.table)
+        self.board_of().map(|b| &**b.table)
     }
 
     /// A finite system's board, (rows, columns): CliffWalking's grid, the taxi's 5 × 5.
     pub fn board(self) -> Option<(usize, usize)> {
-        self.descriptor().board.as_ref().map(|b| (b.rows, b.cols))
+        self.board_of().map(|b| (b.rows, b.cols))
     }
 
     /// The state with the agent at (row, col) and the rest of `base` (Taxi's passenger and
     /// destination); `base` itself on a system without a board.
     pub fn at_cell(self, base: usize, row: usize, col: usize) -> usize {
-        self.descriptor()
-            .board
-            .as_ref()
+        self.board_of()
             .map_or(base, |b| (b.at_cell)(base, row, col))
     }
 
     /// The agent's (row, col) in a finite system's state.
     pub fn cell_of(self, state: usize) -> Option<(usize, usize)> {
-        self.descriptor().board.as_ref().map(|b| (b.cell_of)(state))
+        self.board_of().map(|b| (b.cell_of)(state))
     }
 
     /// Whether the state is one index of a table (whose actions are fixed).
     pub fn is_finite(self) -> bool {
-        self.descriptor().board.is_some()
+        self.board_of().is_some()
     }
 
     /// Whether `state` is one the episode ends in (a finite system's goal, a fallen pole):

@@ -9,7 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_clip;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, Success};
 
 /// (position, velocity).
 pub type State = [f64; 2];
@@ -209,20 +209,21 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &BOUNDS,
     reset_box: &RESET_BOX,
     success: Success::Terminates,
-    // the whole track against the whole speed range
-    basin_axes: Some([
-        BasinAxis {
-            index: 0,
-            lo: MIN_POSITION,
-            hi: MAX_POSITION,
-        },
-        BasinAxis {
-            index: 1,
-            lo: -MAX_SPEED,
-            hi: MAX_SPEED,
-        },
-    ]),
     step_cost: 1.0,
-    board: None,
+    layout: Layout::Continuous {
+        // the whole track against the whole speed range
+        basin_axes: [
+            BasinAxis {
+                index: 0,
+                lo: MIN_POSITION,
+                hi: MAX_POSITION,
+            },
+            BasinAxis {
+                index: 1,
+                lo: -MAX_SPEED,
+                hi: MAX_SPEED,
+            },
+        ],
+    },
     model: |_, cost, gamma, horizon| crate::systems::typed(MountainCar, cost, gamma, horizon),
 };

@@ -10,7 +10,7 @@ use crate::life::MAX_BASE;
 use crate::real::{fmod_positive, numpy_clip, numpy_square};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, Success};
 use std::f64::consts::PI;
 
 /// (theta, theta_dot): the angle from upright (not wrapped) and its rate.
@@ -290,21 +290,22 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
         angle: HELD_ANGLE,
         states: HELD_STATES,
     },
-    // its free angle over one turn, its speed over the clip
-    basin_axes: Some([
-        BasinAxis {
-            index: 0,
-            lo: -PI,
-            hi: PI,
-        },
-        BasinAxis {
-            index: 1,
-            lo: -MAX_SPEED,
-            hi: MAX_SPEED,
-        },
-    ]),
     step_cost: 1.0,
-    board: None,
+    layout: Layout::Continuous {
+        // its free angle over one turn, its speed over the clip
+        basin_axes: [
+            BasinAxis {
+                index: 0,
+                lo: -PI,
+                hi: PI,
+            },
+            BasinAxis {
+                index: 1,
+                lo: -MAX_SPEED,
+                hi: MAX_SPEED,
+            },
+        ],
+    },
     model: |actions, cost, gamma, horizon| {
         crate::systems::typed(Pendulum::new(actions), cost, gamma, horizon)
     },

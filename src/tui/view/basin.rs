@@ -3,7 +3,7 @@
 //! the theme's heat scale; cells fill in row by row as the worker finishes them.
 //!
 //! ```text
-//! ╭ basin map · cells reaching 500 steps · 21 × 21 · x 0, ẋ 0 ─────╮
+//! ╭ basin map · 21 × 21 · x 0, ẋ 0 ──────────────────────────────╮
 //! │   approx 72/441          exact 0/441                          │
 //! │ 2 ▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀  ▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀▀               │
 //! │   ...  (◆: the current state's cell)                          │
@@ -186,12 +186,7 @@ fn short_name(var: &str) -> &str {
 
 fn map_title(view: &BasinView, map: &Map) -> String {
     if view.finished() {
-        format!(
-            "{} {}/{}",
-            map.name(),
-            map.reaching(view.steps),
-            view.grid.cells()
-        )
+        format!("{} {}/{}", map.name(), map.successes(), view.grid.cells())
     } else {
         format!(
             "{} {}/{} rows",
@@ -314,7 +309,10 @@ fn scale_line(app: &App, palette: &Palette, view: &BasinView, width: u16) -> Lin
         }
     }
     spans.push(Span::styled(
-        format!(" {steps} steps · n/N: cells reaching {steps}"),
+        format!(
+            " {steps} steps · n/N: cells that {}",
+            crate::present::systems::success_words(view.grid.x.var.system, view.steps)
+        ),
         palette.muted(),
     ));
     Line::from(spans)

@@ -148,7 +148,7 @@ pub fn basin_summary(view: &BasinView) -> String {
     let cells = view.grid.cells();
     view.maps
         .iter()
-        .map(|m| format!("{} {}/{cells}", m.name(), m.reaching(view.steps)))
+        .map(|m| format!("{} {}/{cells}", m.name(), m.successes()))
         .collect::<Vec<_>>()
         .join(", ")
         + &format!(" reach {}", view.steps)
