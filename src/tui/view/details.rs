@@ -65,6 +65,19 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                 spans.push(Span::styled("  V* ", muted));
                 spans.push(Span::raw(num(*value, 5)));
             }
+            Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            } => {
+                spans.push(Span::styled("  S* ", muted));
+                spans.push(Span::raw(num(min.value, 5)));
+                spans.push(Span::styled(
+                    if *replanned { " plan " } else { " rest " },
+                    muted,
+                ));
+                spans.push(Span::raw(app.digits_text(planned)));
+            }
             Diagnostics::Exact {
                 min,
                 planned,

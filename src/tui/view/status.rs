@@ -72,6 +72,19 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
                     spans.push(Span::raw(num(*v, 5)));
                 }
             }
+            Diagnostics::Bound {
+                min,
+                planned,
+                replanned,
+            } => {
+                spans.push(Span::styled("  S* ", palette.muted()));
+                spans.push(Span::raw(num(min.value, 5)));
+                spans.push(Span::styled(" plan ", palette.muted()));
+                spans.push(Span::raw(app.digits_text(planned)));
+                if *replanned {
+                    spans.push(Span::styled(" (new)", palette.muted()));
+                }
+            }
             Diagnostics::Exact {
                 min,
                 planned,
