@@ -38,10 +38,10 @@ fn main() -> Result<(), String> {
         println!(
             "{:>6}: {}/{} cells reach {} ({:.1}%)",
             m.name(),
-            m.reaching(map.steps),
+            m.successes(),
             grid.cells(),
             map.steps,
-            100.0 * m.fraction(map.steps)
+            100.0 * m.fraction()
         );
     }
     Ok(())

@@ -104,7 +104,8 @@ impl Episode {
         let success = SystemId::parse(self.model.spec().id)
             .map_or(Success::Terminates, |s| s.descriptor().success);
         match success {
-            Success::LastsToCap => !self.terminated && self.steps() >= cap,
+            // an episode whose last step, the cap's, ends it still reached the cap
+            Success::LastsToCap => self.steps() >= cap,
             Success::HeldUpright { angle, states } => {
                 let all: Vec<&Coords> = self.states().collect();
                 self.steps() >= states

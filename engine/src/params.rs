@@ -10,8 +10,8 @@ use crate::episode::Episode;
 use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
-use crate::systems::SystemId;
 use crate::systems::finite::index;
+use crate::systems::{Success, SystemId};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -144,8 +144,8 @@ pub enum ParamError {
     Cost(CostKind, SystemId),
     /// The dp controller on a system without a table.
     Dp(SystemId),
-    /// An initial state the episode has already ended in (a finite system's goal, a car at
-    /// the flag): an episode from it takes no step. The value is the state as written.
+    /// An initial state at the task's goal already (a finite system's goal, a car at the
+    /// flag): an episode from it would take no step. The value is the state as written.
     Terminal(String, SystemId),
 }
 
@@ -697,7 +697,9 @@ impl Params {
                     });
                 }
             }
-            if system.is_terminal(&state) {
+            // a goal reached already leaves nothing to do; a fallen pole (whose quadratic
+            // cost goes on) is an episode of no step
+            if system.descriptor().success == Success::Terminates && system.is_terminal(&state) {
                 return Err(ParamError::Terminal(list(&state), system));
             }
         }

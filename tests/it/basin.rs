@@ -135,8 +135,19 @@ fn json_follows_the_documented_schema() {
         .collect();
     assert_eq!(names, ["approx", "exact"]);
     for c in controllers {
-        assert_eq!(keys(c), ["lengths", "name", "params", "returns"]);
+        assert_eq!(keys(c), ["lengths", "name", "params", "returns", "success"]);
         let lengths = c["lengths"].as_array().expect("lengths");
+        // the cart-pole's task: the episode lasts to the cap, 6 steps here
+        let success: Vec<Vec<bool>> =
+            serde_json::from_value(c["success"].clone()).expect("rows of booleans");
+        let reached: Vec<Vec<bool>> = lengths
+            .iter()
+            .map(|row| {
+                let row = row.as_array().expect("row");
+                row.iter().map(|l| l.as_u64() == Some(6)).collect()
+            })
+            .collect();
+        assert_eq!(success, reached, "success is lasting all 6 steps");
         assert_eq!(lengths.len(), 4, "one row per y value");
         for row in lengths {
             let row = row.as_array().expect("row");
@@ -304,7 +315,7 @@ fn svg_has_both_maps_their_fractions_and_a_colour_bar() {
         .iter()
         .enumerate()
     {
-        let reaching = map.maps[i].reaching(25);
+        let reaching = map.maps[i].successes();
         let title = format!("{name}: {reaching}/6 cells reach 25");
         assert!(
             texts.iter().any(|t| t.starts_with(&title)),

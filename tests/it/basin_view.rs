@@ -150,7 +150,7 @@ fn cells_take_the_heat_colours_and_the_current_state_is_marked() {
         .collect();
     assert!(text.contains("basin map 10×20"), "{text}");
     for map in &view.maps {
-        let title = format!("{} {}/200", map.name(), map.reaching(setup.steps));
+        let title = format!("{} {}/200", map.name(), map.successes());
         assert!(text.contains(&title), "{title} in {text}");
     }
     let heat = |length: usize| {

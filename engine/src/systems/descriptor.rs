@@ -43,7 +43,8 @@ pub struct Descriptor {
 /// The task's own rule for an episode that did what it asks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Success {
-    /// Balanced: the episode lasts to its cap without terminating (the cart-pole).
+    /// Balanced: the episode lasts to its cap (the cart-pole; gymnasium counts an episode
+    /// whose last step falls as the cap's return too).
     LastsToCap,
     /// Held upright: within `angle` (rad) of upright, the angle normalised, in each of the
     /// last `states` states (false for an episode of fewer steps; the pendulum).

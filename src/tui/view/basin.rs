@@ -310,7 +310,7 @@ fn scale_line(app: &App, palette: &Palette, view: &BasinView, width: u16) -> Lin
     }
     spans.push(Span::styled(
         format!(
-            " {steps} steps · n/N: cells that {}",
+            " {steps} steps · n/N cells {}",
             crate::present::systems::success_words(view.grid.x.var.system, view.steps)
         ),
         palette.muted(),
