@@ -28,6 +28,8 @@ pub trait Model: Debug + Send + Sync {
     fn max_episode_steps(&self) -> usize;
     fn reset(&self, seed: u64) -> Coords;
     fn terminated(&self, state: &Coords) -> bool;
+    /// Whether any state ends an episode (the pendulum's never end before their limit).
+    fn can_terminate(&self) -> bool;
     /// Whether the rollout from `state` contributes nothing more.
     fn absorbed(&self, state: &Coords) -> bool;
     /// g(x, u) and f(x, u).
@@ -110,6 +112,9 @@ impl<S: System> Model for ScoreLife<S> {
     }
     fn reset(&self, seed: u64) -> Coords {
         coords(&self.system.reset(seed))
+    }
+    fn can_terminate(&self) -> bool {
+        self.system.can_terminate()
     }
     fn terminated(&self, state: &Coords) -> bool {
         self.system.terminated(&self.system.state(state))

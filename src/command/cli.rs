@@ -28,9 +28,10 @@ use std::path::{Path, PathBuf};
 #[command(
     name = "scorelife-tui",
     version,
-    about = "Explore Score-life functions of the cart-pole in the terminal",
-    long_about = "Explore Score-life functions S(l, x) of gymnasium's CartPole-v1 in the terminal. \
-                  Without --json, --export or --script it opens the interactive explorer.",
+    about = "Explore Score-life functions of gymnasium's systems in the terminal",
+    long_about = "Explore Score-life functions S(l, x) of gymnasium's systems (CartPole-v1 by \
+                  default; --system picks another) in the terminal. Without --json, --export \
+                  or --script it opens the interactive explorer.",
     after_help = help::SHORT_HELP_FOOTER,
     after_long_help = help::long_help()
 )]
@@ -41,8 +42,9 @@ pub struct Cli {
     /// Base settings: approx-paper or exact-paper; other flags override it.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_preset, || names(&PRESETS)), hide_possible_values = true)]
     pub preset: Option<Preset>,
-    /// Action set: the cart forces in newtons, action i pushing with the i-th; 2 to 16
-    /// distinct values in -100..=100 [default: -10,10, gymnasium's].
+    /// Action set: the system's action values, action i taking the i-th (CartPole-v1's
+    /// forces in newtons, 2 to 16 distinct values in -100..=100; Pendulum-v1's torques in
+    /// -2..=2; fixed on the other systems) [default: gymnasium's].
     #[arg(long, value_name = "u0,u1,...", allow_hyphen_values = true)]
     pub actions: Option<String>,
     /// Discount factor, in (0, 1).
@@ -55,8 +57,9 @@ pub struct Cli {
     /// reward of the system).
     #[arg(long, value_name = "COST", value_parser = Named::new(parse_cost, || names(&COSTS)), hide_possible_values = true)]
     pub cost: Option<CostKind>,
-    /// Quadratic weights on x, x_dot, theta, theta_dot.
-    #[arg(long, value_name = "a,b,c,d", allow_hyphen_values = true)]
+    /// Quadratic weights, one per coordinate of the system's state (CartPole-v1's x,
+    /// x_dot, theta, theta_dot) [default: 2,1,8,1 on CartPole-v1, ones elsewhere].
+    #[arg(long, value_name = "w1,w2,...", allow_hyphen_values = true)]
     pub q: Option<String>,
     /// Faber–Schauder order n (M^n + 1 nodes for M actions), M^n <= 2^24 [default: the
     /// largest n with M^n <= 2^10: 10 for two actions].
@@ -78,8 +81,9 @@ pub struct Cli {
     /// Digits of l* executed before replanning, 1..=order.
     #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
     pub replan: Option<usize>,
-    /// Initial state x,xd,th,thd (wins over --seed).
-    #[arg(long, value_name = "x,xd,th,thd", allow_hyphen_values = true)]
+    /// Initial state: the system's coordinates (CartPole-v1's x,xd,th,thd; one state
+    /// index on CliffWalking-v1 and Taxi-v4); wins over --seed.
+    #[arg(long, value_name = "x1,x2,...", allow_hyphen_values = true)]
     pub state: Option<String>,
     /// Seed: the initial state of gymnasium's env.reset(seed=S), and all random draws.
     #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
@@ -109,11 +113,12 @@ pub struct Cli {
     /// defaults; with --export, written as SVG.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_figure, figure_names), hide_possible_values = true)]
     pub figure: Option<FigureName>,
-    /// --figure basin: the grid's x axis, VAR:LO:HI (VAR x, x_dot, theta or theta_dot)
-    /// [default: theta:-0.2:0.2].
+    /// --figure basin: the grid's x axis, VAR:LO:HI (VAR one of the system's coordinates,
+    /// within the range --state keeps it to) [default: theta:-0.2:0.2 on CartPole-v1].
     #[arg(long = "basin-x", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
     pub basin_x: Option<String>,
-    /// --figure basin: the grid's y axis, VAR:LO:HI [default: theta_dot:-2:2].
+    /// --figure basin: the grid's y axis, VAR:LO:HI [default: theta_dot:-2:2 on
+    /// CartPole-v1].
     #[arg(long = "basin-y", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
     pub basin_y: Option<String>,
     /// --figure basin: cells along x and y, each 2..=200 [default: 21x21].

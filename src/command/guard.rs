@@ -22,17 +22,19 @@ const STEPS_PER_SECOND: f64 = 25e6;
 const BYTES_PER_NODE: f64 = 48.0;
 /// Bytes held per random life value beyond its packed digits (the value, [l, S], the job).
 const BYTES_PER_SAMPLE: f64 = 96.0;
-/// What one step of a system costs against the cart-pole's, measured on curves of 6e7
-/// steps (order 16 or 10 at horizon 1000 under the quadratic cost) and on episodes: the
-/// acrobot integrates its dynamics with rk4 (four evaluations of the book's equations) and
-/// takes about 20 times as long; the pendulum, the car and the finite systems' tables about
-/// as long or less.
+/// What one step of the system costs against the cart-pole's: its descriptor's measured
+/// step cost (the acrobot's rk4 about 20 times the cart-pole's step; the others about as
+/// long or less).
 fn step_cost(system: SystemId) -> f64 {
-    match system {
-        SystemId::Acrobot => 20.0,
-        _ => 1.0,
-    }
+    system.descriptor().step_cost
 }
+
+/// A finite system's node values step each node's own digits once (a tree over the
+/// digits) and then add stored terms of its state's tail (`tables.rs`): measured on
+/// CliffWalking at order 12 with horizons 200 and 1000 and on Taxi at order 9, a node costs
+/// about 1.5 steps per digit of the order, and a stored term about a hundredth of a step.
+const TABLE_STEPS_PER_DIGIT: f64 = 1.5;
+const TABLE_STEPS_PER_TERM: f64 = 0.01;
 
 /// Drawing random life values costs as much as rollouts do when they are long and the
 /// rollouts short: one thread draws (and pages in, and frees) about 0.7 GB of packed digits a
@@ -90,8 +92,16 @@ fn lengths(params: &Params, state: &Coords) -> Lengths {
         .sum::<f64>();
     // in cart-pole steps, the unit STEPS_PER_SECOND counts
     let cost = step_cost(params.system);
+    let node = node / PILOT_LIVES as f64;
+    let node = if params.system.is_finite() {
+        // the digits stepped once in a tree, then the tail's stored terms added
+        let digits = f64::from(params.order).min(node);
+        TABLE_STEPS_PER_DIGIT * digits + TABLE_STEPS_PER_TERM * (node - digits)
+    } else {
+        node
+    };
     Lengths {
-        node: cost * node / PILOT_LIVES as f64,
+        node: cost * node,
         sample: cost * sample / PILOT_LIVES as f64,
     }
 }
@@ -160,17 +170,57 @@ impl Estimate {
         Self::curve(params).then(Self::episode(params, steps))
     }
 
-    /// The basin map: an episode of both controllers from each of `cells` states.
+    /// The basin map: an episode of both controllers from each of `cells` states, each
+    /// taken to last [`BASIN_EPISODE_SHARE`] of the cap where episodes can end early, the
+    /// whole cap where they cannot (the pendulum's).
     pub fn basin(params: &Params, cells: usize, steps: usize) -> Self {
+        let share = if params.model().can_terminate() {
+            BASIN_EPISODE_SHARE
+        } else {
+            1.0
+        };
+        Self::basin_with(params, cells, steps, [share; 2])
+    }
+
+    /// [`Self::basin`], with each controller's share of the cap its episodes last.
+    fn basin_with(params: &Params, cells: usize, steps: usize, shares: [f64; 2]) -> Self {
         let steps = if steps == 0 { usize::MAX } else { steps };
-        let per_cell = basin::controllers(params)
+        basin::controllers(params)
             .iter()
-            .map(|p| Self::episode(p, steps))
-            .fold(Self::NOTHING, Self::then);
-        Self {
-            steps: per_cell.steps * cells as f64 * BASIN_EPISODE_SHARE,
-            bytes: per_cell.bytes,
+            .zip(shares)
+            .map(|(p, share)| {
+                let one = Self::episode(p, steps);
+                Self {
+                    steps: one.steps * cells as f64 * share,
+                    bytes: one.bytes,
+                }
+            })
+            .fold(Self::NOTHING, Self::then)
+    }
+
+    /// The basin map over `grid`, the episodes' real lengths measured where the work may be
+    /// heavy: if every episode running to its cap would take a minute or more, the
+    /// episodes of both controllers from a few cells (the centre and two corners, a
+    /// small part of a map that large) tell how long they last.
+    pub fn basin_measured(params: &Params, grid: &basin::Grid, steps: usize) -> Self {
+        let cells = grid.cells();
+        let whole = Self::basin_with(params, cells, steps, [1.0; 2]);
+        if !whole.is_heavy() {
+            return Self::basin(params, cells, steps);
         }
+        let cap = basin::episode_steps(params, steps);
+        let (w, h) = (grid.x.cells, grid.y.cells);
+        let pilots = [(w / 2, h / 2), (0, 0), (w - 1, h - 1)];
+        let shares = basin::controllers(params).map(|p| {
+            let lasted: usize = pilots
+                .iter()
+                .map(|&(col, row)| {
+                    basin::cell(&p, grid.state(col, row), cap).map_or(cap, |(n, _, _)| n)
+                })
+                .sum();
+            (lasted as f64 / (pilots.len() * cap.max(1)) as f64).max(1.0 / cap.max(1) as f64)
+        });
+        Self::basin_with(params, cells, steps, shares)
     }
 
     /// `--figure NAME` with `steps` episode steps (the figure's own default when 0).
@@ -199,7 +249,9 @@ impl Estimate {
                 .map(|p| Self::episode(p, steps))
                 .fold(Self::NOTHING, Self::then),
             FigureName::Selfsim => Self::run(params, steps).then(Self::curve(params)),
-            FigureName::Basin => Self::basin(params, basin::Grid::of(params.system).cells(), steps),
+            FigureName::Basin => {
+                Self::basin_measured(params, &basin::Grid::of(params.system), steps)
+            }
             // every state's nodes and approximate decision (about a curve each)
             FigureName::Dp => curves(params.system.table().map_or(1, |t| t.states()) as f64),
         }

@@ -190,7 +190,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     before_work(
         &options.params,
-        Estimate::basin(&options.params, options.grid.cells(), options.steps),
+        Estimate::basin_measured(&options.params, &options.grid, options.steps),
     )?;
     let progress = Progress::new("cells");
     let map = Basin::compute(

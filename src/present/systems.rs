@@ -14,16 +14,126 @@ use crate::engine::systems::pendulum;
 use crate::present::figure::Role;
 use serde::Serialize;
 
+/// How one system is shown: its words and marks. Each system has one (its arm in
+/// [`presentation`], which names every system), so nothing here decides by a default.
+pub struct Presentation {
+    /// Its name for people (`cart-pole`).
+    pub name: &'static str,
+    /// The action sets the explorer's `actions` row cycles through, gymnasium's first.
+    pub action_sets: &'static [&'static [f64]],
+    /// A letter for each action of its own action set, where people know them by letters.
+    pub action_letters: Option<&'static [char]>,
+    /// What the environment rewards, in a few words.
+    pub reward_rule: &'static str,
+    /// The x axis of a plot over an episode's steps; None: `step (τ s each)`.
+    pub step_label: Option<&'static str>,
+    /// What a basin map's cells that succeed did, `{cap}` standing for the cap.
+    pub success: &'static str,
+    /// A finite system's board and the arrow of each action on it (None: no board).
+    pub board: Option<BoardLook>,
+}
+
+/// How a finite system's board is drawn.
+pub struct BoardLook {
+    /// The board at a state, pi* in its cells where given.
+    pub lines: fn(usize, Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String),
+    /// pi*'s action as one character: the direction it moves, or Taxi's p and d.
+    pub arrows: &'static [char],
+}
+
+/// The system's presentation.
+pub fn presentation(system: SystemId) -> &'static Presentation {
+    match system {
+        SystemId::CartPole => &CARTPOLE,
+        SystemId::Pendulum => &PENDULUM,
+        SystemId::MountainCar => &MOUNTAINCAR,
+        SystemId::Acrobot => &ACROBOT,
+        SystemId::CliffWalking => &CLIFFWALKING,
+        SystemId::Taxi => &TAXI,
+    }
+}
+
+static CARTPOLE: Presentation = Presentation {
+    name: "cart-pole",
+    // its two forces, three with a zero push, the paper's four of its §3
+    action_sets: &[
+        &[-10.0, 10.0],
+        &[-10.0, 0.0, 10.0],
+        &[-10.0, -5.0, 5.0, 10.0],
+    ],
+    // push left, push right
+    action_letters: Some(&['L', 'R']),
+    reward_rule: "+1 a step",
+    step_label: None,
+    success: "reach {cap}",
+    board: None,
+};
+
+static PENDULUM: Presentation = Presentation {
+    name: "pendulum",
+    action_sets: &[&[-2.0, 2.0], &[-2.0, 0.0, 2.0], &[-2.0, -1.0, 1.0, 2.0]],
+    action_letters: None,
+    reward_rule: "-(θ² + 0.1 θ̇² + 0.001 u²) a step",
+    step_label: None,
+    success: "end held upright",
+    board: None,
+};
+
+static MOUNTAINCAR: Presentation = Presentation {
+    name: "mountain car",
+    // fixed actions: the one set
+    action_sets: &[&[0.0, 1.0, 2.0]],
+    action_letters: Some(&['L', 'N', 'R']),
+    reward_rule: "-1 a step until the flag",
+    // gymnasium gives the car no time step; it renders 30 frames a second
+    step_label: Some("step (1/30 s each)"),
+    success: "reach the flag",
+    board: None,
+};
+
+static ACROBOT: Presentation = Presentation {
+    name: "acrobot",
+    action_sets: &[&[-1.0, 0.0, 1.0]],
+    action_letters: None,
+    reward_rule: "-1 a step until the tip is above the line",
+    step_label: None,
+    success: "swing the tip above the line",
+    board: None,
+};
+
+static CLIFFWALKING: Presentation = Presentation {
+    name: "cliff walk",
+    // fixed: the one set of digits
+    action_sets: &[&[0.0, 1.0, 2.0, 3.0]],
+    // up, right, down, left
+    action_letters: Some(&['U', 'R', 'D', 'L']),
+    reward_rule: "-1 a step, -100 into the cliff",
+    // a finite system's steps stand for no time
+    step_label: Some("step"),
+    success: "reach the goal",
+    board: Some(BoardLook {
+        lines: cliff_board,
+        arrows: &['↑', '→', '↓', '←'],
+    }),
+};
+
+static TAXI: Presentation = Presentation {
+    name: "taxi",
+    action_sets: &[&[0.0, 1.0, 2.0, 3.0, 4.0, 5.0]],
+    // south, north, east, west, pickup, dropoff
+    action_letters: Some(&['S', 'N', 'E', 'W', 'P', 'D']),
+    reward_rule: "-1 a step, -10 a wrong pickup or dropoff, +20 the delivery",
+    step_label: Some("step"),
+    success: "deliver the passenger",
+    board: Some(BoardLook {
+        lines: taxi_board,
+        arrows: &['↓', '↑', '→', '←', 'p', 'd'],
+    }),
+};
+
 /// A system's name for people (`cart-pole`).
 pub fn name(system: SystemId) -> &'static str {
-    match system {
-        SystemId::CartPole => "cart-pole",
-        SystemId::Pendulum => "pendulum",
-        SystemId::MountainCar => "mountain car",
-        SystemId::Acrobot => "acrobot",
-        SystemId::CliffWalking => "cliff walk",
-        SystemId::Taxi => "taxi",
-    }
+    presentation(system).name
 }
 
 /// "forces -10,-5,5,10 N" for an action set other than the system's own (gymnasium's for
@@ -34,73 +144,36 @@ pub fn actions_label(params: &Params) -> Option<String> {
         .then(|| format!("{} {} {}", rules.plural, params.actions, rules.unit))
 }
 
-/// The action sets the explorer's `actions` row cycles through, gymnasium's first (the
-/// cart-pole's: its two forces, three with a zero push, the paper's four of its §3).
+/// The action sets the explorer's `actions` row cycles through, gymnasium's first.
 pub fn action_sets(system: SystemId) -> &'static [&'static [f64]] {
-    match system {
-        SystemId::CartPole => &[
-            &[-10.0, 10.0],
-            &[-10.0, 0.0, 10.0],
-            &[-10.0, -5.0, 5.0, 10.0],
-        ],
-        SystemId::Pendulum => &[&[-2.0, 2.0], &[-2.0, 0.0, 2.0], &[-2.0, -1.0, 1.0, 2.0]],
-        // fixed actions: the one set
-        SystemId::MountainCar => &[&[0.0, 1.0, 2.0]],
-        SystemId::Acrobot => &[&[-1.0, 0.0, 1.0]],
-        // fixed: the one set of digits
-        SystemId::CliffWalking => &[&[0.0, 1.0, 2.0, 3.0]],
-        SystemId::Taxi => &[&[0.0, 1.0, 2.0, 3.0, 4.0, 5.0]],
-    }
+    presentation(system).action_sets
 }
 
 /// A letter for each action of the system's own action set, where people know them by
 /// letters (the cart-pole's L and R: push left, push right).
 pub fn action_letters(system: SystemId) -> Option<&'static [char]> {
-    match system {
-        SystemId::CartPole => Some(&['L', 'R']),
-        SystemId::MountainCar => Some(&['L', 'N', 'R']),
-        SystemId::Pendulum | SystemId::Acrobot => None,
-        // up, right, down, left
-        SystemId::CliffWalking => Some(&['U', 'R', 'D', 'L']),
-        // south, north, east, west, pickup, dropoff
-        SystemId::Taxi => Some(&['S', 'N', 'E', 'W', 'P', 'D']),
-    }
+    presentation(system).action_letters
 }
 
 /// What the environment rewards, in a few words (`+1 a step`).
 pub fn reward_rule(system: SystemId) -> &'static str {
-    match system {
-        SystemId::CartPole => "+1 a step",
-        SystemId::Pendulum => "-(θ² + 0.1 θ̇² + 0.001 u²) a step",
-        SystemId::MountainCar => "-1 a step until the flag",
-        SystemId::Acrobot => "-1 a step until the tip is above the line",
-        SystemId::CliffWalking => "-1 a step, -100 into the cliff",
-        SystemId::Taxi => "-1 a step, -10 a wrong pickup or dropoff, +20 the delivery",
-    }
+    presentation(system).reward_rule
 }
 
 /// What the cells of a basin map that succeed did, by the task's rule, with `cap` steps at
 /// most: "reach 500", "reach the flag".
 pub fn success_words(system: SystemId, cap: usize) -> String {
-    match system {
-        SystemId::CartPole => format!("reach {cap}"),
-        SystemId::Pendulum => "end held upright".into(),
-        SystemId::MountainCar => "reach the flag".into(),
-        SystemId::Acrobot => "swing the tip above the line".into(),
-        SystemId::CliffWalking => "reach the goal".into(),
-        SystemId::Taxi => "deliver the passenger".into(),
-    }
+    presentation(system)
+        .success
+        .replace("{cap}", &cap.to_string())
 }
 
 /// The x axis of a plot over an episode's steps, with its unit of time:
 /// `step (0.02 s each)`.
 pub fn step_label(system: SystemId) -> String {
-    match system {
-        // gymnasium gives the car no time step; it renders 30 frames a second
-        SystemId::MountainCar => "step (1/30 s each)".into(),
-        // a finite system's steps stand for no time
-        SystemId::CliffWalking | SystemId::Taxi => "step".into(),
-        _ => format!("step ({} s each)", system.spec().tau),
+    match presentation(system).step_label {
+        Some(label) => label.into(),
+        None => format!("step ({} s each)", system.spec().tau),
     }
 }
 
@@ -553,9 +626,9 @@ pub fn board_with(
     drawing: &BoardDrawing,
     optimum: Option<&BoardOptimum>,
 ) -> (Vec<Vec<(String, Mark)>>, String) {
-    match drawing.system {
-        SystemId::Taxi => taxi_board(drawing.state, optimum.map(|o| o.policy)),
-        _ => cliff_board(drawing.state, optimum.map(|o| o.policy)),
+    match &presentation(drawing.system).board {
+        Some(look) => (look.lines)(drawing.state, optimum.map(|o| o.policy)),
+        None => (Vec::new(), String::new()),
     }
 }
 
@@ -573,10 +646,10 @@ pub fn optimum_here(drawing: &BoardDrawing, optimum: &BoardOptimum) -> Option<St
 
 /// pi*'s action as one character: the direction it moves, or Taxi's pickup and dropoff.
 fn policy_arrow(system: SystemId, action: u8) -> char {
-    let arrows: &[char] = match system {
-        SystemId::Taxi => &['↓', '↑', '→', '←', 'p', 'd'],
-        _ => &['↑', '→', '↓', '←'],
-    };
+    let arrows = presentation(system)
+        .board
+        .as_ref()
+        .map_or(&[][..], |b| b.arrows);
     arrows.get(usize::from(action)).copied().unwrap_or('?')
 }
 

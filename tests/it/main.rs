@@ -25,5 +25,6 @@ mod params_file;
 mod picture;
 mod rough_edges;
 mod script;
+mod systems;
 mod tui;
 mod validation;

@@ -301,3 +301,75 @@ fn a_leading_tilde_is_the_home_folder() {
     );
     assert!(stderr.contains("no such folder"), "{stderr}");
 }
+
+#[test]
+fn a_params_file_refuses_twice_given_keys_misplaced_nulls_and_wrong_types() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = [
+        (
+            "twice.json",
+            r#"{"params": {"gamma": 0.5, "gamma": 0.6}}"#,
+            "params.gamma: given twice",
+        ),
+        (
+            "null.json",
+            r#"{"params": {"order": null}}"#,
+            "params.order null: expected a value",
+        ),
+        (
+            "string.json",
+            r#"{"params": {"gamma": "0.5"}}"#,
+            "params.gamma \"0.5\": expected a number",
+        ),
+        (
+            "list.json",
+            r#"{"params": {"q": [1, "x", 1, 1]}}"#,
+            "params.q",
+        ),
+    ];
+    for (name, text, want) in cases {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).expect("write");
+        let out = run(&["--params", path.to_str().expect("utf-8"), "--json", "-"]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{name}: {stderr}");
+        assert!(
+            stderr.contains(name) && stderr.contains(want),
+            "{name}: {stderr}"
+        );
+    }
+    // null is "no state given", as --json writes it
+    let path = dir.path().join("state.json");
+    std::fs::write(
+        &path,
+        r#"{"params": {"state": null, "order": 3, "samples": 10}}"#,
+    )
+    .expect("write");
+    crate::common::assert_success(&run(&[
+        "--params",
+        path.to_str().expect("utf-8"),
+        "--json",
+        "-",
+    ]));
+}
+
+#[test]
+fn a_pipe_with_no_writer_is_refused_at_once() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let fifo = dir.path().join("params.fifo");
+    let name = std::ffi::CString::new(fifo.to_str().expect("utf-8")).expect("no NUL");
+    // SAFETY: mkfifo reads the NUL-terminated path given.
+    assert_eq!(unsafe { libc::mkfifo(name.as_ptr(), 0o600) }, 0, "mkfifo");
+    // were the pipe opened for a writer to come, this would wait for ever: the guard kills
+    // it, and the assertions below fail on what it printed
+    let out = bin()
+        .timeout(std::time::Duration::from_secs(20))
+        .args(["--params", fifo.to_str().expect("utf-8"), "--json", "-"])
+        .output()
+        .expect("run");
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("no writer"), "{stderr}");
+}
