@@ -9,7 +9,7 @@
 use crate::actions::ActionSet;
 use crate::control::Optimizer;
 use crate::coords::Coords;
-use crate::params::{ControllerKind, CostKind, ParamError, Params, Preset};
+use crate::params::{ControllerKind, CostKind, PRESET_REPLAN, ParamError, Params, Preset};
 use crate::systems::SystemId;
 use serde::{Deserialize, Deserializer};
 
@@ -43,6 +43,10 @@ pub struct Overrides {
     pub optimizer: Option<Optimizer>,
     #[serde(default, deserialize_with = "given")]
     pub replan: Option<usize>,
+    #[serde(default, deserialize_with = "given")]
+    pub tolerance: Option<f64>,
+    #[serde(default, deserialize_with = "given")]
+    pub budget: Option<u64>,
     /// `null` is "no state given", as `--json` writes it.
     #[serde(default)]
     pub state: Option<Vec<f64>>,
@@ -86,6 +90,8 @@ impl Overrides {
             controller: Some(params.controller),
             optimizer: Some(params.optimizer),
             replan: Some(params.replan),
+            tolerance: Some(params.tolerance),
+            budget: Some(params.budget),
             state: params.state.map(|s| s.to_vec()),
             seed: Some(params.seed),
             steps: None,
@@ -108,6 +114,8 @@ impl Overrides {
             controller: self.controller.or(other.controller),
             optimizer: self.optimizer.or(other.optimizer),
             replan: self.replan.or(other.replan),
+            tolerance: self.tolerance.or(other.tolerance),
+            budget: self.budget.or(other.budget),
             state: self.state.or(other.state),
             seed: self.seed.or(other.seed),
             steps: self.steps.or(other.steps),
@@ -130,6 +138,8 @@ impl Overrides {
             ("controller", self.controller.is_some()),
             ("optimizer", self.optimizer.is_some()),
             ("replan", self.replan.is_some()),
+            ("tolerance", self.tolerance.is_some()),
+            ("budget", self.budget.is_some()),
             ("state", self.state.is_some()),
             ("seed", self.seed.is_some()),
             ("steps", self.steps.is_some()),
@@ -142,7 +152,8 @@ impl Overrides {
 
     /// The parameters: the preset given (else `base`) on the system given, another action
     /// set bringing its own order and replanning interval, then every value given on top,
-    /// validated. An unset replan follows a smaller order down.
+    /// validated. An unset replan follows a smaller order down (the bound controller's, the
+    /// horizon).
     pub fn params(&self, base: Params) -> Result<Params, ParamError> {
         let system = self.system.unwrap_or(base.system);
         let list = |parameter: &'static str, values: &[f64]| ParamError::List {
@@ -172,6 +183,8 @@ impl Overrides {
             Coords::new(values).ok_or_else(|| list(parameter, values))
         };
         let order = self.order.unwrap_or(base.order);
+        let controller = self.controller.unwrap_or(base.controller);
+        let horizon = self.horizon.unwrap_or(base.horizon);
         let params = Params {
             system,
             preset: base.preset,
@@ -184,13 +197,22 @@ impl Overrides {
                 .transpose()?
                 .unwrap_or(base.q),
             gamma: self.gamma.unwrap_or(base.gamma),
-            horizon: self.horizon.unwrap_or(base.horizon),
+            horizon,
             order,
             degree: self.degree.unwrap_or(base.degree),
             samples: self.samples.unwrap_or(base.samples),
-            controller: self.controller.unwrap_or(base.controller),
+            controller,
             optimizer: self.optimizer.unwrap_or(base.optimizer),
-            replan: self.replan.unwrap_or(base.replan.min(order as usize)),
+            // the bound controller plans the horizon: min(10, horizon)
+            replan: self
+                .replan
+                .unwrap_or(if controller == ControllerKind::Bound {
+                    PRESET_REPLAN.min(horizon)
+                } else {
+                    base.replan.min(order as usize)
+                }),
+            tolerance: self.tolerance.unwrap_or(base.tolerance),
+            budget: self.budget.unwrap_or(base.budget),
             state: self
                 .state
                 .as_ref()
@@ -230,6 +252,8 @@ impl Overrides {
             controller: kept(&keep, "controller", self.controller),
             optimizer: kept(&keep, "optimizer", self.optimizer),
             replan: kept(&keep, "replan", self.replan),
+            tolerance: kept(&keep, "tolerance", self.tolerance),
+            budget: kept(&keep, "budget", self.budget),
             state: kept(&keep, "state", self.state),
             seed: kept(&keep, "seed", self.seed),
             steps: kept(&keep, "steps", self.steps),

@@ -7,6 +7,7 @@ use crate::command::mode::{
     Mode, ScriptOptions, Size, Start,
 };
 use crate::command::{help, output, params_file};
+use crate::engine::bound::MAX_BUDGET;
 use crate::engine::control::Optimizer;
 use crate::engine::coords::Coords;
 use crate::engine::overrides::Overrides;
@@ -71,16 +72,26 @@ pub struct Cli {
     /// Random life values per polynomial fit.
     #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
-    /// Controller: approx or exact (Score-life's), or dp (dynamic programming's pi*, on
+    /// Controller: approx or exact (Score-life's), bound (the certified minimum of S, its
+    /// first --replan digits executed), or dp (dynamic programming's pi*, on
     /// CliffWalking-v1 and Taxi-v4).
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_controller, || names(&CONTROLLERS)), hide_possible_values = true)]
     pub controller: Option<ControllerKind>,
     /// Exact controller's optimizer: global or paper.
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_optimizer, || names(&OPTIMIZERS)), hide_possible_values = true)]
     pub optimizer: Option<Optimizer>,
-    /// Digits of l* executed before replanning, 1..=order.
+    /// Digits of l* executed before replanning: 1..=order for the exact controller,
+    /// 1..=horizon for bound [default: min(10, order); bound's min(10, horizon)].
     #[arg(long, value_name = "K", value_parser = parse_replan, allow_hyphen_values = true)]
     pub replan: Option<usize>,
+    /// The certified minimum's absolute tolerance: min S is certified once the best value
+    /// found is within it of the lower bound [default: 1e-9].
+    #[arg(long, value_name = "EPS", value_parser = parse_tolerance, allow_hyphen_values = true)]
+    pub tolerance: Option<f64>,
+    /// The certified search's budget: the most prefixes it expands, 1..=2^32 [default:
+    /// 65536]; a search that spends it reports its bracket, not certified.
+    #[arg(long, value_name = "N", value_parser = parse_budget, allow_hyphen_values = true)]
+    pub budget: Option<u64>,
     /// Initial state: the system's coordinates (CartPole-v1's x,xd,th,thd; one state
     /// index on CliffWalking-v1 and Taxi-v4); wins over --seed.
     #[arg(long, value_name = "x1,x2,...", allow_hyphen_values = true)]
@@ -188,6 +199,8 @@ impl Cli {
             controller: self.controller,
             optimizer: self.optimizer,
             replan: self.replan,
+            tolerance: self.tolerance,
+            budget: self.budget,
             state: list(&self.state, SystemId::parse_state)?,
             seed: self.seed,
             steps: self.steps,
@@ -727,7 +740,7 @@ pub fn flag_text(params: &Params, flag: &str) -> String {
 
 /// The parameters a `--params` file may hold: those of `--json`'s `params`, by flag name
 /// (the explorer's typed values keep all of them but `steps`).
-pub const PARAMS_FLAGS: [&str; 16] = [
+pub const PARAMS_FLAGS: [&str; 18] = [
     "system",
     "preset",
     "actions",
@@ -741,6 +754,8 @@ pub const PARAMS_FLAGS: [&str; 16] = [
     "controller",
     "optimizer",
     "replan",
+    "tolerance",
+    "budget",
     "state",
     "seed",
     "steps",
@@ -755,9 +770,10 @@ const COSTS: [(&str, CostKind); 3] = [
     ("alive", CostKind::Alive),
     ("reward", CostKind::Reward),
 ];
-const CONTROLLERS: [(&str, ControllerKind); 3] = [
+const CONTROLLERS: [(&str, ControllerKind); 4] = [
     ("approx", ControllerKind::Approx),
     ("exact", ControllerKind::Exact),
+    ("bound", ControllerKind::Bound),
     ("dp", ControllerKind::Dp),
 ];
 const OPTIMIZERS: [(&str, Optimizer); 2] =
@@ -886,7 +902,31 @@ fn parse_samples(text: &str) -> Result<usize, String> {
 }
 
 fn parse_replan(text: &str) -> Result<usize, String> {
-    in_range(text, 1, MAX_ORDER as usize, "an integer in 1..=order")
+    in_range(
+        text,
+        1,
+        MAX_HORIZON,
+        "an integer in 1..=order (bound: 1..=horizon)",
+    )
+}
+
+fn parse_tolerance(text: &str) -> Result<f64, String> {
+    let allowed = "a finite number above 0";
+    let tolerance: f64 = number(text, allowed)?;
+    if tolerance.is_finite() && tolerance > 0.0 {
+        Ok(tolerance)
+    } else {
+        Err(format!("expected {allowed}"))
+    }
+}
+
+fn parse_budget(text: &str) -> Result<u64, String> {
+    in_range(
+        text,
+        1,
+        MAX_BUDGET,
+        &format!("an integer in 1..={MAX_BUDGET} (prefixes expanded)"),
+    )
 }
 
 fn parse_seed(text: &str) -> Result<u64, String> {
