@@ -33,10 +33,13 @@ pub struct Presentation {
     pub board: Option<BoardLook>,
 }
 
+/// A board as lines of marked pieces of text, then a line saying what it shows.
+pub type BoardLines = (Vec<Vec<(String, Mark)>>, String);
+
 /// How a finite system's board is drawn.
 pub struct BoardLook {
     /// The board at a state, pi* in its cells where given.
-    pub lines: fn(usize, Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String),
+    pub lines: fn(usize, Option<&[u8]>) -> BoardLines,
     /// pi*'s action as one character: the direction it moves, or Taxi's p and d.
     pub arrows: &'static [char],
 }
