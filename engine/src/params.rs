@@ -11,8 +11,8 @@ use crate::episode::Episode;
 use crate::model::Model;
 use crate::poly::{FitError, MAX_DEGREE};
 use crate::rng::{Stream, stream};
-use crate::systems::SystemId;
 use crate::systems::finite::index;
+use crate::systems::{Success, SystemId};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -162,6 +162,9 @@ pub enum ParamError {
     Cost(CostKind, SystemId),
     /// The dp controller on a system without a table.
     Dp(SystemId),
+    /// An initial state at the task's goal already (a finite system's goal, a car at the
+    /// flag): an episode from it would take no step. The value is the state as written.
+    Terminal(String, SystemId),
 }
 
 /// The numbers of a comma-separated list, if each is a finite number.
@@ -330,6 +333,7 @@ impl ParamError {
             ParamError::Actions(..) => "actions",
             ParamError::Cost(..) => "cost",
             ParamError::Dp(_) => "controller",
+            ParamError::Terminal(..) => "state",
         }
     }
 
@@ -343,7 +347,7 @@ impl ParamError {
             ParamError::Budget(v) => v.to_string(),
             ParamError::ReplanHorizon { replan, .. } => replan.to_string(),
             ParamError::List { value, .. } => value.clone(),
-            ParamError::Actions(actions, _) => actions.clone(),
+            ParamError::Actions(actions, _) | ParamError::Terminal(actions, _) => actions.clone(),
             ParamError::Cost(cost, _) => cost.name().into(),
             ParamError::Dp(_) => "dp".into(),
             ParamError::Order { order, .. } => order.to_string(),
@@ -392,6 +396,11 @@ impl ParamError {
             ParamError::Dp(system) => format!(
                 "approx, exact or bound on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
                 system.id()
+            ),
+            ParamError::Terminal(_, system) => format!(
+                "a state the episode has not ended in ({} ends in this one): {}",
+                system.id(),
+                state_allowed(*system)
             ),
             ParamError::State(_, system) | ParamError::List { system, .. } => {
                 state_allowed(*system)
@@ -711,7 +720,8 @@ impl Params {
             let parts: Vec<String> = values.iter().map(ToString::to_string).collect();
             parts.join(",")
         };
-        if self.q.len() != dim {
+        // a finite system's one weight weighs nothing: only its own (as `--json` writes it)
+        if self.q.len() != dim || (system.is_finite() && self.q != system.default_q()) {
             return Err(ParamError::List {
                 parameter: "q",
                 value: list(&self.q),
@@ -744,6 +754,11 @@ impl Params {
                         system,
                     });
                 }
+            }
+            // a goal reached already leaves nothing to do; a fallen pole (whose quadratic
+            // cost goes on) is an episode of no step
+            if system.descriptor().success == Success::Terminates && system.is_terminal(&state) {
+                return Err(ParamError::Terminal(list(&state), system));
             }
         }
         Ok(())

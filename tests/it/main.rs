@@ -26,5 +26,6 @@ mod params_file;
 mod picture;
 mod rough_edges;
 mod script;
+mod systems;
 mod tui;
 mod validation;
