@@ -120,8 +120,8 @@ pub struct Cli {
     #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
-    /// (selfsim, spectrum, basin; dp on CliffWalking-v1 and Taxi-v4), with its parameters as
-    /// defaults; with --export, written as SVG.
+    /// (selfsim, spectrum, bound, basin; dp on CliffWalking-v1 and Taxi-v4), with its
+    /// parameters as defaults; with --export, written as SVG.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_figure, figure_names), hide_possible_values = true)]
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR one of the system's coordinates,
