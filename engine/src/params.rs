@@ -607,6 +607,26 @@ impl Params {
         }
     }
 
+    /// Whether `other` gives the same S(l, x): the same system, action set, cost, weights,
+    /// gamma and horizon (the expansion, the fit and the controller aside).
+    pub fn same_function(&self, other: &Params) -> bool {
+        (
+            self.system,
+            self.actions,
+            self.cost,
+            self.q,
+            self.gamma,
+            self.horizon,
+        ) == (
+            other.system,
+            other.actions,
+            other.cost,
+            other.q,
+            other.gamma,
+            other.horizon,
+        )
+    }
+
     /// How the certified search runs: these parameters' tolerance and budget.
     pub fn search(&self) -> Search {
         Search::new(self.tolerance, self.budget)

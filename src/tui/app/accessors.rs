@@ -40,18 +40,7 @@ impl App {
         let latest = self.work.latest();
         let (curve, params) = latest.curve.as_ref()?;
         let view = latest.search.as_ref()?;
-        let p = &view.params;
-        let same = view.state == curve.state
-            && (p.system, p.actions, p.cost, p.q, p.gamma, p.horizon)
-                == (
-                    params.system,
-                    params.actions,
-                    params.cost,
-                    params.q,
-                    params.gamma,
-                    params.horizon,
-                );
-        same.then_some(view)
+        (view.state == curve.state && view.params.same_function(params)).then_some(view)
     }
 
     pub fn lens(&self) -> &Lens {

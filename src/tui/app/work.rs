@@ -58,7 +58,8 @@ impl App {
     /// search is of these parameters and this state already: a step back, a redraw).
     pub(super) fn request_search(&mut self, params: Params, state: Coords) {
         if let Some(view) = self.work.search.latest()
-            && view.params == params
+            && view.params.same_function(&params)
+            && view.params.search() == params.search()
             && view.state == state
         {
             return;
