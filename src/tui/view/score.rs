@@ -182,6 +182,25 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         ));
         readout.push(Span::raw(num(value, 6)));
     }
+    // l* outside the zoomed window: an arrow towards it, with S there
+    if let Some(view) = app.search_of_curve()
+        && !app.lens().window.contains(view.min.l)
+    {
+        let arrow = if view.min.l < app.lens().window.lo {
+            "◀"
+        } else {
+            "▶"
+        };
+        readout.push(Span::styled(
+            format!("  {arrow} ▲ l* "),
+            palette.role(Role::ScoreMin),
+        ));
+        readout.push(Span::raw(format!(
+            "{} S {}",
+            num(view.min.l, 5),
+            num(view.min.value, 5)
+        )));
+    }
     readout.push(Span::styled("  actions ", palette.muted()));
     readout.push(Span::raw(format!(
         "{}…",

@@ -163,6 +163,9 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     if app.busy_with(Work::Basin) {
         work.push("basin map");
     }
+    if app.busy_with(Work::Search) {
+        work.push("min S");
+    }
     let mut message = Vec::new();
     if !work.is_empty() {
         message.push(Span::styled(
