@@ -480,17 +480,25 @@ fn another_user_s_file_in_a_sticky_folder_is_refused_before_the_work() {
     let program = dir.path().join("scorelife-tui");
     fs::copy(cargo_bin("scorelife-tui"), &program).unwrap();
     fs::set_permissions(&program, fs::Permissions::from_mode(0o755)).unwrap();
-    let nobody = || {
-        let mut cmd = std::process::Command::new(&program);
-        cmd.uid(65534).gid(65534);
-        cmd
+    // a copy just written may still be open for writing in a child that another test
+    // thread forked meanwhile (until that child execs): exec then fails with ETXTBSY for a
+    // moment, so the run is retried while it does
+    let nobody = |args: &[&std::ffi::OsStr]| loop {
+        match std::process::Command::new(&program)
+            .uid(65534)
+            .gid(65534)
+            .args(args)
+            .output()
+        {
+            Err(e) if e.raw_os_error() == Some(libc::ETXTBSY) => {
+                std::thread::sleep(std::time::Duration::from_millis(10));
+            }
+            result => break result.unwrap(),
+        }
     };
-    let out = nobody()
-        .args(SMALL)
-        .arg("--json")
-        .arg(&path)
-        .output()
-        .unwrap();
+    let mut args: Vec<&std::ffi::OsStr> = SMALL.iter().map(std::ffi::OsStr::new).collect();
+    args.extend([std::ffi::OsStr::new("--json"), path.as_os_str()]);
+    let out = nobody(&args);
     let stderr = String::from_utf8(out.stderr).unwrap();
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert_eq!(
@@ -508,12 +516,9 @@ fn another_user_s_file_in_a_sticky_folder_is_refused_before_the_work() {
     let own = sticky.join("own.json");
     fs::write(&own, "old").unwrap();
     std::os::unix::fs::chown(&own, Some(65534), Some(65534)).unwrap();
-    let out = nobody()
-        .args(SMALL)
-        .arg("--json")
-        .arg(&own)
-        .output()
-        .unwrap();
+    let mut args: Vec<&std::ffi::OsStr> = SMALL.iter().map(std::ffi::OsStr::new).collect();
+    args.extend([std::ffi::OsStr::new("--json"), own.as_os_str()]);
+    let out = nobody(&args);
     success(&out);
     assert!(is_json(&fs::read(&own).unwrap()));
 }

@@ -204,8 +204,8 @@ fn selected_parameter_changes_with_plus_minus() {
         &mut app,
         &[Action::SelectPrev, Action::SelectPrev, Action::SelectPrev],
     );
-    // (the last row: seed, after the action set)
-    assert_eq!(app.selected(), 11);
+    // (the last row: seed, after the search's tolerance and budget and the action set)
+    assert_eq!(app.selected(), 13);
     press(&mut app, &[Action::Increase]);
     assert_eq!(app.params().seed, 1);
     assert_eq!(
@@ -979,7 +979,7 @@ fn plus_and_minus_on_the_actions_row() {
     let mut app = app(small(Preset::ApproxPaper));
     // from the top, up twice: past seed to the actions row
     press(&mut app, &[Action::SelectPrev, Action::SelectPrev]);
-    assert_eq!(app.selected(), 10);
+    assert_eq!(app.selected(), 12);
     press(&mut app, &[Action::Decrease]);
     assert_eq!(app.params().actions.as_slice(), [-10.0, -5.0, 5.0, 10.0]);
     press(&mut app, &[Action::Increase]);

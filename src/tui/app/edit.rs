@@ -2,6 +2,7 @@
 
 use super::{App, Param};
 use crate::engine::actions::ActionSet;
+use crate::engine::bound::MAX_BUDGET;
 use crate::engine::control::Optimizer;
 use crate::engine::params::{
     ControllerKind, CostKind, MAX_HORIZON, PRESET_REPLAN, PRESETS, Params,
@@ -20,6 +21,8 @@ enum Effect {
     Curve,
     /// A new initial state or a new preset: the episode starts again.
     Reset,
+    /// The certified search's settings: the controller rebuilt, min S searched again.
+    Search,
 }
 
 fn round(value: f64) -> f64 {
@@ -156,8 +159,32 @@ impl App {
                 Effect::Controller
             }
             Param::Replan => {
-                next.replan = notch(next.replan, 1, up, 1..=next.order as usize);
+                // the bound controller plans the horizon, the exact one the order
+                let most = if next.controller == ControllerKind::Bound {
+                    next.horizon
+                } else {
+                    next.order as usize
+                };
+                next.replan = notch(next.replan, 1, up, 1..=most);
                 Effect::Controller
+            }
+            Param::Tolerance => {
+                let tolerance = if up {
+                    next.tolerance * 10.0
+                } else {
+                    next.tolerance / 10.0
+                };
+                // a decade a notch, kept to a short number (1e-9, not 1.0000000000000001e-9)
+                next.tolerance = format!("{tolerance:.0e}").parse().unwrap_or(next.tolerance);
+                Effect::Search
+            }
+            Param::Budget => {
+                next.budget = if up {
+                    next.budget.saturating_mul(2).min(MAX_BUDGET)
+                } else {
+                    (next.budget / 2).max(1)
+                };
+                Effect::Search
             }
             Param::Seed => {
                 next.seed = if up {
@@ -230,6 +257,10 @@ impl App {
                 self.request_curve();
             }
             Effect::Reset => self.reset(),
+            Effect::Search => {
+                self.rebuild_controller();
+                self.request_search(self.params.clone(), self.episode.state);
+            }
         }
     }
 }
@@ -239,6 +270,7 @@ fn effect_of(param: Param) -> Effect {
     match param {
         Param::Preset | Param::Seed | Param::Actions => Effect::Reset,
         Param::Controller | Param::Optimizer | Param::Replan => Effect::Controller,
+        Param::Tolerance | Param::Budget => Effect::Search,
         Param::Cost
         | Param::Gamma
         | Param::Horizon

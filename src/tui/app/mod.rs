@@ -93,11 +93,14 @@ pub enum Param {
     Controller,
     Optimizer,
     Replan,
+    /// The certified search's tolerance and budget.
+    Tolerance,
+    Budget,
     Actions,
     Seed,
 }
 
-pub const PARAMS: [Param; 12] = [
+pub const PARAMS: [Param; 14] = [
     Param::Preset,
     Param::Cost,
     Param::Gamma,
@@ -108,6 +111,8 @@ pub const PARAMS: [Param; 12] = [
     Param::Controller,
     Param::Optimizer,
     Param::Replan,
+    Param::Tolerance,
+    Param::Budget,
     Param::Actions,
     Param::Seed,
 ];

@@ -77,10 +77,10 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
 }
 
 /// The minima panel's lines: min S with its bracket (once searched), then each minimiser's
-/// S (a rollout at its l) and how far above min S it is: the smallest node (digits, then
-/// action 0 for ever; its ties counted), the polynomial's minimiser (the fit's own value
-/// beside it where the width allows), the best sample and, on a finite system, dynamic
-/// programming's V*.
+/// S (a rollout at its l) and how far above min S it is: on a finite system dynamic
+/// programming's V* first, then the smallest node (digits, then action 0 for ever; its ties
+/// counted), the polynomial's minimiser (the fit's own value beside it where the width
+/// allows) and the best sample.
 fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'static>> {
     let width = usize::from(area.width);
     // a short panel (80x24) keeps room for decisions: min S on one line, no sample row
@@ -111,11 +111,11 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
                 spans.push(Span::raw(num(min.value, 6)));
                 spans.push(Span::styled(" certified", muted));
             } else {
-                spans.push(Span::styled("∈ [", muted));
-                spans.push(Span::raw(num(min.lower, 5)));
-                spans.push(Span::styled(", ", muted));
-                spans.push(Span::raw(num(min.upper, 5)));
-                spans.push(Span::styled("]", muted));
+                // the best value found and how far the bracket is from closing
+                spans.push(Span::raw(num(min.value, 6)));
+                spans.push(Span::styled(" gap ", muted));
+                spans.push(Span::raw(num(min.gap(), 2)));
+                spans.push(Span::styled(" (B)", muted));
             }
             lines.push(Line::from(spans));
         }
@@ -147,6 +147,21 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
             Span::styled(format!("min S  {} searching…", super::spinner(app)), muted),
         ])),
     }
+    // the paper's claim, min S = V*, before the heuristics where the panel is short
+    if let Some(optimum) = curve.optimum {
+        let mut dp = vec![
+            Span::styled("★ ", palette.role(Role::Optimum)),
+            Span::styled("DP     V* ", muted),
+            Span::raw(num(optimum.value, 6)),
+        ];
+        let (name, gap) = match search {
+            Some(min) => (" min−V* ", min.value - optimum.value),
+            None => (" node−V* ", curve.exact_min.value - optimum.value),
+        };
+        dp.push(Span::styled(name, muted));
+        dp.push(Span::raw(num(gap, 3)));
+        lines.push(Line::from(dp));
+    }
     let mut node = row("◆", Role::ExactMin, "node", curve.exact_min.value);
     if curve.exact_ties > 1 {
         node.push(Span::styled(format!(" ×{}", curve.exact_ties), muted));
@@ -170,20 +185,6 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
         .fold(f64::INFINITY, f64::min);
     if best.is_finite() && !compact {
         lines.push(Line::from(row("○", Role::BestSample, "sample", best)));
-    }
-    if let Some(optimum) = curve.optimum {
-        let mut dp = vec![
-            Span::styled("★ ", palette.role(Role::Optimum)),
-            Span::styled("DP     V* ", muted),
-            Span::raw(num(optimum.value, 6)),
-        ];
-        let (name, gap) = match search {
-            Some(min) => (" min−V* ", min.value - optimum.value),
-            None => (" node−V* ", curve.exact_min.value - optimum.value),
-        };
-        dp.push(Span::styled(name, muted));
-        dp.push(Span::raw(num(gap, 3)));
-        lines.push(Line::from(dp));
     }
     lines
 }

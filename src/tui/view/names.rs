@@ -22,6 +22,8 @@ impl Param {
             Param::Controller => "controller",
             Param::Optimizer => "optimizer",
             Param::Replan => "replan",
+            Param::Tolerance => "tolerance",
+            Param::Budget => "budget",
             Param::Seed => "seed",
             Param::Actions => "actions",
         }
@@ -59,6 +61,8 @@ impl Param {
             Param::Controller => controller_name(params.controller).into(),
             Param::Optimizer => optimizer_name(params.optimizer).into(),
             Param::Replan => params.replan.to_string(),
+            Param::Tolerance => format!("{:e}", params.tolerance),
+            Param::Budget => params.budget.to_string(),
             Param::Seed => match params.state {
                 Some(_) => format!("{} (state given)", params.seed),
                 None => params.seed.to_string(),
