@@ -6,6 +6,7 @@ use scorelife::command::cli::{self, Cli, one_line};
 use scorelife::command::headless;
 use scorelife::command::mode::Mode;
 use scorelife::command::output;
+use scorelife::command::sweep;
 use scorelife::present::theme::Theme;
 use scorelife::tui;
 use std::process::ExitCode;
@@ -68,6 +69,9 @@ fn run(cli: Cli) -> Result<(), String> {
         Mode::Basin(options) => on_the_pool(|| headless::basin(&options)),
         Mode::Export(options) => on_the_pool(|| headless::export(&options)),
         Mode::Json(options) => on_the_pool(|| headless::json(&options)),
+        // the rows are written here while the runs take the pool's threads
+        Mode::Sweep(options) => sweep::run(&options),
+        Mode::Merge(options) => sweep::merge(&options),
         Mode::Explore(options) => {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen

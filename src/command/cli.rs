@@ -6,6 +6,7 @@ use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
     Mode, ScriptOptions, Size, Start,
 };
+use crate::command::sweep::{self, Shard, parse_shard};
 use crate::command::{help, output, params_file};
 use crate::engine::bound::MAX_BUDGET;
 use crate::engine::control::Optimizer;
@@ -154,6 +155,26 @@ pub struct Cli {
     /// --script: the virtual terminal's size in cells, 20x10..=1000x500 [default: 120x40].
     #[arg(long, value_name = "WxH", value_parser = parse_terminal_size)]
     pub size: Option<Size>,
+    /// Sweep: one run per value of this parameter, NAME=v1,v2,... (repeatable: the grid of
+    /// every combination, the first --sweep slowest; a list-valued parameter's values, as
+    /// actions, q and state, separated by ;). Needs --jsonl.
+    #[arg(long, value_name = "NAME=v1,v2,...", action = clap::ArgAction::Append, allow_hyphen_values = true)]
+    pub sweep: Vec<String>,
+    /// Sweep: the seeds each grid point runs, A-B (inclusive) or a comma list [default:
+    /// 0-19].
+    #[arg(long, value_name = "A-B|s1,s2,...")]
+    pub seeds: Option<String>,
+    /// Sweep: write one JSON row per run to FILE ("-" for stdout), in index order.
+    #[arg(long, value_name = "FILE|-", value_hint = ValueHint::FilePath)]
+    pub jsonl: Option<String>,
+    /// Only the K-th of N shares of the work, 1 <= K <= N: a sweep's runs with index % N
+    /// == K - 1, or a basin map's rows (--figure basin --json) r with r % N == K - 1.
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<Shard>,
+    /// Join the shards written with --shard: JSONL files into --jsonl, basin documents
+    /// into --json or --export.
+    #[arg(long, value_name = "FILE", num_args = 1.., value_hint = ValueHint::FilePath)]
+    pub merge: Vec<PathBuf>,
     /// Print a completion script for SHELL on stdout and exit.
     #[arg(long, value_name = "SHELL", exclusive = true)]
     pub completions: Option<clap_complete::Shell>,
@@ -248,6 +269,9 @@ impl Cli {
     }
 
     fn mode_of_flags(self) -> Result<Mode, String> {
+        if let Some(mode) = sweep::mode(&self)? {
+            return Ok(mode);
+        }
         let given = self.overrides().map_err(|e| self.params_error(&e))?;
         let steps = given.steps.unwrap_or(0);
         let replan_choice = given.replan.unwrap_or(PRESET_REPLAN);
@@ -420,6 +444,45 @@ impl Cli {
         given.params().map_err(|e| flag_error(&e))
     }
 
+    /// Gives the parameter flag `name` the value it has in `from`; whether it was given
+    /// here already. None for a name that is no parameter flag.
+    pub fn set_flag_from(&mut self, name: &str, from: &Cli) -> Option<bool> {
+        macro_rules! flags {
+            ($($flag:ident),*) => {
+                match name {
+                    $(stringify!($flag) => {
+                        let given = self.$flag.is_some();
+                        self.$flag = from.$flag.clone();
+                        Some(given)
+                    })*
+                    _ => None,
+                }
+            };
+        }
+        flags!(
+            system, preset, actions, cost, q, gamma, horizon, order, degree, samples, controller,
+            optimizer, replan, tolerance, budget, state
+        )
+    }
+
+    /// The parameters with one more error message: a parameter error of `params` in one line.
+    pub fn params_line(&self) -> Result<Params, String> {
+        self.params().map_err(|e| self.params_error(&e))
+    }
+
+    /// The checks every mode makes of the flags it does not use: the theme, the paths, the
+    /// explorer's folder and the basin flags (which need `--figure basin`).
+    pub fn check_common(&self, params: &Params) -> Result<(), String> {
+        if let Some(theme) = &self.theme {
+            Theme::load(theme)?;
+        }
+        self.check_paths()?;
+        if let Some(dir) = &self.export_dir {
+            output::check_folder("export-dir", dir)?;
+        }
+        self.basin_grid(params).map(drop)
+    }
+
     /// No output overwrites an input (`--script`, a `--theme` file) or another output.
     fn check_paths(&self) -> Result<(), String> {
         let theme = self
@@ -427,9 +490,11 @@ impl Cli {
             .as_deref()
             .filter(|name| Theme::builtin(name).is_none())
             .map(Path::new);
-        let inputs = [("script", self.script.as_deref()), ("theme", theme)];
+        let mut inputs = vec![("script", self.script.as_deref()), ("theme", theme)];
+        inputs.extend(self.merge.iter().map(|f| ("merge", Some(f.as_path()))));
         let outputs = [
             ("snapshot", self.snapshot.as_deref().map(Path::new)),
+            ("jsonl", self.jsonl.as_deref().map(Path::new)),
             ("json", self.json.as_deref().map(Path::new)),
             ("export", self.export.as_deref()),
         ];

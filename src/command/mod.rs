@@ -11,3 +11,4 @@ pub mod output;
 pub mod params_file;
 pub mod progress;
 pub mod report;
+pub mod sweep;

@@ -5,10 +5,11 @@
 
 use crate::analysis::FigureName;
 use crate::analysis::basin::Grid;
+pub use crate::command::sweep::{MergeOptions, SweepOptions};
 use crate::engine::params::{PRESET_REPLAN, Params};
 use std::path::PathBuf;
 
-/// The six things the program can do.
+/// The things the program can do.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Mode {
     /// The interactive explorer (no headless flag given).
@@ -23,6 +24,10 @@ pub enum Mode {
     Export(ExportOptions),
     /// `--json FILE|-`: the curve's data as JSON.
     Json(JsonOptions),
+    /// `--sweep`/`--seeds` with `--jsonl FILE|-`: one row per run of a grid of parameters.
+    Sweep(SweepOptions),
+    /// `--merge FILE... --jsonl FILE|-`: a sweep's shards joined.
+    Merge(MergeOptions),
 }
 
 #[derive(Debug, Clone, PartialEq)]

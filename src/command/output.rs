@@ -407,22 +407,7 @@ pub fn write_path(
         } => {
             let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
             if let Some(old) = &old {
-                let file = temp.file();
-                // the owner first: a change of owner clears setuid and setgid, so the mode
-                // is set after it. As root the owner and group come back; otherwise the file
-                // is the writer's (as for any editor that saves by rename), and its setuid
-                // (setgid) bit is kept only if its owner (group) is the old one
-                let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
-                let now = file.metadata().map_err(fail)?;
-                let mut mode = old.mode() & 0o7777;
-                if now.uid() != old.uid() {
-                    mode &= !libc::S_ISUID;
-                }
-                if now.gid() != old.gid() {
-                    mode &= !libc::S_ISGID;
-                }
-                file.set_permissions(Permissions::from_mode(mode))
-                    .map_err(fail)?;
+                take_over(temp.file(), old).map_err(fail)?;
             }
             let mut out = BufWriter::new(temp.file());
             write(&mut out)
@@ -431,6 +416,149 @@ pub fn write_path(
                 .map_err(fail)?;
             drop(out);
             temp.persist(&resolved).map_err(fail)
+        }
+    }
+}
+
+/// Gives the temporary file that replaces `old` its owner and mode. The owner first: a
+/// change of owner clears setuid and setgid, so the mode is set after it. As root the owner
+/// and group come back; otherwise the file is the writer's (as for any editor that saves by
+/// rename), and its setuid (setgid) bit is kept only if its owner (group) is the old one.
+fn take_over(file: &File, old: &fs::Metadata) -> io::Result<()> {
+    let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
+    let now = file.metadata()?;
+    let mut mode = old.mode() & 0o7777;
+    if now.uid() != old.uid() {
+        mode &= !libc::S_ISUID;
+    }
+    if now.gid() != old.gid() {
+        mode &= !libc::S_ISGID;
+    }
+    file.set_permissions(Permissions::from_mode(mode))
+}
+
+/// A result written a line at a time, each line flushed as it comes (a sweep's rows): to a
+/// regular file through a temporary one, renamed into place at the end or, on a fatal
+/// signal, with the complete lines written so far (never a partial one: a line is written
+/// under the lock the signal's handler takes).
+pub struct Lines {
+    shown: String,
+    sink: LineSink,
+}
+
+enum LineSink {
+    Stdout,
+    InPlace(File),
+    Replace { temp: Temporary, target: PathBuf },
+}
+
+/// The line files open now: their temporary file and where it goes.
+static LINE_FILES: Mutex<Vec<(PathBuf, PathBuf)>> = Mutex::new(Vec::new());
+
+fn line_files() -> std::sync::MutexGuard<'static, Vec<(PathBuf, PathBuf)>> {
+    LINE_FILES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// On a fatal signal: every line file renamed into place with the lines it holds. The lock
+/// is kept, so no line is begun after it.
+fn persist_line_files() {
+    let files = line_files();
+    for (temp, target) in files.iter() {
+        if fs::rename(temp, target).is_ok() {
+            temporaries().retain(|p| p != temp);
+        }
+    }
+    std::mem::forget(files);
+}
+
+impl Target {
+    /// Opens the target for [`Lines`]; `flag` names it in errors.
+    pub fn lines(&self, flag: &str) -> Result<Lines, String> {
+        let shown = match self {
+            Target::Stdout => format!("--{flag} -"),
+            Target::File(path) => format!("--{flag} {}", path.display()),
+        };
+        let fail = |e: io::Error| format!("{shown}: cannot write: {e}");
+        let sink = match self {
+            Target::Stdout if stdout_was_closed() => {
+                return Err(format!("{shown}: stdout is closed"));
+            }
+            Target::Stdout => LineSink::Stdout,
+            Target::File(path) => match place(flag, path)? {
+                Place::InPlace(resolved) => LineSink::InPlace(
+                    OpenOptions::new()
+                        .write(true)
+                        .open(&resolved)
+                        .map_err(fail)?,
+                ),
+                Place::Replace {
+                    path: resolved,
+                    old,
+                } => {
+                    let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
+                    if let Some(old) = &old {
+                        take_over(temp.file(), old).map_err(fail)?;
+                    }
+                    line_files().push((temp.path.clone(), resolved.clone()));
+                    LineSink::Replace {
+                        temp,
+                        target: resolved,
+                    }
+                }
+            },
+        };
+        Ok(Lines { shown, sink })
+    }
+}
+
+impl Lines {
+    /// Writes one complete line (its newline included) and flushes it.
+    pub fn write_line(&mut self, line: &[u8]) -> Result<(), String> {
+        let result = match &mut self.sink {
+            LineSink::Stdout => {
+                let mut out = io::stdout().lock();
+                out.write_all(line).and_then(|()| out.flush())
+            }
+            LineSink::InPlace(file) => file.write_all(line),
+            LineSink::Replace { temp, .. } => {
+                let _lock = line_files();
+                temp.file().write_all(line)
+            }
+        };
+        result.map_err(|e| self.failed(e))
+    }
+
+    fn failed(&self, e: io::Error) -> String {
+        if matches!(self.sink, LineSink::Stdout) && e.kind() == io::ErrorKind::BrokenPipe {
+            exit_by_sigpipe();
+        }
+        format!("{}: cannot write: {e}", self.shown)
+    }
+
+    /// Every line written: a regular file is synced and renamed into place.
+    pub fn finish(mut self) -> Result<(), String> {
+        match std::mem::replace(&mut self.sink, LineSink::Stdout) {
+            LineSink::Replace { temp, target } => {
+                let path = temp.path.clone();
+                let done = temp.file().sync_all().and_then(|()| {
+                    let mut files = line_files();
+                    files.retain(|(p, _)| p != &path);
+                    temp.persist(&target)
+                });
+                done.map_err(|e| self.failed(e))
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+impl Drop for Lines {
+    /// An unfinished file (an error) leaves nothing: its temporary file is removed.
+    fn drop(&mut self) {
+        if let LineSink::Replace { temp, .. } = &self.sink {
+            line_files().retain(|(p, _)| p != &temp.path);
         }
     }
 }
@@ -588,6 +716,7 @@ fn watch_signals() -> Result<(), String> {
         .name("scorelife-signals".into())
         .spawn(move || {
             if let Some(signal) = signals.forever().next() {
+                persist_line_files();
                 remove_temporaries();
                 let _ = signal_hook::low_level::emulate_default_handler(signal);
                 std::process::exit(128 + signal);

@@ -26,6 +26,7 @@ mod params_file;
 mod picture;
 mod rough_edges;
 mod script;
+mod sweep;
 mod systems;
 mod tui;
 mod validation;

@@ -1,0 +1,546 @@
+//! Many runs from one command (docs/design.md §17): `--sweep NAME=v1,v2,...` makes a grid of
+//! parameters, `--seeds` the seeds each point runs, `--jsonl` gets one row per run; `--shard
+//! K/N` runs a share of the rows and `--merge` joins the shares into the whole.
+//!
+//! A grid point is the command line with its swept flags added, read by the same code as
+//! any command line, and its run is exactly the lone `--steps CAP` episode of those flags.
+
+use crate::analysis::FigureName;
+use crate::analysis::basin::episode_steps;
+use crate::command::cli::{Cli, one_line};
+use crate::command::guard::{self, Estimate};
+use crate::command::mode::Mode;
+use crate::command::output::{self, Target};
+use crate::command::progress::Progress;
+use crate::engine::control::Diagnostics;
+use crate::engine::episode::Episode;
+use crate::engine::params::Params;
+use clap::Parser;
+use rayon::prelude::*;
+use serde::Serialize;
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// The parameters a sweep may vary, by flag name.
+pub const SWEPT: [&str; 16] = [
+    "system",
+    "preset",
+    "actions",
+    "cost",
+    "q",
+    "gamma",
+    "horizon",
+    "order",
+    "degree",
+    "samples",
+    "controller",
+    "optimizer",
+    "replan",
+    "tolerance",
+    "budget",
+    "state",
+];
+
+/// The flags whose one value is a comma list: their swept values are separated by `;`.
+const LISTS: [&str; 3] = ["actions", "q", "state"];
+
+/// The seeds of a sweep that names none (as Slurm writes the range).
+const DEFAULT_SEEDS: &str = "0-19";
+
+/// `--shard K/N`: the K-th of N shares of the work.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl Shard {
+    /// Whether run (or row) `index` is this shard's.
+    pub fn takes(&self, index: usize) -> bool {
+        index % self.n == self.k - 1
+    }
+}
+
+pub fn parse_shard(text: &str) -> Result<Shard, String> {
+    let allowed = || "expected K/N with integers 1 <= K <= N".to_string();
+    let (k, n) = text.split_once('/').ok_or_else(allowed)?;
+    let number = |t: &str| t.trim().parse::<usize>().map_err(|_| allowed());
+    let (k, n) = (number(k)?, number(n)?);
+    if k < 1 || k > n {
+        return Err(allowed());
+    }
+    Ok(Shard { k, n })
+}
+
+/// `--seeds A-B` (inclusive) or `--seeds s1,s2,...`.
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
+    let fail =
+        || format!("--seeds {text}: expected A-B with integers A <= B, or a comma list of seeds");
+    let number = |t: &str| t.trim().parse::<u64>().map_err(|_| fail());
+    if let Some((a, b)) = text.split_once('-') {
+        let (a, b) = (number(a)?, number(b)?);
+        if a > b {
+            return Err(fail());
+        }
+        return Ok((a..=b).collect());
+    }
+    text.split(',').map(number).collect()
+}
+
+/// A sweep: the grid's points, each run from every seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepOptions {
+    /// One per grid point, in grid order (the first `--sweep` slowest).
+    pub points: Vec<Params>,
+    pub seeds: Vec<u64>,
+    /// `--steps` as given (0: each system's own limit).
+    pub steps: usize,
+    /// The `--jsonl` target (`-` for stdout).
+    pub target: String,
+    pub shard: Option<Shard>,
+}
+
+impl SweepOptions {
+    pub fn runs(&self) -> usize {
+        self.points.len() * self.seeds.len()
+    }
+
+    /// Run `index`'s parameters (its seed among them) and its episode's cap.
+    pub fn run_params(&self, index: usize) -> (Params, usize) {
+        let point = &self.points[index / self.seeds.len()];
+        let params = Params {
+            seed: self.seeds[index % self.seeds.len()],
+            ..point.clone()
+        };
+        let cap = episode_steps(&params, self.steps);
+        (params, cap)
+    }
+
+    /// The indexes this command runs (its shard's, or all).
+    fn indexes(&self) -> Vec<usize> {
+        (0..self.runs())
+            .filter(|&i| self.shard.is_none_or(|s| s.takes(i)))
+            .collect()
+    }
+}
+
+/// `--merge FILE...`: shards joined into one output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MergeOptions {
+    pub files: Vec<PathBuf>,
+    /// The sweep the shards were run with, when its flags are given beside `--merge`: each
+    /// row is then checked against it.
+    pub sweep: Option<SweepOptions>,
+    pub target: String,
+}
+
+/// One run's row, its keys in this order.
+#[derive(Debug, Serialize)]
+struct Row {
+    index: usize,
+    /// As `--json` writes them (`steps` the cap).
+    params: Value,
+    seed: u64,
+    length: usize,
+    #[serde(rename = "return")]
+    reward: f64,
+    discounted: f64,
+    success: bool,
+    terminated: bool,
+    truncated: bool,
+    budget_hits: usize,
+}
+
+/// The JSON text of a run's row (no newline): the episode of `params` to `cap` steps.
+pub fn row(index: usize, params: &Params, cap: usize) -> Result<String, String> {
+    let episode = params
+        .run_episode(cap)
+        .map_err(|e| format!("--jsonl: run {index}: {e}"))?;
+    let mut json = serde_json::json!(params);
+    json["steps"] = serde_json::json!(cap);
+    let row = Row {
+        index,
+        params: json,
+        seed: params.seed,
+        length: episode.steps(),
+        reward: episode.reward(),
+        discounted: discounted(&episode, params.gamma),
+        success: episode.succeeded_within(cap),
+        terminated: episode.terminated,
+        truncated: !episode.terminated && episode.steps() >= cap,
+        budget_hits: budget_hits(&episode),
+    };
+    serde_json::to_string(&row).map_err(|e| format!("--jsonl: cannot encode: {e}"))
+}
+
+/// sum_k gamma^k g_k over the steps taken, in step order.
+fn discounted(episode: &Episode, gamma: f64) -> f64 {
+    let mut discount = 1.0;
+    let mut sum = 0.0;
+    for step in &episode.trajectory {
+        sum += discount * step.cost;
+        discount *= gamma;
+    }
+    sum
+}
+
+/// The bound controller's plans that its budget left uncertified.
+fn budget_hits(episode: &Episode) -> usize {
+    episode
+        .decisions
+        .iter()
+        .filter(|d| {
+            matches!(&d.diagnostics, Diagnostics::Bound { min, replanned: true, .. } if !min.certified)
+        })
+        .count()
+}
+
+/// The sweep's or merge's mode, if the flags ask for one; the shard and merge flags where
+/// nothing can take them are an error.
+pub fn mode(cli: &Cli) -> Result<Option<Mode>, String> {
+    let sweep_flag = sweep_flag(cli);
+    if !cli.merge.is_empty() {
+        return merge_mode(cli, sweep_flag).map(Some);
+    }
+    let Some(flag) = sweep_flag else {
+        if let Some(shard) = cli.shard
+            && cli.figure != Some(FigureName::Basin)
+        {
+            return Err(format!(
+                "--shard {}/{}: expected --sweep, --seeds or --figure basin beside it",
+                shard.k, shard.n
+            ));
+        }
+        return Ok(None);
+    };
+    refuse_others(cli, &flag)?;
+    let Some(target) = cli.jsonl.clone() else {
+        return Err(format!(
+            "{flag}: expected --jsonl FILE (or - for stdout) beside it"
+        ));
+    };
+    let options = sweep_options(cli, target)?;
+    Ok(Some(Mode::Sweep(options)))
+}
+
+/// The first sweep flag given, as the errors name it.
+fn sweep_flag(cli: &Cli) -> Option<String> {
+    if let Some(first) = cli.sweep.first() {
+        return Some(format!("--sweep {first}"));
+    }
+    if let Some(seeds) = &cli.seeds {
+        return Some(format!("--seeds {seeds}"));
+    }
+    cli.jsonl.as_ref().map(|t| format!("--jsonl {t}"))
+}
+
+fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Mode, String> {
+    let files = cli.merge.clone();
+    let first = files[0].display().to_string();
+    if let Some(shard) = cli.shard {
+        return Err(format!(
+            "--shard {}/{}: cannot be combined with --merge (which joins the shards)",
+            shard.k, shard.n
+        ));
+    }
+    for file in &files {
+        if !file.is_file() {
+            return Err(format!(
+                "--merge {}: expected a file a shard wrote",
+                file.display()
+            ));
+        }
+    }
+    if let Some(target) = cli.jsonl.clone() {
+        let sweep = match sweep_flag
+            .as_deref()
+            .filter(|_| !cli.sweep.is_empty() || cli.seeds.is_some())
+        {
+            Some(flag) => {
+                refuse_others(cli, flag)?;
+                Some(sweep_options(cli, target.clone())?)
+            }
+            None => None,
+        };
+        let written: Vec<PathBuf> = files.clone();
+        if target != "-" {
+            let out = PathBuf::from(&target);
+            if let Some(file) = written.iter().find(|f| output::same_file(f, &out)) {
+                return Err(format!(
+                    "--jsonl {target}: expected another file than --merge {}",
+                    file.display()
+                ));
+            }
+        }
+        return Ok(Mode::Merge(MergeOptions {
+            files,
+            sweep,
+            target,
+        }));
+    }
+    if cli.json.is_some() || cli.export.is_some() {
+        return Err(format!(
+            "--merge {first}: basin documents are joined by --figure basin --merge"
+        ));
+    }
+    Err(format!(
+        "--merge {first}: expected --jsonl FILE (sweep shards) or --json/--export (basin \
+         shards) beside it"
+    ))
+}
+
+/// The outputs of one run, and `--seed`, have no place in a sweep.
+fn refuse_others(cli: &Cli, flag: &str) -> Result<(), String> {
+    let refused = [
+        ("--export", cli.export.is_some()),
+        ("--json", cli.json.is_some()),
+        ("--script", cli.script.is_some()),
+        ("--snapshot", cli.snapshot.is_some()),
+        ("--figure", cli.figure.is_some()),
+        ("--seed", cli.seed.is_some()),
+    ];
+    if let Some((other, _)) = refused.iter().find(|(_, given)| *given) {
+        let why = if *other == "--seed" {
+            "the seeds of a sweep are --seeds A-B or a list"
+        } else {
+            "a sweep writes its rows with --jsonl"
+        };
+        return Err(format!("{flag}: cannot be combined with {other} ({why})"));
+    }
+    Ok(())
+}
+
+/// The grid, the seeds and the target, every value checked before any work.
+fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
+    // each swept name with its values, as typed and as read by the flag's parser
+    let mut axes: Vec<(String, Vec<(String, Cli)>)> = Vec::new();
+    for text in &cli.sweep {
+        let (name, values) = text.split_once('=').unwrap_or((text, ""));
+        if !SWEPT.contains(&name) {
+            return Err(format!(
+                "--sweep {text}: expected NAME=v1,v2,... with NAME one of {}",
+                SWEPT.join(", ")
+            ));
+        }
+        if values.trim().is_empty() {
+            return Err(format!(
+                "--sweep {text}: expected at least one value after {name}="
+            ));
+        }
+        if axes.iter().any(|(n, _)| n == name) {
+            return Err(format!("--sweep {text}: {name} is swept twice"));
+        }
+        if cli.clone().set_flag_from(name, cli) == Some(true) {
+            return Err(format!(
+                "--sweep {text}: --{name} is given as a flag too; expected one of them"
+            ));
+        }
+        let separator = if LISTS.contains(&name) { ';' } else { ',' };
+        let parsed = values
+            .split(separator)
+            .map(|value| {
+                Cli::try_parse_from(["scorelife-tui", &format!("--{name}={value}")])
+                    .map(|parsed| (value.to_string(), parsed))
+                    .map_err(|e| {
+                        let reason = one_line(&e)
+                            .unwrap_or_else(|| format!("--{name} {value}: expected a value"));
+                        format!("--sweep {text}: {reason}")
+                    })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        axes.push((name.to_string(), parsed));
+    }
+    let seeds = parse_seeds(cli.seeds.as_deref().unwrap_or(DEFAULT_SEEDS))?;
+    let steps = cli
+        .overrides()
+        .map_err(|e| crate::command::cli::flag_error(&e))?
+        .steps
+        .unwrap_or(0);
+    // the grid: every combination, the last axis fastest
+    let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
+    for (_, values) in &axes {
+        combos = combos
+            .into_iter()
+            .flat_map(|c| {
+                (0..values.len()).map(move |v| {
+                    let mut c = c.clone();
+                    c.push(v);
+                    c
+                })
+            })
+            .collect();
+    }
+    let points = combos
+        .iter()
+        .map(|combo| {
+            let mut point = cli.clone();
+            for ((name, values), &v) in axes.iter().zip(combo) {
+                point.set_flag_from(name, &values[v].1);
+            }
+            point.params_line().map_err(|e| {
+                let at: Vec<String> = axes
+                    .iter()
+                    .zip(combo)
+                    .map(|((name, values), &v)| format!("{name}={}", values[v].0))
+                    .collect();
+                if at.is_empty() {
+                    e
+                } else {
+                    format!("--sweep {}: {e}", at.join(" "))
+                }
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    cli.check_common(&points[0])?;
+    Ok(SweepOptions {
+        points,
+        seeds,
+        steps,
+        target,
+        shard: cli.shard,
+    })
+}
+
+/// Before the work: the memory every thread's run needs at once is refused if it is not
+/// there, and a sweep of minutes says so.
+fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), String> {
+    let threads = rayon::current_num_threads().min(indexes.len()).max(1) as f64;
+    let mut total = Estimate {
+        steps: 0.0,
+        bytes: 0.0,
+    };
+    let mut worst: Option<Params> = None;
+    for &i in indexes {
+        let (params, cap) = options.run_params(i);
+        let one = Estimate::episode(&params, cap);
+        if one.bytes > total.bytes || worst.is_none() {
+            worst = Some(params.clone());
+        }
+        total = total.then(one);
+    }
+    total.bytes *= threads;
+    if let Some(params) = &worst {
+        total.check_memory(&guard::memory_flags(params))?;
+    }
+    if let Some(note) = guard::note(&total) {
+        eprintln!("{note}");
+    }
+    Ok(())
+}
+
+/// `--sweep`/`--seeds --jsonl`: every run of the shard in parallel, one rayon task each, the
+/// rows written in index order as they are ready.
+pub fn run(options: &SweepOptions) -> Result<(), String> {
+    output::remove_temporaries_on_signal()?;
+    let target = Target::parse("jsonl", &options.target, None)?;
+    let indexes = options.indexes();
+    before_work(options, &indexes)?;
+    let mut lines = target.lines("jsonl")?;
+    let progress = Progress::new("runs");
+    let (sender, receiver) = std::sync::mpsc::channel::<(usize, Result<String, String>)>();
+    let written = std::thread::scope(|scope| {
+        let work = &indexes;
+        scope.spawn(move || {
+            // a send fails once the writer has stopped (an error): the other runs stop too
+            let _ = work.par_iter().try_for_each_with(sender, |sender, &i| {
+                let (params, cap) = options.run_params(i);
+                sender.send((i, row(i, &params, cap)))
+            });
+        });
+        let mut ready = BTreeMap::new();
+        let mut next = 0;
+        for (i, row) in receiver {
+            ready.insert(i, row);
+            while let Some(row) = indexes.get(next).and_then(|i| ready.remove(i)) {
+                let mut line = row?;
+                line.push('\n');
+                lines.write_line(line.as_bytes())?;
+                next += 1;
+                progress.update(next, indexes.len());
+            }
+        }
+        Ok::<(), String>(())
+    });
+    progress.finish();
+    written?;
+    lines.finish()
+}
+
+/// `--merge FILE... --jsonl OUT`: the shards' rows sorted by index, each line as its shard
+/// wrote it; refused, naming the file, where a row is not valid, is in two files, is missing,
+/// or (with the sweep's flags given) is not the sweep's own.
+pub fn merge(options: &MergeOptions) -> Result<(), String> {
+    output::remove_temporaries_on_signal()?;
+    let target = Target::parse("jsonl", &options.target, None)?;
+    let mut rows: BTreeMap<usize, (String, usize)> = BTreeMap::new();
+    for (f, file) in options.files.iter().enumerate() {
+        let shown = file.display();
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| format!("--merge {shown}: cannot read: {e}"))?;
+        if !text.is_empty() && !text.ends_with('\n') {
+            return Err(format!(
+                "--merge {shown}: its last line is not complete; expected a shard's JSONL"
+            ));
+        }
+        for (n, line) in text.lines().enumerate() {
+            let value: Value = serde_json::from_str(line).map_err(|_| {
+                format!(
+                    "--merge {shown}: line {}: expected a sweep's JSON row",
+                    n + 1
+                )
+            })?;
+            let Some(index) = value.get("index").and_then(Value::as_u64) else {
+                return Err(format!(
+                    "--merge {shown}: line {}: expected a sweep's JSON row (with its index)",
+                    n + 1
+                ));
+            };
+            let index = index as usize;
+            if let Some(sweep) = &options.sweep {
+                check_row(sweep, index, &value)
+                    .map_err(|why| format!("--merge {shown}: line {}: {why}", n + 1))?;
+            }
+            if let Some((_, other)) = rows.insert(index, (line.to_string(), f)) {
+                return Err(format!(
+                    "--merge {shown}: row {index} is in --merge {} too; expected each shard once",
+                    options.files[other].display()
+                ));
+            }
+        }
+    }
+    let expected = options
+        .sweep
+        .as_ref()
+        .map_or(rows.len(), SweepOptions::runs);
+    if let Some(missing) = (0..expected).find(|i| !rows.contains_key(i)) {
+        return Err(format!(
+            "--merge {}: no file holds row {missing}; expected every shard of the sweep",
+            options.files[0].display()
+        ));
+    }
+    let mut lines = target.lines("jsonl")?;
+    for (line, _) in rows.values() {
+        lines.write_line(format!("{line}\n").as_bytes())?;
+    }
+    lines.finish()
+}
+
+/// Whether a merged row is the sweep's row `index`: its parameters and seed the grid's.
+fn check_row(sweep: &SweepOptions, index: usize, row: &Value) -> Result<(), String> {
+    if index >= sweep.runs() {
+        return Err(format!(
+            "row {index} is beyond this sweep's {} runs; expected shards of this sweep",
+            sweep.runs()
+        ));
+    }
+    let (params, cap) = sweep.run_params(index);
+    let mut expected = serde_json::json!(params);
+    expected["steps"] = serde_json::json!(cap);
+    if row.get("params") != Some(&expected) || row.get("seed") != Some(&params.seed.into()) {
+        return Err(format!(
+            "row {index} has other parameters than this sweep's; expected shards of this sweep"
+        ));
+    }
+    Ok(())
+}
