@@ -27,11 +27,13 @@ fn rows(text: &str) -> Vec<Value> {
 fn keys_in_order(line: &str) -> Vec<String> {
     let tail = &line[line.find("},\"seed\"").expect("params, then seed") + 2..];
     let mut keys = vec!["index".to_string(), "params".to_string()];
-    keys.extend(
-        tail.trim_end_matches('}')
-            .split(',')
-            .map(|pair| pair.split(':').next().unwrap().trim_matches('"').to_string()),
-    );
+    keys.extend(tail.trim_end_matches('}').split(',').map(|pair| {
+        pair.split(':')
+            .next()
+            .unwrap()
+            .trim_matches('"')
+            .to_string()
+    }));
     keys
 }
 
@@ -53,7 +55,11 @@ fn each_row_is_the_lone_run_of_its_flags() {
         .unwrap();
     assert_success(&out);
     // no progress bar (nor anything else) where stderr is no terminal
-    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
     let rows = rows(&text);
     assert_eq!(rows.len(), 8);
@@ -182,7 +188,14 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         &["--sweep", "seed=1,2", "--jsonl", out],
         &["--sweep", "gamma=", "--jsonl", out],
         &["--sweep", "gamma=0.5,2", "--jsonl", out],
-        &["--sweep", "gamma=0.5", "--sweep", "gamma=0.6", "--jsonl", out],
+        &[
+            "--sweep",
+            "gamma=0.5",
+            "--sweep",
+            "gamma=0.6",
+            "--jsonl",
+            out,
+        ],
         &["--sweep", "gamma=0.5", "--gamma", "0.6", "--jsonl", out],
         &["--sweep", "gamma=0.5", "--jsonl", out, "--json", "x.json"],
         &["--sweep", "gamma=0.5", "--jsonl", out, "--export", "x.svg"],
@@ -191,7 +204,14 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         &["--seeds", "5-2", "--jsonl", out],
         &["--seeds", "1", "--shard", "0/4", "--jsonl", out],
         &["--seeds", "1", "--shard", "5/4", "--jsonl", out],
-        &["--sweep", "actions=-10,10;-10,0,10", "--order", "30", "--jsonl", out],
+        &[
+            "--sweep",
+            "actions=-10,10;-10,0,10",
+            "--order",
+            "30",
+            "--jsonl",
+            out,
+        ],
     ];
     for args in cases {
         let result = bin().current_dir(dir.path()).args(args).output().unwrap();
@@ -261,7 +281,10 @@ fn four_shards_merged_are_the_unsharded_output_byte_for_byte() {
             .output()
             .unwrap();
         assert_success(&out);
-        assert!(std::fs::read(&merged).unwrap() == whole, "with flags: {with_flags}");
+        assert!(
+            std::fs::read(&merged).unwrap() == whole,
+            "with flags: {with_flags}"
+        );
     }
     // a missing shard, a shard twice, and a shard of another sweep are refused by name
     let refused = |files: Vec<std::path::PathBuf>, extra: &[&str], named: &str| {
@@ -279,15 +302,21 @@ fn four_shards_merged_are_the_unsharded_output_byte_for_byte() {
         assert!(!dir.path().join("refused.jsonl").exists());
     };
     refused(vec![shard(1), shard(2), shard(3)], &[], "shard1.jsonl");
-    refused(vec![shard(1), shard(2), shard(2), shard(3)], &[], "shard2.jsonl");
-    let other = sweep(dir.path(), "other.jsonl", &["--gamma", "0.6"]);
-    assert!(!other.is_empty());
-    let mut other_flags = flags.clone();
-    other_flags[1] = "gamma=0.5,0.6";
     refused(
-        vec![shard(1), shard(2), shard(3), shard(4)],
-        &other_flags,
-        "shard",
+        vec![shard(1), shard(2), shard(2), shard(3)],
+        &[],
+        "shard2.jsonl",
+    );
+    // the fourth shard of a sweep with another degree: its rows are not this grid's
+    let _ = sweep(
+        dir.path(),
+        "other.jsonl",
+        &["--degree", "1", "--shard", "4/4"],
+    );
+    refused(
+        vec![shard(1), shard(2), shard(3), dir.path().join("other.jsonl")],
+        &flags,
+        "other.jsonl",
     );
 }
 
