@@ -1,4 +1,4 @@
-//! Many runs from one command (docs/design.md §17): `--sweep NAME=v1,v2,...` makes a grid of
+//! Many runs from one command (docs/design.md §18): `--sweep NAME=v1,v2,...` makes a grid of
 //! parameters, `--seeds` the seeds each point runs, `--jsonl` gets one row per run; `--shard
 //! K/N` runs a share of the rows and `--merge` joins the shares into the whole.
 //!
