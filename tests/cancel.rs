@@ -1,6 +1,7 @@
 //! Heavy work that is superseded stops: an old order-22 curve is stopped part-way when a
 //! new one is asked for (it comes back with nothing, it does not run to its end), and
-//! quitting stops an order-24 one.
+//! quitting stops an order-24 one. Nothing here is timed: each test's work would take far
+//! longer than its waits were it not stopped, so they hold on a loaded machine too.
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -76,16 +77,25 @@ fn a_superseded_order_22_curve_gives_way_at_once() {
 #[test]
 fn quitting_stops_an_order_24_curve() {
     let _heavy = HEAVY.lock().unwrap_or_else(|e| e.into_inner());
-    let mut app = heavy_app(Preset::ExactPaper, 24);
+    // order 24 at horizon 100000: days of work were it run to its end, so a thread that
+    // ends within the generous wait below stopped part-way, on any machine and under load
+    let mut params: Params = Preset::ExactPaper.params();
+    params.order = 24;
+    params.horizon = 100_000;
+    let options = Options {
+        deterministic: true,
+        colors: Colors::TrueColor,
+    };
+    let mut app = App::new(params, Theme::builtin("default").unwrap(), options);
+    assert!(app.busy(), "the order-24 curve is asked for");
+    // let it start (whether it has or not, closing must end it)
     std::thread::sleep(Duration::from_millis(300));
-    assert!(app.busy(), "the order-24 curve is computing");
     app.update(Action::Quit);
     assert!(app.has_quit());
-    // closing asks the curve to stop and waits a moment for the worker thread: it ends, the
-    // curve stopped at its next chunk, not run on (minutes of work) nor left for the
-    // process to end
+    // closing asks the curve to stop: the worker's thread ends, the curve stopped at its
+    // next chunk, not run on nor left for the process to end
     assert!(
-        app.close(),
+        app.close_within(Duration::from_secs(600)),
         "the order-24 curve stopped when the app closed"
     );
 }

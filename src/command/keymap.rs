@@ -12,6 +12,8 @@ pub enum Action {
     Back,
     Help,
     Step,
+    /// Drop the presses of space queued behind the step being computed.
+    ClearQueue,
     RunPause,
     Reset,
     SwitchController,
@@ -94,6 +96,9 @@ pub enum Scope {
     Open,
     /// Only while a figure (`F`) is shown; there these rows are looked up first.
     Figure,
+    /// Only while presses of space wait for the step being computed; looked up after
+    /// [`Scope::Open`]'s rows, so Esc goes back first and never quits with steps queued.
+    Queued,
 }
 
 /// One row of the keymap.
@@ -132,9 +137,25 @@ pub const KEYMAP: &[Binding] = &[
         "back from the help, a figure, the basin map, Theorem 2",
     ),
     bind(&[Char('?')], Action::Help, "show / hide this help"),
-    bind(&[Key::Space], Action::Step, "one controller step"),
+    bind(
+        &[Key::Space],
+        Action::Step,
+        "one controller step (queued if one is computing)",
+    ),
+    Binding {
+        scope: Scope::Queued,
+        ..bind(
+            &[Key::Esc],
+            Action::ClearQueue,
+            "clear the queued steps (while any are queued)",
+        )
+    },
     bind(&[Char('r')], Action::RunPause, "run / pause stepping"),
-    bind(&[Char('R')], Action::Reset, "reset the episode"),
+    bind(
+        &[Char('R')],
+        Action::Reset,
+        "reset the episode and the queued steps",
+    ),
     bind(&[Char('c')], Action::SwitchController, "switch controller"),
     bind(&[Char('o')], Action::SwitchOptimizer, "switch optimizer"),
     bind(&[Char('g')], Action::GammaDown, "gamma - 0.05"),

@@ -40,7 +40,7 @@ use super::colors::Colors;
 use super::picture;
 use super::terminal;
 use super::{buffer_text, view};
-use crate::command::mode::{ScriptOptions, Size, Start};
+use crate::command::mode::{MAX_SIZE, ScriptOptions, Size, Start};
 use crate::present::theme::Theme;
 use crossterm::event::{
     Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
@@ -110,6 +110,15 @@ pub fn key(name: &str) -> Option<KeyEvent> {
     Some(KeyEvent::new(code, KeyModifiers::NONE))
 }
 
+/// What `click` and `wheel` take: a cell of the largest screen `resize` allows.
+fn cell_expected() -> String {
+    format!(
+        "expected a column and a row, whole numbers, the column 0..={} and the row 0..={} (click 40 12)",
+        MAX_SIZE.width - 1,
+        MAX_SIZE.height - 1
+    )
+}
+
 fn command(text: &str) -> Result<Command, String> {
     if text == "wait" {
         return Ok(Command::Wait);
@@ -139,10 +148,14 @@ fn command(text: &str) -> Result<Command, String> {
         _ => None,
     };
     if let Some(kind) = kind {
+        // a cell of the largest screen `resize` makes; one past it could never be clicked
         let cell: Vec<Option<u16>> = words.map(|w| w.parse().ok()).collect();
         let [Some(column), Some(row)] = cell[..] else {
-            return Err("expected a column and a row, whole numbers from 0 (click 40 12)".into());
+            return Err(cell_expected());
         };
+        if column >= MAX_SIZE.width || row >= MAX_SIZE.height {
+            return Err(cell_expected());
+        }
         return Ok(Command::Mouse(MouseEvent {
             kind,
             column,
@@ -395,6 +408,9 @@ mod tests {
             "click 1 2 3",
             "click -1 0",
             "click 70000 0",
+            "click 65536 0",
+            "click 1000 0",
+            "click 0 500",
             "click a b",
         ] {
             let error = parse("m.keys", bad).unwrap_err();
@@ -402,7 +418,13 @@ mod tests {
                 error.contains(&format!("line 1: {bad:?}: expected a column and a row")),
                 "{error}"
             );
+            assert!(
+                error.contains("the column 0..=999 and the row 0..=499"),
+                "{error}"
+            );
         }
+        // the last cell of the largest screen is taken
+        assert!(parse("m.keys", "click 999 499").is_ok());
         for bad in ["wheel", "wheel left 1 2", "wheel 1 2"] {
             let error = parse("m.keys", bad).unwrap_err();
             assert!(

@@ -1,5 +1,5 @@
 //! The terminal around the app: setup and restore on every exit path (signals and panics
-//! included; mouse capture is part of both), suspend and resume (Ctrl-Z, `fg`), the event
+//! included; mouse capture and bracketed paste are part of both), suspend and resume (Ctrl-Z, `fg`), the event
 //! loop (crossterm input polled with a tick, worker outcomes applied as they arrive) and
 //! what a key or the mouse does. The backend and the event source are injected, so the
 //! loop also runs on a TestBackend.
@@ -13,8 +13,8 @@ use crate::command::keymap::Action;
 use crate::command::mode::Start;
 use crate::present::theme::Theme;
 use crossterm::event::{
-    self, DisableMouseCapture, EnableMouseCapture, Event, KeyCode, KeyEvent, KeyModifiers,
-    MouseButton, MouseEvent, MouseEventKind,
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
+    Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 use crossterm::terminal::EnterAlternateScreen;
 use ratatui::Terminal;
@@ -144,9 +144,10 @@ impl Events for Crossterm {
 }
 
 /// The terminal as the shell had it: no mouse capture (the shell would receive the
-/// mouse's escape codes), raw mode off, the main screen, the cursor shown.
+/// mouse's escape codes), no bracketed paste (the shell's pastes would arrive framed),
+/// raw mode off, the main screen, the cursor shown.
 fn give_back() {
-    release_mouse();
+    release_input();
     ratatui::restore();
     let mut out = std::io::stdout();
     let _ = crossterm::execute!(out, crossterm::cursor::Show);
@@ -154,7 +155,7 @@ fn give_back() {
 }
 
 /// The explorer's terminal again: raw mode, the alternate screen, no cursor, the mouse
-/// captured.
+/// captured, pastes framed.
 fn take_back() {
     let _ = crossterm::terminal::enable_raw_mode();
     let mut out = std::io::stdout();
@@ -162,32 +163,35 @@ fn take_back() {
         out,
         EnterAlternateScreen,
         crossterm::cursor::Hide,
-        EnableMouseCapture
+        EnableMouseCapture,
+        EnableBracketedPaste
     );
 }
 
-/// Mouse reporting off (what every way out does first).
-fn release_mouse() {
+/// Mouse reporting and bracketed paste off (what every way out does first).
+fn release_input() {
     let mut out = std::io::stdout();
-    let _ = crossterm::execute!(out, DisableMouseCapture);
+    let _ = crossterm::execute!(out, DisableMouseCapture, DisableBracketedPaste);
     let _ = out.flush();
 }
 
-/// Mouse reporting on, with a panic hook that turns it off again before ratatui's own
+/// Mouse reporting and bracketed paste on (a paste then arrives as one event, not as keys
+/// that would act), with a panic hook that turns both off again before ratatui's own
 /// (which restores the rest of the terminal, then prints the message).
-fn capture_mouse() {
+fn capture_input() {
     let restore = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        release_mouse();
+        release_input();
         restore(info);
     }));
-    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture);
+    let _ = crossterm::execute!(std::io::stdout(), EnableMouseCapture, EnableBracketedPaste);
 }
 
-/// Opens the explorer full screen, the mouse captured, until the user quits. The terminal
-/// is restored on every way out: quit, an error, a panic (our hook releases the mouse,
-/// then ratatui's restores the rest before the message), Ctrl-C (raw mode delivers it as a
-/// key, which quits), and the signals [`Crossterm`] watches.
+/// Opens the explorer full screen, the mouse captured and pastes framed, until the user
+/// quits. The terminal is restored on every way out: quit, an error, a panic (our hook
+/// releases the mouse and the paste mode, then ratatui's restores the rest before the
+/// message), Ctrl-C (raw mode delivers it as a key, which quits), and the signals
+/// [`Crossterm`] watches.
 pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     let options = Options {
         deterministic: false,
@@ -204,7 +208,7 @@ pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
     estimate.check_memory(&crate::command::guard::memory_flags(&start.params))?;
     let mut events = Crossterm::new()?;
     let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
-    capture_mouse();
+    capture_input();
     let result = {
         let mut app = App::start(start, theme, options);
         app.set_export_prompt(true);
@@ -233,6 +237,12 @@ pub fn handle(app: &mut App, event: &Event, area: Rect) -> bool {
             }
             None => false,
         },
+        // pasted text is never taken as keys: it goes into the prompt line when one is
+        // open, and is said to be ignored otherwise
+        Event::Paste(text) => {
+            app.paste(text);
+            true
+        }
         Event::Mouse(mouse) => point(app, mouse, area),
         Event::Resize(..) => true,
         _ => false,

@@ -306,13 +306,19 @@ impl Worker {
     /// whether it ended (the job stopped at its next chunk). A part that does not check (a
     /// sequential step of a figure) is not waited for: the thread ends with the process.
     pub fn close(&mut self) -> bool {
+        self.close_within(CLOSING_WAIT)
+    }
+
+    /// [`Worker::close`], waiting up to `wait` (a test on a loaded machine waits longer
+    /// than a user quitting would).
+    pub fn close_within(&mut self, wait: Duration) -> bool {
         self.shared.closing.store(true, Ordering::Relaxed);
         self.jobs.take();
         let Some(thread) = self.thread.take() else {
             return true;
         };
         let start = Instant::now();
-        while !thread.is_finished() && start.elapsed() < CLOSING_WAIT {
+        while !thread.is_finished() && start.elapsed() < wait {
             std::thread::sleep(Duration::from_millis(2));
         }
         let ended = thread.is_finished();

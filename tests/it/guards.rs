@@ -275,7 +275,7 @@ fn the_explorer_names_heavy_steps_and_basin_maps_not_only_the_curve() {
     let status = &app.status().text;
     assert!(
         status.starts_with(
-            "of 200 × 200 initial states, both controllers, 500 steps at most · needs about "
+            "200 × 200 initial states, both controllers, 500 steps at most · needs about "
         ),
         "{status}"
     );

@@ -4,7 +4,7 @@
 //! tests); the engine's own tests are in `engine/tests/`.
 //!
 //! `tests/cancel.rs` stays a binary of its own: its tests check that superseded heavy work
-//! gives way (stopped part-way; quitting within 1 s), and in this one they would share rayon's threads with
+//! gives way (stopped part-way, on quitting too), and in this one they would share rayon's threads with
 //! the tests running beside them.
 
 mod common;
@@ -19,6 +19,7 @@ mod figures;
 mod finite;
 mod fuzz;
 mod guards;
+mod input;
 mod layers;
 mod mouse;
 mod output;

@@ -103,6 +103,11 @@ impl App {
         self.work.worker.close()
     }
 
+    /// [`App::close`], waiting up to `wait` for the worker's thread.
+    pub fn close_within(mut self, wait: std::time::Duration) -> bool {
+        self.work.worker.close_within(wait)
+    }
+
     /// The clock's ticks so far (the spinner's phase).
     pub fn ticks(&self) -> u64 {
         self.ticks
@@ -193,6 +198,11 @@ impl App {
     /// Whether any work is in flight (stale work included).
     pub fn busy(&self) -> bool {
         self.work.busy()
+    }
+
+    /// The presses of space waiting for the step being computed.
+    pub fn queued_steps(&self) -> usize {
+        self.queued_steps
     }
 
     /// Whether `--steps K` is still being taken.

@@ -22,6 +22,7 @@ impl App {
             Action::Back => self.back(),
             Action::Help => self.help = !self.help,
             Action::Step => self.step(),
+            Action::ClearQueue => self.clear_queue(),
             Action::RunPause => {
                 if self.episode.done() {
                     self.complain("the episode is over · R resets");
@@ -193,6 +194,27 @@ impl App {
         }
     }
 
+    /// Pasted text (the terminal's bracketed paste): into the prompt line where one is open,
+    /// at its cursor, up to the first line break (what follows it is dropped: a paste never
+    /// answers the prompt nor runs as keys); control characters are left out. With no
+    /// prompt open the paste is ignored, and the status line says so.
+    pub fn paste(&mut self, text: &str) {
+        use tui_input::InputRequest;
+        let Some(prompt) = self.prompt.as_mut() else {
+            self.say("paste ignored: it goes into a prompt (Enter on a parameter row, or e)");
+            return;
+        };
+        let (line, rest) = text
+            .split_once(['\r', '\n'])
+            .map_or((text, ""), |(line, rest)| (line, rest));
+        for c in line.chars().filter(|c| !c.is_control()) {
+            prompt.input.handle(InputRequest::InsertChar(c));
+        }
+        if !rest.trim().is_empty() {
+            self.say("pasted the first line only, the rest dropped · Esc cancels");
+        }
+    }
+
     /// The outcome of writing the prompt's file: done closes the prompt; a failure (the
     /// file exists, no such folder) is said and the prompt stays open for another path.
     pub fn prompt_answered(&mut self, outcome: Result<String, String>) {
@@ -217,14 +239,18 @@ impl App {
     }
 
     /// The keymap's scopes that hold now besides [`Scope::Always`], first looked up first: a
-    /// figure's keys while one is shown, Esc's `Back` while something is open.
+    /// figure's keys while one is shown, Esc's `Back` while something is open, Esc's
+    /// clearing of the queue while steps are queued.
     pub fn scopes(&self) -> &'static [Scope] {
-        if self.screen.figure().is_some() {
-            &[Scope::Figure, Scope::Open]
-        } else if self.can_go_back() {
-            &[Scope::Open]
-        } else {
-            &[]
+        use Scope::{Figure, Open, Queued};
+        let queued = self.queued_steps > 0;
+        match (self.screen.figure().is_some(), self.can_go_back(), queued) {
+            (true, _, false) => &[Figure, Open],
+            (true, _, true) => &[Figure, Open, Queued],
+            (false, true, false) => &[Open],
+            (false, true, true) => &[Open, Queued],
+            (false, false, false) => &[],
+            (false, false, true) => &[Queued],
         }
     }
 

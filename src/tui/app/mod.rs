@@ -428,6 +428,9 @@ pub struct App {
     running: bool,
     /// `--steps K` being taken (on the worker, a step at a time, keys still answered).
     pre_steps: Option<PreSteps>,
+    /// Presses of space that came while a step was computed: each is taken in turn when
+    /// the step before lands, so a user who counts presses gets as many steps.
+    queued_steps: usize,
     /// The path prompt of `e`, while it is open.
     prompt: Option<Prompt>,
     quit: bool,
@@ -481,6 +484,7 @@ impl App {
             },
             running: false,
             pre_steps: None,
+            queued_steps: 0,
             prompt: None,
             quit: false,
             ticks: 0,

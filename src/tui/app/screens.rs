@@ -153,14 +153,13 @@ impl App {
             error: None,
         });
         self.request_basin_row();
-        // read after the spinner's "computing basin map"
         let heavy = if estimate.is_heavy() {
             format!(" · needs {}", estimate.describe())
         } else {
             String::new()
         };
         self.say(format!(
-            "of {} × {} initial states, both controllers, {steps} steps at most{heavy} · Esc cancels",
+            "{} × {} initial states, both controllers, {steps} steps at most{heavy} · Esc cancels",
             grid.x.cells, grid.y.cells
         ));
     }

@@ -219,20 +219,35 @@ impl App {
         });
     }
 
+    /// Space: one step, or, while one is computed, one more queued behind it. Either way
+    /// continuous stepping stops: a press asks for steps one by one.
     pub(super) fn step(&mut self) {
         if self.episode.done() {
             self.complain("the episode is over · R resets");
-        } else if self.busy_with(Kind::Decide) {
-            self.say("a step is already being computed");
+            return;
+        }
+        self.running = false;
+        if self.busy_with(Kind::Decide) {
+            self.queued_steps += 1;
         } else {
-            self.running = false;
             self.request_decision();
         }
+    }
+
+    /// Esc while steps are queued: they are dropped (the step being computed still lands).
+    pub(super) fn clear_queue(&mut self) {
+        let count = std::mem::take(&mut self.queued_steps);
+        self.say(match count {
+            1 => "1 queued step cleared".to_string(),
+            _ => format!("{count} queued steps cleared"),
+        });
     }
 
     pub(super) fn rebuild_controller(&mut self) {
         self.work.decide.supersede();
         self.controller = Some(self.params.controller());
+        // the steps asked for were of the old controller (as `--steps` are, below)
+        self.queued_steps = 0;
         if self.pre_steps.take().is_some() {
             // stopped part-way (a change, a reset): the chart catches up with the state
             self.request_curve();
@@ -264,25 +279,31 @@ impl App {
         self.request_decision();
     }
 
-    /// After a step: the next of `--steps K`, or the curve of the state reached.
+    /// After a step: the next of `--steps K`, else the next queued press, else the curve
+    /// of the state reached (only the last state's curve is computed).
     fn after_step(&mut self) {
-        match self.pre_steps {
-            Some(PreSteps {
-                from,
-                count,
-                ref heavy,
-            }) if self.episode.steps() < from + count && !self.episode.done() => {
+        if let Some(PreSteps {
+            from,
+            count,
+            ref heavy,
+        }) = self.pre_steps
+        {
+            if self.episode.steps() < from + count && !self.episode.done() {
                 let taken = self.episode.steps() - from;
                 let heavy = heavy.clone();
                 self.say(format!("--steps {count}: {taken} taken{heavy} · q quits"));
                 self.request_decision();
+                return;
             }
-            Some(_) => {
-                self.pre_steps = None;
-                self.say("");
-                self.request_curve();
-            }
-            None => self.request_curve(),
+            self.pre_steps = None;
+            self.say("");
+        }
+        if self.queued_steps > 0 && !self.episode.done() {
+            self.queued_steps -= 1;
+            self.request_decision();
+        } else {
+            self.queued_steps = 0;
+            self.request_curve();
         }
     }
 
@@ -502,6 +523,7 @@ impl App {
             }
             Err(e) => {
                 self.running = false;
+                self.queued_steps = 0;
                 if self.pre_steps.take().is_some() {
                     self.request_curve();
                 }

@@ -144,31 +144,43 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         draw_prompt(app, frame, second, palette, prompt);
         return;
     }
-    let mut work = Vec::new();
+    let mut work: Vec<String> = Vec::new();
     if app.busy_with(Work::Decide) {
-        work.push("decision");
+        work.push(match app.queued_steps() {
+            0 => "decision".into(),
+            1 => "decision, 1 more step queued".into(),
+            n => format!("decision, {n} more steps queued"),
+        });
     }
     if app.busy_with(Work::Curve) {
-        work.push("curve");
+        work.push("curve".into());
     }
     if app.busy_with(Work::Fine) {
-        work.push("zoom nodes");
+        work.push("zoom nodes".into());
     }
     if app.busy_with(Work::SelfSim) {
-        work.push("self-similarity");
+        work.push("self-similarity".into());
     }
     if app.busy_with(Work::Figure) {
-        work.push("figure");
+        work.push("figure".into());
     }
     if app.busy_with(Work::Basin) {
-        work.push("basin map");
+        work.push("basin map".into());
     }
     let mut message = Vec::new();
     if !work.is_empty() {
+        // the work in flight and the last message are two sentences: a separator between
+        // them, so "computing figure" never reads on into "figure episodes"
+        let sep = if app.status().text.is_empty() {
+            ""
+        } else {
+            " · "
+        };
         message.push(Span::styled(
-            format!("{} computing {} ", spinner(app), work.join(", ")),
+            format!("{} computing {}", spinner(app), work.join(", ")),
             palette.highlight(),
         ));
+        message.push(Span::styled(sep, palette.muted()));
     }
     message.push(Span::styled(
         app.status().text.clone(),
