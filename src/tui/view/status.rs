@@ -168,7 +168,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
         work.push("basin map".into());
     }
     if app.busy_with(Work::Search) {
-        work.push("min S");
+        work.push("min S".into());
     }
     let mut message = Vec::new();
     if !work.is_empty() {
