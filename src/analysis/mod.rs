@@ -259,7 +259,12 @@ pub fn build_with(
 // ---- pieces the sheets share ----------------------------------------------------------
 
 /// A state as the mathematics has it (radians); [`state_units`] says so in each title.
+/// A state for a title: the coordinates to four decimals, in parentheses; a finite
+/// system's state (the only kind with one coordinate) is its index, a whole number.
 fn fmt_state(x: &Coords) -> String {
+    if let [index] = &x[..] {
+        return format!("{index:.0}");
+    }
     let parts: Vec<String> = x.iter().map(|v| format!("{v:.4}")).collect();
     format!("({})", parts.join(", "))
 }

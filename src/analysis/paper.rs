@@ -7,6 +7,7 @@ use crate::engine::coords::Coords;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
+use crate::engine::systems::SystemId;
 use crate::present::figure::{
     Axis, Kind, Panel, Role, Series, Sheet, Window, padded_bounds, score_panel, trajectory_panels,
 };
@@ -47,13 +48,12 @@ pub(super) fn origin(params: &Params) -> Sheet {
         horizon: params.horizon.max(2) - 1,
         ..params.clone()
     };
-    let neighbour_title = |a: u8| match (m, a) {
-        (2, 0) => "f(x, 0) (push left)".to_string(),
-        (2, _) => "f(x, 1) (push right)".to_string(),
-        _ => format!(
-            "f(x, {a}) (push {} {})",
-            model.action_label(a),
-            params.system.action_rules().unit
+    let neighbour_title = |a: u8| match (params.system, m, a) {
+        (SystemId::CartPole, 2, 0) => "f(x, 0) (push left)".to_string(),
+        (SystemId::CartPole, 2, _) => "f(x, 1) (push right)".to_string(),
+        (system, _, _) => format!(
+            "f(x, {a}) ({})",
+            systems::action_words(system, &model.action_label(a))
         ),
     };
     let mut panels = vec![function_panel(params, &x, "S(l, x)")];
@@ -224,8 +224,9 @@ pub(super) fn episodes(
             heatmap: None,
         });
         let [mut x, mut theta] = trajectory_panels(params.system, episode, false);
-        x.title = format!("{name} controller: cart position x");
-        theta.title = format!("{name} controller: pole angle θ");
+        let [first, second] = systems::quantities(params.system);
+        x.title = format!("{name} controller: {} {}", first.title, first.name);
+        theta.title = format!("{name} controller: {} {}", second.title, second.name);
         rows[1].push(x);
         rows[2].push(theta);
     }

@@ -25,6 +25,9 @@ pub struct Presentation {
     pub action_letters: Option<&'static [char]>,
     /// What the environment rewards, in a few words.
     pub reward_rule: &'static str,
+    /// The verb before an action's value in a title ("push" -10 N, "torque" 2 N·m); empty
+    /// where the action's own name says it (a taxi's "pickup").
+    pub action_verb: &'static str,
     /// The x axis of a plot over an episode's steps; None: `step (τ s each)`.
     pub step_label: Option<&'static str>,
     /// What a basin map's cells that succeed did, `{cap}` standing for the cap.
@@ -67,6 +70,7 @@ static CARTPOLE: Presentation = Presentation {
     // push left, push right
     action_letters: Some(&['L', 'R']),
     reward_rule: "+1 a step",
+    action_verb: "push",
     step_label: None,
     success: "reach {cap}",
     board: None,
@@ -77,6 +81,7 @@ static PENDULUM: Presentation = Presentation {
     action_sets: &[&[-2.0, 2.0], &[-2.0, 0.0, 2.0], &[-2.0, -1.0, 1.0, 2.0]],
     action_letters: None,
     reward_rule: "-(θ² + 0.1 θ̇² + 0.001 u²) a step",
+    action_verb: "torque",
     step_label: None,
     success: "end held upright",
     board: None,
@@ -88,6 +93,7 @@ static MOUNTAINCAR: Presentation = Presentation {
     action_sets: &[&[0.0, 1.0, 2.0]],
     action_letters: Some(&['L', 'N', 'R']),
     reward_rule: "-1 a step until the flag",
+    action_verb: "push",
     // gymnasium gives the car no time step; it renders 30 frames a second
     step_label: Some("step (1/30 s each)"),
     success: "reach the flag",
@@ -99,6 +105,7 @@ static ACROBOT: Presentation = Presentation {
     action_sets: &[&[-1.0, 0.0, 1.0]],
     action_letters: None,
     reward_rule: "-1 a step until the tip is above the line",
+    action_verb: "torque",
     step_label: None,
     success: "swing the tip above the line",
     board: None,
@@ -111,6 +118,7 @@ static CLIFFWALKING: Presentation = Presentation {
     // up, right, down, left
     action_letters: Some(&['U', 'R', 'D', 'L']),
     reward_rule: "-1 a step, -100 into the cliff",
+    action_verb: "move",
     // a finite system's steps stand for no time
     step_label: Some("step"),
     success: "reach the goal",
@@ -126,6 +134,7 @@ static TAXI: Presentation = Presentation {
     // south, north, east, west, pickup, dropoff
     action_letters: Some(&['S', 'N', 'E', 'W', 'P', 'D']),
     reward_rule: "-1 a step, -10 a wrong pickup or dropoff, +20 the delivery",
+    action_verb: "",
     step_label: Some("step"),
     success: "deliver the passenger",
     board: Some(BoardLook {
@@ -133,6 +142,17 @@ static TAXI: Presentation = Presentation {
         arrows: &['↓', '↑', '→', '←', 'p', 'd'],
     }),
 };
+
+/// An action in words, for a figure's title: its verb, its label (the engine's), its unit,
+/// those that are there (`push -10 N`, `torque 2 N·m`, `move up`, `pickup`).
+pub fn action_words(system: SystemId, label: &str) -> String {
+    let unit = system.action_rules().unit;
+    [presentation(system).action_verb, label, unit]
+        .into_iter()
+        .filter(|w| !w.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
 
 /// A system's name for people (`cart-pole`).
 pub fn name(system: SystemId) -> &'static str {

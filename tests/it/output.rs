@@ -285,8 +285,22 @@ fn a_signal_during_a_large_write_leaves_no_temporary_file() {
 }
 
 /// `signal` while a large `--json` file is written: the process ends by it and its
-/// temporary file is gone.
+/// temporary file is gone. Whether the signal lands during the write depends on how the
+/// machine shares its cores, so an attempt where it did not (the child finished first, or
+/// the signal came after the rename) is made again; every attempt checks that no
+/// temporary file is left, and one at least must have been ended mid-write.
 fn signal_during_a_large_write(signal: i32) {
+    const ATTEMPTS: usize = 20;
+    for _ in 0..ATTEMPTS {
+        if signalled_mid_write(signal) {
+            return;
+        }
+    }
+    panic!("in {ATTEMPTS} attempts the signal never came while the file was written");
+}
+
+/// One attempt of [`signal_during_a_large_write`]: whether the signal ended the write.
+fn signalled_mid_write(signal: i32) -> bool {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("big.json");
     let mut command = bin();
@@ -295,8 +309,9 @@ fn signal_during_a_large_write(signal: i32) {
         .arg("--json")
         .arg(&path)
         .stderr(Stdio::piped());
-    // no core file from SIGQUIT's default action, here or anywhere
-    // SAFETY: setrlimit is async-signal-safe, and only the child's limit changes.
+    // no core file from SIGQUIT's default action, here or anywhere; the child at the
+    // lowest priority, so that this thread sees its write on a loaded machine
+    // SAFETY: setrlimit and setpriority are async-signal-safe, and change only the child.
     unsafe {
         std::os::unix::process::CommandExt::pre_exec(&mut command, || {
             let none = libc::rlimit {
@@ -304,6 +319,7 @@ fn signal_during_a_large_write(signal: i32) {
                 rlim_max: 0,
             };
             libc::setrlimit(libc::RLIMIT_CORE, &none);
+            libc::setpriority(libc::PRIO_PROCESS, 0, 19);
             Ok(())
         });
     }
@@ -318,23 +334,30 @@ fn signal_during_a_large_write(signal: i32) {
             (name.starts_with(".scorelife-") && size > 0).then(|| e.path())
         })
     };
-    let start = std::time::Instant::now();
     let seen = loop {
         if let Some(seen) = temporary(dir.path()) {
             break Some(seen);
         }
-        if child.try_wait().unwrap().is_some() || start.elapsed().as_secs() > 120 {
+        if child.try_wait().unwrap().is_some() {
             break None;
         }
         std::thread::yield_now();
     };
-    // SAFETY: a signal to our own child.
+    // SAFETY: a signal to our own child (if it has ended, the call does nothing).
     unsafe { libc::kill(child.id() as i32, signal) };
     let status = child.wait().unwrap();
-    let seen = seen.expect("the write's temporary file appeared");
-    assert_eq!(status.signal(), Some(signal), "{status:?}");
+    let Some(seen) = seen else {
+        // the write was done before it was seen
+        assert!(status.success(), "{status:?}");
+        return false;
+    };
     assert!(!seen.exists(), "{} left behind", seen.display());
+    if status.signal() != Some(signal) || path.exists() {
+        // the write ended (the file in place) before the signal came
+        return false;
+    }
     assert_eq!(names(dir.path()), Vec::<String>::new());
+    true
 }
 
 #[test]

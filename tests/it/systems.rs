@@ -290,3 +290,46 @@ fn every_system_answers_for_itself() {
         .collect();
     assert_eq!(names.len(), SystemId::ALL.len(), "each system its own name");
 }
+
+#[test]
+fn figure_titles_name_each_systems_own_quantities_and_actions() {
+    use scorelife::analysis::{FigureName, build};
+    for system in SystemId::ALL {
+        let params = small_on(system);
+        let episodes = build(FigureName::Episodes, &params, 3).expect("episodes");
+        let origin = build(FigureName::Origin, &params, 0).expect("origin");
+        let titles: Vec<&str> = episodes
+            .panels
+            .iter()
+            .chain(&origin.panels)
+            .map(|p| p.title.as_str())
+            .chain([origin.title.as_str()])
+            .collect();
+        let [first, _] = scorelife::present::systems::quantities(system);
+        assert!(
+            titles.iter().any(|t| t.contains(first.title)),
+            "{}: {titles:?}",
+            system.id()
+        );
+        for title in &titles {
+            let cart = system == SystemId::CartPole;
+            assert!(
+                cart || !(title.contains("cart position") || title.contains("pole angle")),
+                "{}: {title}",
+                system.id()
+            );
+            assert!(
+                cart || !title.contains("push") || system == SystemId::MountainCar,
+                "{}: {title}",
+                system.id()
+            );
+            // no empty unit left dangling, no index written as a real number
+            assert!(!title.contains(" )"), "{}: {title}", system.id());
+            assert!(
+                !(system.is_finite() && title.contains(".0000")),
+                "{}: {title}",
+                system.id()
+            );
+        }
+    }
+}
