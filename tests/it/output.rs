@@ -309,9 +309,12 @@ fn signalled_mid_write(signal: i32) -> bool {
         .arg("--json")
         .arg(&path)
         .stderr(Stdio::piped());
-    // no core file from SIGQUIT's default action, here or anywhere; the child at the
-    // lowest priority, so that this thread sees its write on a loaded machine
-    // SAFETY: setrlimit and setpriority are async-signal-safe, and change only the child.
+    // no core file from SIGQUIT's default action, here or anywhere; the child runs only
+    // when nothing else wants the core (SCHED_IDLE), so on a loaded machine its write is
+    // slowed down page by page and this thread sees it, where it would otherwise be over
+    // between two looks
+    // SAFETY: setrlimit and sched_setscheduler are plain system calls, async-signal-safe,
+    // and change only the child.
     unsafe {
         std::os::unix::process::CommandExt::pre_exec(&mut command, || {
             let none = libc::rlimit {
@@ -319,7 +322,8 @@ fn signalled_mid_write(signal: i32) -> bool {
                 rlim_max: 0,
             };
             libc::setrlimit(libc::RLIMIT_CORE, &none);
-            libc::setpriority(libc::PRIO_PROCESS, 0, 19);
+            let idle = libc::sched_param { sched_priority: 0 };
+            libc::sched_setscheduler(0, libc::SCHED_IDLE, &idle);
             Ok(())
         });
     }
