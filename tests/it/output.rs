@@ -304,8 +304,10 @@ fn signalled_mid_write(signal: i32) -> bool {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("big.json");
     let mut command = bin();
+    // order 22 at horizon 2: seconds of writing (4M nodes and coefficients) after a
+    // fraction of a second of work, a window no scheduler closes
     command
-        .args(["--preset", "exact-paper", "--order", "20", "--horizon", "2"])
+        .args(["--preset", "exact-paper", "--order", "22", "--horizon", "2"])
         .arg("--json")
         .arg(&path)
         .stderr(Stdio::piped());
