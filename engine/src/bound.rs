@@ -122,6 +122,39 @@ struct Prefix<X> {
     digit: u8,
 }
 
+impl<X: Copy> Prefix<X> {
+    /// The empty prefix at `state`.
+    fn root(state: X) -> Self {
+        Self {
+            state,
+            total: 0.0,
+            discount: 1.0,
+            magnitude: 0.0,
+            lower: f64::NEG_INFINITY,
+            parent: ROOT,
+            depth: 0,
+            digit: 0,
+        }
+    }
+
+    /// The prefix one digit longer (its bound not yet set), as a rollout takes the step:
+    /// total += d·g, then d *= gamma.
+    fn child<S: System<State = X>>(&self, model: &ScoreLife<S>, parent: usize, digit: u8) -> Self {
+        let (g, state) = model.step(&self.state, digit);
+        let term = self.discount * g;
+        Self {
+            state,
+            total: self.total + term,
+            discount: self.discount * model.gamma,
+            magnitude: self.magnitude + term.abs(),
+            lower: f64::NEG_INFINITY,
+            parent,
+            depth: self.depth + 1,
+            digit,
+        }
+    }
+}
+
 /// A proven lower bound on every n-step tail of S from a state.
 enum Tails {
     /// Each step taken costs at least this much (the cost's and system's floor).
@@ -324,16 +357,7 @@ impl<S: System> ScoreLife<S> {
             };
         }
         let tails = self.tails();
-        let root = Prefix {
-            state: *state,
-            total: 0.0,
-            discount: 1.0,
-            magnitude: 0.0,
-            lower: f64::NEG_INFINITY,
-            parent: ROOT,
-            depth: 0,
-            digit: 0,
-        };
+        let root = Prefix::root(*state);
         let mut bnb = Bnb {
             model: self,
             search,
@@ -386,27 +410,12 @@ impl<S: System> ScoreLife<S> {
     /// `prefix` (a prefix that ends the rollout or reaches the horizon has its value), from
     /// `state`: below every one of those values, bit for bit.
     pub fn prefix_lower_bound(&self, state: &S::State, prefix: &[u8]) -> f64 {
-        let mut p = Prefix {
-            state: *state,
-            total: 0.0,
-            discount: 1.0,
-            magnitude: 0.0,
-            lower: f64::NEG_INFINITY,
-            parent: ROOT,
-            depth: 0,
-            digit: 0,
-        };
+        let mut p = Prefix::root(*state);
         for &a in prefix {
             if p.depth >= self.horizon || self.absorbed(&p.state) {
                 return p.total;
             }
-            let (g, next) = self.step(&p.state, a);
-            let term = p.discount * g;
-            p.total += term;
-            p.magnitude += term.abs();
-            p.discount *= self.gamma;
-            p.state = next;
-            p.depth += 1;
+            p = p.child(self, ROOT, a);
         }
         if p.depth >= self.horizon || self.absorbed(&p.state) {
             return p.total;
@@ -476,18 +485,7 @@ impl<S: System> Bnb<'_, S> {
         let model = self.model;
         let parent = self.arena[index];
         for a in 0..model.actions() {
-            let (g, next) = model.step(&parent.state, a);
-            let term = parent.discount * g;
-            let child = Prefix {
-                state: next,
-                total: parent.total + term,
-                discount: parent.discount * model.gamma,
-                magnitude: parent.magnitude + term.abs(),
-                lower: f64::NEG_INFINITY,
-                parent: index,
-                depth: parent.depth + 1,
-                digit: a,
-            };
+            let child = parent.child(model, index, a);
             if child.depth >= model.horizon || model.absorbed(&child.state) {
                 // a complete sequence: its value is C
                 self.offer(child.total, index, Some(a), 0);
