@@ -307,3 +307,13 @@ fn an_episode_follows_the_system_ends_and_sums_its_rewards() {
     assert!(episode.truncated() && !episode.terminated);
     assert_eq!(episode.reward(), 40.0);
 }
+
+#[test]
+fn the_certified_minimum_on_the_rail_is_the_enumerated_one() {
+    // nothing in the search knows the cart-pole: the rail under all three costs, with its
+    // own floor (-2 a step under the reward cost) and a start near the edge where lives end
+    let states = [[0.0, 0.0], [0.9, 0.2], [-0.95, -0.1]];
+    for model in [quadratic(), alive(), reward()] {
+        crate::bound::check_against_enumeration(model, &states);
+    }
+}
