@@ -21,25 +21,9 @@ cache="$root/target/compare/$base"
 old="$cache/scorelife-tui"
 new="$root/target/release/scorelife-tui"
 
-if [[ ! -x "$old" ]]; then
-    echo "building ${base:0:7} (once; cached in ${cache#"$root"/})" >&2
-    mkdir -p "$cache"
-    tree=$(mktemp -d)
-    git -C "$root" worktree add --quiet --detach "$tree/src" "$base"
-    trap 'git -C "$root" worktree remove --force "$tree/src"; rm -rf "$tree"' EXIT
-    cargo build --quiet --release --locked --bin scorelife-tui \
-        --manifest-path "$tree/src/Cargo.toml" --target-dir "$cache/target"
-    cp "$cache/target/release/scorelife-tui" "$old.tmp"
-    mv "$old.tmp" "$old"
-    git -C "$root" worktree remove --force "$tree/src"
-    rm -rf "$tree"
-    trap - EXIT
-fi
-echo "building the current tree" >&2
-cargo build --quiet --release --bin scorelife-tui --manifest-path "$root/Cargo.toml"
-
-load() { cut -d' ' -f1 /proc/loadavg; }
-busy() { awk -v l="$1" 'BEGIN { exit !(l > 1.0) }'; }
+# shellcheck source=benches/lib.sh
+source "$root/benches/lib.sh"
+build_binaries "$root" "$base" "$cache"
 for ((tries = 0; tries < 30; tries++)); do
     busy "$(load)" || break
     sleep 10

@@ -405,10 +405,7 @@ pub fn write_path(
             path: resolved,
             old,
         } => {
-            let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
-            if let Some(old) = &old {
-                take_over(temp.file(), old).map_err(fail)?;
-            }
+            let temp = Temporary::replacing(&resolved, old.as_ref()).map_err(fail)?;
             let mut out = BufWriter::new(temp.file());
             write(&mut out)
                 .and_then(|()| out.flush())
@@ -497,10 +494,7 @@ impl Target {
                     path: resolved,
                     old,
                 } => {
-                    let temp = Temporary::create(&folder_of(&resolved)).map_err(fail)?;
-                    if let Some(old) = &old {
-                        take_over(temp.file(), old).map_err(fail)?;
-                    }
+                    let temp = Temporary::replacing(&resolved, old.as_ref()).map_err(fail)?;
                     line_files().push((temp.path.clone(), resolved.clone()));
                     LineSink::Replace {
                         temp,
@@ -652,6 +646,16 @@ impl Temporary {
             file: Some(file),
             path,
         })
+    }
+
+    /// A temporary file beside `path` that will replace it, taking over the mode (and the
+    /// owner's bits) of the file it replaces, if any.
+    fn replacing(path: &Path, old: Option<&fs::Metadata>) -> io::Result<Self> {
+        let temp = Self::create(&folder_of(path))?;
+        if let Some(old) = old {
+            take_over(temp.file(), old)?;
+        }
+        Ok(temp)
     }
 
     fn file(&self) -> &File {
