@@ -191,7 +191,8 @@ pub(super) fn episodes(
         })?;
         episodes.push((*name, episode));
     }
-    let mut rows: [Vec<Panel>; 3] = Default::default();
+    // the rewards, then one row a trajectory quantity
+    let mut rows: Vec<Vec<Panel>> = vec![Vec::new(); 1 + systems::quantities(params.system).len()];
     for (name, episode) in &episodes {
         let last = episode.steps().max(1) as f64;
         // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
@@ -223,12 +224,15 @@ pub(super) fn episodes(
             )],
             heatmap: None,
         });
-        let [mut x, mut theta] = trajectory_panels(params.system, episode, false);
-        let [first, second] = systems::quantities(params.system);
-        x.title = format!("{name} controller: {} {}", first.title, first.name);
-        theta.title = format!("{name} controller: {} {}", second.title, second.name);
-        rows[1].push(x);
-        rows[2].push(theta);
+        let panels = trajectory_panels(params.system, episode, false);
+        for ((mut panel, q), row) in panels
+            .into_iter()
+            .zip(systems::quantities(params.system))
+            .zip(&mut rows[1..])
+        {
+            panel.title = format!("{name} controller: {} {}", q.title, q.name);
+            row.push(panel);
+        }
     }
     let x0 = params.initial_state();
     let setting = |p: &Params| {

@@ -301,11 +301,12 @@ pub fn cursor_series(panel: &Panel, l: f64) -> Series {
     Series::new("cursor", Role::Cursor, Kind::Line, vec![[l, lo], [l, hi]])
 }
 
-/// The trajectory as the system's panels ([`systems::quantities`]), each with its own y
+/// The trajectory as the system's panels ([`systems::quantities`], one a quantity: two
+/// on a continuous system, the state's index on a finite one), each with its own y
 /// scale and its termination limits; the cart-pole's are x in metres and θ in degrees (read
 /// by people; the state and the mathematics keep radians). With `velocities` each panel
 /// also shows the matching velocity.
-pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) -> [Panel; 2] {
+pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) -> Vec<Panel> {
     let states: Vec<Coords> = episode.states().copied().collect();
     let column = |i: usize, scale: f64| -> Vec<[f64; 2]> {
         states
@@ -316,7 +317,7 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
     };
     let last = (states.len().saturating_sub(1)).max(1) as f64;
     let limit = |v: f64| vec![[0.0, v], [last, v]];
-    let panel = |q: Quantity| {
+    let panel = |q: &Quantity| {
         let bound = q.limit * q.scale;
         // a quantity without a limit (a finite system's index) draws none
         let mut series = Vec::new();
@@ -361,7 +362,7 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
             heatmap: None,
         }
     };
-    systems::quantities(system).map(panel)
+    systems::quantities(system).iter().map(panel).collect()
 }
 
 /// A line of many points reduced to what `buckets` columns across `bounds` can show: per

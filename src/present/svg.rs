@@ -38,18 +38,10 @@ pub fn render(
 ) -> Result<String, String> {
     check_size(width, height)?;
     let score = figure::score_panel(params, curve, window, None, None);
-    let [position, angle] = figure::trajectory_panels(params.system, episode, false);
+    let trajectory = figure::trajectory_panels(params.system, episode, false);
     let drawing = systems::drawing(params.system, &episode.state);
     document(theme, width, height, |root, style| {
-        draw_figure(
-            root,
-            style,
-            params,
-            episode,
-            &score,
-            [&position, &angle],
-            &drawing,
-        )
+        draw_figure(root, style, params, episode, &score, &trajectory, &drawing)
     })
 }
 
@@ -256,7 +248,7 @@ fn draw_figure(
     params: &Params,
     episode: &Episode,
     score: &Panel,
-    trajectory: [&Panel; 2],
+    trajectory: &[Panel],
     drawing: &Drawing,
 ) -> DrawResult {
     root.fill(&style.rgb(style.theme.background))?;
@@ -278,12 +270,19 @@ fn draw_figure(
     let (top, bottom) = body.split_vertically(split);
     draw_panel(&top, style, score, true)?;
 
-    let third = width as f64 / 3.0;
-    let columns = bottom.split_horizontally(third.round() as u32);
-    let (left, rest) = columns;
-    let (middle, right) = rest.split_horizontally((third.round() as i32 - pad / 2).max(1) as u32);
-    draw_panel(&left, style, trajectory[0], false)?;
-    draw_panel(&middle, style, trajectory[1], false)?;
+    // the trajectory's panels share two thirds of the width, the drawing the last third
+    let third = (width as f64 / 3.0).round() as i32;
+    let (mut rest, right) = bottom.split_horizontally((2 * third - pad / 2).max(1) as u32);
+    let each = (2 * third / trajectory.len().max(1) as i32).max(1) as u32;
+    for (i, panel) in trajectory.iter().enumerate() {
+        if i + 1 == trajectory.len() {
+            draw_panel(&rest, style, panel, false)?;
+        } else {
+            let (cell, next) = rest.split_horizontally(each);
+            draw_panel(&cell, style, panel, false)?;
+            rest = next;
+        }
+    }
     match drawing {
         Drawing::CartPole(cartpole) => draw_cartpole(&right, style, episode, cartpole)?,
         Drawing::Sketch(sketch) => {

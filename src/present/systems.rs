@@ -32,6 +32,8 @@ pub struct Presentation {
     pub step_label: Option<&'static str>,
     /// What a basin map's cells that succeed did, `{cap}` standing for the cap.
     pub success: &'static str,
+    /// Its trajectory panels, one a quantity.
+    pub quantities: &'static [Quantity],
     /// A finite system's board and the arrow of each action on it (None: no board).
     pub board: Option<BoardLook>,
 }
@@ -73,6 +75,7 @@ static CARTPOLE: Presentation = Presentation {
     action_verb: "push",
     step_label: None,
     success: "reach {cap}",
+    quantities: &CARTPOLE_QUANTITIES,
     board: None,
 };
 
@@ -84,6 +87,7 @@ static PENDULUM: Presentation = Presentation {
     action_verb: "torque",
     step_label: None,
     success: "end held upright",
+    quantities: &PENDULUM_QUANTITIES,
     board: None,
 };
 
@@ -97,6 +101,7 @@ static MOUNTAINCAR: Presentation = Presentation {
     // gymnasium gives the car no time step; it renders 30 frames a second
     step_label: Some("step (1/30 s each)"),
     success: "reach the flag",
+    quantities: &MOUNTAINCAR_QUANTITIES,
     board: None,
 };
 
@@ -108,6 +113,7 @@ static ACROBOT: Presentation = Presentation {
     action_verb: "torque",
     step_label: None,
     success: "swing the tip above the line",
+    quantities: &ACROBOT_QUANTITIES,
     board: None,
 };
 
@@ -122,6 +128,7 @@ static CLIFFWALKING: Presentation = Presentation {
     // a finite system's steps stand for no time
     step_label: Some("step"),
     success: "reach the goal",
+    quantities: &INDEX_QUANTITIES,
     board: Some(BoardLook {
         lines: cliff_board,
         arrows: &['↑', '→', '↓', '←'],
@@ -137,6 +144,7 @@ static TAXI: Presentation = Presentation {
     action_verb: "",
     step_label: Some("step"),
     success: "deliver the passenger",
+    quantities: &INDEX_QUANTITIES,
     board: Some(BoardLook {
         lines: taxi_board,
         arrows: &['↓', '↑', '→', '←', 'p', 'd'],
@@ -220,134 +228,133 @@ pub struct Quantity {
     pub scale: f64,
 }
 
-/// The two panels of a system's trajectory.
-pub fn quantities(system: SystemId) -> [Quantity; 2] {
-    match system {
-        SystemId::CartPole => [
-            Quantity {
-                title: "cart position",
-                name: "x",
-                label: "x (m)",
-                role: Role::Position,
-                index: 0,
-                velocity: "ẋ (m/s)",
-                velocity_role: Role::Velocity,
-                limit_name: "±2.4 m",
-                limit: X_LIMIT,
-                scale: 1.0,
-            },
-            Quantity {
-                title: "pole angle",
-                name: "θ",
-                label: "θ (°)",
-                role: Role::Angle,
-                index: 2,
-                velocity: "θ̇ (°/s)",
-                velocity_role: Role::AngularVelocity,
-                limit_name: "±12°",
-                limit: THETA_LIMIT,
-                scale: 180.0 / std::f64::consts::PI,
-            },
-        ],
-        SystemId::Pendulum => [
-            Quantity {
-                title: "pendulum angle",
-                name: "θ",
-                label: "θ (°)",
-                role: Role::Angle,
-                index: 0,
-                velocity: "θ̇ (°/s)",
-                velocity_role: Role::AngularVelocity,
-                limit_name: "±180° (hanging)",
-                limit: std::f64::consts::PI,
-                scale: 180.0 / std::f64::consts::PI,
-            },
-            Quantity {
-                title: "angular velocity",
-                name: "θ̇",
-                label: "θ̇ (rad/s)",
-                role: Role::AngularVelocity,
-                index: 1,
-                velocity: "",
-                velocity_role: Role::AngularVelocity,
-                limit_name: "±8 rad/s (clip)",
-                limit: pendulum::MAX_SPEED,
-                scale: 1.0,
-            },
-        ],
-        SystemId::MountainCar => [
-            Quantity {
-                title: "car position",
-                name: "x",
-                label: "x (m)",
-                role: Role::Position,
-                index: 0,
-                velocity: "",
-                velocity_role: Role::Velocity,
-                limit_name: "flag 0.5 m",
-                limit: mountaincar::GOAL_POSITION,
-                scale: 1.0,
-            },
-            Quantity {
-                title: "car velocity",
-                name: "v",
-                label: "v (m/step)",
-                role: Role::Velocity,
-                index: 1,
-                velocity: "",
-                velocity_role: Role::Velocity,
-                limit_name: "±0.07 (clip)",
-                limit: mountaincar::MAX_SPEED,
-                scale: 1.0,
-            },
-        ],
-        SystemId::Acrobot => [
-            Quantity {
-                title: "link 1 angle",
-                name: "θ1",
-                label: "θ1 (°)",
-                role: Role::Angle,
-                index: 0,
-                velocity: "",
-                velocity_role: Role::AngularVelocity,
-                limit_name: "±180° (wrap)",
-                limit: std::f64::consts::PI,
-                scale: 180.0 / std::f64::consts::PI,
-            },
-            Quantity {
-                title: "link 2 angle",
-                name: "θ2",
-                label: "θ2 (°)",
-                role: Role::Position,
-                index: 1,
-                velocity: "",
-                velocity_role: Role::AngularVelocity,
-                limit_name: "±180° (wrap)",
-                limit: std::f64::consts::PI,
-                scale: 180.0 / std::f64::consts::PI,
-            },
-        ],
-        SystemId::CliffWalking | SystemId::Taxi => finite_quantities(system),
-    }
+/// The panels of a system's trajectory, one a quantity (a finite system has one, its
+/// state's index).
+pub fn quantities(system: SystemId) -> &'static [Quantity] {
+    presentation(system).quantities
 }
 
-/// A finite system's panels: the state index (no velocity beside it), then the same index.
-fn finite_quantities(system: SystemId) -> [Quantity; 2] {
-    let last = system.table().map_or(0, |t| t.states() - 1) as f64;
-    let index = |title| Quantity {
-        title,
-        name: "s",
-        label: "s (index)",
+static CARTPOLE_QUANTITIES: [Quantity; 2] = [
+    Quantity {
+        title: "cart position",
+        name: "x",
+        label: "x (m)",
+        role: Role::Position,
+        index: 0,
+        velocity: "ẋ (m/s)",
+        velocity_role: Role::Velocity,
+        limit_name: "±2.4 m",
+        limit: X_LIMIT,
+        scale: 1.0,
+    },
+    Quantity {
+        title: "pole angle",
+        name: "θ",
+        label: "θ (°)",
+        role: Role::Angle,
+        index: 2,
+        velocity: "θ̇ (°/s)",
+        velocity_role: Role::AngularVelocity,
+        limit_name: "±12°",
+        limit: THETA_LIMIT,
+        scale: 180.0 / std::f64::consts::PI,
+    },
+];
+
+static PENDULUM_QUANTITIES: [Quantity; 2] = [
+    Quantity {
+        title: "pendulum angle",
+        name: "θ",
+        label: "θ (°)",
+        role: Role::Angle,
+        index: 0,
+        velocity: "θ̇ (°/s)",
+        velocity_role: Role::AngularVelocity,
+        limit_name: "±180° (hanging)",
+        limit: std::f64::consts::PI,
+        scale: 180.0 / std::f64::consts::PI,
+    },
+    Quantity {
+        title: "angular velocity",
+        name: "θ̇",
+        label: "θ̇ (rad/s)",
+        role: Role::AngularVelocity,
+        index: 1,
+        velocity: "",
+        velocity_role: Role::AngularVelocity,
+        limit_name: "±8 rad/s (clip)",
+        limit: pendulum::MAX_SPEED,
+        scale: 1.0,
+    },
+];
+
+static MOUNTAINCAR_QUANTITIES: [Quantity; 2] = [
+    Quantity {
+        title: "car position",
+        name: "x",
+        label: "x (m)",
         role: Role::Position,
         index: 0,
         velocity: "",
         velocity_role: Role::Velocity,
-        limit_name: "",
-        limit: last,
+        limit_name: "flag 0.5 m",
+        limit: mountaincar::GOAL_POSITION,
         scale: 1.0,
-    };
-    [index("state index"), index("state index")]
-}
+    },
+    Quantity {
+        title: "car velocity",
+        name: "v",
+        label: "v (m/step)",
+        role: Role::Velocity,
+        index: 1,
+        velocity: "",
+        velocity_role: Role::Velocity,
+        limit_name: "±0.07 (clip)",
+        limit: mountaincar::MAX_SPEED,
+        scale: 1.0,
+    },
+];
+
+static ACROBOT_QUANTITIES: [Quantity; 2] = [
+    Quantity {
+        title: "link 1 angle",
+        name: "θ1",
+        label: "θ1 (°)",
+        role: Role::Angle,
+        index: 0,
+        velocity: "",
+        velocity_role: Role::AngularVelocity,
+        limit_name: "±180° (wrap)",
+        limit: std::f64::consts::PI,
+        scale: 180.0 / std::f64::consts::PI,
+    },
+    Quantity {
+        title: "link 2 angle",
+        name: "θ2",
+        label: "θ2 (°)",
+        role: Role::Position,
+        index: 1,
+        velocity: "",
+        velocity_role: Role::AngularVelocity,
+        limit_name: "±180° (wrap)",
+        limit: std::f64::consts::PI,
+        scale: 180.0 / std::f64::consts::PI,
+    },
+];
+
+/// A finite system's one panel: the state's index (no velocity beside it, no limit).
+static INDEX_QUANTITIES: [Quantity; 1] = [Quantity {
+    title: "state index",
+    name: "s",
+    label: "s (index)",
+    role: Role::Position,
+    index: 0,
+    velocity: "",
+    velocity_role: Role::Velocity,
+    limit_name: "",
+    limit: 0.0,
+    scale: 1.0,
+}];
 
 /// A system at a state, in its own units, for any medium to draw.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -635,6 +642,18 @@ pub enum Mark {
 /// column on a terminal, a fixed-width font elsewhere), then a line saying what it shows.
 pub fn board(drawing: &BoardDrawing) -> (Vec<Vec<(String, Mark)>>, String) {
     board_with(drawing, None)
+}
+
+/// How many characters wide a finite system's board is drawn (None: a system without one),
+/// so that a screen can give it the room it takes.
+pub fn board_width(system: SystemId) -> Option<u16> {
+    let look = presentation(system).board.as_ref()?;
+    let (rows, _) = (look.lines)(0, None);
+    let width = |row: &Vec<(String, Mark)>| row.iter().map(|(t, _)| t.chars().count()).sum();
+    rows.iter()
+        .map(width)
+        .max()
+        .map(|w: usize| u16::try_from(w).unwrap_or(u16::MAX))
 }
 
 /// Dynamic programming's optimum drawn on a board: pi*(s) as an arrow (or Taxi's p and d)

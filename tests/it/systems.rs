@@ -305,7 +305,7 @@ fn figure_titles_name_each_systems_own_quantities_and_actions() {
             .map(|p| p.title.as_str())
             .chain([origin.title.as_str()])
             .collect();
-        let [first, _] = scorelife::present::systems::quantities(system);
+        let first = &scorelife::present::systems::quantities(system)[0];
         assert!(
             titles.iter().any(|t| t.contains(first.title)),
             "{}: {titles:?}",
@@ -330,6 +330,59 @@ fn figure_titles_name_each_systems_own_quantities_and_actions() {
                 "{}: {title}",
                 system.id()
             );
+        }
+    }
+}
+
+/// A finite system's trajectory is one panel, its state's index, and its board stands
+/// beside it, whole, on the smallest terminal too; a continuous system keeps its two panels.
+#[test]
+fn a_finite_system_shows_its_board_beside_one_index_panel() {
+    use scorelife::present::systems;
+    for system in SystemId::ALL {
+        let quantities = systems::quantities(system);
+        assert_eq!(
+            quantities.len(),
+            if system.is_finite() { 1 } else { 2 },
+            "{}",
+            system.id()
+        );
+        let titles: std::collections::BTreeSet<&str> = quantities.iter().map(|q| q.title).collect();
+        assert_eq!(
+            titles.len(),
+            quantities.len(),
+            "{}: a panel twice",
+            system.id()
+        );
+        if !system.is_finite() {
+            continue;
+        }
+        let app = crate::common::app(small_on(system));
+        let drawing = systems::board_drawing(system, &app.episode().state);
+        let (rows, _) = systems::board(&drawing);
+        let line = |row: &Vec<(String, systems::Mark)>| -> String {
+            row.iter().map(|(t, _)| t.as_str()).collect()
+        };
+        for (width, height) in [(132, 40), (80, 24)] {
+            let screen = crate::common::screen(&app, width, height);
+            assert_eq!(
+                screen.matches("━ s · step").count(),
+                1,
+                "{} {width}x{height}: one index panel\n{screen}",
+                system.id()
+            );
+            // every open row of the board, whole (a frame of walls may give way)
+            for row in rows
+                .iter()
+                .filter(|r| r.iter().any(|(_, m)| *m != systems::Mark::Wall))
+            {
+                let text = line(row);
+                assert!(
+                    screen.contains(&text),
+                    "{} {width}x{height}: {text:?}\n{screen}",
+                    system.id()
+                );
+            }
         }
     }
 }

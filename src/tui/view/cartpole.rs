@@ -129,8 +129,11 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
         rows.remove(0);
         rows.pop();
     }
-    let lines: Vec<Line<'static>> = rows
-        .into_iter()
+    // centred in the height too: blank lines above it take half the room it leaves
+    let above = room.saturating_sub(rows.len()) / 2;
+    let lines: Vec<Line<'static>> = std::iter::repeat_with(Vec::new)
+        .take(above)
+        .chain(rows)
         .map(|row| {
             Line::from(
                 row.into_iter()

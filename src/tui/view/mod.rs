@@ -15,6 +15,7 @@
 //! |                                      | cartpole        |
 //! +-------------------+------------------+-----------------+
 //! | trajectory (x)    | trajectory (θ)   | spectrum        |
+//! | (a board system: its index | board)  |                 |
 //! |                   |                  | (f, >= 100 cols)|
 //! +-------------------+------------------+-----------------+
 //! | status: step, reward, last decision, timings           |
@@ -24,7 +25,8 @@
 //! ```
 //!
 //! On a short terminal (80x24) the cart-pole leaves the side column for the trajectories'
-//! row, right of them. Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
+//! row, right of them. A finite system's board always stands there, beside the one panel of
+//! its trajectory (its state's index), except while the basin map takes that row. Below 80x24 a message replaces it all. [`areas`] places the boxes; [`render`] draws in
 //! them and [`spot`] tells the mouse what is under a cell, from the same areas (and the
 //! chart's and the parameters' own geometry, shared the same way), so a click hits what is
 //! drawn. `names` holds the words the screen uses for the app's things, `palette` turns the
@@ -47,8 +49,8 @@ mod status;
 mod trajectory;
 
 use super::app::{App, PARAMS, Screen};
-use crate::present::figure;
 use crate::present::format::{self, SCREEN};
+use crate::present::{figure, systems};
 use palette::Palette;
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Constraint, Layout, Position, Rect};
@@ -71,10 +73,12 @@ pub struct Areas {
     pub main: Rect,
     pub params: Rect,
     pub info: Rect,
-    pub cart: Rect,
-    /// The trajectories (not drawn while the basin map takes their row).
-    pub x_panel: Rect,
-    pub theta_panel: Rect,
+    /// The system's drawing: the side column's foot, or beside the trajectory on a board
+    /// system (whose trajectory is one panel, its state's index).
+    pub drawing: Rect,
+    /// The trajectory's panels, side by side (not drawn while the basin map takes their
+    /// row).
+    pub trajectory: Rect,
     /// The spectrum panel, when it is shown.
     pub spectrum: Option<Rect>,
     pub status: Rect,
@@ -111,14 +115,22 @@ pub fn areas(app: &App, area: Rect) -> Option<Areas> {
         (true, true) => (taller(main), side),
         (true, false) => (taller(main), taller(side)),
     };
+    // a board (a finite system's) stands beside the trajectory's one panel, as wide as
+    // the panel or as the board, while the trajectory's row is shown
+    let board_width = systems::board_width(app.params().system).filter(|_| !basin_open);
     // the cart-pole gets about the height that keeps metres square for a 1.6 m tall view
-    let cart_height = ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14);
+    let cart_height = match board_width {
+        Some(_) => 0,
+        None => ((f64::from(side_width) * 1.6 / 10.8).round() as u16 + 2).clamp(6, 14),
+    };
     // a short terminal (80x24) has no room for it in the side column: it joins the
     // trajectories' row, as tall as they are, and the side column keeps the parameters and
     // the minima with a few decisions
-    let compact =
-        !with_spectrum && !basin_open && side.height < PARAMS.len() as u16 + 2 + 6 + cart_height;
-    let (params, info, cart, trajectories) = if compact {
+    let compact = !with_spectrum
+        && !basin_open
+        && board_width.is_none()
+        && side.height < PARAMS.len() as u16 + 2 + 6 + cart_height;
+    let (params, info, drawing, trajectory) = if compact {
         let params_height = side
             .height
             .saturating_sub(7)
@@ -127,11 +139,11 @@ pub fn areas(app: &App, area: Rect) -> Option<Areas> {
             Constraint::Length(params_height.min(side.height)),
             Constraint::Min(0),
         ]));
-        let [trajectories, cart] = bottom.layout(&Layout::horizontal([
+        let [trajectory, drawing] = bottom.layout(&Layout::horizontal([
             Constraint::Min(40),
             Constraint::Length(side_width),
         ]));
-        (params, info, cart, trajectories)
+        (params, info, drawing, trajectory)
     } else {
         // on a short terminal the parameters keep five rows (they scroll), the details
         // four, and the cart-pole gives way first
@@ -140,33 +152,38 @@ pub fn areas(app: &App, area: Rect) -> Option<Areas> {
             .max(7)
             .min(side.height);
         let cart_height = cart_height.min(side.height.saturating_sub(params_height + 4));
-        let [params, info, cart] = side.layout(&Layout::vertical([
+        let [params, info, drawing] = side.layout(&Layout::vertical([
             Constraint::Length(params_height),
             Constraint::Min(4),
             Constraint::Length(cart_height),
         ]));
         let spectrum_width = if with_spectrum { side_width } else { 0 };
-        let [trajectories, _] = bottom.layout(&Layout::horizontal([
+        let [trajectory, _] = bottom.layout(&Layout::horizontal([
             Constraint::Min(40),
             Constraint::Length(spectrum_width),
         ]));
-        (params, info, cart, trajectories)
+        match board_width {
+            Some(width) => {
+                let width = (width + 4).max(trajectory.width / 2);
+                let [trajectory, drawing] = trajectory.layout(&Layout::horizontal([
+                    Constraint::Min(20),
+                    Constraint::Length(width),
+                ]));
+                (params, info, drawing, trajectory)
+            }
+            None => (params, info, drawing, trajectory),
+        }
     };
     let spectrum = bottom.layout::<2>(&Layout::horizontal([
         Constraint::Min(40),
         Constraint::Length(side_width),
     ]))[1];
-    let [x_panel, theta_panel] = trajectories.layout(&Layout::horizontal([
-        Constraint::Ratio(1, 2),
-        Constraint::Ratio(1, 2),
-    ]));
     Some(Areas {
         main,
         params,
         info,
-        cart,
-        x_panel,
-        theta_panel,
+        drawing,
+        trajectory,
         spectrum: with_spectrum.then_some(spectrum),
         status,
     })
@@ -189,11 +206,18 @@ pub fn render(app: &App, frame: &mut Frame) {
     }
     parameters::draw(app, frame, areas.params, &palette);
     details::draw(app, frame, areas.info, &palette);
-    cartpole::draw(app, frame, areas.cart, &palette);
+    cartpole::draw(app, frame, areas.drawing, &palette);
     if !matches!(app.screen(), Screen::Basin { .. }) {
-        let [x, theta] = figure::trajectory_panels(app.params().system, app.episode(), false);
-        trajectory::draw(app, frame, areas.x_panel, &palette, &x);
-        trajectory::draw(app, frame, areas.theta_panel, &palette, &theta);
+        let panels = figure::trajectory_panels(app.params().system, app.episode(), false);
+        let count = panels.len().max(1) as u32;
+        let cells =
+            areas.trajectory.layout_vec(&Layout::horizontal(vec![
+                Constraint::Ratio(1, count);
+                panels.len()
+            ]));
+        for (panel, cell) in panels.iter().zip(cells.iter()) {
+            trajectory::draw(app, frame, *cell, &palette, panel);
+        }
     }
     if let Some(spectrum) = areas.spectrum {
         spectrum::draw(app, frame, spectrum, &palette);
