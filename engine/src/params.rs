@@ -394,8 +394,9 @@ impl ParamError {
             } => actions_allowed(*system),
             ParamError::Cost(_, system) => cost_allowed(*system),
             ParamError::Dp(system) => format!(
-                "approx, exact or bound on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
-                system.id()
+                "approx, exact or bound on {} (dp needs a finite system: {})",
+                system.id(),
+                SystemId::finite_ids()
             ),
             ParamError::Terminal(_, system) => format!(
                 "a state the episode has not ended in ({} ends in this one): {}",

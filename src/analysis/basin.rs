@@ -487,14 +487,12 @@ impl Basin {
             .filter(|v| *v != g.x.var && *v != g.y.var)
             .map(|v| format!("{} = {}", v.name(), base[v.index()]))
             .collect();
-        if g.x.var.system == SystemId::Taxi {
-            use crate::engine::systems::taxi::{LOC_NAMES, decode};
-            let (_, _, passenger, destination) = decode(base[0] as usize);
-            let at = |i: usize| LOC_NAMES.get(i).map_or("the taxi".into(), char::to_string);
-            fixed.push(format!(
-                "passenger at {}, destination {}",
-                at(passenger),
-                at(destination)
+        // the parts of a finite state the board's cells do not vary (Taxi's passenger and
+        // destination)
+        if g.x.var.system.is_finite() {
+            fixed.extend(crate::present::systems::others(
+                g.x.var.system,
+                base[0] as usize,
             ));
         }
         // what every cell shares, if anything

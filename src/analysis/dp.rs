@@ -17,8 +17,9 @@ pub fn refusal(params: &Params) -> Option<String> {
     (!params.system.is_finite()).then(|| {
         format!(
             "--figure dp: {} has no table to solve; dynamic programming needs a finite system \
-             (CliffWalking-v1 or Taxi-v4)",
-            params.system.id()
+             ({})",
+            params.system.id(),
+            crate::engine::systems::SystemId::finite_ids()
         )
     })
 }

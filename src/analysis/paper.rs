@@ -7,7 +7,6 @@ use crate::engine::coords::Coords;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
-use crate::engine::systems::SystemId;
 use crate::present::figure::{
     Axis, Kind, Panel, Role, Series, Sheet, Window, padded_bounds, score_panel, trajectory_panels,
 };
@@ -48,13 +47,10 @@ pub(super) fn origin(params: &Params) -> Sheet {
         horizon: params.horizon.max(2) - 1,
         ..params.clone()
     };
-    let neighbour_title = |a: u8| match (params.system, m, a) {
-        (SystemId::CartPole, 2, 0) => "f(x, 0) (push left)".to_string(),
-        (SystemId::CartPole, 2, _) => "f(x, 1) (push right)".to_string(),
-        (system, _, _) => format!(
-            "f(x, {a}) ({})",
-            systems::action_words(system, &model.action_label(a))
-        ),
+    let own = params.actions == params.system.default_actions();
+    let neighbour_title = |a: u8| {
+        let words = systems::action_title(params.system, own, a, &model.action_label(a));
+        format!("f(x, {a}) ({words})")
     };
     let mut panels = vec![function_panel(params, &x, "S(l, x)")];
     panels.extend(

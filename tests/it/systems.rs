@@ -386,3 +386,64 @@ fn a_finite_system_shows_its_board_beside_one_index_panel() {
         }
     }
 }
+
+/// Every system of the registry has its own presentation: its own name, reward, success
+/// and action words; its own action set first among those the explorer cycles through;
+/// letters and names for each of its actions where it has them; a drawing of its own kind
+/// (a board exactly on the finite systems) and panels no other continuous system shares.
+#[test]
+fn every_system_has_its_own_presentation() {
+    use scorelife::present::systems::{self, Drawing, presentation};
+    use std::collections::BTreeSet;
+    let distinct = |what: &str, words: Vec<String>| {
+        let set: BTreeSet<&String> = words.iter().collect();
+        assert_eq!(set.len(), words.len(), "{what} shared: {words:?}");
+    };
+    let each = |f: fn(SystemId) -> String| SystemId::ALL.into_iter().map(f).collect::<Vec<_>>();
+    distinct("names", each(|s| systems::name(s).to_string()));
+    distinct("rewards", each(|s| systems::reward_rule(s).to_string()));
+    distinct("successes", each(|s| systems::success_words(s, 500)));
+    distinct(
+        "trajectory panels",
+        SystemId::ALL
+            .into_iter()
+            .filter(|s| !s.is_finite())
+            .flat_map(|s| systems::quantities(s).iter().map(|q| q.title.to_string()))
+            .collect(),
+    );
+    for system in SystemId::ALL {
+        let p = presentation(system);
+        let own = system.default_actions();
+        let count = own.as_slice().len();
+        assert_eq!(
+            p.action_sets.first().copied(),
+            Some(own.as_slice()),
+            "{}",
+            system.id()
+        );
+        if let Some(letters) = p.action_letters {
+            assert_eq!(letters.len(), count, "{}", system.id());
+        }
+        if let Some(names) = p.action_names {
+            assert_eq!(names.len(), count, "{}", system.id());
+        }
+        let model = system.model(own, scorelife::engine::cost::Cost::Alive, 0.5, 1);
+        let words: Vec<String> = (0..count as u8)
+            .map(|a| systems::action_title(system, true, a, &model.action_label(a)))
+            .collect();
+        distinct(&format!("{} action words", system.id()), words);
+        let state = model.reset(0);
+        let drawing = systems::drawing(system, &state);
+        assert_eq!(
+            matches!(drawing, Drawing::Board(_)),
+            system.is_finite(),
+            "{}",
+            system.id()
+        );
+        assert_eq!(p.board.is_some(), system.is_finite(), "{}", system.id());
+        assert!(!p.quantities.is_empty(), "{}", system.id());
+        for q in p.quantities {
+            assert!(q.index < system.spec().dim(), "{} {}", system.id(), q.title);
+        }
+    }
+}

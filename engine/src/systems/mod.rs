@@ -3,16 +3,11 @@
 //! to its descriptor.
 //!
 //! Adding a system: its file here (the `System` impl, its `Spec`, its reset, its
-//! `DESCRIPTOR`) and its line in the `registry!` below; the front end adds its presentation.
+//! `DESCRIPTOR`), its line in [`every_system!`](crate::every_system) below, and the front
+//! end's presentation file of the same name (whose table follows the same list).
 
-pub mod acrobot;
-pub mod cartpole;
-pub mod cliffwalking;
 pub mod descriptor;
 pub mod finite;
-pub mod mountaincar;
-pub mod pendulum;
-pub mod taxi;
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
@@ -24,9 +19,32 @@ pub use descriptor::{BasinAxis, Board, Descriptor, Layout, Success};
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
-/// The registry: one line per system, its variant and the module holding its descriptor.
+/// The registry: one line per system, its `SystemId` variant and the module holding its
+/// descriptor (here) and its presentation (in a front end). Every table of systems is made
+/// from this list: `every_system!(m)` calls the macro `m` with the lines, so a front end
+/// writes `every_system!(its_own_table)` and follows it, and a system missing from a table
+/// cannot happen.
+#[macro_export]
+macro_rules! every_system {
+    ($callback:ident) => {
+        $callback! {
+            CartPole => cartpole,
+            Pendulum => pendulum,
+            MountainCar => mountaincar,
+            Acrobot => acrobot,
+            /// A finite system (docs/design.md §14).
+            CliffWalking => cliffwalking,
+            /// A finite system (docs/design.md §14).
+            Taxi => taxi,
+        }
+    };
+}
+
+/// The engine's table: each system's module, its `SystemId` variant and its descriptor.
 macro_rules! registry {
     ($($(#[$doc:meta])* $variant:ident => $module:ident,)*) => {
+        $(pub mod $module;)*
+
         /// A system by its gymnasium id.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum SystemId {
@@ -48,16 +66,7 @@ macro_rules! registry {
     };
 }
 
-registry! {
-    CartPole => cartpole,
-    Pendulum => pendulum,
-    MountainCar => mountaincar,
-    Acrobot => acrobot,
-    /// A finite system (docs/design.md §14).
-    CliffWalking => cliffwalking,
-    /// A finite system (docs/design.md §14).
-    Taxi => taxi,
-}
+crate::every_system!(registry);
 
 /// The cart-pole, the paper's system.
 impl Default for SystemId {
@@ -80,6 +89,21 @@ impl SystemId {
     /// The system with this id, if any.
     pub fn parse(id: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|s| s.id() == id)
+    }
+
+    /// The finite systems' ids for a message, from the registry: "CliffWalking-v1 or
+    /// Taxi-v4".
+    pub fn finite_ids() -> String {
+        let ids: Vec<&str> = Self::ALL
+            .into_iter()
+            .filter(|s| s.is_finite())
+            .map(SystemId::id)
+            .collect();
+        match ids.split_last() {
+            Some((last, [])) => (*last).to_string(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        }
     }
 
     /// The rules of its action values.

@@ -2,6 +2,7 @@
 
 use super::{App, Command, PARAMS, Param, Prompt, PromptFor, Screen};
 use crate::command::keymap::{Action, Scope};
+use crate::engine::systems::SystemId;
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use std::path::{Path, PathBuf};
 
@@ -85,7 +86,10 @@ impl App {
                         "board: V* and π* hidden"
                     });
                 } else {
-                    self.say("V* and π* are known on the finite systems only (CliffWalking, Taxi)");
+                    self.say(format!(
+                        "V* and π* are known on the finite systems only ({})",
+                        SystemId::finite_ids()
+                    ));
                 }
             }
             Action::SelfSimilarity => self.toggle_selfsim(),

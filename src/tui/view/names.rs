@@ -146,8 +146,8 @@ impl App {
     }
 }
 
-/// Each map's count of cells lasting the whole episode, e.g. "approx 72/441 reach 500,
-/// exact 0/441".
+/// Each map's count of cells that succeed by the task's rule, e.g. "approx 72/441, exact
+/// 0/441 reach 500" on the cart-pole, "… reach the flag" on the mountain car.
 pub fn basin_summary(view: &BasinView) -> String {
     let cells = view.grid.cells();
     view.maps
@@ -155,7 +155,8 @@ pub fn basin_summary(view: &BasinView) -> String {
         .map(|m| format!("{} {}/{cells}", m.name(), m.successes()))
         .collect::<Vec<_>>()
         .join(", ")
-        + &format!(" reach {}", view.steps)
+        + " "
+        + &systems::success_words(view.grid.x.var.system, view.steps)
 }
 
 /// The cart-pole's two actions as letters: 0 pushes left, 1 pushes right.
