@@ -27,8 +27,42 @@ fn smallest(values: &[f64]) -> f64 {
     values.iter().copied().fold(f64::INFINITY, f64::min)
 }
 
-fn panel(title: String, x_label: &str, [lo, hi]: [f64; 2], series: Vec<Series>) -> Panel {
-    let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
+/// A panel whose y-range is the one `series[..decisive]` need (V* and the node minima, the
+/// quantities the figure is about); points of the others beyond it sit on its edge, and
+/// their series' names say how many.
+fn panel(
+    title: String,
+    x_label: &str,
+    [lo, hi]: [f64; 2],
+    mut series: Vec<Series>,
+    decisive: usize,
+) -> Panel {
+    let y = padded_bounds(
+        series[..decisive.min(series.len())]
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p[1])),
+    );
+    for s in series.iter_mut().skip(decisive) {
+        let (below, above) = s.points.iter_mut().fold((0, 0), |(b, a), p| {
+            if p[1] < y[0] {
+                p[1] = y[0];
+                (b + 1, a)
+            } else if p[1] > y[1] {
+                p[1] = y[1];
+                (b, a + 1)
+            } else {
+                (b, a)
+            }
+        });
+        let edges: Vec<String> = [(below, "below"), (above, "above")]
+            .iter()
+            .filter(|(n, _)| *n > 0)
+            .map(|(n, side)| format!("{n} {side}"))
+            .collect();
+        if !edges.is_empty() {
+            s.name = format!("{} ({}, at the edge)", s.name, edges.join(", "));
+        }
+    }
     Panel {
         title,
         x: Axis {
@@ -93,6 +127,7 @@ pub fn sheet(params: &Params) -> Result<Sheet, Error> {
         ),
         "state s",
         [0.0, (table.states() - 1) as f64],
+        // states are discrete: V* as points, not a line across unrelated indices
         vec![
             Series::new(
                 format!("node min, order {}", params.order),
@@ -100,9 +135,10 @@ pub fn sheet(params: &Params) -> Result<Sheet, Error> {
                 Kind::Scatter,
                 nodes,
             ),
+            Series::new("V* (value iteration)", Role::Optimum, Kind::Scatter, value),
             Series::new("approx min_a Q", Role::Poly, Kind::Scatter, q_min),
-            Series::new("V* (value iteration)", Role::Optimum, Kind::Line, value),
         ],
+        2,
     );
 
     // here: the node minimum against the order
@@ -142,6 +178,7 @@ pub fn sheet(params: &Params) -> Result<Sheet, Error> {
                 vec![[1.0, dp.value[s]], [last, dp.value[s]]],
             ),
         ],
+        3,
     );
     Ok(Sheet {
         title: format!(

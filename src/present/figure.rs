@@ -234,20 +234,48 @@ pub fn score_panel(
         let points = at.into_iter().filter(|p| window.contains(p[0])).collect();
         Series::new(name, role, Kind::Marker, points)
     };
-    let y = padded_bounds(
-        line.iter()
-            .chain(&samples)
-            .chain(&poly_points)
-            .map(|p| p[1]),
-    );
     let order = match fine {
         Some(nodes) => format!("{} nodes in window", nodes.len()),
         None => format!("order {}", params.order),
     };
+    let markers: Vec<Series> = [
+        // the smallest node, digits then action 0 for ever: not the minimum of S
+        marker("node min", Role::ExactMin, Some(exact)),
+        // drawn at the fit's own value; S there (a rollout at its l) in its name
+        marker(
+            &format!(
+                "poly min (S there {})",
+                crate::present::format::number(curve.poly_score, 4, crate::present::format::FIGURE)
+            ),
+            Role::PolyMin,
+            Some(poly_min),
+        ),
+        marker("best sample", Role::BestSample, best),
+    ]
+    .into_iter()
+    .chain(
+        curve
+            .optimum
+            .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
+    )
+    .chain(score_min.map(|m| marker("min S", Role::ScoreMin, Some([m.l, m.value]))))
+    .collect();
+    // every marker inside the window is inside the y-range too (a minimum below the
+    // zoomed curve's values is drawn, not lost under the frame)
+    let y = padded_bounds(
+        line.iter()
+            .chain(&samples)
+            .chain(&poly_points)
+            .chain(markers.iter().flat_map(|m| &m.points))
+            .map(|p| p[1]),
+    );
     Panel {
         title: format!(
-            "S(l, x)  ·  γ {}  ·  H {}  ·  {}",
-            params.gamma, params.horizon, order
+            "S(l, x)  ·  γ {}  ·  H {}  ·  {}{}",
+            params.gamma,
+            params.horizon,
+            order,
+            flat_note(params, &line)
         ),
         x: Axis {
             label: "l".into(),
@@ -267,31 +295,24 @@ pub fn score_panel(
                 Kind::Line,
                 poly_points,
             ),
-            // the smallest node, digits then action 0 for ever: not the minimum of S
-            marker("node min", Role::ExactMin, Some(exact)),
-            // drawn at the fit's own value; S there (a rollout at its l) in its name
-            marker(
-                &format!(
-                    "poly min (S there {})",
-                    crate::present::format::number(
-                        curve.poly_score,
-                        4,
-                        crate::present::format::FIGURE
-                    )
-                ),
-                Role::PolyMin,
-                Some(poly_min),
-            ),
-            marker("best sample", Role::BestSample, best),
         ]
         .into_iter()
-        .chain(
-            curve
-                .optimum
-                .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
-        )
-        .chain(score_min.map(|m| marker("min S", Role::ScoreMin, Some([m.l, m.value]))))
+        .chain(markers)
         .collect(),
+    }
+}
+
+/// A note for a flat S (every node the same value), which is drawn as a bare line: on a
+/// goal task it means that no life of the horizon reaches the goal.
+fn flat_note(params: &Params, line: &[[f64; 2]]) -> &'static str {
+    use crate::engine::systems::descriptor::Success;
+    let flat = line.len() > 1 && line.iter().all(|p| p[1] == line[0][1]);
+    match (flat, params.system.descriptor().success) {
+        (false, _) => "",
+        (true, Success::Terminates) => "  ·  flat: no life reaches the goal",
+        (true, Success::LastsToCap | Success::HeldUpright { .. }) => {
+            "  ·  flat: every life costs the same"
+        }
     }
 }
 
@@ -340,12 +361,23 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
                 column(q.index + 1, q.scale),
             ));
         }
-        series.push(Series::new(
-            q.name,
-            q.role,
-            Kind::Line,
-            column(q.index, q.scale),
-        ));
+        if circular(&q) {
+            // an angle on the circle: drawn in its true range, the line broken where it wraps
+            for (k, piece) in wrapped(&column(q.index, 1.0), q.scale)
+                .into_iter()
+                .enumerate()
+            {
+                let name = if k == 0 { q.name } else { "" };
+                series.push(Series::new(name, q.role, Kind::Line, piece));
+            }
+        } else {
+            series.push(Series::new(
+                q.name,
+                q.role,
+                Kind::Line,
+                column(q.index, q.scale),
+            ));
+        }
         let y = padded_bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p[1])));
         Panel {
             title: format!("{} · step {}", q.title, episode.steps()),
@@ -362,6 +394,31 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
         }
     };
     systems::quantities(system).map(panel)
+}
+
+/// Whether a quantity is an angle on the circle: its limits are ±π, a half turn each way
+/// (the pendulum's θ, which gymnasium leaves unwrapped; the acrobot's, which it wraps).
+fn circular(q: &Quantity) -> bool {
+    q.limit_name.starts_with('±') && q.limit == std::f64::consts::PI
+}
+
+/// Angles (radians) wrapped into [-π, π) and scaled, as pieces of line: a new piece where
+/// consecutive angles wrap across ±π, so no line is drawn across the plot.
+fn wrapped(points: &[[f64; 2]], scale: f64) -> Vec<Vec<[f64; 2]>> {
+    use std::f64::consts::{PI, TAU};
+    let mut pieces: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut last: Option<f64> = None;
+    for &[k, angle] in points {
+        let turned = (angle + PI).rem_euclid(TAU) - PI;
+        if last.is_none_or(|a| (turned - a).abs() > PI) {
+            pieces.push(Vec::new());
+        }
+        last = Some(turned);
+        if let Some(piece) = pieces.last_mut() {
+            piece.push([k, turned * scale]);
+        }
+    }
+    pieces
 }
 
 /// A line of many points reduced to what `buckets` columns across `bounds` can show: per
@@ -396,4 +453,24 @@ pub fn envelope(points: &[[f64; 2]], [lo, hi]: [f64; 2], buckets: usize) -> Vec<
         i = j;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angles_wrap_into_their_true_range_and_the_line_breaks_there() {
+        use std::f64::consts::PI;
+        let points: Vec<[f64; 2]> = [0.5, 3.0, 3.3, 6.0, 7.0]
+            .iter()
+            .enumerate()
+            .map(|(k, &a)| [k as f64, a])
+            .collect();
+        let pieces = wrapped(&points, 1.0);
+        assert_eq!(pieces.len(), 2, "{pieces:?}");
+        assert_eq!(pieces[0].len(), 2);
+        assert!((pieces[1][0][1] - (3.3 - 2.0 * PI)).abs() < 1e-12);
+        assert!(pieces.iter().flatten().all(|p| (-PI..PI).contains(&p[1])));
+    }
 }

@@ -451,6 +451,74 @@ fn range(bounds: [f64; 2]) -> std::ops::Range<f64> {
     }
 }
 
+/// Whether every value a panel draws along coordinate `i` (0 for x, 1 for y) is a whole
+/// number: a state index, an order, a step. Such an axis is ticked at whole numbers only.
+fn integral(panel: &Panel, i: usize) -> bool {
+    let whole = |v: f64| v.fract() == 0.0;
+    let cells = panel.heatmap.as_ref().map_or(&[][..], |h| match i {
+        0 => &h.x[..],
+        _ => &h.y[..],
+    });
+    let mut values = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(move |p| p[i]))
+        .chain(cells.iter().copied())
+        .peekable();
+    values.peek().is_some() && values.all(whole)
+}
+
+/// The values of a panel's level limit lines (the cart-pole's ±2.4 m, the pendulum's
+/// ±180°): the numbers a reader checks the curves against, so they are ticked themselves.
+fn limits(panel: &Panel) -> Vec<f64> {
+    panel
+        .series
+        .iter()
+        .filter(|s| s.role == Role::Limit)
+        .filter_map(|s| match s.points.as_slice() {
+            [a, b, ..] if a[1] == b[1] => Some(a[1]),
+            _ => None,
+        })
+        .collect()
+}
+
+/// An axis' ticks: plotters' own round numbers (at most `most`), whole numbers only on an
+/// `integral` axis, and each of `limits` inside the range in place of the round ticks
+/// crowding it.
+fn ticks(range: std::ops::Range<f64>, most: usize, integral: bool, limits: &[f64]) -> Vec<f64> {
+    use plotters::coord::ranged1d::Ranged;
+    use plotters::coord::types::RangedCoordf64;
+    let span = range.end - range.start;
+    let coord: RangedCoordf64 = range.clone().into();
+    let whole = |keys: &Vec<f64>| keys.iter().all(|v| v.fract() == 0.0);
+    // fewer ticks until plotters' round step is a whole one
+    let mut keys = coord.key_points(most);
+    let mut budget = most;
+    while integral && !whole(&keys) && budget > 1 {
+        budget -= 1;
+        keys = coord.key_points(budget);
+    }
+    if integral {
+        keys.retain(|v| v.fract() == 0.0);
+    }
+    let step = match keys.as_slice() {
+        [a, b, ..] => b - a,
+        _ => span,
+    };
+    let inside: Vec<f64> = limits
+        .iter()
+        .copied()
+        .filter(|v| range.contains(v) || *v == range.end)
+        .collect();
+    if !inside.is_empty() {
+        keys.retain(|k| inside.iter().all(|v| (k - v).abs() > 0.4 * step));
+        keys.extend(inside);
+        keys.sort_by(f64::total_cmp);
+        keys.dedup();
+    }
+    keys
+}
+
 /// A series' legend text; the minima carry their values.
 fn legend_text(series: &Series) -> String {
     match (series.kind, series.points.first()) {
@@ -551,10 +619,13 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
     // as many labelled ticks as fit without crowding
     let x_ticks = ((plot_w as f64 - y_label as f64) / (tick_px * 6.0)).clamp(3.0, 11.0) as usize;
     let y_ticks = ((plot_h as f64 - x_label as f64) / (tick_px * 3.2)).clamp(3.0, 8.0) as usize;
+    let (x_range, y_range) = (range(panel.x.bounds), range(panel.y.bounds));
+    let x_keys = ticks(x_range.clone(), x_ticks, integral(panel, 0), &[]);
+    let y_keys = ticks(y_range.clone(), y_ticks, integral(panel, 1), &limits(panel));
     let mut chart = ChartBuilder::on(&plot)
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)
-        .build_cartesian_2d(range(panel.x.bounds), range(panel.y.bounds))?;
+        .build_cartesian_2d(Ticked::new(x_range, x_keys), Ticked::new(y_range, y_keys))?;
     let x_fmt = tick_format(panel.x.bounds);
     let y_fmt = tick_format(panel.y.bounds);
     let mut mesh = chart.configure_mesh();
@@ -712,11 +783,45 @@ fn draw_colour_bar(area: &Area, style: &Style, heatmap: &Heatmap, x_label_area: 
     Ok(())
 }
 
-type Chart<'a, 'b> = ChartContext<
-    'a,
-    DashedSvg<'b>,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
->;
+type Chart<'a, 'b> = ChartContext<'a, DashedSvg<'b>, Cartesian2d<Ticked, Ticked>>;
+
+/// A chart coordinate: plotters' own linear map, ticked where [`ticks`] says.
+struct Ticked {
+    linear: plotters::coord::types::RangedCoordf64,
+    keys: Vec<f64>,
+}
+
+impl Ticked {
+    fn new(range: std::ops::Range<f64>, keys: Vec<f64>) -> Self {
+        Self {
+            linear: range.into(),
+            keys,
+        }
+    }
+}
+
+impl plotters::coord::ranged1d::Ranged for Ticked {
+    // the labels come from the panel's own formatter (tick_format)
+    type FormatOption = plotters::coord::ranged1d::DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.linear.map(value, limit)
+    }
+
+    fn key_points<Hint: plotters::coord::ranged1d::KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // light grid lines are not drawn: only the ticks
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.keys.clone()
+        }
+    }
+
+    fn range(&self) -> std::ops::Range<f64> {
+        self.linear.range()
+    }
+}
 
 /// The minima: a disc for the exact one, a triangle for the polynomial's, each ringed by
 /// the background so they stand out on the lines.
@@ -1157,6 +1262,27 @@ mod tests {
         assert_eq!(number(200.0), "200");
         assert_eq!(number(0.0123456), "0.01235");
         assert_eq!(number(f64::NAN), "–");
+    }
+
+    #[test]
+    fn whole_number_axes_tick_whole_numbers() {
+        // the order axis of the dp figure from order 1 to 3, padded: no 1.5 or 2.5
+        for hi in [2.0, 3.0, 3.1, 4.0, 12.0] {
+            let keys = ticks(0.9..hi, 11, true, &[]);
+            assert!(!keys.is_empty(), "{keys:?}");
+            assert!(keys.iter().all(|k| k.fract() == 0.0), "{keys:?}");
+        }
+        // a continuous axis keeps plotters' round numbers
+        assert!(ticks(0.0..1.0, 11, false, &[]).contains(&0.5));
+    }
+
+    #[test]
+    fn limits_are_ticked_in_place_of_the_round_numbers_beside_them() {
+        let keys = ticks(-2.64..2.64, 5, false, &[2.4, -2.4]);
+        assert!(keys.contains(&2.4) && keys.contains(&-2.4), "{keys:?}");
+        assert!(!keys.contains(&2.0) && !keys.contains(&-2.0), "{keys:?}");
+        // a limit outside the range adds no tick
+        assert!(!ticks(0.0..1.0, 5, false, &[3.0]).contains(&3.0));
     }
 
     #[test]

@@ -230,6 +230,20 @@ fn the_dp_figure_sets_v_star_against_the_node_minimum() {
     ] {
         assert!(svg.contains(text), "{text}");
     }
+    // V* and the node minima set the y-range (costs of at least 0.8 here); the approximate
+    // controller's fits, whose min_a Q falls far below any cost, sit on the edge, counted
+    let edge = parenthesised(&svg, "approx min_a Q (").expect("the outliers are counted");
+    assert!(
+        edge.contains(" below") && edge.ends_with(", at the edge)"),
+        "{edge}"
+    );
+}
+
+/// The text from `start` to the next closing parenthesis.
+fn parenthesised(text: &str, start: &str) -> Option<String> {
+    let from = text.find(start)?;
+    let to = text[from..].find(')')?;
+    Some(text[from..from + to + 1].to_string())
 }
 
 /// The explorer on a finite system under `controller`, after `steps` steps, with the board
