@@ -96,9 +96,16 @@ pub fn svg(buffer: &Buffer, theme: &Theme) -> String {
             // cell, so no viewer and no fallback font of other widths can run a line past
             // its panel
             let _ = writeln!(out, r#"<g fill="{}"{weight}>"#, hex(look.fg));
+            // braille (the charts) as its dots, one path for the run: no viewer needs a
+            // font with braille patterns, and the dots sit where the terminal puts them
+            let mut dots = String::new();
             for (from, to) in words(cells) {
                 let word = &cells[from..to];
-                if word.iter().all(|(_, s)| s.is_ascii()) {
+                if let [(_, symbol)] = word
+                    && let Some(pattern) = braille(symbol)
+                {
+                    braille_dots(&mut dots, (start + from) as f64 * CELL_W, top, pattern);
+                } else if word.iter().all(|(_, s)| s.is_ascii()) {
                     let _ = writeln!(
                         out,
                         r#"<text x="{}" y="{baseline}">{}</text>"#,
@@ -114,11 +121,51 @@ pub fn svg(buffer: &Buffer, theme: &Theme) -> String {
                     );
                 }
             }
+            if !dots.is_empty() {
+                let _ = writeln!(out, r#"<path d="{dots}"/>"#);
+            }
             out.push_str("</g>\n");
         }
     }
     out.push_str("</svg>\n");
     out
+}
+
+/// The dots of a braille pattern character (U+2801 to U+28FF) as its 8-bit pattern.
+fn braille(symbol: &str) -> Option<u8> {
+    let mut chars = symbol.chars();
+    let c = chars.next()?;
+    let code = u32::from(c).checked_sub(0x2800)?;
+    (chars.next().is_none() && (1..=0xFF).contains(&code)).then_some(code as u8)
+}
+
+/// A braille cell's dots as small squares appended to a path: two columns of four, bit k
+/// of the pattern for Unicode's dot k + 1 (dots 1 to 3 and 7 down the left column, 4 to 6
+/// and 8 down the right).
+fn braille_dots(path: &mut String, x: f64, y: f64, pattern: u8) {
+    const PLACES: [(u8, u8); 8] = [
+        (0, 0),
+        (0, 1),
+        (0, 2),
+        (1, 0),
+        (1, 1),
+        (1, 2),
+        (0, 3),
+        (1, 3),
+    ];
+    let side = 2.0;
+    for (bit, (column, row)) in PLACES.iter().enumerate() {
+        if pattern & (1 << bit) != 0 {
+            let cx = x + CELL_W * (0.25 + 0.5 * f64::from(*column));
+            let cy = y + CELL_H * (0.125 + 0.25 * f64::from(*row));
+            let _ = write!(
+                path,
+                "M{} {}h{side}v{side}h-{side}z",
+                cx - side / 2.0,
+                cy - side / 2.0
+            );
+        }
+    }
 }
 
 /// The words of a run of cells, as (from, to) ranges: maximal stretches of printable ASCII,
@@ -202,6 +249,20 @@ mod tests {
         assert_eq!(rgb(Color::Indexed(255), (1, 1, 1)), (238, 238, 238));
         assert_eq!(rgb(Color::Indexed(9), (1, 1, 1)), (255, 0, 0));
         assert_eq!(rgb(Color::Reset, (1, 2, 3)), (1, 2, 3));
+    }
+
+    #[test]
+    fn braille_is_drawn_as_its_dots() {
+        assert_eq!(braille("⠁"), Some(1));
+        assert_eq!(braille("⣿"), Some(0xFF));
+        // the blank pattern, other characters and longer symbols are text
+        assert_eq!(braille("\u{2800}"), None);
+        assert_eq!(braille("a"), None);
+        assert_eq!(braille("⠁⠁"), None);
+        let mut path = String::new();
+        // dot 1 (top left) and dot 8 (bottom right)
+        braille_dots(&mut path, 0.0, 0.0, 0b1000_0001);
+        assert_eq!(path, "M1.25 1.25h2v2h-2zM5.75 14.75h2v2h-2z");
     }
 
     #[test]

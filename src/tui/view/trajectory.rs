@@ -1,6 +1,6 @@
 //! A trajectory panel: x or θ over the steps so far, with its limits.
 
-use super::axes::{AxisSpec, readable, ticks};
+use super::axes::{AxisSpec, readable, ticks, with_limits};
 use super::palette::Palette;
 use super::plot::plot_series;
 use crate::present::figure::{Panel, Role};
@@ -39,9 +39,18 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         ticks: ticks(x_bounds, (inner.width as usize / 10).clamp(2, 11)),
     };
     let y_bounds = readable(panel.y.bounds);
+    let limits: Vec<f64> = series
+        .iter()
+        .filter(|s| s.role == Role::Limit)
+        .filter_map(|s| s.points.first().map(|p| p[1]))
+        .collect();
     let y = AxisSpec {
         bounds: y_bounds,
-        ticks: ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
+        ticks: with_limits(
+            ticks(y_bounds, (inner.height as usize / 2).clamp(2, 5)),
+            &limits,
+            y_bounds,
+        ),
     };
     plot_series(frame, inner, &series, &x, &y, app, palette);
 }
