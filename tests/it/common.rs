@@ -128,6 +128,28 @@ pub fn fontdb() -> usvg::fontdb::Database {
     db
 }
 
+/// Whether a tool a test drives (rsvg-convert, tmux) or a font it measures with is here. A
+/// missing one is said on stderr, and fails the test where `SCORELIFE_REQUIRE_TOOLS` is
+/// set (CI installs them all), so a check that did not run is never silent.
+pub fn present(what: &str, here: bool) -> bool {
+    if !here {
+        assert!(
+            std::env::var_os("SCORELIFE_REQUIRE_TOOLS").is_none(),
+            "{what} is missing, and SCORELIFE_REQUIRE_TOOLS asks for every tool"
+        );
+        eprintln!("not checked: {what} is not on this machine");
+    }
+    here
+}
+
+/// Whether a program runs here (`--version` answers).
+pub fn runs(program: &str) -> bool {
+    std::process::Command::new(program)
+        .arg("--version")
+        .output()
+        .is_ok_and(|out| out.status.success())
+}
+
 // ---- snapshots
 
 /// `insta::assert_snapshot!`, with the snapshot files these tests had when each file was a

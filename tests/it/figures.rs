@@ -3,7 +3,7 @@
 //! text at small sizes), and the two new views report what they claim (Theorem 2 holds;
 //! the spectrum decays like gamma^j).
 
-use crate::common::{bin, fontdb, light};
+use crate::common::{bin, fontdb, light, present, runs};
 use resvg::usvg;
 use scorelife::analysis::{self, FIGURES, FigureName, SelfSimilarity, Spectrum};
 use scorelife::engine::params::Params;
@@ -331,8 +331,10 @@ fn text_boxes(svg: &str) -> Vec<(String, [f32; 4])> {
 
 #[test]
 fn small_figures_keep_readable_text_that_does_not_collide() {
-    if fontdb().is_empty() {
-        // no fonts to measure text with (the DejaVu package is missing)
+    if !present(
+        "the DejaVu fonts (to measure text with)",
+        !fontdb().is_empty(),
+    ) {
         return;
     }
     let (width, height) = (500, 350);
@@ -539,4 +541,60 @@ fn spectrum_exponent_is_log_1_over_gamma_over_log_m() {
             .title
             .contains("γ ≤ 1/4")
     );
+}
+
+/// The share of a PNG-sized RGBA picture's pixels that differ from its first (background).
+fn inked(rgba: &[u8]) -> f64 {
+    let background = &rgba[..4];
+    let pixels = rgba.len() / 4;
+    let ink = rgba.chunks(4).filter(|p| *p != background).count();
+    ink as f64 / pixels as f64
+}
+
+#[test]
+fn every_figure_draws_in_resvg_and_in_librsvg() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let librsvg = present("rsvg-convert (librsvg)", runs("rsvg-convert"));
+    let fonts = fontdb();
+    present("the DejaVu fonts", !fonts.is_empty());
+    let options = usvg::Options {
+        fontdb: std::sync::Arc::new(fonts),
+        ..usvg::Options::default()
+    };
+    let (width, height) = (900, 650);
+    for (name, figure) in FIGURES {
+        let svg = sheet_svg(figure, width, height);
+        // resvg: the document parses and draws, a fair part of it ink
+        let tree = usvg::Tree::from_str(&svg, &options).expect("usvg parses");
+        let mut pixmap = resvg::tiny_skia::Pixmap::new(width, height).expect("a pixmap");
+        pixmap.fill(resvg::tiny_skia::Color::WHITE);
+        resvg::render(&tree, Default::default(), &mut pixmap.as_mut());
+        let share = inked(pixmap.data());
+        assert!(share > 0.01, "{name}: resvg drew {share} of the pixels");
+        // librsvg: rsvg-convert draws it at its size without a complaint
+        if librsvg {
+            let (file, png) = (
+                dir.path().join(format!("{name}.svg")),
+                dir.path().join(format!("{name}.png")),
+            );
+            std::fs::write(&file, &svg).expect("write");
+            let out = std::process::Command::new("rsvg-convert")
+                .arg("-o")
+                .arg(&png)
+                .arg(&file)
+                .output()
+                .expect("rsvg-convert runs");
+            crate::common::assert_success(&out);
+            assert!(
+                out.stderr.is_empty(),
+                "{name}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let data = std::fs::read(&png).expect("png");
+            assert_eq!(&data[1..4], b"PNG", "{name}");
+            let size =
+                |at: usize| u32::from_be_bytes(data[at..at + 4].try_into().expect("4 bytes"));
+            assert_eq!((size(16), size(20)), (width, height), "{name}");
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! The README's picture of the explorer (docs/explorer.svg) is what the key script next to it
 //! gives today, and a well-formed SVG a renderer can draw.
 
-use crate::common::bin;
+use crate::common::{bin, present};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const MAKE: &str = "scorelife-tui --steps 20 --script docs/explorer.keys --snapshot docs/explorer.svg --size 132x40";
@@ -103,8 +103,9 @@ fn monospace_fonts() -> Option<resvg::usvg::fontdb::Database> {
 
 #[test]
 fn resvg_draws_every_text_inside_its_cells() {
-    let Some(db) = monospace_fonts() else {
-        println!("skipped: no DejaVu Sans Mono on this machine for resvg to lay text out in");
+    let fonts = monospace_fonts();
+    let what = "DejaVu Sans Mono (for resvg to lay text out in)";
+    let (true, Some(db)) = (present(what, fonts.is_some()), fonts) else {
         return;
     };
     let text = std::fs::read_to_string(format!("{ROOT}/docs/explorer.svg")).unwrap();
@@ -151,7 +152,7 @@ fn rsvg_convert_draws_the_picture_if_it_is_here() {
         .arg(format!("{ROOT}/docs/explorer.svg"))
         .output();
     let Ok(out) = run else {
-        println!("skipped: no rsvg-convert on this machine (Debian's librsvg2-bin has it)");
+        present("rsvg-convert (Debian's librsvg2-bin)", false);
         return;
     };
     crate::common::assert_success(&out);
