@@ -34,7 +34,7 @@ use std::path::{Path, PathBuf};
     long_about = "Explore Score-life functions S(l, x) of gymnasium's systems (CartPole-v1 by \
                   default; --system picks another) in the terminal. Without --json, --export \
                   or --script it opens the interactive explorer.",
-    after_help = help::SHORT_HELP_FOOTER,
+    after_help = help::short_help(),
     after_long_help = help::long_help()
 )]
 pub struct Cli {
@@ -44,10 +44,10 @@ pub struct Cli {
     /// Base settings: approx-paper or exact-paper; other flags override it.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_preset, || names(&PRESETS)), hide_possible_values = true)]
     pub preset: Option<Preset>,
-    /// Action set: the system's action values, action i taking the i-th (CartPole-v1's
-    /// forces in newtons, 2 to 16 distinct values in -100..=100; Pendulum-v1's torques in
-    /// -2..=2; fixed on the other systems) [default: gymnasium's].
-    #[arg(long, value_name = "u0,u1,...", allow_hyphen_values = true)]
+    /// Action set: the system's action values, comma-separated, action i taking the i-th
+    /// (what each system takes, and where its actions are fixed: Systems, below)
+    /// [default: gymnasium's].
+    #[arg(long, value_name = "VALUES", allow_hyphen_values = true)]
     pub actions: Option<String>,
     /// Discount factor, in (0, 1).
     #[arg(long, value_name = "F", value_parser = parse_gamma, allow_hyphen_values = true)]
@@ -55,13 +55,15 @@ pub struct Cli {
     /// Rollout length H (steps), 1..=100000.
     #[arg(long, value_name = "N", value_parser = parse_horizon, allow_hyphen_values = true)]
     pub horizon: Option<usize>,
-    /// Stage cost: quadratic, alive (the cart-pole's -1 a step) or reward (the negated
-    /// reward of the system).
+    /// Stage cost: quadratic (weighed by --q), alive (-1 a step the episode lasts) or
+    /// reward (the negated reward of the system) [default: the preset's on CartPole-v1,
+    /// alive or quadratic; reward elsewhere].
     #[arg(long, value_name = "COST", value_parser = Named::new(parse_cost, || names(&COSTS)), hide_possible_values = true)]
     pub cost: Option<CostKind>,
-    /// Quadratic weights, one per coordinate of the system's state (CartPole-v1's x,
-    /// x_dot, theta, theta_dot) [default: 2,1,8,1 on CartPole-v1, ones elsewhere].
-    #[arg(long, value_name = "w1,w2,...", allow_hyphen_values = true)]
+    /// Quadratic weights, comma-separated, one per coordinate of the system's state in the
+    /// order Systems (below) lists them; none on a finite system [default: each system's,
+    /// listed there].
+    #[arg(long, value_name = "WEIGHTS", allow_hyphen_values = true)]
     pub q: Option<String>,
     /// Faber–Schauder order n (M^n + 1 nodes for M actions), M^n <= 2^24 [default: the
     /// largest n with M^n <= 2^10: 10 for two actions].
@@ -74,8 +76,8 @@ pub struct Cli {
     #[arg(long, value_name = "N", value_parser = parse_samples, allow_hyphen_values = true)]
     pub samples: Option<usize>,
     /// Controller: approx or exact (Score-life's), bound (the certified minimum of S, its
-    /// first --replan digits executed), or dp (dynamic programming's pi*, on
-    /// CliffWalking-v1 and Taxi-v4).
+    /// first --replan digits executed), or dp (dynamic programming's pi*, on the finite
+    /// systems).
     #[arg(long, value_name = "KIND", value_parser = Named::new(parse_controller, || names(&CONTROLLERS)), hide_possible_values = true)]
     pub controller: Option<ControllerKind>,
     /// Exact controller's optimizer: global or paper.
@@ -93,9 +95,9 @@ pub struct Cli {
     /// 65536]; a search that spends it reports its bracket, not certified.
     #[arg(long, value_name = "N", value_parser = parse_budget, allow_hyphen_values = true)]
     pub budget: Option<u64>,
-    /// Initial state: the system's coordinates (CartPole-v1's x,xd,th,thd; one state
-    /// index on CliffWalking-v1 and Taxi-v4); wins over --seed.
-    #[arg(long, value_name = "x1,x2,...", allow_hyphen_values = true)]
+    /// Initial state: the system's coordinates, comma-separated in the order Systems
+    /// (below) lists them, or one state index on a finite system; wins over --seed.
+    #[arg(long, value_name = "STATE", allow_hyphen_values = true)]
     pub state: Option<String>,
     /// Seed: the initial state of gymnasium's env.reset(seed=S), and all random draws.
     #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
@@ -121,16 +123,17 @@ pub struct Cli {
     #[arg(long, value_name = "FILE.svg", value_hint = ValueHint::FilePath)]
     pub export: Option<PathBuf>,
     /// A figure of the paper (origin, faber, poly, gammas, episodes, quadratic) or beyond it
-    /// (selfsim, spectrum, bound, basin; dp on CliffWalking-v1 and Taxi-v4), with its
-    /// parameters as defaults; with --export, written as SVG.
+    /// (selfsim, spectrum, bound, basin; dp on the finite systems), with its parameters as
+    /// defaults; with --export, written as SVG.
     #[arg(long, value_name = "NAME", value_parser = Named::new(parse_figure, figure_names), hide_possible_values = true)]
     pub figure: Option<FigureName>,
     /// --figure basin: the grid's x axis, VAR:LO:HI (VAR one of the system's coordinates,
-    /// within the range --state keeps it to) [default: theta:-0.2:0.2 on CartPole-v1].
+    /// within the range --state keeps it to) [default: each system's, listed in Systems
+    /// below].
     #[arg(long = "basin-x", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
     pub basin_x: Option<String>,
-    /// --figure basin: the grid's y axis, VAR:LO:HI [default: theta_dot:-2:2 on
-    /// CartPole-v1].
+    /// --figure basin: the grid's y axis, VAR:LO:HI [default: each system's, listed in
+    /// Systems below].
     #[arg(long = "basin-y", value_name = "VAR:LO:HI", allow_hyphen_values = true)]
     pub basin_y: Option<String>,
     /// --figure basin: cells along x and y, each 2..=200 [default: 21x21].

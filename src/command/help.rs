@@ -3,6 +3,10 @@
 //! once here, as plain text for `--help` and as roff for `--man`.
 
 use super::keymap::{KEYMAP, MOUSE, keys_label};
+use crate::engine::cost::Cost;
+use crate::engine::params::{actions_allowed, state_allowed};
+use crate::engine::systems::SystemId;
+use crate::present::systems;
 use clap::CommandFactory;
 use std::io::{self, Write};
 
@@ -15,6 +19,112 @@ struct Section {
 
 fn entry(term: &str, text: &str) -> (String, String) {
     (term.to_string(), text.to_string())
+}
+
+/// Numbers joined by commas, as a flag takes them (`-10,10`).
+fn list(values: impl IntoIterator<Item = f64>) -> String {
+    let texts: Vec<String> = values.into_iter().map(|v| v.to_string()).collect();
+    texts.join(",")
+}
+
+/// A system's coordinates with their units: `x (m), x_dot (m/s), ...`.
+fn coordinates(system: SystemId) -> String {
+    let names: Vec<String> = system
+        .spec()
+        .coordinates
+        .iter()
+        .map(|c| format!("{} ({})", c.name, c.unit))
+        .collect();
+    names.join(", ")
+}
+
+/// A number as the help writes it: at most six significant digits (π as 3.14159).
+fn short(v: f64) -> String {
+    crate::present::format::number(v, 6, crate::present::format::SCREEN)
+}
+
+/// What a system's flags take, in full: its `--state` and the coordinates' names and units,
+/// its reset, `--q`, `--actions`, the basin map's axes, its reward and its task's success,
+/// each read from the system's own descriptor and presentation.
+fn system_text(system: SystemId) -> String {
+    let d = system.descriptor();
+    let cap = system
+        .model(system.default_actions(), Cost::Alive, 0.5, 1)
+        .max_episode_steps();
+    let mut parts = Vec::new();
+    match system.board() {
+        Some((rows, cols)) => parts.push(format!(
+            "--state {}, the agent's cell on a {rows} × {cols} board and what else the \
+             state holds; no --q (the cost is reward or alive)",
+            state_allowed(system)
+        )),
+        None => {
+            parts.push(format!(
+                "--state {}: {}",
+                state_allowed(system),
+                coordinates(system)
+            ));
+            let reset: Vec<&str> = d.reset_box.iter().map(|r| r.text).collect();
+            let reset = match reset.split_first() {
+                Some((first, rest)) if rest.iter().all(|r| r == first) && !rest.is_empty() => {
+                    format!("{first} each")
+                }
+                _ => reset.join(", "),
+            };
+            parts.push(format!("reset uniform in {reset}"));
+            parts.push(format!(
+                "--q one weight a coordinate [default: {}]",
+                list(system.default_q().iter().copied())
+            ));
+        }
+    }
+    parts.push(match system.fixed_actions() {
+        Some(fixed) => format!("actions fixed: {fixed}"),
+        None => format!(
+            "--actions {} [default: {}]",
+            actions_allowed(system),
+            list(system.default_actions().as_slice().iter().copied())
+        ),
+    });
+    parts.push(match system.basin_axes() {
+        Some(axes) => {
+            let names: Vec<&str> = system.spec().coordinates.iter().map(|c| c.name).collect();
+            let axis = |a: crate::engine::systems::BasinAxis| {
+                format!("{}:{}:{}", names[a.index], short(a.lo), short(a.hi))
+            };
+            format!(
+                "--basin-x/-y VAR one of {} [default: {} and {}]",
+                names.join(", "),
+                axis(axes[0]),
+                axis(axes[1])
+            )
+        }
+        None => "the basin map is every cell of the board".to_string(),
+    });
+    parts.push(format!("reward {}", systems::reward_rule(system)));
+    parts.push(format!(
+        "success: {} (episodes of at most {cap} steps)",
+        systems::success_words(system, cap)
+    ));
+    format!("The {}. {}.", systems::name(system), parts.join("; "))
+}
+
+/// The Systems section: each system by its id, what its flags take.
+fn systems_section() -> Section {
+    Section {
+        title: "Systems",
+        entries: std::iter::once(entry(
+            "",
+            "--system picks one by its id (CartPole-v1 by default); --state, --q, --actions \
+             and --basin-x/-y take its own coordinates and actions, in the order below:",
+        ))
+        .chain(
+            SystemId::ALL
+                .into_iter()
+                .map(|s| (s.id().to_string(), system_text(s))),
+        )
+        .collect(),
+    }
 }
 
 fn sections() -> Vec<Section> {
@@ -70,6 +180,7 @@ fn sections() -> Vec<Section> {
                 ),
             ],
         },
+        systems_section(),
         Section {
             title: "Keys",
             entries: std::iter::once(entry("", "In the explorer (? lists them there too):"))
@@ -193,7 +304,40 @@ pub fn long_help() -> String {
 
 /// The short help's pointer to the rest (clap's `after_help`).
 pub const SHORT_HELP_FOOTER: &str =
-    "Examples, the explorer's keys, key scripts and NO_COLOR: --help (or --man).";
+    "Systems in full, examples, keys, key scripts, NO_COLOR: --help (or --man).";
+
+/// The short help's text after the flags: a line a system, its id and what `--state` takes
+/// on it, then [`SHORT_HELP_FOOTER`].
+pub fn short_help() -> String {
+    let widest = SystemId::ALL
+        .iter()
+        .map(|s| s.id().len())
+        .max()
+        .unwrap_or(0);
+    let mut out = String::from("Systems (--system ID), what --state takes on each:\n");
+    for system in SystemId::ALL {
+        let state = match system.table() {
+            Some(table) => format!("s (one index, 0..={})", table.states() - 1),
+            None => system.spec().shorts(),
+        };
+        let actions = match system.fixed_actions() {
+            Some(_) => "actions fixed".to_string(),
+            None => format!(
+                "--actions {} [default: {} {}]",
+                system.action_rules().plural,
+                list(system.default_actions().as_slice().iter().copied()),
+                system.action_rules().unit
+            ),
+        };
+        out.push_str(&format!(
+            "  {:widest$}  --state {state} · {actions}\n",
+            system.id()
+        ));
+    }
+    out.push('\n');
+    out.push_str(SHORT_HELP_FOOTER);
+    out
+}
 
 /// The man page: clap's sections for the name, synopsis, description and flags, then the
 /// sections above.

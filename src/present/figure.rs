@@ -362,7 +362,7 @@ pub fn trajectory_panels(system: SystemId, episode: &Episode, velocities: bool) 
                 column(q.index + 1, q.scale),
             ));
         }
-        if circular(&q) {
+        if circular(q) {
             // an angle on the circle: drawn in its true range, the line broken where it wraps
             for (k, piece) in wrapped(&column(q.index, 1.0), q.scale)
                 .into_iter()

@@ -657,3 +657,62 @@ fn empty_values_repeated_flags_and_conflicts_are_one_line() {
         assert_eq!(stderr_of(args), want, "{args:?}");
     }
 }
+
+/// `--help` says what each system's flags take, from the system itself: its id, its
+/// coordinates in `--state`'s order with their names and units, its actions; `-h` a line a
+/// system. The value names belong to no one system.
+#[test]
+fn help_describes_every_system_in_its_own_words() {
+    use scorelife::engine::systems::SystemId;
+    let run = |flag: &str| {
+        let out = bin().arg(flag).output().expect("run");
+        assert!(out.status.success(), "{flag}");
+        String::from_utf8(out.stdout).expect("utf-8")
+    };
+    let (long, short) = (run("--help"), run("-h"));
+    let man = run("--man");
+    assert!(man.contains(".SH SYSTEMS"), "no Systems in the man page");
+    let systems = long
+        .split("\nSystems:\n")
+        .nth(1)
+        .and_then(|rest| rest.split("\n\n").next())
+        .expect("a Systems section in --help");
+    let flat = systems.split_whitespace().collect::<Vec<_>>().join(" ");
+    for system in SystemId::ALL {
+        let id = system.id();
+        assert!(flat.contains(&format!("{id} The ")), "{id} in\n{systems}");
+        let line = short
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{id} ")))
+            .unwrap_or_else(|| panic!("no line for {id} in -h:\n{short}"));
+        if system.is_finite() {
+            assert!(line.contains("--state s (one index"), "{line}");
+        } else {
+            let shorts = system.spec().shorts();
+            assert!(line.contains(&format!("--state {shorts} ")), "{line}");
+            assert!(flat.contains(&shorts), "{id}: {shorts}");
+            for c in system.spec().coordinates {
+                assert!(
+                    flat.contains(&format!("{} ({})", c.name, c.unit)),
+                    "{id}: {}",
+                    c.name
+                );
+            }
+        }
+        match system.fixed_actions() {
+            Some(fixed) => assert!(flat.contains(fixed), "{id}: {fixed}"),
+            None => assert!(line.contains("--actions"), "{line}"),
+        }
+    }
+    for (flag, name) in [
+        ("--state", "STATE"),
+        ("--q", "WEIGHTS"),
+        ("--actions", "VALUES"),
+    ] {
+        assert!(long.contains(&format!("{flag} <{name}>")), "{flag}");
+    }
+    for cart_pole_words in ["x1,x2", "u0,u1", "w1,w2", "x, x_dot, theta, theta_dot)"] {
+        let flags = long.split("\nExamples:\n").next().unwrap_or_default();
+        assert!(!flags.contains(cart_pole_words), "{cart_pole_words}");
+    }
+}
