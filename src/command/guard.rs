@@ -29,12 +29,19 @@ fn step_cost(system: SystemId) -> f64 {
     system.descriptor().step_cost
 }
 
-/// A finite system's node values step each node's own digits once (a tree over the
-/// digits) and then add stored terms of its state's tail (`tables.rs`): measured on
-/// CliffWalking at order 12 with horizons 200 and 1000 and on Taxi at order 9, a node costs
-/// about 1.5 steps per digit of the order, and a stored term about a hundredth of a step.
-const TABLE_STEPS_PER_DIGIT: f64 = 1.5;
-const TABLE_STEPS_PER_TERM: f64 = 0.01;
+/// A finite system's node values walk the digits as a tree (each level's walks extend the
+/// level above's by one step, so a node costs about M/(M-1) steps whatever the order) and
+/// then add stored terms of its state's tail (`tables.rs`): measured in CPU time on
+/// CliffWalking at order 11 and 12 with horizons 200 and 1000 and on Taxi at order 9, a node
+/// costs about 1.7 steps, and a stored term about a two-hundredth of a step.
+const TABLE_STEPS_PER_NODE: f64 = 1.7;
+const TABLE_STEPS_PER_TERM: f64 = 0.005;
+
+/// A `--json` document holds every node's [l, S] and its Faber–Schauder coefficient: about
+/// 50 bytes a node (826 MB for CliffWalking's 16.8 million nodes at order 12), which one
+/// thread encodes and writes at about this many bytes a second.
+const JSON_BYTES_PER_NODE: f64 = 50.0;
+const JSON_BYTES_PER_SECOND: f64 = 400e6;
 
 /// Drawing random life values costs as much as rollouts do when they are long and the
 /// rollouts short: one thread draws (and pages in, and frees) about 0.7 GB of packed digits a
@@ -94,9 +101,9 @@ fn lengths(params: &Params, state: &Coords) -> Lengths {
     let cost = step_cost(params.system);
     let node = node / PILOT_LIVES as f64;
     let node = if params.system.is_finite() {
-        // the digits stepped once in a tree, then the tail's stored terms added
+        // the digits walked as a tree, then the tail's stored terms added
         let digits = f64::from(params.order).min(node);
-        TABLE_STEPS_PER_DIGIT * digits + TABLE_STEPS_PER_TERM * (node - digits)
+        TABLE_STEPS_PER_NODE + TABLE_STEPS_PER_TERM * (node - digits)
     } else {
         node
     };
@@ -107,7 +114,8 @@ fn lengths(params: &Params, state: &Coords) -> Lengths {
 }
 
 impl Estimate {
-    const NOTHING: Self = Self {
+    /// No work.
+    pub const NOTHING: Self = Self {
         steps: 0.0,
         bytes: 0.0,
     };
@@ -295,6 +303,16 @@ impl Estimate {
                     ..one
                 }
             }
+        }
+    }
+
+    /// Writing the `--json` document of a curve: its nodes, encoded on one thread (counted
+    /// in the steps the other threads could have run meanwhile).
+    pub fn json_document(params: &Params) -> Self {
+        let seconds = nodes(params) * JSON_BYTES_PER_NODE / JSON_BYTES_PER_SECOND;
+        Self {
+            steps: seconds * STEPS_PER_SECOND * rayon::current_num_threads() as f64,
+            bytes: 0.0,
         }
     }
 
@@ -503,6 +521,30 @@ mod tests {
         // no rollout is absorbed under the quadratic cost: nodes × horizon × the step's cost
         let nodes = 3f64.powi(8) + 1.0;
         assert_eq!(on(SystemId::Acrobot), nodes * 1000.0 * 20.0);
+    }
+
+    #[test]
+    fn a_finite_systems_digits_are_walked_as_a_tree() {
+        let per_node = |order| {
+            let mut params = Preset::ApproxPaper.params_on(SystemId::CliffWalking);
+            params.order = order;
+            params.samples = 0;
+            Estimate::curve(&params).steps / nodes(&params)
+        };
+        // a node costs about the same whatever the order: its digits share their walks
+        let (short, long) = (per_node(6), per_node(12));
+        assert!((long / short - 1.0).abs() < 0.05, "{short} {long}");
+        assert!(long < 5.0, "{long}");
+    }
+
+    #[test]
+    fn a_json_document_counts_its_nodes_writing() {
+        let mut params = Preset::ApproxPaper.params_on(SystemId::CliffWalking);
+        params.order = 12;
+        // 16.8 million nodes of 50 bytes, encoded by one thread
+        let seconds = Estimate::json_document(&params).seconds();
+        let expected = (4f64.powi(12) + 1.0) * JSON_BYTES_PER_NODE / JSON_BYTES_PER_SECOND;
+        assert!((seconds - expected).abs() < 1e-9 * expected, "{seconds}");
     }
 
     #[test]

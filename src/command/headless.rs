@@ -3,7 +3,9 @@
 use crate::analysis;
 use crate::analysis::basin::{self, Basin};
 use crate::command::guard::{self, Estimate};
-use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptions};
+use crate::command::mode::{
+    BasinOptions, ExploreOptions, ExportOptions, FigureOptions, JsonOptions, Mode, ScriptOptions,
+};
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
 use crate::command::report;
@@ -98,6 +100,53 @@ fn short(value: f64) -> String {
     }
 }
 
+/// What a mode announces before its work: the estimate its note (a minute or more, or
+/// gigabytes) and its memory check are made from. None for the modes that estimate per run
+/// (a sweep) or do no rollouts (a merge).
+pub fn estimate(mode: &Mode) -> Option<Estimate> {
+    match mode {
+        Mode::Json(options) => Some(
+            Estimate::run(&options.params, options.steps)
+                .then(Estimate::json_document(&options.params)),
+        ),
+        Mode::Export(options) => {
+            let run = Estimate::run(&options.params, options.steps);
+            Some(match options.json {
+                Some(_) => run.then(Estimate::json_document(&options.params)),
+                None => run,
+            })
+        }
+        Mode::Figure(options) => Some(Estimate::figure(
+            options.name,
+            &options.params,
+            figure_steps(options),
+        )),
+        Mode::Basin(options) => Some(Estimate::basin_measured(
+            &options.params,
+            &options.grid,
+            options.steps,
+        )),
+        Mode::Explore(ExploreOptions { start, .. }) | Mode::Script(ScriptOptions { start, .. }) => {
+            Some(Estimate::run(&start.params, start.steps))
+        }
+        Mode::Sweep(_) | Mode::Merge(_) => None,
+    }
+}
+
+/// The steps a figure's episodes take: `--steps`, else the figure's own default.
+fn figure_steps(options: &FigureOptions) -> usize {
+    if options.steps == 0 {
+        options.name.default_steps()
+    } else {
+        options.steps
+    }
+}
+
+/// The estimate of a mode that has one ([`estimate`]).
+fn announced(mode: Mode) -> Estimate {
+    estimate(&mode).unwrap_or(Estimate::NOTHING)
+}
+
 /// Before the work: work whose memory is not there is refused (a failed allocation would
 /// abort half-way), and work of minutes or gigabytes says so on stderr.
 fn before_work(params: &Params, estimate: Estimate) -> Result<(), String> {
@@ -112,10 +161,7 @@ fn before_work(params: &Params, estimate: Estimate) -> Result<(), String> {
 pub fn json(options: &JsonOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
-    before_work(
-        &options.params,
-        Estimate::run(&options.params, options.steps),
-    )?;
+    before_work(&options.params, announced(Mode::Json(options.clone())))?;
     let (episode, curve) = run_episode(&options.params, options.steps)?;
     check_finite(&options.params, &episode, &curve)?;
     write_json(&target, &options.params, options.steps, &episode, &curve)
@@ -150,15 +196,8 @@ pub const EXPORT_THEME: &str = "light";
 pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let FigureOptions { name, path, .. } = options;
     let (target, theme) = export_target(path, options.drawing.theme.as_deref())?;
-    let steps = if options.steps == 0 {
-        name.default_steps()
-    } else {
-        options.steps
-    };
-    before_work(
-        &options.params,
-        Estimate::figure(*name, &options.params, steps),
-    )?;
+    let steps = figure_steps(options);
+    before_work(&options.params, announced(Mode::Figure(options.clone())))?;
     let progress = Progress::new("steps");
     let sheet = analysis::build_with(*name, &options.params, steps, &|done, total| {
         progress.update(done, total)
@@ -189,10 +228,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
     output::remove_temporaries_on_signal()?;
-    before_work(
-        &options.params,
-        Estimate::basin_measured(&options.params, &options.grid, options.steps),
-    )?;
+    before_work(&options.params, announced(Mode::Basin(options.clone())))?;
     let progress = Progress::new("cells");
     let map = Basin::compute(
         &options.params,
@@ -237,7 +273,7 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         .as_deref()
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
-    before_work(params, Estimate::run(params, options.steps))?;
+    before_work(params, announced(Mode::Export(options.clone())))?;
     let (episode, curve) = run_episode(params, options.steps)?;
     if json.is_some() {
         check_finite(params, &episode, &curve)?;
