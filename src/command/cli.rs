@@ -493,7 +493,17 @@ impl Cli {
             .as_deref()
             .filter(|name| Theme::builtin(name).is_none())
             .map(Path::new);
-        let mut inputs = vec![("script", self.script.as_deref()), ("theme", theme)];
+        let mut inputs = vec![
+            ("script", self.script.as_deref()),
+            ("theme", theme),
+            // read already (with_params_file), and never to be written over
+            (
+                "params",
+                self.params_file
+                    .as_deref()
+                    .or(self.from_file.as_ref().map(|(path, _)| path.as_path())),
+            ),
+        ];
         inputs.extend(self.merge.iter().map(|f| ("merge", Some(f.as_path()))));
         let outputs = [
             ("snapshot", self.snapshot.as_deref().map(Path::new)),

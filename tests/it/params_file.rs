@@ -373,3 +373,28 @@ fn a_pipe_with_no_writer_is_refused_at_once() {
     assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
     assert!(stderr.contains("no writer"), "{stderr}");
 }
+
+/// The file `--params` reads is never one an output writes: the run is refused before it
+/// starts, naming both flags, and the file is left as it was.
+#[test]
+fn the_params_file_is_never_an_output() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("run.json");
+    let before = write_json(&file, &["--order", "2", "--samples", "5", "--horizon", "5"]);
+    let path = file.to_str().expect("utf-8 path");
+    let svg = dir.path().join("run.svg");
+    for outputs in [
+        vec!["--json", path],
+        vec!["--export", path],
+        vec!["--export", svg.to_str().expect("utf-8"), "--json", path],
+    ] {
+        let out = run(&[&["--params", path][..], &outputs].concat());
+        assert_eq!(out.status.code(), Some(2), "{outputs:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            stderr.contains("is the file --params reads") && stderr.lines().count() == 1,
+            "{outputs:?}: {stderr}"
+        );
+        assert_eq!(std::fs::read(&file).expect("kept"), before, "{outputs:?}");
+    }
+}
