@@ -26,6 +26,18 @@ pub struct Spectrum {
 }
 
 impl Spectrum {
+    /// Why no decay was fitted (fewer than two levels with a coefficient other than 0),
+    /// or None where it was.
+    pub fn unfitted(&self) -> Option<&'static str> {
+        if self.fitted.is_finite() {
+            None
+        } else if self.levels.iter().all(|v| *v == 0.0) {
+            Some("S is flat: every coefficient is 0, no decay to fit")
+        } else {
+            Some("too few levels with a coefficient to fit a decay")
+        }
+    }
+
     pub fn of(faber: &Faber, gamma: f64) -> Self {
         let levels: Vec<f64> = faber
             .levels
@@ -94,11 +106,12 @@ impl Spectrum {
             (true, _) => format!("Hölder exponent log(1/γ)/log {m} = {:.3}", self.holder),
             (false, _) => format!("γ ≤ 1/{m}: Lipschitz-like decay"),
         };
+        let decay = match self.unfitted() {
+            None => format!("fitted decay {m}^(-{:.3} j)", self.fitted),
+            Some(why) => why.to_string(),
+        };
         Panel {
-            title: format!(
-                "coefficient spectrum · {holder} · fitted decay {m}^(-{:.3} j)",
-                self.fitted
-            ),
+            title: format!("coefficient spectrum · {holder} · {decay}"),
             x: Axis {
                 label: "level j".into(),
                 bounds: [0.0, self.levels.len().saturating_sub(1).max(1) as f64],

@@ -53,11 +53,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     };
     plot_series(frame, chart_area, &panel.series, &x, &y, app, palette);
     // max |alpha_j| ~ M^(-fitted j): the exponent with its sign (a growing spectrum is +)
-    let fitted = if spectrum.fitted.is_finite() {
-        format!("{:+.3}", -spectrum.fitted)
-    } else {
-        "?".into()
-    };
+    let fitted = format!("{:+.3}", -spectrum.fitted);
     let muted = palette.muted();
     let long = readout_area.width >= 46;
     let m = spectrum.base;
@@ -76,16 +72,25 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     } else {
         vec![Span::styled(format!("γ ≤ 1/{m}: Lipschitz"), muted)]
     };
-    readout.push(Span::styled(
-        if long {
-            format!(" · fitted decay {m}^")
-        } else {
-            format!(" · fit {m}^")
-        },
-        muted,
-    ));
-    readout.push(Span::raw(fitted));
-    readout.push(Span::styled("j", muted));
+    match spectrum.unfitted() {
+        None => {
+            readout.push(Span::styled(
+                if long {
+                    format!(" · fitted decay {m}^")
+                } else {
+                    format!(" · fit {m}^")
+                },
+                muted,
+            ));
+            readout.push(Span::raw(fitted));
+            readout.push(Span::styled("j", muted));
+        }
+        // nothing to fit: said, not shown as a "?" exponent
+        Some(_) if spectrum.levels.iter().all(|v| *v == 0.0) => {
+            readout.push(Span::styled(" · flat: no decay", muted));
+        }
+        Some(_) => readout.push(Span::styled(" · too few levels to fit", muted)),
+    }
     let readout = fit_line(Line::from(readout), usize::from(readout_area.width));
     frame.render_widget(Paragraph::new(readout), readout_area);
 }
