@@ -315,13 +315,14 @@ impl Estimate {
         self.seconds() >= HEAVY_SECONDS || self.bytes >= HEAVY_BYTES
     }
 
-    /// "about 1.7e9 rollout steps (about 34 s on 2 threads) and 0.8 GB of memory".
+    /// "about 34 s on 2 threads (1.7e9 rollout steps, 0.8 GB of memory)": the time first, so
+    /// a line cut short still says it.
     pub fn describe(&self) -> String {
         format!(
-            "about {:.1e} rollout steps (about {} on {} threads) and {:.1} GB of memory",
-            self.steps,
+            "about {} on {} threads ({:.1e} rollout steps, {:.1} GB of memory)",
             duration(self.seconds()),
             rayon::current_num_threads(),
+            self.steps,
             self.bytes / 1e9
         )
     }
@@ -439,11 +440,7 @@ mod tests {
         let estimate = Estimate::curve(&huge);
         assert!(estimate.steps > 1.6e12, "{estimate:?}");
         assert!(estimate.seconds() > 3600.0);
-        assert!(
-            note(&estimate)
-                .unwrap()
-                .starts_with("note: this run needs about 1.7e12")
-        );
+        assert!(note(&estimate).unwrap().contains("(1.7e12 rollout steps"));
         // ten million samples: gigabytes
         let mut many = Preset::ApproxPaper.params();
         many.samples = 10_000_000;

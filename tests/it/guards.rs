@@ -46,7 +46,8 @@ fn heavy_headless_work_says_so_before_it_starts() {
     child.kill().unwrap();
     assert!(!child.wait().unwrap().success());
     assert!(
-        first.starts_with("note: this run needs about 4.2e11 rollout steps (about "),
+        first.starts_with("note: this run needs about ")
+            && first.contains(" on 2 threads (4.2e11 rollout steps, "),
         "{first}"
     );
     assert!(std::fs::read_dir(dir.path()).unwrap().next().is_none());
@@ -70,7 +71,8 @@ fn heavy_explorer_work_is_named_on_the_status_line() {
     let status = &app.status().text;
     assert!(
         status.starts_with("order 20")
-            && status.contains(": this curve needs about 1.0e11 rollout steps (about "),
+            && status.contains(": this curve needs about ")
+            && status.contains("(1.0e11 rollout steps, "),
         "{status}"
     );
     // the app is dropped here: the curve stops, nothing waits for it
@@ -256,7 +258,7 @@ fn the_explorer_names_heavy_steps_and_basin_maps_not_only_the_curve() {
     let status = &app.status().text;
     assert!(
         status.starts_with("--steps 500: taking the first steps, which need about ")
-            && status.contains(" rollout steps (about "),
+            && status.contains(" rollout steps, "),
         "{status}"
     );
     drop(app);
@@ -274,9 +276,8 @@ fn the_explorer_names_heavy_steps_and_basin_maps_not_only_the_curve() {
     app.update(Action::Basin);
     let status = &app.status().text;
     assert!(
-        status.starts_with(
-            "200 × 200 initial states, both controllers, 500 steps at most · needs about "
-        ),
+        status.starts_with("needs about ")
+            && status.contains(" · 200 × 200 initial states, both controllers, 500 steps at most"),
         "{status}"
     );
 }

@@ -153,13 +153,14 @@ impl App {
             error: None,
         });
         self.request_basin_row();
+        // a heavy map's estimate first: a status line cut short still gives the time
         let heavy = if estimate.is_heavy() {
-            format!(" · needs {}", estimate.describe())
+            format!("needs {} · ", estimate.describe())
         } else {
             String::new()
         };
         self.say(format!(
-            "{} × {} initial states, both controllers, {steps} steps at most{heavy} · Esc cancels",
+            "{heavy}{} × {} initial states, both controllers, {steps} steps at most · Esc cancels",
             grid.x.cells, grid.y.cells
         ));
     }
