@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10's comparison: the engine now against the engine at a base commit (8b93954 by default),
+# The engine now against the engine at a base commit (8b93954 by default),
 # both built in release beside each other and run on the same flags in one run.
 #
 #   benches/compare.sh            # best of 5 runs per binary and workload

@@ -1,10 +1,10 @@
-//! The heavy paths of the engine, against issue 2's targets (2-core machine):
-//! exact-paper plan <= 2 ms, order-12 nodes (H 200) <= 20 ms, approx decision <= 0.5 ms,
-//! approx episode <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms. The `action sets`
-//! group runs the exact plan and the approximate decision for the paper's four forces beside
-//! gymnasium's two, each at its presets' order (10 for M = 2, 5 for M = 4); the `issue 10`
-//! group issue 10's three workloads, also with four actions (forces -10, -5, 5, 10 N). The
-//! `classic control` group is issue 19's: one approx-paper decision on the pendulum and the
+//! The heavy paths of the engine, against their targets (2-core machine): exact-paper plan
+//! <= 2 ms, order-12 nodes (H 200) <= 20 ms, approx decision <= 0.5 ms, approx episode
+//! <= 0.5 s, order-20 expansion at 1,000 points <= 1 ms. The `action sets` group runs the
+//! exact plan and the approximate decision for the paper's four forces beside gymnasium's
+//! two, each at its presets' order (10 for M = 2, 5 for M = 4); the `workloads` group the
+//! three workloads benches/compare.sh also times, with four actions too (forces -10, -5, 5,
+//! 10 N). The `classic control` group: one approx-paper decision on the pendulum and the
 //! mountain car (<= 1 ms) and the acrobot (<= 10 ms), from each one's reset(0) state.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -91,11 +91,11 @@ fn approx(c: &mut Criterion) {
     group.finish();
 }
 
-/// Issue 10's workloads: a 500-step approx-paper episode (seed 0), the exact-paper episode
+/// benches/compare.sh's workloads: a 500-step approx-paper episode (seed 0), the exact-paper episode
 /// with the global optimizer from seed 1 (300 steps asked, it ends at step 200), the
 /// order-14 nodes at horizon 200 from the origin (quadratic); the same with M = 4 (an
 /// approx-paper episode of 200 steps, exact-paper global from seed 1, order-7 nodes).
-fn issue_10(c: &mut Criterion) {
+fn workloads(c: &mut Criterion) {
     let four = cartpole::forces(&[-10.0, -5.0, 5.0, 10.0]).expect("forces");
     let approx = Preset::ApproxPaper.params();
     let exact = Params {
@@ -107,7 +107,7 @@ fn issue_10(c: &mut Criterion) {
         horizon: 200,
         ..Preset::ExactPaper.params()
     };
-    let mut group = c.benchmark_group("issue 10");
+    let mut group = c.benchmark_group("workloads");
     group
         .sample_size(10)
         .measurement_time(Duration::from_secs(8));
@@ -237,7 +237,7 @@ criterion_group!(
     exact_paper_plan,
     node_values,
     approx,
-    issue_10,
+    workloads,
     faber_eval,
     action_sets
 );

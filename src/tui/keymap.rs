@@ -111,7 +111,7 @@ mod tests {
 
     #[test]
     fn a_figure_s_keys_hold_everywhere_and_say_so_outside_a_figure() {
-        // P outside a figure reaches the app, which says what it is for (issue 21)
+        // P outside a figure reaches the app, which says what it is for
         let p = press(KeyCode::Char('P'), KeyModifiers::SHIFT);
         assert_eq!(action_for(&p), Some(Action::FigureParams));
         assert_eq!(action_in(&p, &[Scope::Open]), Some(Action::FigureParams));

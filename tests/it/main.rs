@@ -1,5 +1,5 @@
 //! The integration tests of `scorelife`, in one binary: the library and its dependencies
-//! are linked once, not once per file (issue 17). Each file here is a module named as the
+//! are linked once, not once per file. Each file here is a module named as the
 //! binary it was (`tests/tui.rs` is `tui`, so `cargo test --test it tui::` runs its
 //! tests); the engine's own tests are in `engine/tests/`.
 //!

@@ -1,4 +1,4 @@
-//! Issue 21: `--params FILE.json` (the `params` of an earlier `--json` document, or of a
+//! `--params FILE.json` (the `params` of an earlier `--json` document, or of a
 //! basin figure's JSON, under the flags given), and the completions offering the values of
 //! the flags that take a name.
 

@@ -1,4 +1,4 @@
-//! Issue 21 in the explorer: a value typed for a parameter (Enter on its row), `P` outside
+//! Rough edges of the explorer: a value typed for a parameter (Enter on its row), `P` outside
 //! a figure, the wheel over the parameters, the too-small screen, the 80x24 layout.
 
 use crate::common::{app, assert_snapshot, press, screen, small};

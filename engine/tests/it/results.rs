@@ -1,6 +1,6 @@
 //! The README's results table as a regression test. The `global` rows use no random
 //! numbers, so their episode lengths are exact; the approximate controller must balance the
-//! full 500 steps from at least 16 of the seeds 0..19 (issue 2).
+//! full 500 steps from at least 16 of the seeds 0..19.
 
 use scorelife_engine::control::Optimizer;
 use scorelife_engine::params::{Params, Preset};
