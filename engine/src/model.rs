@@ -83,9 +83,18 @@ pub trait Model: Debug + Send + Sync {
     ) -> Box<dyn Controller>;
 }
 
-/// The coordinates of a typed state.
+/// The coordinates of a typed state. A system's state has at most `MAX_DIM` coordinates
+/// (the registry's test holds every system to it): more is a bug in that system's file,
+/// never an empty state passed on.
 fn coords<X: AsRef<[f64]>>(state: &X) -> Coords {
-    Coords::new(state.as_ref()).unwrap_or_default()
+    let values = state.as_ref();
+    Coords::new(values).unwrap_or_else(|| {
+        panic!(
+            "a state of {} coordinates: at most {} fit a Coords",
+            values.len(),
+            crate::coords::MAX_DIM
+        )
+    })
 }
 
 impl<S: System> Model for ScoreLife<S> {

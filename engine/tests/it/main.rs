@@ -14,6 +14,7 @@ mod golden;
 mod lanes;
 mod mary;
 mod math;
+mod registry;
 mod results;
 mod theorems;
 mod toy_system;
