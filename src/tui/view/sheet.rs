@@ -12,16 +12,14 @@ use ratatui::widgets::{Paragraph, Wrap};
 
 /// A paper figure (`F`) in place of the chart: its sheet's panels in a grid.
 pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, name: FigureName) {
-    let index = crate::analysis::FIGURES
+    // counted among the figures F cycles through on this system, as the status line counts
+    let figures = crate::analysis::figures_on(app.params().system);
+    let index = figures
         .iter()
         .position(|(_, f)| *f == name)
         .map_or(0, |i| i + 1);
     let mut title = vec![Span::styled(
-        format!(
-            " figure {} ({index}/{}) · ",
-            name.name(),
-            crate::analysis::FIGURES.len()
-        ),
+        format!(" figure {} ({index}/{}) · ", name.name(), figures.len()),
         palette.highlight(),
     )];
     let whose = app.figure_params();
