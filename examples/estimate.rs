@@ -9,13 +9,12 @@
 //! prints one line: `seconds steps bytes` (the flags are the binary's; a bad one is its
 //! one-line error, exit 2).
 
-use clap::Parser;
 use scorelife::command::cli::{Cli, one_line};
 use scorelife::command::headless;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_args(std::env::args_os().collect()) {
         Ok(cli) => cli,
         Err(e) => {
             eprintln!("error: {}", one_line(&e).unwrap_or_else(|| e.to_string()));

@@ -1,6 +1,5 @@
 //! `scorelife-tui`: parse the flags into a [`Mode`], then run it.
 
-use clap::Parser;
 use clap::error::ErrorKind;
 use scorelife::command::cli::{self, Cli, one_line};
 use scorelife::command::headless;
@@ -12,7 +11,7 @@ use scorelife::tui;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_args(std::env::args_os().collect()) {
         Ok(cli) => cli,
         Err(e) => {
             // `--preset ''` is an empty value, not a missing one (clap tells them apart only

@@ -190,6 +190,45 @@ pub struct Cli {
 }
 
 impl Cli {
+    /// The command line's flags as `scorelife-tui` parses them: [`Cli`]'s, with the value
+    /// names of `--state`, `--q` and `--actions` those of the system `--system` names
+    /// among `args`, if any (`--system Pendulum-v1 --help` reads `--state <th,thd>`).
+    pub fn command_for(args: &[std::ffi::OsString]) -> Command {
+        let command = Self::command();
+        let named = args.iter().enumerate().find_map(|(i, arg)| {
+            let arg = arg.to_str()?;
+            match arg.strip_prefix("--system=") {
+                Some(id) => Some(id),
+                None if arg == "--system" => args.get(i + 1)?.to_str(),
+                None => None,
+            }
+        });
+        let Some(system) = named.and_then(SystemId::parse) else {
+            return command;
+        };
+        let state = match system.table() {
+            Some(_) => "s".to_string(),
+            None => system.spec().shorts(),
+        };
+        let mut command = command.mut_arg("state", |a| a.value_name(state.clone()));
+        if !system.is_finite() {
+            command = command.mut_arg("q", |a| a.value_name(state));
+        }
+        if system.fixed_actions().is_none() {
+            let plural = system.action_rules().plural.to_uppercase();
+            command = command.mut_arg("actions", |a| a.value_name(plural));
+        }
+        command
+    }
+
+    /// [`Cli`] from `args` (the program's name first), read with [`Self::command_for`].
+    pub fn try_parse_args(args: Vec<std::ffi::OsString>) -> Result<Self, clap::Error> {
+        let matches = Self::command_for(&args).try_get_matches_from(args)?;
+        <Self as clap::FromArgMatches>::from_arg_matches(&matches)
+    }
+}
+
+impl Cli {
     /// The system the lists of numbers are read against: the one given, else the file's.
     fn system(&self) -> SystemId {
         let file = self.from_file.as_ref().and_then(|(_, o)| o.system);

@@ -711,6 +711,30 @@ fn help_describes_every_system_in_its_own_words() {
     ] {
         assert!(long.contains(&format!("{flag} <{name}>")), "{flag}");
     }
+    // with --system before it, the value names are that system's own
+    for system in SystemId::ALL {
+        let out = bin()
+            .args(["--system", system.id(), "--help"])
+            .output()
+            .expect("run");
+        let help = String::from_utf8(out.stdout).expect("utf-8");
+        let state = if system.is_finite() {
+            "s".to_string()
+        } else {
+            system.spec().shorts()
+        };
+        assert!(
+            help.contains(&format!("--state <{state}>")),
+            "{}: --state <{state}>",
+            system.id()
+        );
+    }
+    let out = bin()
+        .args(["--system=Pendulum-v1", "--state"])
+        .output()
+        .expect("run");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("'--state <th,thd>'"), "{stderr}");
     for cart_pole_words in ["x1,x2", "u0,u1", "w1,w2", "x, x_dot, theta, theta_dot)"] {
         let flags = long.split("\nExamples:\n").next().unwrap_or_default();
         assert!(!flags.contains(cart_pole_words), "{cart_pole_words}");
