@@ -31,3 +31,4 @@ mod sweep;
 mod systems;
 mod tui;
 mod validation;
+mod views;

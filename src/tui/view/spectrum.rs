@@ -55,42 +55,51 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette) 
     // max |alpha_j| ~ M^(-fitted j): the exponent with its sign (a growing spectrum is +)
     let fitted = format!("{:+.3}", -spectrum.fitted);
     let muted = palette.muted();
-    let long = readout_area.width >= 46;
-    let m = spectrum.base;
-    let mut readout = if gamma * f64::from(m) > 1.0 {
-        let name = match (long, m) {
-            (false, _) => "Hölder ".to_string(),
-            (true, 2) => "Hölder log₂(1/γ) ".to_string(),
-            (true, _) => format!("Hölder log(1/γ)/log {m} "),
+    // the long words where the whole line fits, else the short ones: never a number cut
+    let line = |long: bool| -> Vec<Span<'static>> {
+        let m = spectrum.base;
+        let mut readout = if gamma * f64::from(m) > 1.0 {
+            let name = match (long, m) {
+                (false, _) => "Hölder ".to_string(),
+                (true, 2) => "Hölder log₂(1/γ) ".to_string(),
+                (true, _) => format!("Hölder log(1/γ)/log {m} "),
+            };
+            vec![
+                Span::styled(name, muted),
+                Span::raw(format!("{:.3}", spectrum.holder)),
+            ]
+        } else if m == 2 {
+            vec![Span::styled("γ ≤ ½: Lipschitz", muted)]
+        } else {
+            vec![Span::styled(format!("γ ≤ 1/{m}: Lipschitz"), muted)]
         };
-        vec![
-            Span::styled(name, muted),
-            Span::raw(format!("{:.3}", spectrum.holder)),
-        ]
-    } else if m == 2 {
-        vec![Span::styled("γ ≤ ½: Lipschitz", muted)]
-    } else {
-        vec![Span::styled(format!("γ ≤ 1/{m}: Lipschitz"), muted)]
+        match spectrum.unfitted() {
+            None => {
+                readout.push(Span::styled(
+                    if long {
+                        format!(" · fitted decay {m}^")
+                    } else {
+                        format!(" · fit {m}^")
+                    },
+                    muted,
+                ));
+                readout.push(Span::raw(fitted.clone()));
+                readout.push(Span::styled("j", muted));
+            }
+            // nothing to fit: said, not shown as a "?" exponent
+            Some(_) if spectrum.levels.iter().all(|v| *v == 0.0) => {
+                readout.push(Span::styled(" · flat: no decay", muted));
+            }
+            Some(_) => readout.push(Span::styled(" · too few levels to fit", muted)),
+        }
+        readout
     };
-    match spectrum.unfitted() {
-        None => {
-            readout.push(Span::styled(
-                if long {
-                    format!(" · fitted decay {m}^")
-                } else {
-                    format!(" · fit {m}^")
-                },
-                muted,
-            ));
-            readout.push(Span::raw(fitted));
-            readout.push(Span::styled("j", muted));
-        }
-        // nothing to fit: said, not shown as a "?" exponent
-        Some(_) if spectrum.levels.iter().all(|v| *v == 0.0) => {
-            readout.push(Span::styled(" · flat: no decay", muted));
-        }
-        Some(_) => readout.push(Span::styled(" · too few levels to fit", muted)),
-    }
+    let long = line(true);
+    let readout = if Line::from(long.clone()).width() <= usize::from(readout_area.width) {
+        long
+    } else {
+        line(false)
+    };
     let readout = fit_line(Line::from(readout), usize::from(readout_area.width));
     frame.render_widget(Paragraph::new(readout), readout_area);
 }
