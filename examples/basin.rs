@@ -14,10 +14,11 @@ fn main() -> Result<(), String> {
         .chain(std::env::args().skip(1));
     let cli = Cli::try_parse_from(args).map_err(|e| e.to_string())?;
     let params = cli.params().map_err(|e| flag_error(&e))?;
+    let given = cli.overrides().map_err(|e| flag_error(&e))?;
     let grid = cli.basin_grid(&params)?;
     let start = Instant::now();
     let map = Basin::compute(
-        &params,
+        &basin::pair(&params, &basin::Shared::given(&given)).map_err(|e| flag_error(&e))?,
         grid,
         cli.steps.unwrap_or(0),
         &|_, _| {},

@@ -72,6 +72,7 @@ fn run(cli: Cli) -> Result<(), String> {
         // the rows are written here while the runs take the pool's threads
         Mode::Sweep(options) => sweep::run(&options),
         Mode::Merge(options) => sweep::merge(&options),
+        Mode::BasinMerge(options) => headless::basin_merge(&options),
         Mode::Explore(options) => {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen

@@ -34,6 +34,9 @@ pub enum Error {
     /// A polynomial fit that cannot be made (a figure's, or the approximate controller's).
     #[error(transparent)]
     Fit(#[from] FitError),
+    /// Rows of a basin map that are not ascending y indexes of its grid.
+    #[error("rows: expected ascending row indexes below {cells}, not {row}")]
+    Rows { row: usize, cells: usize },
     /// Theorem 2's view needs 1..horizon steps.
     #[error("--steps {steps}: expected 1..{horizon} steps (below the horizon) for Theorem 2")]
     SelfsimSteps { steps: usize, horizon: usize },
@@ -251,7 +254,8 @@ pub fn build_with(
                 base: basin::Grid::base_of(params),
                 ..basin::Grid::of(params.system)
             };
-            Ok(basin::Basin::compute(params, grid, steps, progress, &basin::never)?.sheet())
+            let controllers = basin::pair_of(params);
+            Ok(basin::Basin::compute(&controllers, grid, steps, progress, &basin::never)?.sheet())
         }
     }
 }

@@ -1,10 +1,10 @@
 //! The command line: flags, their parsing, and one-line errors (the flags are listed in the README).
 
 use crate::analysis::FigureName;
-use crate::analysis::basin::{CELLS_RANGE, Grid, GridAxis};
+use crate::analysis::basin::{self, CELLS_RANGE, Grid, GridAxis};
 use crate::command::mode::{
-    BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
-    Mode, ScriptOptions, Size, Start,
+    BasinMergeOptions, BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions,
+    FigureOptions, JsonOptions, Mode, ScriptOptions, Size, Start,
 };
 use crate::command::sweep::{self, Shard, parse_shard};
 use crate::command::{help, output, params_file};
@@ -343,15 +343,34 @@ impl Cli {
             height: self.height,
             theme: self.theme.clone(),
         };
+        if !self.merge.is_empty() {
+            return self.basin_merge(&given, &params, grid, steps, drawing);
+        }
         if self.figure == Some(FigureName::Basin) {
             if self.export.is_none() && self.json.is_none() {
                 return Err(
                     "--figure basin: expected --export FILE.svg or --json FILE beside it".into(),
                 );
             }
+            let rows = match self.shard {
+                None => None,
+                Some(shard) => {
+                    if let Some(path) = &self.export {
+                        return Err(format!(
+                            "--shard {}/{}: cannot be combined with --export {} (a shard holds \
+                             some rows of the map; --merge the shards' --json into --export)",
+                            shard.k,
+                            shard.n,
+                            path.display()
+                        ));
+                    }
+                    Some((0..grid.y.cells).filter(|&r| shard.takes(r)).collect())
+                }
+            };
             return Ok(Mode::Basin(BasinOptions {
+                controllers: basin_pair(&given, &params)?,
                 grid,
-                params,
+                rows,
                 export: self.export,
                 json: self.json,
                 steps,
@@ -408,6 +427,82 @@ impl Cli {
                 export_dir,
             },
             theme: self.theme,
+        }))
+    }
+}
+
+/// The basin map's two controllers: the one `--controller` names with the parameters
+/// given, the other at its preset, sharing the cost, weights, γ and horizon given.
+fn basin_pair(given: &Overrides, params: &Params) -> Result<[Params; 2], String> {
+    basin::pair(params, &basin::Shared::given(given)).map_err(|e| {
+        let partner = match params.controller {
+            ControllerKind::Approx => "exact controller at exact-paper",
+            _ => "approximate controller at approx-paper",
+        };
+        format!(
+            "{} (for the {partner} beside --controller {}); expected a value both controllers \
+             take",
+            flag_error(&e),
+            params.controller.name()
+        )
+    })
+}
+
+impl Cli {
+    /// `--merge FILE... --json FILE|- and/or --export FILE.svg`: basin shards joined; with
+    /// `--figure basin`, checked against the map its flags describe.
+    fn basin_merge(
+        self,
+        given: &Overrides,
+        params: &Params,
+        grid: Grid,
+        steps: usize,
+        drawing: Drawing,
+    ) -> Result<Mode, String> {
+        let first = self.merge[0].display().to_string();
+        let expected = match self.figure {
+            None => None,
+            Some(FigureName::Basin) => {
+                let controllers = basin_pair(given, params)?;
+                let steps = basin::episode_steps(&controllers[0], steps);
+                let empty = basin::Basin {
+                    grid,
+                    steps,
+                    maps: controllers.into_iter().map(basin::Map::empty).collect(),
+                    rows: None,
+                };
+                Some(basin::header(&empty.json()))
+            }
+            Some(other) => {
+                return Err(format!(
+                    "--merge {first}: cannot be combined with --figure {} (--merge joins \
+                     --figure basin shards)",
+                    other.name()
+                ));
+            }
+        };
+        let outputs = [
+            self.json
+                .as_deref()
+                .filter(|t| *t != "-")
+                .map(PathBuf::from),
+            self.export.clone(),
+        ];
+        for out in outputs.iter().flatten() {
+            if let Some(file) = self.merge.iter().find(|f| output::same_file(f, out)) {
+                return Err(format!(
+                    "{}: expected another file than --merge {}",
+                    out.display(),
+                    file.display()
+                ));
+            }
+        }
+        Ok(Mode::BasinMerge(BasinMergeOptions {
+            files: self.merge,
+            expected,
+            json: self.json,
+            export: self.export,
+            drawing,
         }))
     }
 }

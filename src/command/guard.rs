@@ -204,19 +204,19 @@ impl Estimate {
     /// The basin map: an episode of both controllers from each of `cells` states, each
     /// taken to last [`BASIN_EPISODE_SHARE`] of the cap where episodes can end early, the
     /// whole cap where they cannot (the pendulum's).
-    pub fn basin(params: &Params, cells: usize, steps: usize) -> Self {
-        let share = if params.model().can_terminate() {
+    pub fn basin(controllers: &[Params; 2], cells: usize, steps: usize) -> Self {
+        let share = if controllers[0].model().can_terminate() {
             BASIN_EPISODE_SHARE
         } else {
             1.0
         };
-        Self::basin_with(params, cells, steps, [share; 2])
+        Self::basin_with(controllers, cells, steps, [share; 2])
     }
 
     /// [`Self::basin`], with each controller's share of the cap its episodes last.
-    fn basin_with(params: &Params, cells: usize, steps: usize, shares: [f64; 2]) -> Self {
+    fn basin_with(controllers: &[Params; 2], cells: usize, steps: usize, shares: [f64; 2]) -> Self {
         let steps = if steps == 0 { usize::MAX } else { steps };
-        basin::controllers(params)
+        controllers
             .iter()
             .zip(shares)
             .map(|(p, share)| {
@@ -232,17 +232,23 @@ impl Estimate {
     /// The basin map over `grid`, the episodes' real lengths measured where the work may be
     /// heavy: if every episode running to its cap would take a minute or more, the
     /// episodes of both controllers from a few cells (the centre and two corners, a
-    /// small part of a map that large) tell how long they last.
-    pub fn basin_measured(params: &Params, grid: &basin::Grid, steps: usize) -> Self {
-        let cells = grid.cells();
-        let whole = Self::basin_with(params, cells, steps, [1.0; 2]);
+    /// small part of a map that large) tell how long they last. `rows` is how many of the
+    /// grid's rows are computed (a shard's, or all).
+    pub fn basin_measured(
+        controllers: &[Params; 2],
+        grid: &basin::Grid,
+        rows: usize,
+        steps: usize,
+    ) -> Self {
+        let cells = grid.x.cells * rows;
+        let whole = Self::basin_with(controllers, cells, steps, [1.0; 2]);
         if !whole.is_heavy() {
-            return Self::basin(params, cells, steps);
+            return Self::basin(controllers, cells, steps);
         }
-        let cap = basin::episode_steps(params, steps);
+        let cap = basin::episode_steps(&controllers[0], steps);
         let (w, h) = (grid.x.cells, grid.y.cells);
         let pilots = [(w / 2, h / 2), (0, 0), (w - 1, h - 1)];
-        let shares = basin::controllers(params).map(|p| {
+        let shares = controllers.clone().map(|p| {
             let lasted: usize = pilots
                 .iter()
                 .map(|&(col, row)| {
@@ -251,7 +257,7 @@ impl Estimate {
                 .sum();
             (lasted as f64 / (pilots.len() * cap.max(1)) as f64).max(1.0 / cap.max(1) as f64)
         });
-        Self::basin_with(params, cells, steps, shares)
+        Self::basin_with(controllers, cells, steps, shares)
     }
 
     /// `--figure NAME` with `steps` episode steps (the figure's own default when 0).
@@ -281,7 +287,8 @@ impl Estimate {
                 .fold(Self::NOTHING, Self::then),
             FigureName::Selfsim => Self::run(params, steps).then(Self::curve(params)),
             FigureName::Basin => {
-                Self::basin_measured(params, &basin::Grid::of(params.system), steps)
+                let grid = basin::Grid::of(params.system);
+                Self::basin_measured(&basin::pair_of(params), &grid, grid.y.cells, steps)
             }
             // every state's nodes and approximate decision (about a curve each)
             FigureName::Dp => curves(params.system.table().map_or(1, |t| t.states()) as f64),

@@ -3,7 +3,9 @@
 use crate::analysis;
 use crate::analysis::basin::{self, Basin};
 use crate::command::guard::{self, Estimate};
-use crate::command::mode::{BasinOptions, ExportOptions, FigureOptions, JsonOptions};
+use crate::command::mode::{
+    BasinMergeOptions, BasinOptions, ExportOptions, FigureOptions, JsonOptions,
+};
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
 use crate::command::report;
@@ -189,20 +191,33 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         .map(|t| Target::parse("json", t, None))
         .transpose()?;
     output::remove_temporaries_on_signal()?;
+    let all: Vec<usize>;
+    let rows = match &options.rows {
+        Some(rows) => rows,
+        None => {
+            all = (0..options.grid.y.cells).collect();
+            &all
+        }
+    };
+    let controllers = &options.controllers;
     before_work(
-        &options.params,
-        Estimate::basin_measured(&options.params, &options.grid, options.steps),
+        &controllers[0],
+        Estimate::basin_measured(controllers, &options.grid, rows.len(), options.steps),
     )?;
     let progress = Progress::new("cells");
-    let map = Basin::compute(
-        &options.params,
+    let mut map = Basin::compute_rows(
+        controllers,
         options.grid,
         options.steps,
+        rows,
         &|done, total| progress.update(done, total),
         &basin::never,
     )
     .map_err(|e| e.to_string())?;
     progress.finish();
+    if options.rows.is_none() {
+        map.rows = None;
+    }
     let svg = match (&options.export, &export) {
         (Some(path), Some((_, theme))) => Some(
             svg::render_sheet(
@@ -218,6 +233,62 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
     if let Some(target) = json {
         let mut text = serde_json::to_string(&map.json())
             .map_err(|e| format!("--json: cannot encode: {e}"))?;
+        text.push('\n');
+        target.write("json", text.as_bytes())?;
+    }
+    if let (Some((target, _)), Some(svg)) = (export, svg) {
+        target.write("export", svg.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `--merge FILE...` of basin shards: joined into the whole map's document (`--json`) and
+/// figure (`--export`), byte for byte those of the unsharded command; every target and the
+/// theme are checked before the shards are read.
+pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), String> {
+    let export = options
+        .export
+        .as_deref()
+        .map(|path| export_target(path, options.drawing.theme.as_deref()))
+        .transpose()?;
+    let json = options
+        .json
+        .as_deref()
+        .map(|t| Target::parse("json", t, None))
+        .transpose()?;
+    output::remove_temporaries_on_signal()?;
+    let shards = options
+        .files
+        .iter()
+        .map(|file| {
+            let shown = format!("--merge {}", file.display());
+            let text =
+                std::fs::read_to_string(file).map_err(|e| format!("{shown}: cannot read: {e}"))?;
+            let document: serde_json::Value = serde_json::from_str(&text)
+                .map_err(|_| format!("{shown}: expected a --figure basin --json document"))?;
+            Ok((shown, document))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let whole = basin::join(&shards, options.expected.as_ref())?;
+    let svg = match (&options.export, &export) {
+        (Some(path), Some((_, theme))) => {
+            let map = Basin::from_json(&whole)
+                .map_err(|e| format!("--merge {}: {e}", options.files[0].display()))?;
+            Some(
+                svg::render_sheet(
+                    &map.sheet(),
+                    theme,
+                    options.drawing.width,
+                    options.drawing.height,
+                )
+                .map_err(|e| format!("--export {}: {e}", path.display()))?,
+            )
+        }
+        _ => None,
+    };
+    if let Some(target) = json {
+        let mut text =
+            serde_json::to_string(&whole).map_err(|e| format!("--json: cannot encode: {e}"))?;
         text.push('\n');
         target.write("json", text.as_bytes())?;
     }

@@ -28,6 +28,8 @@ pub enum Mode {
     Sweep(SweepOptions),
     /// `--merge FILE... --jsonl FILE|-`: a sweep's shards joined.
     Merge(MergeOptions),
+    /// `--merge FILE... --json FILE|- and/or --export FILE.svg`: a basin map's shards joined.
+    BasinMerge(BasinMergeOptions),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -98,15 +100,32 @@ pub struct FigureOptions {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct BasinOptions {
-    /// The approximate controller's parameters (the exact one follows the `episodes` rules).
-    pub params: Params,
+    /// The two controllers, `[named, partner]` (`analysis::basin::pair`).
+    pub controllers: [Params; 2],
     pub grid: Grid,
+    /// The rows (y indexes) computed, ascending: a shard's (`--shard`), or None for all.
+    pub rows: Option<Vec<usize>>,
     /// The SVG file written, if any.
     pub export: Option<PathBuf>,
     /// The JSON target written, if any (`-` for stdout).
     pub json: Option<String>,
     /// The longest episode as given (0: gymnasium's 500).
     pub steps: usize,
+    pub drawing: Drawing,
+}
+
+/// `--merge FILE...` of basin documents.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinMergeOptions {
+    /// The shards, as given.
+    pub files: Vec<PathBuf>,
+    /// The header (`analysis::basin::header`) of the map the flags beside `--figure basin`
+    /// describe, when `--figure basin` is given: each shard is checked against it.
+    pub expected: Option<serde_json::Value>,
+    /// The JSON target written, if any (`-` for stdout).
+    pub json: Option<String>,
+    /// The SVG file written, if any.
+    pub export: Option<PathBuf>,
     pub drawing: Drawing,
 }
 

@@ -201,7 +201,7 @@ fn budget_hits(episode: &Episode) -> usize {
 pub fn mode(cli: &Cli) -> Result<Option<Mode>, String> {
     let sweep_flag = sweep_flag(cli);
     if !cli.merge.is_empty() {
-        return merge_mode(cli, sweep_flag).map(Some);
+        return merge_mode(cli, sweep_flag);
     }
     let Some(flag) = sweep_flag else {
         if let Some(shard) = cli.shard
@@ -235,7 +235,9 @@ fn sweep_flag(cli: &Cli) -> Option<String> {
     cli.jsonl.as_ref().map(|t| format!("--jsonl {t}"))
 }
 
-fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Mode, String> {
+/// A sweep's merge; None for a basin merge (`--json`/`--export`, no `--jsonl`), which the
+/// basin's own flags make.
+fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, String> {
     let files = cli.merge.clone();
     let first = files[0].display().to_string();
     if let Some(shard) = cli.shard {
@@ -273,16 +275,20 @@ fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Mode, String> {
                 ));
             }
         }
-        return Ok(Mode::Merge(MergeOptions {
+        return Ok(Some(Mode::Merge(MergeOptions {
             files,
             sweep,
             target,
-        }));
+        })));
     }
     if cli.json.is_some() || cli.export.is_some() {
-        return Err(format!(
-            "--merge {first}: basin documents are joined by --figure basin --merge"
-        ));
+        if let Some(flag) = sweep_flag {
+            return Err(format!(
+                "{flag}: cannot be combined with --merge of basin documents (--json or \
+                 --export); sweep shards are joined into --jsonl"
+            ));
+        }
+        return Ok(None);
     }
     Err(format!(
         "--merge {first}: expected --jsonl FILE (sweep shards) or --json/--export (basin \

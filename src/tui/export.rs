@@ -100,6 +100,7 @@ fn svg(app: &App) -> Result<String, String> {
             return Err("export: no basin map".into());
         };
         let map = Basin {
+            rows: None,
             grid: view.grid,
             steps: view.steps,
             maps: view.maps.clone(),

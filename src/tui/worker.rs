@@ -477,7 +477,7 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
             row,
             steps,
             ..
-        } => match basin::row(&params, &grid, row, steps, stale) {
+        } => match basin::row(&basin::pair_of(&params), &grid, row, steps, stale) {
             Err(analysis::Error::Cancelled) => Outcome::Skipped {
                 kind: Kind::Basin,
                 generation,

@@ -160,7 +160,8 @@ fn json_follows_the_documented_schema() {
         assert_eq!(c["params"]["seed"], 2);
         assert_eq!(c["params"]["steps"], 6);
     }
-    // the approximate run takes the flags given; the exact one the episodes figure's rules
+    // the approximate run takes the flags given; the exact one is exact-paper's, with the
+    // horizon given (system, cost, gamma and horizon apply to both)
     let approx = &controllers[0]["params"];
     assert_eq!(approx["controller"], "approx");
     assert_eq!(approx["samples"], 24);
@@ -168,7 +169,9 @@ fn json_follows_the_documented_schema() {
     let exact = &controllers[1]["params"];
     assert_eq!(exact["controller"], "exact");
     assert_eq!(exact["preset"], "exact-paper");
-    assert_eq!(exact["horizon"], 100);
+    assert_eq!(exact["horizon"], 40);
+    assert_eq!(exact["samples"], 200);
+    assert_eq!(exact["gamma"], 0.5);
     assert_eq!(exact["optimizer"], "paper");
 }
 
@@ -177,7 +180,14 @@ fn every_cell_is_the_episode_from_its_state() {
     let steps = 25;
     let params = quick_params(3, Some([0.1, 0.0, 0.0, 0.0]));
     let grid = edge_grid(Grid::base_of(&params).to_array());
-    let map = Basin::compute(&params, grid, steps, &|_, _| {}, &never).expect("basin");
+    let map = Basin::compute(
+        &basin::controllers(&params),
+        grid,
+        steps,
+        &|_, _| {},
+        &never,
+    )
+    .expect("basin");
     assert_eq!(map.maps.len(), 2);
     let mut seen = std::collections::BTreeSet::new();
     for (row, ys) in grid.y.values().iter().enumerate() {
@@ -272,7 +282,10 @@ fn the_same_maps_on_one_and_four_threads() {
             .num_threads(threads)
             .build()
             .expect("pool")
-            .install(|| Basin::compute(&params, grid, 20, &|_, _| {}, &never).expect("basin"))
+            .install(|| {
+                Basin::compute(&basin::controllers(&params), grid, 20, &|_, _| {}, &never)
+                    .expect("basin")
+            })
     };
     assert_eq!(on(1), on(4));
 }
@@ -283,7 +296,7 @@ fn progress_counts_every_cell_and_cancel_stops() {
     let grid = edge_grid([0.0; 4]);
     let seen = std::sync::Mutex::new(Vec::new());
     Basin::compute(
-        &params,
+        &basin::controllers(&params),
         grid,
         3,
         &|done, total| seen.lock().unwrap().push((done, total)),
@@ -294,7 +307,7 @@ fn progress_counts_every_cell_and_cancel_stops() {
     seen.sort();
     let expected: Vec<(usize, usize)> = (1..=12).map(|d| (d, 12)).collect();
     assert_eq!(seen, expected, "both controllers' 6 cells, each once");
-    let result = Basin::compute(&params, grid, 3, &|_, _| {}, &|| true);
+    let result = Basin::compute(&basin::controllers(&params), grid, 3, &|_, _| {}, &|| true);
     assert_eq!(result, Err(scorelife::analysis::Error::Cancelled));
 }
 
@@ -302,7 +315,8 @@ fn progress_counts_every_cell_and_cancel_stops() {
 fn svg_has_both_maps_their_fractions_and_a_colour_bar() {
     let params = quick_params(0, None);
     let grid = edge_grid([0.0; 4]);
-    let map = Basin::compute(&params, grid, 25, &|_, _| {}, &never).expect("basin");
+    let map =
+        Basin::compute(&basin::controllers(&params), grid, 25, &|_, _| {}, &never).expect("basin");
     let theme = Theme::builtin("light").expect("light");
     let text = svg::render_sheet(&map.sheet(), &theme, 1000, 600).expect("svg");
     let doc = roxmltree::Document::parse(&text).expect("valid XML");

@@ -15,7 +15,7 @@ const THETA_DOT: Var = Var {
     system: SystemId::CartPole,
     index: 3,
 };
-use scorelife::engine::params::{Params, Preset};
+use scorelife::engine::params::{ControllerKind, Params, Preset};
 use scorelife::present::theme::Theme;
 use scorelife::tui::app::{BasinSetup, Screen};
 use scorelife::tui::colors::Colors;
@@ -74,8 +74,14 @@ fn the_map_is_the_headless_one_row_by_row() {
     app.wait_idle();
     let view = app.latest().basin.as_ref().expect("map");
     assert!(view.finished());
-    let headless = Basin::compute(&quick(), SETUP.grid, SETUP.steps, &|_, _| {}, &basin::never)
-        .expect("basin");
+    let headless = Basin::compute(
+        &basin::pair_of(&quick()),
+        SETUP.grid,
+        SETUP.steps,
+        &|_, _| {},
+        &basin::never,
+    )
+    .expect("basin");
     assert_eq!(view.maps, headless.maps);
     assert!(app.status().text.starts_with("basin map done: approx "));
 }
@@ -104,8 +110,20 @@ fn esc_cancels_and_a_finished_map_is_kept_until_a_parameter_changes() {
     app.update(Action::Basin);
     assert!(!app.busy_with(Kind::Basin), "nothing recomputed");
     assert_eq!(app.latest().basin.as_ref(), Some(&finished));
-    // switching the controller changes neither map (both are always drawn)
+    // switching the controller changes the map: the named controller is the one switched
+    // to, the approximate one at approx-paper beside it; back at approx, the first map again
     app.update(Action::SwitchController);
+    assert!(app.busy_with(Kind::Basin));
+    let view = app.latest().basin.as_ref().expect("restarted");
+    assert_eq!(view.maps[0].params.controller, app.params().controller);
+    assert_ne!(app.params().controller, ControllerKind::Approx);
+    assert_eq!(view.maps[1].params.controller, ControllerKind::Approx);
+    assert_eq!(view.maps[1].params.preset, Preset::ApproxPaper);
+    app.wait_idle();
+    while app.params().controller != ControllerKind::Approx {
+        app.update(Action::SwitchController);
+    }
+    app.wait_idle();
     assert_eq!(app.latest().basin.as_ref(), Some(&finished));
     // a parameter of the model does: the open view starts over
     app.update(Action::GammaDown);

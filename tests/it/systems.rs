@@ -164,7 +164,14 @@ fn every_systems_basin_map_counts_success_by_its_tasks_rule() {
         // the pendulum needs 50 steps to be held at all
         let cap = if system == SystemId::Pendulum { 55 } else { 12 };
         let grid = grid_on(system, &params);
-        let map = Basin::compute(&params, grid, cap, &|_, _| {}, &never).expect("map");
+        let map = Basin::compute(
+            &scorelife::analysis::basin::controllers(&params),
+            grid,
+            cap,
+            &|_, _| {},
+            &never,
+        )
+        .expect("map");
         let mut any = false;
         for m in &map.maps {
             for (row, successes) in m.success.iter().enumerate() {

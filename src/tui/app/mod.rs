@@ -321,7 +321,7 @@ impl BasinView {
 
     /// Whether the map is the one of these parameters.
     fn is_for(&self, params: &Params) -> bool {
-        let wanted = basin::controllers(params);
+        let wanted = basin::pair_of(params);
         self.maps.len() == wanted.len()
             && self.maps.iter().zip(&wanted).all(|(m, p)| m.params == *p)
     }

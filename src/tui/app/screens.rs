@@ -138,7 +138,11 @@ impl App {
             base: Grid::base_of(&self.params),
             ..grid
         };
-        let estimate = crate::command::guard::Estimate::basin(&self.params, grid.cells(), steps);
+        let estimate = crate::command::guard::Estimate::basin(
+            &crate::analysis::basin::pair_of(&self.params),
+            grid.cells(),
+            steps,
+        );
         if let Err(refused) =
             estimate.check_memory(&crate::command::guard::memory_flags(&self.params))
         {
