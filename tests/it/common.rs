@@ -187,3 +187,24 @@ pub fn function_name(type_name: &'static str) -> &'static str {
     let name = last_segment(name);
     name.strip_prefix("test_").unwrap_or(name)
 }
+
+/// `scorelife-tui` with each argument list, all of them started before any is waited for
+/// (shards side by side, as a job array runs them); their outputs in the same order.
+pub fn run_side_by_side(runs: &[Vec<std::ffi::OsString>]) -> Vec<std::process::Output> {
+    let children: Vec<std::process::Child> = runs
+        .iter()
+        .map(|args| {
+            std::process::Command::new(assert_cmd::cargo::cargo_bin("scorelife-tui"))
+                .args(args)
+                .stdin(std::process::Stdio::null())
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .expect("started")
+        })
+        .collect();
+    children
+        .into_iter()
+        .map(|child| child.wait_with_output().expect("finished"))
+        .collect()
+}

@@ -10,6 +10,7 @@
 mod common;
 
 mod basin;
+mod basin_shards;
 mod basin_view;
 mod bound;
 mod classic;

@@ -1,7 +1,7 @@
 //! `--sweep`, `--seeds`, `--jsonl`, `--shard` and `--merge`: each row is the lone run of its
 //! flags, shards join into the unsharded output byte for byte, bad input writes nothing.
 
-use crate::common::{assert_success, bin, bin_with_timeout, json, names};
+use crate::common::{assert_success, bin, bin_with_timeout, json, names, run_side_by_side};
 use serde_json::Value;
 use std::path::Path;
 
@@ -242,18 +242,23 @@ fn four_shards_merged_are_the_unsharded_output_byte_for_byte() {
     let dir = tempfile::tempdir().unwrap();
     let whole = sweep(dir.path(), "all.jsonl", &[]);
     // the four shards as four processes, side by side
-    let shards: Vec<_> = (1..=4)
+    let runs: Vec<Vec<std::ffi::OsString>> = (1..=4)
         .map(|k| {
-            bin_with_timeout()
-                .args(["--sweep", "gamma=0.5,0.8", "--seeds", "0-8"])
-                .args(SMALL)
-                .args(["--shard", &format!("{k}/4"), "--jsonl"])
-                .arg(dir.path().join(format!("shard{k}.jsonl")))
-                .output()
+            ["--sweep", "gamma=0.5,0.8", "--seeds", "0-8"]
+                .into_iter()
+                .chain(SMALL)
+                .map(Into::into)
+                .chain([
+                    "--shard".into(),
+                    format!("{k}/4").into(),
+                    "--jsonl".into(),
+                    dir.path().join(format!("shard{k}.jsonl")).into_os_string(),
+                ])
+                .collect()
         })
         .collect();
-    for shard in shards {
-        assert_success(&shard.unwrap());
+    for shard in run_side_by_side(&runs) {
+        assert_success(&shard);
     }
     for k in 1..=4 {
         let text = std::fs::read_to_string(dir.path().join(format!("shard{k}.jsonl"))).unwrap();
