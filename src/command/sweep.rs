@@ -16,7 +16,6 @@ use crate::engine::control::Diagnostics;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use clap::Parser;
-use rayon::prelude::*;
 use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -117,8 +116,8 @@ impl SweepOptions {
         (params, cap)
     }
 
-    /// The indexes this command runs (its shard's, or all).
-    fn indexes(&self) -> Vec<usize> {
+    /// The indexes this command runs (its shard's, or all), ascending.
+    pub fn indexes(&self) -> Vec<usize> {
         (0..self.runs())
             .filter(|&i| self.shard.is_none_or(|s| s.takes(i)))
             .collect()
@@ -435,8 +434,8 @@ fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), String> 
     Ok(())
 }
 
-/// `--sweep`/`--seeds --jsonl`: every run of the shard in parallel, one rayon task each, the
-/// rows written in index order as they are ready.
+/// `--sweep`/`--seeds --jsonl`: every run of the shard in parallel ([`run_rows`]), the rows
+/// written in index order as they are ready.
 pub fn run(options: &SweepOptions) -> Result<(), String> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("jsonl", &options.target, None)?;
@@ -444,33 +443,83 @@ pub fn run(options: &SweepOptions) -> Result<(), String> {
     before_work(options, &indexes)?;
     let mut lines = target.lines("jsonl")?;
     let progress = Progress::new("runs");
-    let (sender, receiver) = std::sync::mpsc::channel::<(usize, Result<String, String>)>();
-    let written = std::thread::scope(|scope| {
-        let work = &indexes;
-        scope.spawn(move || {
-            // a send fails once the writer has stopped (an error): the other runs stop too
-            let _ = work.par_iter().try_for_each_with(sender, |sender, &i| {
-                let (params, cap) = options.run_params(i);
-                sender.send((i, row(i, &params, cap)))
-            });
-        });
-        let mut ready = BTreeMap::new();
-        let mut next = 0;
-        for (i, row) in receiver {
-            ready.insert(i, row);
-            while let Some(row) = indexes.get(next).and_then(|i| ready.remove(i)) {
-                let mut line = row?;
-                line.push('\n');
-                lines.write_line(line.as_bytes())?;
-                next += 1;
-                progress.update(next, indexes.len());
-            }
-        }
-        Ok::<(), String>(())
+    let mut done = 0;
+    let written = run_rows(options, 0, |_, mut line| {
+        line.push('\n');
+        lines.write_line(line.as_bytes())?;
+        done += 1;
+        progress.update(done, indexes.len());
+        Ok(())
     });
     progress.finish();
     written?;
     lines.finish()
+}
+
+/// The runs of `options` this shard takes ([`SweepOptions::indexes`]: all of them without
+/// a shard), `threads` at a time (0: as many as rayon's pool has, one per core), one
+/// thread per run: each worker runs its runs on a rayon pool of one thread of its own, so a
+/// run's own parallel parts (its rollouts) stay on that thread and the work is exactly a
+/// lone run's. `sink` gets each row (its index and its JSON text, as [`row`] makes it, no
+/// newline) in index order, as soon as it and every row before it are ready; an error of
+/// `sink` or of a run stops the runs not yet started and is returned.
+pub fn run_rows(
+    options: &SweepOptions,
+    threads: usize,
+    mut sink: impl FnMut(usize, String) -> Result<(), String>,
+) -> Result<(), String> {
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    let indexes = options.indexes();
+    let threads = match threads {
+        0 => rayon::current_num_threads(),
+        n => n,
+    }
+    .clamp(1, indexes.len().max(1));
+    let next = AtomicUsize::new(0);
+    let stop = AtomicBool::new(false);
+    let (sender, receiver) = std::sync::mpsc::channel::<(usize, Result<String, String>)>();
+    std::thread::scope(|scope| {
+        for _ in 0..threads {
+            let sender = sender.clone();
+            let (indexes, next, stop) = (&indexes, &next, &stop);
+            scope.spawn(move || {
+                let work = || {
+                    while !stop.load(Ordering::Relaxed) {
+                        let Some(&i) = indexes.get(next.fetch_add(1, Ordering::Relaxed)) else {
+                            break;
+                        };
+                        let (params, cap) = options.run_params(i);
+                        // a send fails once the writer has stopped (an error)
+                        if sender.send((i, row(i, &params, cap))).is_err() {
+                            break;
+                        }
+                    }
+                };
+                match rayon::ThreadPoolBuilder::new().num_threads(1).build() {
+                    Ok(pool) => pool.install(work),
+                    Err(_) => work(),
+                }
+            });
+        }
+        drop(sender);
+        let mut ready = BTreeMap::new();
+        let mut written = 0;
+        let result = (|| {
+            for (i, row) in &receiver {
+                ready.insert(i, row);
+                while let Some(row) = indexes.get(written).and_then(|i| ready.remove(i)) {
+                    sink(indexes[written], row?)?;
+                    written += 1;
+                }
+            }
+            Ok(())
+        })();
+        if result.is_err() {
+            stop.store(true, Ordering::Relaxed);
+        }
+        drop(receiver);
+        result
+    })
 }
 
 /// `--merge FILE... --jsonl OUT`: the shards' rows sorted by index, each line as its shard

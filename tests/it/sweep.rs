@@ -362,3 +362,60 @@ fn a_signal_leaves_the_complete_rows_so_far() {
         assert_eq!(row["index"], i);
     }
 }
+
+#[test]
+fn the_progress_bar_is_drawn_on_a_terminal() {
+    use std::io::Read;
+    use std::os::fd::FromRawFd;
+    let dir = tempfile::tempdir().unwrap();
+    let (mut master, mut slave) = (0, 0);
+    let size = libc::winsize {
+        ws_row: 24,
+        ws_col: 100,
+        ws_xpixel: 0,
+        ws_ypixel: 0,
+    };
+    // SAFETY: openpty writes the two descriptors it opens; no name, default settings.
+    let opened = unsafe {
+        libc::openpty(
+            &mut master,
+            &mut slave,
+            std::ptr::null_mut(),
+            std::ptr::null(),
+            &size,
+        )
+    };
+    assert_eq!(opened, 0, "a pseudo-terminal");
+    // SAFETY: each descriptor was just opened and is owned by one File from here on.
+    let (master, slave) = unsafe {
+        (
+            std::fs::File::from_raw_fd(master),
+            std::fs::File::from_raw_fd(slave),
+        )
+    };
+    // a sweep of a few seconds (40 episodes of 500 steps, 2 x 400 rollouts a decision), its
+    // stderr the terminal (the bar appears after a second)
+    let mut command = std::process::Command::new(assert_cmd::cargo::cargo_bin("scorelife-tui"));
+    command
+        .args(["--seeds", "0-39", "--samples", "400", "--jsonl"])
+        .arg(dir.path().join("rows.jsonl"))
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(slave);
+    let mut child = command.spawn().unwrap();
+    // the slave's last copy here closes, so the reads end when the child's does
+    drop(command);
+    let reader = std::thread::spawn(move || {
+        let mut master = master;
+        let mut seen = Vec::new();
+        // ends with EIO once the child's end closes; what was read is kept
+        let _ = master.read_to_end(&mut seen);
+        String::from_utf8_lossy(&seen).into_owned()
+    });
+    assert!(child.wait().unwrap().success());
+    let seen = reader.join().unwrap();
+    assert!(seen.contains("/40 runs"), "the bar: {seen:?}");
+    assert!(seen.contains("ETA"), "time left: {seen:?}");
+    let rows = std::fs::read_to_string(dir.path().join("rows.jsonl")).unwrap();
+    assert_eq!(rows.lines().count(), 40);
+}
