@@ -1,24 +1,48 @@
 #!/usr/bin/env python3
 """A sweep's JSONL rows (scorelife-tui --sweep ... --jsonl FILE) as a Markdown table.
 
-One table row per grid point: the parameters that vary across the file, then over the
-point's seeds the runs, the mean length, mean return, mean discounted cost, successes
-and (bound controller) plans not certified.
+One table row per grid point: its label (the parameters that vary across the input, or
+--labels), then the columns asked for, over the point's runs. The files are read in the
+order given, each file's rows by index, so one table can join several sweeps.
 
     python3 scripts/jsonl_table.py rows.jsonl [more.jsonl ...] > table.md
     scorelife-tui --sweep gamma=0.5,0.8 --jsonl - | python3 scripts/jsonl_table.py -
+
+Options:
+    --columns A,B,...   the columns, from: runs, length, return, discounted, success,
+                        dp, budget, seeds (default: runs,length,return,discounted,success,budget)
+                          runs        the number of runs ("episodes")
+                          length      mean episode length
+                          return      mean return (gymnasium's rewards summed)
+                          discounted  mean discounted cost
+                          success     runs that did what the task asks, k/n
+                          dp          runs whose return equals the dp controller's from the
+                                      same seed and state (the input must hold a dp point)
+                          budget      bound-controller plans not certified, summed
+                          seeds       each run's length (s0, s1, ...) and the runs that last
+                                      to the cap ("reaching CAP")
+    --runs-over A,B     parameters that tell a point's runs apart rather than points (as the
+                        seed does): e.g. state, for episodes from a list of states
+    --labels A|B|...    the first column's text for each point, in order, instead of the
+                        parameters that vary ("setting")
+    --success-name T    the success column's heading (default: success)
+    --label-name T      the first column's heading (default: setting, or the names varied)
 """
 
 import json
 import sys
+
+COLUMNS = ["runs", "length", "return", "discounted", "success", "dp", "budget", "seeds"]
+DEFAULT = ["runs", "length", "return", "discounted", "success", "budget"]
 
 
 def read(paths):
     rows = []
     for path in paths or ["-"]:
         handle = sys.stdin if path == "-" else open(path, encoding="utf-8")
-        rows += [json.loads(line) for line in handle if line.strip()]
-    return sorted(rows, key=lambda row: row["index"])
+        part = [json.loads(line) for line in handle if line.strip()]
+        rows += sorted(part, key=lambda row: row["index"])
+    return rows
 
 
 def text(value):
@@ -27,31 +51,102 @@ def text(value):
     return "none" if value is None else str(value)
 
 
+def number(value, digits):
+    """A number as README prints it: a true minus sign."""
+    shown = f"{value:.{digits}f}"
+    if shown.startswith("-"):
+        shown = "\u2212" + shown[1:]
+    return "0.0" if shown in ("\u22120.0",) else shown
+
+
+def options(argv):
+    chosen = {"columns": DEFAULT, "runs_over": [], "labels": None,
+              "success_name": "success", "label_name": None}
+    files = []
+    args = iter(argv)
+    for arg in args:
+        key = arg.lstrip("-").replace("-", "_")
+        if arg.startswith("--") and key in chosen:
+            value = next(args, None)
+            if value is None:
+                sys.exit(f"{arg}: expected a value after it")
+            if key == "columns":
+                value = value.split(",")
+                unknown = [c for c in value if c not in COLUMNS]
+                if unknown:
+                    sys.exit(f"--columns {','.join(unknown)}: expected some of {', '.join(COLUMNS)}")
+            elif key == "runs_over":
+                value = value.split(",")
+            elif key == "labels":
+                value = value.split("|")
+            chosen[key] = value
+        else:
+            files.append(arg)
+    return chosen, files
+
+
 def main():
-    rows = read(sys.argv[1:])
+    chosen, files = options(sys.argv[1:])
+    rows = read(files)
     if not rows:
         sys.exit("no rows")
-    keys = [k for k in rows[0]["params"] if k != "seed"]
-    varied = [k for k in keys if len({text(r["params"][k]) for r in rows}) > 1]
+    apart = set(chosen["runs_over"]) | {"seed"}
+    keys = [k for k in rows[0]["params"] if k not in apart]
+    varied = [k for k in keys if len({text(r["params"].get(k)) for r in rows}) > 1]
     points = {}
     for row in rows:
-        point = tuple(text(row["params"][k]) for k in varied)
+        point = tuple(text(row["params"].get(k)) for k in varied)
         points.setdefault(point, []).append(row)
-    head = varied + ["runs", "mean length", "mean return", "mean discounted",
-                     "successes", "budget hits"]
+    labels = chosen["labels"]
+    if labels is not None and len(labels) != len(points):
+        sys.exit(f"--labels: expected {len(points)} labels, one per point, not {len(labels)}")
+    # the dp controller's return from each start (system, seed, state), for the dp column
+    start = lambda r: (r["params"]["system"], r["seed"], text(r["params"].get("state")))
+    dp = {start(r): r["return"] for r in rows if r["params"].get("controller") == "dp"}
+    columns = chosen["columns"]
+    if "dp" in columns and not dp:
+        sys.exit("--columns dp: expected rows of the dp controller among the input")
+    width = max(len(runs) for runs in points.values())
+    cap = rows[0]["params"]["steps"]
+    head = [chosen["label_name"] or ("setting" if labels else " / ".join(varied) or "setting")]
+    for column in columns:
+        head += {
+            "runs": ["episodes"],
+            "length": ["mean length"],
+            "return": ["mean return"],
+            "discounted": ["mean discounted"],
+            "success": [chosen["success_name"]],
+            "dp": ["DP's return"],
+            "budget": ["plans not certified"],
+            "seeds": [f"s{i}" for i in range(width)] + [f"reaching {cap}"],
+        }[column]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
-    for point, runs in points.items():
+    for p, (point, runs) in enumerate(points.items()):
         n = len(runs)
         mean = lambda key: sum(r[key] for r in runs) / n
-        cells = list(point) + [
-            str(n),
-            f"{mean('length'):.1f}",
-            f"{mean('return'):.2f}",
-            f"{mean('discounted'):.4f}",
-            f"{sum(r['success'] for r in runs)}/{n}",
-            str(sum(r["budget_hits"] for r in runs)),
-        ]
+        cells = [labels[p] if labels else ", ".join(point) or "all"]
+        for column in columns:
+            if column == "runs":
+                cells.append(str(n))
+            elif column == "length":
+                cells.append(number(mean("length"), 1))
+            elif column == "return":
+                cells.append(number(mean("return"), 1))
+            elif column == "discounted":
+                cells.append(number(mean("discounted"), 4))
+            elif column == "success":
+                cells.append(f"{sum(r['success'] for r in runs)}/{n}")
+            elif column == "dp":
+                same = sum(dp.get(start(r)) == r["return"] for r in runs)
+                cells.append(f"{same}/{n}")
+            elif column == "budget":
+                cells.append(str(sum(r["budget_hits"] for r in runs)))
+            elif column == "seeds":
+                lengths = [str(r["length"]) for r in runs]
+                lengths += [""] * (width - n)
+                reached = sum(r["length"] >= r["params"]["steps"] for r in runs)
+                cells += lengths + [f"{reached}/{n}"]
         print("| " + " | ".join(cells) + " |")
 
 
