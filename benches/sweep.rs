@@ -52,7 +52,11 @@ fn swept(options: &SweepOptions) -> Vec<String> {
 
 fn sweep_against_lone_runs(c: &mut Criterion) {
     let options = options();
-    assert_eq!(swept(&options), lone(&options), "the same rows, the same work");
+    assert_eq!(
+        swept(&options),
+        lone(&options),
+        "the same rows, the same work"
+    );
     let mut group = c.benchmark_group("40 approx-paper cart-pole episodes");
     group
         .sample_size(10)

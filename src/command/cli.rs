@@ -367,7 +367,7 @@ impl Cli {
                     Some((0..grid.y.cells).filter(|&r| shard.takes(r)).collect())
                 }
             };
-            return Ok(Mode::Basin(BasinOptions {
+            return Ok(Mode::Basin(Box::new(BasinOptions {
                 controllers: basin_pair(&given, &params)?,
                 grid,
                 rows,
@@ -375,7 +375,7 @@ impl Cli {
                 json: self.json,
                 steps,
                 drawing: drawing.clone(),
-            }));
+            })));
         }
         if let Some(name) = self.figure {
             if name == FigureName::Dp

@@ -19,7 +19,7 @@ pub enum Mode {
     /// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG.
     Figure(FigureOptions),
     /// `--figure basin --export FILE.svg and/or --json FILE|-`: the basin maps.
-    Basin(BasinOptions),
+    Basin(Box<BasinOptions>),
     /// `--export FILE.svg` (and `--json` beside it): the explorer's view as SVG.
     Export(ExportOptions),
     /// `--json FILE|-`: the curve's data as JSON.
