@@ -8,6 +8,11 @@ order given, each file's rows by index, so one table can join several sweeps.
     python3 scripts/jsonl_table.py rows.jsonl [more.jsonl ...] > table.md
     scorelife-tui --sweep gamma=0.5,0.8 --jsonl - | python3 scripts/jsonl_table.py -
 
+Basin maps (scorelife-tui --figure basin --json FILE, one document a file) make a table of
+their own, one line per map: each controller's cells that succeed, and the mean lengths.
+
+    python3 scripts/jsonl_table.py --labels "θ × θ̇|x × θ" basin.json basin-x-theta.json
+
 Options:
     --columns A,B,...   the columns, from: runs, length, return, discounted, success,
                         dp, budget, seeds (default: runs,length,return,discounted,success,budget)
@@ -34,6 +39,42 @@ import sys
 
 COLUMNS = ["runs", "length", "return", "discounted", "success", "dp", "budget", "seeds"]
 DEFAULT = ["runs", "length", "return", "discounted", "success", "budget"]
+
+
+def basin_table(chosen, documents):
+    """One line per basin map: cells that succeed per controller, mean lengths."""
+    labels = chosen["labels"] or [f"map {i + 1}" for i in range(len(documents))]
+    if len(labels) != len(documents):
+        sys.exit(f"--labels: expected {len(documents)} labels, one per map, not {len(labels)}")
+    names = [c["name"] for c in documents[0]["controllers"]]
+    head = [chosen["label_name"] or "map"]
+    head += [f"{name}: cells that {chosen['success_name']}" for name in names]
+    head += ["mean length, " + " / ".join(names)]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for label, document in zip(labels, documents):
+        cells = [label]
+        means = []
+        for c in document["controllers"]:
+            success = [s for row in c["success"] for s in row]
+            lengths = [n for row in c["lengths"] for n in row]
+            k, n = sum(success), len(success)
+            share = f"{100 * k / n:.1f}".rstrip("0").rstrip(".")
+            cells.append(f"{k}/{n} ({share}%)")
+            means.append(f"{sum(lengths) / n:.0f}")
+        cells.append(" / ".join(means))
+        print("| " + " | ".join(cells) + " |")
+
+
+def basin_document(path):
+    """The basin map in a file, or None for a file of sweep rows."""
+    with open(path, encoding="utf-8") as handle:
+        try:
+            document = json.load(handle)
+        except json.JSONDecodeError:
+            return None
+    ok = isinstance(document, dict) and document.get("figure") == "basin"
+    return document if ok else None
 
 
 def read(paths):
@@ -87,6 +128,12 @@ def options(argv):
 
 def main():
     chosen, files = options(sys.argv[1:])
+    documents = [basin_document(path) for path in files if path != "-"]
+    documents = [d for d in documents if d is not None]
+    if documents:
+        if len(documents) != len(files):
+            sys.exit("expected basin documents only, or sweep rows only")
+        return basin_table(chosen, documents)
     rows = read(files)
     if not rows:
         sys.exit("no rows")
