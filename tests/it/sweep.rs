@@ -184,7 +184,7 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out.jsonl");
     let out = out.to_str().unwrap();
-    let cases: [&[&str]; 13] = [
+    let cases: [&[&str]; 15] = [
         &["--sweep", "seed=1,2", "--jsonl", out],
         &["--sweep", "gamma=", "--jsonl", out],
         &["--sweep", "gamma=0.5,2", "--jsonl", out],
@@ -202,6 +202,8 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         &["--sweep", "gamma=0.5", "--jsonl", out, "--script", "x.keys"],
         &["--sweep", "gamma=0.5"],
         &["--seeds", "5-2", "--jsonl", out],
+        &["--seeds", "", "--jsonl", out],
+        &["--seeds", "1,,2", "--jsonl", out],
         &["--seeds", "1", "--shard", "0/4", "--jsonl", out],
         &["--seeds", "1", "--shard", "5/4", "--jsonl", out],
         &[
@@ -221,6 +223,14 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
         assert!(names(dir.path()).is_empty(), "{args:?}");
     }
+    // a value its flag refuses: the flag's own message, naming the sweep
+    let result = bin()
+        .args(["--sweep", "gamma=0.5,2", "--jsonl", out])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(stderr.contains("--sweep gamma=0.5,2"), "{stderr}");
+    assert!(stderr.contains("--gamma 2"), "{stderr}");
 }
 
 fn sweep(dir: &Path, name: &str, extra: &[&str]) -> Vec<u8> {
