@@ -254,6 +254,19 @@ fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, Str
         }
     }
     if let Some(target) = cli.jsonl.clone() {
+        if let Some(other) = [
+            ("--json", cli.json.is_some()),
+            ("--export", cli.export.is_some()),
+        ]
+        .iter()
+        .find(|(_, given)| *given)
+        {
+            return Err(format!(
+                "--merge {first}: cannot write --jsonl and {} at once (sweep shards are \
+                 joined into --jsonl, basin shards into --json or --export)",
+                other.0
+            ));
+        }
         let sweep = match sweep_flag
             .as_deref()
             .filter(|_| !cli.sweep.is_empty() || cli.seeds.is_some())

@@ -164,7 +164,7 @@ fn bad_shard_and_merge_flags_are_one_line_exit_2_and_nothing_written() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     std::fs::write(d.join("a.json"), "{}").unwrap();
-    let cases: [&[&str]; 8] = [
+    let cases: [&[&str]; 9] = [
         &["--shard", "1/4", "--export", "x.svg"],
         &["--shard", "1/4", "--export", "x.svg", "--json", "x.json"],
         &["--shard", "0/4", "--json", "x.json"],
@@ -173,6 +173,9 @@ fn bad_shard_and_merge_flags_are_one_line_exit_2_and_nothing_written() {
         &["--merge", "missing.json", "--json", "x.json"],
         &["--merge", "a.json", "--json", "a.json"],
         &["--merge", "a.json", "--seeds", "0-3", "--json", "x.json"],
+        &[
+            "--merge", "a.json", "--jsonl", "x.jsonl", "--json", "x.json",
+        ],
     ];
     for extra in cases {
         let result = bin().current_dir(d).args(MAP).args(extra).output().unwrap();
