@@ -344,7 +344,7 @@ impl Cli {
             theme: self.theme.clone(),
         };
         if !self.merge.is_empty() {
-            return self.basin_merge(&given, &params, grid, steps, drawing);
+            return self.basin_merge(&params, grid, steps, drawing);
         }
         if self.figure == Some(FigureName::Basin) {
             if self.export.is_none() && self.json.is_none() {
@@ -368,7 +368,7 @@ impl Cli {
                 }
             };
             return Ok(Mode::Basin(Box::new(BasinOptions {
-                controllers: basin_pair(&given, &params)?,
+                controllers: self.basin_pair(&params)?,
                 grid,
                 rows,
                 export: self.export,
@@ -431,21 +431,30 @@ impl Cli {
     }
 }
 
-/// The basin map's two controllers: the one `--controller` names with the parameters
-/// given, the other at its preset, sharing the cost, weights, γ and horizon given.
-fn basin_pair(given: &Overrides, params: &Params) -> Result<[Params; 2], String> {
-    basin::pair(params, &basin::Shared::given(given)).map_err(|e| {
-        let partner = match params.controller {
-            ControllerKind::Approx => "exact controller at exact-paper",
-            _ => "approximate controller at approx-paper",
-        };
-        format!(
-            "{} (for the {partner} beside --controller {}); expected a value both controllers \
-             take",
-            flag_error(&e),
-            params.controller.name()
-        )
-    })
+impl Cli {
+    /// The basin map's two controllers: the one `--controller` names with the parameters
+    /// given, the other at its preset, sharing the cost, weights, γ and horizon given as
+    /// flags, and those of a `--params` file that differ from the named one's preset (so a
+    /// map's own document read back gives the same pair).
+    fn basin_pair(&self, params: &Params) -> Result<[Params; 2], String> {
+        let flags = self.flags().map_err(|e| self.params_error(&e))?;
+        let mut shared = basin::Shared::given(&flags);
+        if self.from_file.is_some() {
+            shared = shared.or(basin::Shared::differing(params));
+        }
+        basin::pair(params, &shared).map_err(|e| {
+            let partner = match params.controller {
+                ControllerKind::Approx => "exact controller at exact-paper",
+                _ => "approximate controller at approx-paper",
+            };
+            format!(
+                "{} (for the {partner} beside --controller {}); expected a value both \
+                 controllers take",
+                flag_error(&e),
+                params.controller.name()
+            )
+        })
+    }
 }
 
 impl Cli {
@@ -453,7 +462,6 @@ impl Cli {
     /// `--figure basin`, checked against the map its flags describe.
     fn basin_merge(
         self,
-        given: &Overrides,
         params: &Params,
         grid: Grid,
         steps: usize,
@@ -463,7 +471,7 @@ impl Cli {
         let expected = match self.figure {
             None => None,
             Some(FigureName::Basin) => {
-                let controllers = basin_pair(given, params)?;
+                let controllers = self.basin_pair(params)?;
                 let steps = basin::episode_steps(&controllers[0], steps);
                 let empty = basin::Basin {
                     grid,

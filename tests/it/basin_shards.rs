@@ -305,3 +305,37 @@ fn the_map_shows_the_named_controller_beside_the_other_method_at_its_preset() {
         assert_eq!(c["lengths"][0][0], length, "{lone:?}");
     }
 }
+
+#[test]
+fn a_maps_document_read_back_by_params_gives_the_same_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let map = ["--figure", "basin", "--cells", "3x2", "--steps", "6"];
+    for extra in [
+        &[][..],
+        &["--gamma", "0.9"],
+        &["--controller", "exact", "--horizon", "50"],
+    ] {
+        let (first, again) = (dir.path().join("first.json"), dir.path().join("again.json"));
+        let out = bin()
+            .args(map)
+            .args(extra)
+            .arg("--json")
+            .arg(&first)
+            .output()
+            .unwrap();
+        assert_success(&out);
+        let out = bin()
+            .arg("--params")
+            .arg(&first)
+            .args(map)
+            .arg("--json")
+            .arg(&again)
+            .output()
+            .unwrap();
+        assert_success(&out);
+        assert!(
+            std::fs::read(&first).unwrap() == std::fs::read(&again).unwrap(),
+            "{extra:?}"
+        );
+    }
+}

@@ -53,6 +53,16 @@ impl Shared {
         }
     }
 
+    /// What either shares.
+    pub fn or(self, other: Shared) -> Shared {
+        Shared {
+            cost: self.cost || other.cost,
+            q: self.q || other.q,
+            gamma: self.gamma || other.gamma,
+            horizon: self.horizon || other.horizon,
+        }
+    }
+
     /// Those of the named controller's parameters that differ from its preset's own on
     /// its system (what someone exploring has changed).
     pub fn differing(named: &Params) -> Self {
