@@ -7,7 +7,6 @@ use crate::engine::coords::Coords;
 use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::params::Params;
-use crate::engine::systems::SystemId;
 use crate::present::figure::{
     Axis, Kind, Panel, Role, Series, Sheet, Window, padded_bounds, score_panel, trajectory_panels,
 };
@@ -48,13 +47,10 @@ pub(super) fn origin(params: &Params) -> Sheet {
         horizon: params.horizon.max(2) - 1,
         ..params.clone()
     };
-    let neighbour_title = |a: u8| match (params.system, m, a) {
-        (SystemId::CartPole, 2, 0) => "f(x, 0) (push left)".to_string(),
-        (SystemId::CartPole, 2, _) => "f(x, 1) (push right)".to_string(),
-        (system, _, _) => format!(
-            "f(x, {a}) ({})",
-            systems::action_words(system, &model.action_label(a))
-        ),
+    let own = params.actions == params.system.default_actions();
+    let neighbour_title = |a: u8| {
+        let words = systems::action_title(params.system, own, a, &model.action_label(a));
+        format!("f(x, {a}) ({words})")
     };
     let mut panels = vec![function_panel(params, &x, "S(l, x)")];
     panels.extend(
@@ -191,7 +187,8 @@ pub(super) fn episodes(
         })?;
         episodes.push((*name, episode));
     }
-    let mut rows: [Vec<Panel>; 3] = Default::default();
+    // the rewards, then one row a trajectory quantity
+    let mut rows: Vec<Vec<Panel>> = vec![Vec::new(); 1 + systems::quantities(params.system).len()];
     for (name, episode) in &episodes {
         let last = episode.steps().max(1) as f64;
         // gymnasium's reward is +1 a step, so the cumulative reward after k steps is k
@@ -223,12 +220,15 @@ pub(super) fn episodes(
             )],
             heatmap: None,
         });
-        let [mut x, mut theta] = trajectory_panels(params.system, episode, false);
-        let [first, second] = systems::quantities(params.system);
-        x.title = format!("{name} controller: {} {}", first.title, first.name);
-        theta.title = format!("{name} controller: {} {}", second.title, second.name);
-        rows[1].push(x);
-        rows[2].push(theta);
+        let panels = trajectory_panels(params.system, episode, false);
+        for ((mut panel, q), row) in panels
+            .into_iter()
+            .zip(systems::quantities(params.system))
+            .zip(&mut rows[1..])
+        {
+            panel.title = format!("{name} controller: {} {}", q.title, q.name);
+            row.push(panel);
+        }
     }
     let x0 = params.initial_state();
     let setting = |p: &Params| {
