@@ -1,7 +1,7 @@
 //! `--sweep`, `--seeds`, `--jsonl`, `--shard` and `--merge`: each row is the lone run of its
 //! flags, shards join into the unsharded output byte for byte, bad input writes nothing.
 
-use crate::common::{assert_success, bin, bin_with_timeout, json, names};
+use crate::common::{assert_success, bin, bin_with_timeout, json, names, run_side_by_side};
 use serde_json::Value;
 use std::path::Path;
 
@@ -184,7 +184,7 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out.jsonl");
     let out = out.to_str().unwrap();
-    let cases: [&[&str]; 13] = [
+    let cases: [&[&str]; 15] = [
         &["--sweep", "seed=1,2", "--jsonl", out],
         &["--sweep", "gamma=", "--jsonl", out],
         &["--sweep", "gamma=0.5,2", "--jsonl", out],
@@ -202,6 +202,8 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         &["--sweep", "gamma=0.5", "--jsonl", out, "--script", "x.keys"],
         &["--sweep", "gamma=0.5"],
         &["--seeds", "5-2", "--jsonl", out],
+        &["--seeds", "", "--jsonl", out],
+        &["--seeds", "1,,2", "--jsonl", out],
         &["--seeds", "1", "--shard", "0/4", "--jsonl", out],
         &["--seeds", "1", "--shard", "5/4", "--jsonl", out],
         &[
@@ -221,6 +223,14 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
         assert!(names(dir.path()).is_empty(), "{args:?}");
     }
+    // a value its flag refuses: the flag's own message, naming the sweep
+    let result = bin()
+        .args(["--sweep", "gamma=0.5,2", "--jsonl", out])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr);
+    assert!(stderr.contains("--sweep gamma=0.5,2"), "{stderr}");
+    assert!(stderr.contains("--gamma 2"), "{stderr}");
 }
 
 fn sweep(dir: &Path, name: &str, extra: &[&str]) -> Vec<u8> {
@@ -242,18 +252,23 @@ fn four_shards_merged_are_the_unsharded_output_byte_for_byte() {
     let dir = tempfile::tempdir().unwrap();
     let whole = sweep(dir.path(), "all.jsonl", &[]);
     // the four shards as four processes, side by side
-    let shards: Vec<_> = (1..=4)
+    let runs: Vec<Vec<std::ffi::OsString>> = (1..=4)
         .map(|k| {
-            bin_with_timeout()
-                .args(["--sweep", "gamma=0.5,0.8", "--seeds", "0-8"])
-                .args(SMALL)
-                .args(["--shard", &format!("{k}/4"), "--jsonl"])
-                .arg(dir.path().join(format!("shard{k}.jsonl")))
-                .output()
+            ["--sweep", "gamma=0.5,0.8", "--seeds", "0-8"]
+                .into_iter()
+                .chain(SMALL)
+                .map(Into::into)
+                .chain([
+                    "--shard".into(),
+                    format!("{k}/4").into(),
+                    "--jsonl".into(),
+                    dir.path().join(format!("shard{k}.jsonl")).into_os_string(),
+                ])
+                .collect()
         })
         .collect();
-    for shard in shards {
-        assert_success(&shard.unwrap());
+    for shard in run_side_by_side(&runs) {
+        assert_success(&shard);
     }
     for k in 1..=4 {
         let text = std::fs::read_to_string(dir.path().join(format!("shard{k}.jsonl"))).unwrap();
@@ -356,4 +371,61 @@ fn a_signal_leaves_the_complete_rows_so_far() {
     for (i, row) in rows.iter().enumerate() {
         assert_eq!(row["index"], i);
     }
+}
+
+#[test]
+fn the_progress_bar_is_drawn_on_a_terminal() {
+    use std::io::Read;
+    use std::os::fd::FromRawFd;
+    let dir = tempfile::tempdir().unwrap();
+    let (mut master, mut slave) = (0, 0);
+    let size = libc::winsize {
+        ws_row: 24,
+        ws_col: 100,
+        ws_xpixel: 0,
+        ws_ypixel: 0,
+    };
+    // SAFETY: openpty writes the two descriptors it opens; no name, default settings.
+    let opened = unsafe {
+        libc::openpty(
+            &mut master,
+            &mut slave,
+            std::ptr::null_mut(),
+            std::ptr::null(),
+            &size,
+        )
+    };
+    assert_eq!(opened, 0, "a pseudo-terminal");
+    // SAFETY: each descriptor was just opened and is owned by one File from here on.
+    let (master, slave) = unsafe {
+        (
+            std::fs::File::from_raw_fd(master),
+            std::fs::File::from_raw_fd(slave),
+        )
+    };
+    // a sweep of a few seconds (40 episodes of 500 steps, 2 x 400 rollouts a decision), its
+    // stderr the terminal (the bar appears after a second)
+    let mut command = std::process::Command::new(assert_cmd::cargo::cargo_bin("scorelife-tui"));
+    command
+        .args(["--seeds", "0-39", "--samples", "400", "--jsonl"])
+        .arg(dir.path().join("rows.jsonl"))
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(slave);
+    let mut child = command.spawn().unwrap();
+    // the slave's last copy here closes, so the reads end when the child's does
+    drop(command);
+    let reader = std::thread::spawn(move || {
+        let mut master = master;
+        let mut seen = Vec::new();
+        // ends with EIO once the child's end closes; what was read is kept
+        let _ = master.read_to_end(&mut seen);
+        String::from_utf8_lossy(&seen).into_owned()
+    });
+    assert!(child.wait().unwrap().success());
+    let seen = reader.join().unwrap();
+    assert!(seen.contains("/40 runs"), "the bar: {seen:?}");
+    assert!(seen.contains("ETA"), "time left: {seen:?}");
+    let rows = std::fs::read_to_string(dir.path().join("rows.jsonl")).unwrap();
+    assert_eq!(rows.lines().count(), 40);
 }
