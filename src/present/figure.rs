@@ -92,6 +92,9 @@ pub struct Heatmap {
     pub range: [f64; 2],
     /// What the colour bar measures.
     pub label: String,
+    /// The cells are a board's squares (a finite system's states by row and column): drawn
+    /// square, row 0 at the top as the board view has it.
+    pub board: bool,
 }
 
 impl Heatmap {

@@ -562,8 +562,45 @@ fn layer(kind: Kind) -> u8 {
     }
 }
 
+/// A board's panel upside down (row 0 at the top, as the board is seen), with the sum
+/// that turns a drawn y back into the row it labels; any other panel as it is.
+fn board_up(panel: &Panel) -> (std::borrow::Cow<'_, Panel>, Option<f64>) {
+    let Some(heatmap) = panel.heatmap.as_ref().filter(|h| h.board) else {
+        return (std::borrow::Cow::Borrowed(panel), None);
+    };
+    let [lo, hi] = heatmap.y_edges();
+    let turn = lo + hi;
+    let mut up = panel.clone();
+    if let Some(h) = up.heatmap.as_mut() {
+        h.y = h.y.iter().rev().map(|y| turn - y).collect();
+        h.values.reverse();
+    }
+    for series in &mut up.series {
+        for p in &mut series.points {
+            p[1] = turn - p[1];
+        }
+    }
+    up.y.bounds = [turn - panel.y.bounds[1], turn - panel.y.bounds[0]];
+    (std::borrow::Cow::Owned(up), Some(turn))
+}
+
+/// The part of `plot` whose cells are square: a board's columns × rows at the largest cell
+/// the room allows (beside its axes' labels and the colour bar), at the top left.
+fn square_cells<'a>(plot: &Area<'a>, heatmap: &Heatmap, labels: (i32, i32), bar: i32) -> Area<'a> {
+    let (w, h) = plot.dim_in_pixel();
+    let (x_label, y_label) = labels;
+    let (nx, ny) = (heatmap.x.len().max(1) as i32, heatmap.y.len().max(1) as i32);
+    let cell = ((w as i32 - y_label - bar) / nx)
+        .min((h as i32 - x_label) / ny)
+        .max(1);
+    let (width, height) = (y_label + bar + cell * nx, x_label + cell * ny);
+    plot.margin(0, (h as i32 - height).max(0), 0, (w as i32 - width).max(0))
+}
+
 /// A chart with a title and a legend row above it, the series in their theme colours.
 fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResult {
+    let (panel, turned) = board_up(panel);
+    let panel = panel.as_ref();
     let gap = style.tx(8.0);
     let title_size = if wide { 16.0 } else { 14.5 };
     let (w, h) = area.dim_in_pixel();
@@ -602,11 +639,19 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         x_label = style.tx(26.0);
     }
     let plot = area.margin(header, style.tx(6.0), 0, style.tx(18.0));
+    let bar_room = |plot: &Area| style.tx(96.0).min(plot.dim_in_pixel().0 as i32 / 3);
+    let plot = match &panel.heatmap {
+        Some(heatmap) if heatmap.board => {
+            let bar = bar_room(&plot);
+            square_cells(&plot, heatmap, (x_label, y_label), bar)
+        }
+        _ => plot,
+    };
     // a heatmap keeps a strip on the right for its colour bar
     let (plot, bar) = match &panel.heatmap {
         Some(heatmap) => {
             let (w, _) = plot.dim_in_pixel();
-            let bar_width = style.tx(96.0).min(w as i32 / 3) as u32;
+            let bar_width = bar_room(&plot) as u32;
             let (plot, bar) = plot.split_horizontally(w.saturating_sub(bar_width));
             (plot, Some((bar, heatmap)))
         }
@@ -626,7 +671,9 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
         .y_label_area_size(y_label)
         .build_cartesian_2d(Ticked::new(x_range, x_keys), Ticked::new(y_range, y_keys))?;
     let x_fmt = tick_format(panel.x.bounds);
-    let y_fmt = tick_format(panel.y.bounds);
+    let y_plain = tick_format(panel.y.bounds);
+    // a board turned upside down labels each drawn y with its row
+    let y_fmt = |v: &f64| y_plain(&turned.map_or(*v, |turn| turn - v));
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(if x_named { panel.x.label.as_str() } else { "" })
         .y_desc(if y_named { panel.y.label.as_str() } else { "" })

@@ -164,10 +164,11 @@ pub fn map_panel(grid: &Grid, map: &Map, steps: usize, marker: Option<Coords>) -
         values,
         range: [1.0, steps as f64],
         label: "episode length (steps)".into(),
+        board: grid.x.var.system.is_finite(),
     };
     let [xb, yb] = [heatmap.x_edges(), heatmap.y_edges()];
     // a board has no reset box: its cells are the states
-    let board = grid.x.var.system.is_finite();
+    let board = heatmap.board;
     let mut series = if board {
         Vec::new()
     } else {
