@@ -183,14 +183,14 @@ impl Tails {
             Tails::Floor(b) if *b > 0.0 => p.total + p.discount * b,
             Tails::Floor(_) => p.total,
             Tails::Sweeps { values, largest } => {
-                let s = p.state.as_ref()[0] as usize;
-                let tail = values[remaining][s];
+                let tail = model.system.weigh(&p.state, &values[remaining]);
                 let value = p.total + p.discount * tail;
                 // the rounding of this sum, of V_n's and of every rollout under p, each at
                 // most about 2(H+1) units in the last place of the magnitudes summed
                 let steps = (remaining as f64).min(1.0 / (1.0 - model.gamma));
                 let magnitudes = p.magnitude + p.discount * largest * steps + value.abs();
-                let units = 8.0 * (model.horizon as f64 + 2.0) * f64::EPSILON / 2.0;
+                let units = 8.0 * (model.horizon as f64 + 2.0) * f64::EPSILON / 2.0
+                    * model.system.rounding_scale();
                 value - units * magnitudes * 1.01
             }
         }
@@ -307,15 +307,29 @@ impl Open {
     }
 }
 
+/// The bits of a state: a few coordinates in place, a distribution's many boxed.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+enum Bits {
+    Short([u64; crate::coords::MAX_DIM]),
+    Long(Box<[u64]>),
+}
+
 /// The dominance table's key: a depth and the bits of a state.
-type Key = (usize, [u64; crate::coords::MAX_DIM]);
+type Key = (usize, Bits);
 
 fn key<X: AsRef<[f64]>>(depth: usize, state: &X) -> Key {
+    let state = state.as_ref();
+    if state.len() > crate::coords::MAX_DIM {
+        return (
+            depth,
+            Bits::Long(state.iter().map(|x| x.to_bits()).collect()),
+        );
+    }
     let mut bits = [0; crate::coords::MAX_DIM];
-    for (b, x) in bits.iter_mut().zip(state.as_ref()) {
+    for (b, x) in bits.iter_mut().zip(state) {
         *b = x.to_bits();
     }
-    (depth, bits)
+    (depth, Bits::Short(bits))
 }
 
 /// One search in progress.
@@ -396,7 +410,7 @@ impl<S: System> ScoreLife<S> {
 impl<S: System> ScoreLife<S> {
     /// The proven lower bounds on tails the search uses for this function.
     fn tails(&self) -> Tails {
-        match self.system.table() {
+        match self.system.tail_table() {
             Some(table) => {
                 let values = dp::sweeps(table, self.cost, self.gamma, self.horizon);
                 let largest = dp::largest_cost(table, self.cost);

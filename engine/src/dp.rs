@@ -26,40 +26,60 @@ pub struct Dp {
     pub value: Vec<f64>,
     /// pi*(s), greedy under V* (the lowest of equal actions; 0 at a terminal state).
     pub policy: Vec<u8>,
-    /// l_pi*(s): the life value whose digits are pi*'s actions from s (§3.2).
-    pub life: Vec<f64>,
+    /// l_pi*(s): the life value whose digits are pi*'s actions from s (§3.2); None on a
+    /// stochastic table, where a policy is no one action sequence.
+    pub life: Option<Vec<f64>>,
     /// Sweeps until V_{k+1} = V_k to the bit.
     pub sweeps: usize,
     /// Whether the fixed point was reached within [`MAX_SWEEPS`].
     pub converged: bool,
-    /// g(s, a), `[s * M + a]`, and the discount: what Q is made of.
+    /// g of each table entry, and the discount: what Q is made of.
     costs: Vec<f64>,
     gamma: f64,
 }
 
-/// g(s, a) for every state and action, `[s * M + a]`.
+/// g of every table entry under `cost`, in the table's order (`[i]` for `outcomes[i]`): -r
+/// under `reward`, -1 under `alive`, as [`Cost::stage`] gives them.
 fn stage_costs(table: &'static Table, cost: Cost) -> Vec<f64> {
     let system = Tabular { table };
-    (0..table.states())
-        .flat_map(|s| (0..table.actions).map(move |a| (s, a)))
-        .map(|(s, a)| {
-            let next = [f64::from(table.outcome(s, a).next)];
-            cost.stage(&system, &[s as f64], a, &next)
-        })
-        .collect()
+    let m = usize::from(table.actions);
+    let mut costs = Vec::with_capacity(table.outcomes.len());
+    for s in 0..table.states() {
+        for a in 0..table.actions {
+            let i = s * m + usize::from(a);
+            for o in &table.outcomes[table.starts[i] as usize..table.starts[i + 1] as usize] {
+                costs.push(match cost {
+                    Cost::Reward => -o.reward,
+                    Cost::Alive => Cost::ALIVE,
+                    Cost::Quadratic { .. } => {
+                        cost.stage(&system, &[s as f64], a, &[f64::from(o.next)])
+                    }
+                });
+            }
+        }
+    }
+    costs
 }
 
-/// Q(s, a) = g(s, a) + gamma V(f(s, a)), in that order, with no fused multiply-add; the
-/// continuation is 0 where the transition enters a terminal state.
+/// Q(s, a) = sum over gymnasium's list of p (g + gamma V(s')), in list order from its first
+/// term, each term with no fused multiply-add; the continuation is 0 where the entry enters
+/// a terminal state. A deterministic table's one entry (p = 1) gives g + gamma V(f(s, a)).
 #[inline]
 fn q(table: &Table, g: &[f64], gamma: f64, v: &[f64], s: usize, a: u8) -> f64 {
-    let next = table.outcome(s, a).next as usize;
-    let to_go = if table.terminal[next] {
-        0.0
-    } else {
-        gamma * v[next]
+    let i = s * usize::from(table.actions) + usize::from(a);
+    let (first, last) = (table.starts[i] as usize, table.starts[i + 1] as usize);
+    let term = |j: usize| {
+        let o = &table.outcomes[j];
+        let next = o.next as usize;
+        let to_go = if table.terminal[next] {
+            0.0
+        } else {
+            gamma * v[next]
+        };
+        let value = g[j] + to_go;
+        o.p * value
     };
-    g[s * usize::from(table.actions) + usize::from(a)] + to_go
+    (first + 1..last).fold(term(first), |sum, j| sum + term(j))
 }
 
 /// The action of the smallest Q (the lowest of equal ones) and Q of every action.
@@ -174,7 +194,9 @@ impl Dp {
         let costs = stage_costs(table, cost);
         let (value, sweeps, converged) = value_iteration(table, &costs, gamma);
         let policy = policy(table, &costs, gamma, &value);
-        let life = policy_life(table, &policy).unwrap_or_else(|| vec![f64::NAN; table.states()]);
+        let life = table
+            .deterministic
+            .then(|| policy_life(table, &policy).unwrap_or_else(|| vec![f64::NAN; table.states()]));
         Self {
             value,
             policy,
@@ -208,6 +230,14 @@ impl Dp {
     /// Q(s, a) of every action under V*.
     pub fn q_values(&self, table: &Table, s: usize) -> Vec<f64> {
         greedy(table, &self.costs, self.gamma, &self.value, s).1
+    }
+
+    /// Why a policy has no life value on this table, where it has none: the reason the
+    /// screen gives for a null `dp.life`.
+    pub fn no_life_reason(table: &Table) -> Option<&'static str> {
+        (!table.deterministic).then_some(
+            "no l_π*: on a stochastic table a policy is feedback, not one action sequence",
+        )
     }
 
     /// The steps pi* takes from `s` to a terminal state (None if it never gets there).
@@ -247,11 +277,11 @@ impl Dp {
 /// The optimum at one state, beside what Score-life finds there.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Here {
-    /// l_pi*(x), from the §3.2 solve.
-    pub life: f64,
+    /// l_pi*(x), from the §3.2 solve (None on a stochastic table).
+    pub life: Option<f64>,
     /// S(l_pi*(x), x) over the horizon, read from pi*'s own digits (exact where `life` is
-    /// rounded to an f64, whose digits can slip past the 53rd bit).
-    pub score: f64,
+    /// rounded to an f64, whose digits can slip past the 53rd bit); None where `life` is.
+    pub score: Option<f64>,
     /// V*(x).
     pub value: f64,
 }
@@ -260,7 +290,7 @@ pub struct Here {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Report {
     pub here: Here,
-    pub life: Vec<f64>,
+    pub life: Option<Vec<f64>>,
     pub policy: Vec<u8>,
     pub value: Vec<f64>,
 }
@@ -268,11 +298,15 @@ pub struct Report {
 impl Dp {
     /// The optimum at state `s`, with S at l_pi*(s) under `model` (the same table's).
     pub fn here(&self, table: &'static Table, model: &dyn Model, s: usize) -> Here {
-        let digits = self.life_digits(table, s, model.horizon());
         let state = Coords::of([s as f64]);
+        let life = self.life.as_ref().map(|life| life[s]);
+        let score = life.map(|_| {
+            let digits = self.life_digits(table, s, model.horizon());
+            model.scores_with(1, &state, &|_| digits.clone())[0]
+        });
         Here {
-            life: self.life[s],
-            score: model.scores_with(1, &state, &|_| digits.clone())[0],
+            life,
+            score,
             value: self.value[s],
         }
     }

@@ -5,6 +5,7 @@ use crate::control::{Controller, Decision};
 use crate::coords::Coords;
 use crate::model::Model;
 use crate::poly::FitError;
+use crate::rng::{Pcg64, numpy_pcg64, uniform01};
 use crate::systems::pendulum::angle_normalize;
 use crate::systems::{Success, SystemId};
 use serde::Serialize;
@@ -12,7 +13,8 @@ use std::sync::Arc;
 
 /// One step taken: the state before it, the action, its stage cost, and whether it ended
 /// the episode: terminated (the state reached is terminal) or truncated (the step limit
-/// reached first, gymnasium's TimeLimit), never both.
+/// reached first, gymnasium's TimeLimit); never both, but on a stochastic table, whose
+/// TimeLimit marks the cap's step truncated even when it terminates too.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Transition {
     pub step: usize,
@@ -22,6 +24,9 @@ pub struct Transition {
     pub cost: f64,
     pub terminated: bool,
     pub truncated: bool,
+    /// The environment's reward for the step (its outcome's, where outcomes are drawn).
+    #[serde(skip)]
+    pub reward: f64,
 }
 
 /// An episode of whichever system the model is of.
@@ -33,13 +38,28 @@ pub struct Episode {
     pub trajectory: Vec<Transition>,
     pub decisions: Vec<Decision>,
     pub terminated: bool,
+    /// The environment's stream after its reset, on a stochastic table (each step draws
+    /// one number from it to pick the outcome, as gymnasium's `categorical_sample` does).
+    pub env: Option<Pcg64>,
 }
 
 impl Episode {
     /// An episode from `initial`; one from a state it would end in (a basin map's cell on
     /// the goal) has ended already, with no step.
     pub fn new(model: Arc<dyn Model>, initial: Coords) -> Self {
+        Self::seeded(model, initial, 0)
+    }
+
+    /// An episode from `initial` whose environment was reset with `seed`: on a stochastic
+    /// table its steps take gymnasium's draws, the stream PCG64(SeedSequence(seed)) after
+    /// the one number the reset drew (also when the state was then set by hand).
+    pub fn seeded(model: Arc<dyn Model>, initial: Coords, seed: u64) -> Self {
         let terminated = model.terminated(&initial);
+        let env = model.stochastic().then(|| {
+            let mut rng = numpy_pcg64(seed, &[]);
+            uniform01(&mut rng);
+            rng
+        });
         Self {
             model,
             initial,
@@ -47,6 +67,7 @@ impl Episode {
             trajectory: Vec::new(),
             decisions: Vec::new(),
             terminated,
+            env,
         }
     }
 
@@ -82,11 +103,7 @@ impl Episode {
 
     /// The reward the environment gave for each step, in step order.
     fn rewards(&self) -> impl Iterator<Item = f64> + '_ {
-        let next = self.states().skip(1);
-        self.trajectory
-            .iter()
-            .zip(next)
-            .map(|(t, next)| self.model.reward(&t.state, t.action, next))
+        self.trajectory.iter().map(|t| t.reward)
     }
 
     /// Whether the episode did what its task asks (its system's [`Success`] rule), its
@@ -114,6 +131,9 @@ impl Episode {
                         .all(|s| angle_normalize(s[0]).abs() <= angle)
             }
             Success::Terminates => self.terminated,
+            Success::RewardOne => {
+                self.terminated && self.trajectory.last().is_some_and(|t| t.reward == 1.0)
+            }
         }
     }
 
@@ -137,16 +157,20 @@ impl Episode {
 
     /// Applies a decision made elsewhere (the explorer decides off its UI thread).
     pub fn apply(&mut self, decision: Decision) {
-        let (cost, next) = self.model.step(&self.state, decision.action);
-        self.terminated = self.model.terminated(&next);
+        let u = self.env.as_mut().map_or(0.0, uniform01);
+        let sampled = self.model.sample(&self.state, decision.action, u);
+        let next = sampled.next;
+        self.terminated = sampled.terminated;
         let step = self.steps();
         self.trajectory.push(Transition {
             step,
             state: self.state,
             action: decision.action,
-            cost,
+            cost: sampled.cost,
             terminated: self.terminated,
-            truncated: !self.terminated && step + 1 >= self.model.max_episode_steps(),
+            truncated: (!self.terminated || self.env.is_some())
+                && step + 1 >= self.model.max_episode_steps(),
+            reward: sampled.reward,
         });
         self.decisions.push(decision);
         self.state = next;

@@ -32,8 +32,25 @@ pub trait Model: Debug + Send + Sync {
     fn can_terminate(&self) -> bool;
     /// Whether the rollout from `state` contributes nothing more.
     fn absorbed(&self, state: &Coords) -> bool;
-    /// g(x, u) and f(x, u).
+    /// g(x, u) and f(x, u) (on a stochastic table the expected g and the median outcome).
     fn step(&self, state: &Coords, action: u8) -> (f64, Coords);
+    /// Whether an action's outcome is drawn (a stochastic table's), so that episodes take
+    /// the environment's draws ([`Model::sample`]).
+    fn stochastic(&self) -> bool {
+        false
+    }
+    /// The outcome an episode's step takes with the environment's draw `u` in [0, 1)
+    /// (unused by a deterministic system).
+    fn sample(&self, state: &Coords, action: u8, u: f64) -> Sampled {
+        let _ = u;
+        let (cost, next) = self.step(state, action);
+        Sampled {
+            cost,
+            reward: self.reward(state, action, &next),
+            terminated: self.terminated(&next),
+            next,
+        }
+    }
     /// The environment's reward for `state --action--> next`.
     fn reward(&self, state: &Coords, action: u8, next: &Coords) -> f64;
     /// S(l, x).
@@ -81,6 +98,18 @@ pub trait Model: Debug + Send + Sync {
         optimizer: Optimizer,
         rng: Pcg64,
     ) -> Box<dyn Controller>;
+}
+
+/// What one step of an episode did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sampled {
+    /// g.
+    pub cost: f64,
+    /// The environment's reward.
+    pub reward: f64,
+    pub next: Coords,
+    /// Whether the step terminated the episode.
+    pub terminated: bool,
 }
 
 /// The coordinates of a typed state.

@@ -393,10 +393,18 @@ impl ParamError {
                 ..
             } => actions_allowed(*system),
             ParamError::Cost(_, system) => cost_allowed(*system),
-            ParamError::Dp(system) => format!(
-                "approx, exact or bound on {} (dp needs a finite system: CliffWalking-v1 or Taxi-v4)",
-                system.id()
-            ),
+            ParamError::Dp(system) => {
+                let finite: Vec<&str> = SystemId::ALL
+                    .into_iter()
+                    .filter(|s| s.is_finite())
+                    .map(SystemId::id)
+                    .collect();
+                format!(
+                    "approx, exact or bound on {} (dp needs a finite system: {})",
+                    system.id(),
+                    finite.join(", ")
+                )
+            }
             ParamError::Terminal(_, system) => format!(
                 "a state the episode has not ended in ({} ends in this one): {}",
                 system.id(),
@@ -653,7 +661,7 @@ impl Params {
 
     /// A new episode from the initial state.
     pub fn new_episode(&self) -> Episode {
-        Episode::new(self.model(), self.initial_state())
+        Episode::seeded(self.model(), self.initial_state(), self.seed)
     }
 
     /// An episode run for `steps` steps (fewer if it ends) under a fresh controller.
@@ -777,7 +785,11 @@ impl Params {
             }
             // a goal reached already leaves nothing to do; a fallen pole (whose quadratic
             // cost goes on) is an episode of no step
-            if system.descriptor().success == Success::Terminates && system.is_terminal(&state) {
+            if matches!(
+                system.descriptor().success,
+                Success::Terminates | Success::RewardOne
+            ) && system.is_terminal(&state)
+            {
                 return Err(ParamError::Terminal(list(&state), system));
             }
         }

@@ -97,6 +97,22 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn table(&self) -> Option<&'static Table> {
         None
     }
+    /// The table whose value-iteration sweeps V_n bound every n-step tail of S from below
+    /// (the certified search's tails): a finite system's own, on indices or on distributions.
+    fn tail_table(&self) -> Option<&'static Table> {
+        self.table()
+    }
+    /// A tail bound at this state from one sweep's values: V(s) at an index state, sum_s d(s)
+    /// V(s) on a distribution.
+    #[inline]
+    fn weigh(&self, state: &Self::State, values: &[f64]) -> f64 {
+        values[(state.as_ref()[0] as usize).min(values.len() - 1)]
+    }
+    /// How many times a lone rollout's rounding margin this system's rollouts need (the
+    /// sums over a distribution's entries round more than one table lookup).
+    fn rounding_scale(&self) -> f64 {
+        1.0
+    }
 }
 
 /// One coordinate of a state.

@@ -288,7 +288,7 @@ pub fn score_panel(
         .chain(
             curve
                 .optimum
-                .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
+                .and_then(|o| Some(marker("DP l_π*", Role::Optimum, Some([o.life?, o.score?])))),
         )
         .chain(score_min.map(|m| marker("min S", Role::ScoreMin, Some([m.l, m.value]))))
         .collect(),

@@ -56,6 +56,9 @@ pub fn presentation(system: SystemId) -> &'static Presentation {
         SystemId::Acrobot => &ACROBOT,
         SystemId::CliffWalking => &CLIFFWALKING,
         SystemId::Taxi => &TAXI,
+        SystemId::FrozenLake => &FROZENLAKE,
+        SystemId::FrozenLake8x8 => &FROZENLAKE8X8,
+        SystemId::CliffWalkingSlippery => &CLIFFWALKING_SLIPPERY,
     }
 }
 
@@ -125,6 +128,49 @@ static CLIFFWALKING: Presentation = Presentation {
     board: Some(BoardLook {
         lines: cliff_board,
         arrows: &['↑', '→', '↓', '←'],
+    }),
+};
+
+static CLIFFWALKING_SLIPPERY: Presentation = Presentation {
+    name: "slippery cliff walk",
+    action_sets: &[&[0.0, 1.0, 2.0, 3.0]],
+    action_letters: Some(&['U', 'R', 'D', 'L']),
+    reward_rule: "-1 a step, -100 into the cliff; a move slips to either side with 1/3 each",
+    action_verb: "move",
+    step_label: Some("step"),
+    success: "reach the goal",
+    board: Some(BoardLook {
+        lines: cliff_board,
+        arrows: &['↑', '→', '↓', '←'],
+    }),
+};
+
+static FROZENLAKE: Presentation = Presentation {
+    name: "frozen lake",
+    action_sets: &[&[0.0, 1.0, 2.0, 3.0]],
+    // left, down, right, up
+    action_letters: Some(&['L', 'D', 'R', 'U']),
+    reward_rule: "+1 at the goal; a move slips to either side with 1/3 each",
+    action_verb: "move",
+    step_label: Some("step"),
+    success: "reach the goal",
+    board: Some(BoardLook {
+        lines: lake_board_4x4,
+        arrows: &['←', '↓', '→', '↑'],
+    }),
+};
+
+static FROZENLAKE8X8: Presentation = Presentation {
+    name: "frozen lake 8x8",
+    action_sets: &[&[0.0, 1.0, 2.0, 3.0]],
+    action_letters: Some(&['L', 'D', 'R', 'U']),
+    reward_rule: "+1 at the goal; a move slips to either side with 1/3 each",
+    action_verb: "move",
+    step_label: Some("step"),
+    success: "reach the goal",
+    board: Some(BoardLook {
+        lines: lake_board_8x8,
+        arrows: &['←', '↓', '→', '↑'],
     }),
 };
 
@@ -327,7 +373,11 @@ pub fn quantities(system: SystemId) -> [Quantity; 2] {
                 scale: 180.0 / std::f64::consts::PI,
             },
         ],
-        SystemId::CliffWalking | SystemId::Taxi => finite_quantities(system),
+        SystemId::CliffWalking
+        | SystemId::Taxi
+        | SystemId::FrozenLake
+        | SystemId::FrozenLake8x8
+        | SystemId::CliffWalkingSlippery => finite_quantities(system),
     }
 }
 
@@ -365,7 +415,11 @@ pub fn drawing(system: SystemId, state: &Coords) -> Drawing {
         SystemId::Pendulum => Drawing::Sketch(pendulum_drawing(state)),
         SystemId::MountainCar => Drawing::Sketch(mountaincar_drawing(state)),
         SystemId::Acrobot => Drawing::Sketch(acrobot_drawing(state)),
-        SystemId::CliffWalking | SystemId::Taxi => Drawing::Board(board_drawing(system, state)),
+        SystemId::CliffWalking
+        | SystemId::Taxi
+        | SystemId::FrozenLake
+        | SystemId::FrozenLake8x8
+        | SystemId::CliffWalkingSlippery => Drawing::Board(board_drawing(system, state)),
     }
 }
 
@@ -619,7 +673,7 @@ pub enum Mark {
     Plain,
     /// A wall or the board's frame.
     Wall,
-    /// CliffWalking's cliff.
+    /// CliffWalking's cliff, FrozenLake's holes.
     Cliff,
     /// CliffWalking's start.
     Start,
@@ -705,6 +759,53 @@ fn cliff_board(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>
         .collect();
     let (row, col) = (state / COLS, state % COLS);
     (lines, format!("row {row}, column {col}"))
+}
+
+fn lake_board_4x4(state: usize, policy: Option<&[u8]>) -> BoardLines {
+    lake_board(&crate::engine::systems::frozenlake::MAP_4X4, state, policy)
+}
+
+fn lake_board_8x8(state: usize, policy: Option<&[u8]>) -> BoardLines {
+    lake_board(&crate::engine::systems::frozenlake::MAP_8X8, state, policy)
+}
+
+/// A frozen lake: its start S, its holes, its goal G, the agent, pi* on the ice.
+fn lake_board(map: &[&str], state: usize, policy: Option<&[u8]>) -> BoardLines {
+    let cols = map[0].len();
+    let lines = map
+        .iter()
+        .enumerate()
+        .map(|(row, text)| {
+            text.bytes()
+                .enumerate()
+                .map(|(col, letter)| {
+                    let s = row * cols + col;
+                    let (text, mark) = if s == state {
+                        ("[@]", Mark::Agent)
+                    } else if letter == b'H' {
+                        ("~~~", Mark::Cliff)
+                    } else if letter == b'G' {
+                        (" G ", Mark::Goal)
+                    } else if let Some(&a) = policy.and_then(|p| p.get(s)) {
+                        let arrow = policy_arrow(SystemId::FrozenLake, a);
+                        let mark = if letter == b'S' {
+                            Mark::Start
+                        } else {
+                            Mark::Plain
+                        };
+                        return (format!(" {arrow} "), mark);
+                    } else if letter == b'S' {
+                        (" S ", Mark::Start)
+                    } else {
+                        (" · ", Mark::Plain)
+                    };
+                    (text.to_string(), mark)
+                })
+                .collect()
+        })
+        .collect();
+    let (row, col) = (state / cols, state % cols);
+    (lines, format!("row {row}, column {col} · ~~~ a hole"))
 }
 
 fn taxi_board(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String) {

@@ -35,12 +35,18 @@ pub fn cliff(row: usize, col: usize) -> bool {
 
 /// The outcome of `action` at `state`, as `_calculate_transition_prob` computes it.
 fn outcome(state: usize, action: u8) -> Outcome {
+    moved(state, action, 1.0)
+}
+
+/// The outcome of a move in direction `action` from `state`, of probability `p`.
+fn moved(state: usize, action: u8, p: f64) -> Outcome {
     let (row, col) = ((state / COLS) as i64, (state % COLS) as i64);
     let [dr, dc] = DELTAS[usize::from(action)];
     let row = (row + dr).clamp(0, ROWS as i64 - 1) as usize;
     let col = (col + dc).clamp(0, COLS as i64 - 1) as usize;
     if cliff(row, col) {
         Outcome {
+            p,
             next: START as u32,
             reward: -100.0,
             terminated: false,
@@ -48,6 +54,7 @@ fn outcome(state: usize, action: u8) -> Outcome {
     } else {
         let next = row * COLS + col;
         Outcome {
+            p,
             next: next as u32,
             reward: -1.0,
             terminated: next == GOAL,
@@ -93,4 +100,58 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
         cell_of: |state| (state / COLS, state % COLS),
     }),
     model: |_, cost, gamma, horizon| crate::systems::typed(system(), cost, gamma, horizon),
+};
+
+/// CliffWalkingSlippery-v1 (`is_slippery=True`): each action moves in its direction or to
+/// either side of it, (a - 1) mod 4, a, (a + 1) mod 4 in that order, each with 1/3.
+pub static SLIPPERY_SPEC: Spec = Spec {
+    id: "CliffWalkingSlippery-v1",
+    coordinates: &[INDEX],
+    tau: 1.0,
+};
+
+/// The slippery list `P[s][a]`, as `_calculate_transition_prob` computes it.
+fn slippery(state: usize, action: u8) -> Vec<Outcome> {
+    let p = 1.0 / 3.0;
+    [(action + 3) % 4, action, (action + 1) % 4]
+        .into_iter()
+        .map(|b| moved(state, b, p))
+        .collect()
+}
+
+/// gymnasium's slippery table; it always starts at 36.
+pub static SLIPPERY_TABLE: LazyLock<Table> = LazyLock::new(|| {
+    let mut initial = vec![0.0; ROWS * COLS];
+    initial[START] = 1.0;
+    Table::build_lists(
+        &SLIPPERY_SPEC,
+        ROWS * COLS,
+        LABELS,
+        slippery,
+        initial,
+        MAX_EPISODE_STEPS,
+    )
+});
+
+/// What the engine knows of CliffWalkingSlippery beyond its table.
+pub static SLIPPERY_DESCRIPTOR: Descriptor = Descriptor {
+    spec: &SLIPPERY_SPEC,
+    action_rules: super::finite::FIXED_RULES,
+    default_actions: || SLIPPERY_TABLE.action_set(),
+    fixed_actions: Some("0 up, 1 right, 2 down, 3 left"),
+    default_q: crate::coords::Coords::of([0.0]),
+    state_bounds: &[],
+    reset_box: &[],
+    success: Success::Terminates,
+    step_cost: 12.0,
+    layout: Layout::Board(Board {
+        table: &SLIPPERY_TABLE,
+        rows: ROWS,
+        cols: COLS,
+        at_cell: |_, row, col| row * COLS + col,
+        cell_of: |state| (state / COLS, state % COLS),
+    }),
+    model: |_, cost, gamma, horizon| {
+        super::stochastic::model(&SLIPPERY_TABLE, cost, gamma, horizon)
+    },
 };

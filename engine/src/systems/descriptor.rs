@@ -52,6 +52,9 @@ pub enum Success {
     /// The goal reached: the episode terminates on or before its cap (the flag, the line,
     /// the cliff's goal, the taxi's delivery).
     Terminates,
+    /// The goal reached: the episode ends with reward 1 (FrozenLake's goal; its holes end
+    /// it too, with 0).
+    RewardOne,
 }
 
 /// What a state is: coordinates, or one index of a table on a board.

@@ -1,7 +1,8 @@
-//! What the finite systems (CliffWalking-v1, Taxi-v4) share: a state is one index s in
-//! 0..N, written as the one coordinate `[s]`; an action's outcome is a table entry (the next
-//! state, the reward, whether the transition terminates), built as gymnasium builds its
-//! `P` table, so a rollout step is one lookup.
+//! What the finite systems (CliffWalking-v1, Taxi-v4, FrozenLake-v1, ...) share: a state is
+//! one index s in 0..N, written as the one coordinate `[s]`; an action's outcomes are a list
+//! of table entries (the probability, the next state, the reward, whether the transition
+//! terminates), built as gymnasium builds its `P` table, in its order with its duplicates.
+//! On a deterministic table each list has one entry and a rollout step is one lookup.
 //!
 //! The rules as decided: docs/design.md §14.
 
@@ -11,9 +12,10 @@ use crate::life::MAX_BASE;
 use crate::rng::{numpy_pcg64, uniform01};
 use crate::system::{Coordinate, Spec, System};
 
-/// One entry of gymnasium's (deterministic) `P[s][a]`: `(1.0, next, reward, terminated)`.
+/// One entry of gymnasium's `P[s][a]`: `(p, next, reward, terminated)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outcome {
+    pub p: f64,
     pub next: u32,
     pub reward: f64,
     pub terminated: bool,
@@ -25,8 +27,12 @@ pub struct Table {
     pub spec: &'static Spec,
     /// M, the number of actions.
     pub actions: u8,
-    /// `outcomes[s * M + a]`.
+    /// Every entry of every list, `P[s][a]` at `outcomes[starts[s * M + a]..starts[s * M + a + 1]]`.
     pub outcomes: Vec<Outcome>,
+    /// Where each list starts in `outcomes` (N M + 1 offsets).
+    pub starts: Vec<u32>,
+    /// Whether every list has one entry (of probability 1).
+    pub deterministic: bool,
     /// Whether some transition terminates into the state (an absorbing one).
     pub terminal: Vec<bool>,
     /// gymnasium's `initial_state_distrib`, which `reset` samples.
@@ -38,7 +44,7 @@ pub struct Table {
 }
 
 impl Table {
-    /// A table of `states` states from gymnasium's outcome of each (state, action).
+    /// A table of `states` states from gymnasium's one outcome of each (state, action).
     pub fn build(
         spec: &'static Spec,
         states: usize,
@@ -47,22 +53,49 @@ impl Table {
         initial: Vec<f64>,
         max_episode_steps: usize,
     ) -> Self {
+        Self::build_lists(
+            spec,
+            states,
+            labels,
+            |s, a| vec![outcome(s, a)],
+            initial,
+            max_episode_steps,
+        )
+    }
+
+    /// A table of `states` states from gymnasium's list `P[s][a]` of each (state, action).
+    pub fn build_lists(
+        spec: &'static Spec,
+        states: usize,
+        labels: &'static [&'static str],
+        list: impl Fn(usize, u8) -> Vec<Outcome>,
+        initial: Vec<f64>,
+        max_episode_steps: usize,
+    ) -> Self {
         let actions = labels.len() as u8;
         let mut outcomes = Vec::with_capacity(states * labels.len());
+        let mut starts = Vec::with_capacity(states * labels.len() + 1);
         let mut terminal = vec![false; states];
         for s in 0..states {
             for a in 0..actions {
-                let o = outcome(s, a);
-                if o.terminated {
-                    terminal[o.next as usize] = true;
+                starts.push(outcomes.len() as u32);
+                for o in list(s, a) {
+                    if o.terminated {
+                        terminal[o.next as usize] = true;
+                    }
+                    outcomes.push(o);
                 }
-                outcomes.push(o);
             }
         }
+        starts.push(outcomes.len() as u32);
+        let deterministic =
+            starts.windows(2).all(|w| w[1] == w[0] + 1) && outcomes.iter().all(|o| o.p == 1.0);
         Self {
             spec,
             actions,
             outcomes,
+            starts,
+            deterministic,
             terminal,
             initial,
             max_episode_steps,
@@ -75,10 +108,41 @@ impl Table {
         self.terminal.len()
     }
 
-    /// The outcome of action `a` in state `s`.
+    /// The (first) outcome of action `a` in state `s`: the only one on a deterministic table.
     #[inline]
     pub fn outcome(&self, s: usize, a: u8) -> &Outcome {
-        &self.outcomes[s * usize::from(self.actions) + usize::from(a)]
+        &self.outcomes[self.starts[s * usize::from(self.actions) + usize::from(a)] as usize]
+    }
+
+    /// gymnasium's list `P[s][a]`, in its order.
+    #[inline]
+    pub fn entries(&self, s: usize, a: u8) -> &[Outcome] {
+        let i = s * usize::from(self.actions) + usize::from(a);
+        &self.outcomes[self.starts[i] as usize..self.starts[i + 1] as usize]
+    }
+
+    /// The most entries of one list.
+    pub fn widest(&self) -> usize {
+        self.starts
+            .windows(2)
+            .map(|w| (w[1] - w[0]) as usize)
+            .max()
+            .unwrap_or(1)
+    }
+
+    /// gymnasium's `categorical_sample` of `P[s][a]` with the draw `u` (numpy's `random()`):
+    /// the first entry whose cumulative probability (summed left to right, as `np.cumsum`)
+    /// exceeds u, the first one if none does (`np.argmax` of all-false).
+    pub fn sample(&self, s: usize, a: u8, u: f64) -> &Outcome {
+        let list = self.entries(s, a);
+        let mut sum = 0.0;
+        for o in list {
+            sum += o.p;
+            if sum > u {
+                return o;
+            }
+        }
+        &list[0]
     }
 
     /// gymnasium's `categorical_sample(initial_state_distrib, np_random)` after

@@ -10,9 +10,21 @@ pub mod cartpole;
 pub mod cliffwalking;
 pub mod descriptor;
 pub mod finite;
+pub mod frozenlake;
 pub mod mountaincar;
 pub mod pendulum;
+pub mod stochastic;
 pub mod taxi;
+
+/// FrozenLake8x8-v1's descriptor, under the registry's one-module-a-system rule.
+mod frozenlake8x8 {
+    pub use super::frozenlake::DESCRIPTOR_8X8 as DESCRIPTOR;
+}
+
+/// CliffWalkingSlippery-v1's descriptor, likewise.
+mod cliffwalking_slippery {
+    pub use super::cliffwalking::SLIPPERY_DESCRIPTOR as DESCRIPTOR;
+}
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
@@ -57,6 +69,12 @@ registry! {
     CliffWalking => cliffwalking,
     /// A finite system (docs/design.md §14).
     Taxi => taxi,
+    /// A stochastic finite system (docs/design.md §19).
+    FrozenLake => frozenlake,
+    /// A stochastic finite system (docs/design.md §19).
+    FrozenLake8x8 => frozenlake8x8,
+    /// A stochastic finite system (docs/design.md §19).
+    CliffWalkingSlippery => cliffwalking_slippery,
 }
 
 /// The cart-pole, the paper's system.

@@ -102,6 +102,7 @@ fn outcome(state: usize, action: u8) -> Outcome {
         }
     }
     Outcome {
+        p: 1.0,
         next: encode(new_row, new_col, new_pass, dest) as u32,
         reward,
         terminated,

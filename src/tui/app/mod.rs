@@ -459,7 +459,7 @@ impl App {
                 themes.len() - 1
             }
         };
-        let episode = Episode::new(params.model(), params.initial_state());
+        let episode = params.new_episode();
         let controller = Some(params.controller());
         let replan_choice = default_replan_choice(&params);
         let mut app = Self {

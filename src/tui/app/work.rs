@@ -10,7 +10,6 @@ use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
-use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use crate::present::figure::Sheet;
 use crate::tui::view::names::basin_summary;
@@ -309,7 +308,7 @@ impl App {
     }
 
     pub(super) fn reset(&mut self) {
-        self.episode = Episode::new(self.params.model(), self.params.initial_state());
+        self.episode = self.params.new_episode();
         self.running = false;
         self.rebuild_controller();
         self.request_curve();
