@@ -84,6 +84,29 @@ It writes, into the directory containing this script (tests/golden/):
       options are deterministic: the script checks that every entry has
       probability 1.0); rewards as floats.
 
+  stochastic_tables.json
+      {"gymnasium": str, "numpy": str,
+       "systems": [
+          {"id": "FrozenLake-v1" | "FrozenLake8x8-v1" | "CliffWalkingSlippery-v1",
+           "options": {name: value},      # the constructor's options as gymnasium.make passed them
+           "max_episode_steps": int | null,   # gymnasium.make's TimeLimit (null: none)
+           "cap": int,                    # the episodes' cap: the TimeLimit, or 500 without one
+           "states": int, "actions": int,
+           "transitions": [[[[p, next, reward, terminated] per entry] per action] per state],
+           "reset_states": [int * 100],   # env.reset(seed=s)[0] for s in 0..99
+           "episodes": [
+              {"seed": int,               # env.reset(seed=seed)
+               "actions": [ints],         # np.random.default_rng(3000 + seed).integers(0, nA, cap)
+               "states": [ints],          # the observation after each step taken
+               "rewards": [floats],
+               "terminated": [bools],
+               "truncated": [bools]}, ... seeds 0..99]}, ...]}
+      Every entry of env.unwrapped.P[s][a] in gymnasium's order, duplicates kept.
+      An episode steps the wrapped env (gymnasium.make, with its TimeLimit where it
+      has one) until terminated or truncated; without a TimeLimit the script cuts it
+      off after "cap" steps itself (truncated true on that step). The actions are drawn
+      up front, so an episode's i-th action does not depend on its states.
+
 All floats are written by Python's json module (repr), which round-trips
 float64 exactly.  u64 values are decimal strings since they do not fit in
 JSON doubles.
@@ -396,6 +419,75 @@ def gen_finite():
     )
 
 
+STOCHASTIC_OPTIONS = {
+    "FrozenLake-v1": ["map_name", "is_slippery", "success_rate"],
+    "FrozenLake8x8-v1": ["map_name", "is_slippery", "success_rate"],
+    "CliffWalkingSlippery-v1": ["is_slippery"],
+}
+UNCAPPED_STEPS = 500
+
+
+def gen_stochastic():
+    systems = []
+    for env_id, option_names in STOCHASTIC_OPTIONS.items():
+        env = gymnasium.make(env_id)
+        u = env.unwrapped
+        defaults = inspect.signature(type(u).__init__).parameters
+        options = {name: env.spec.kwargs.get(name, defaults[name].default)
+                   for name in option_names}
+        assert options["is_slippery"], (env_id, options)
+        n_s, n_a = int(u.observation_space.n), int(u.action_space.n)
+        transitions = []
+        for s in range(n_s):
+            row = []
+            for a in range(n_a):
+                row.append([[float(p), int(nxt), float(r), bool(term)]
+                            for p, nxt, r, term in u.P[s][a]])
+            transitions.append(row)
+        resets = []
+        for seed in range(100):
+            obs, _info = env.reset(seed=seed)
+            resets.append(int(obs))
+        cap = env.spec.max_episode_steps or UNCAPPED_STEPS
+        episodes = []
+        for seed in range(100):
+            actions = [int(a) for a in np.random.default_rng(3000 + seed).integers(0, n_a, cap)]
+            env.reset(seed=seed)
+            states, rewards, terms, truncs = [], [], [], []
+            for i, a in enumerate(actions):
+                obs, r, term, trunc, _info = env.step(a)
+                trunc = bool(trunc) or (env.spec.max_episode_steps is None and i + 1 == cap)
+                states.append(int(obs))
+                rewards.append(float(r))
+                terms.append(bool(term))
+                truncs.append(trunc)
+                if term or trunc:
+                    break
+            episodes.append({"seed": seed, "actions": actions[:len(states)], "states": states,
+                             "rewards": rewards, "terminated": terms, "truncated": truncs})
+        systems.append(
+            {
+                "id": env_id,
+                "options": options,
+                "max_episode_steps": env.spec.max_episode_steps,
+                "cap": cap,
+                "states": n_s,
+                "actions": n_a,
+                "transitions": transitions,
+                "reset_states": resets,
+                "episodes": episodes,
+            }
+        )
+        lengths = [len(e["states"]) for e in episodes]
+        print(f"  {env_id}: options {options}, cap {cap}, episode lengths "
+              f"{min(lengths)}..{max(lengths)}")
+        env.close()
+    dump(
+        "stochastic_tables.json",
+        {"gymnasium": gymnasium.__version__, "numpy": np.__version__, "systems": systems},
+    )
+
+
 def main():
     warnings.filterwarnings("ignore")
     gymnasium.logger.min_level = 40  # silence "step after terminated" warnings
@@ -404,6 +496,7 @@ def main():
     gen_mary_trajectories()
     gen_pcg64()
     gen_finite()
+    gen_stochastic()
 
 
 if __name__ == "__main__":

@@ -226,7 +226,12 @@ pub struct Stochastic {
 }
 
 impl Stochastic {
+    /// S on `table` (at most [`MAX_STATES`] states).
     pub fn new(table: &'static Table, cost: Cost, gamma: f64, horizon: usize) -> Self {
+        assert!(
+            table.states() <= MAX_STATES,
+            "a distribution of {MAX_STATES} states at most"
+        );
         let spread = Spread {
             table,
             alive: matches!(cost, Cost::Alive),

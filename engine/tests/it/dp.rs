@@ -75,12 +75,16 @@ fn value_iteration_policy_and_life_values_are_numpys() {
             .collect();
         assert_eq!(got.policy, policy, "{what}: pi*");
         // two LU solves (LAPACK's and nalgebra's) agree to rounding, not to the bit
+        let life = got
+            .life
+            .as_ref()
+            .expect("life values on a deterministic table");
         for (s, l) in case["life"].as_array().expect("life").iter().enumerate() {
             let l = l.as_f64().expect("f64");
             assert!(
-                (got.life[s] - l).abs() <= 1e-14,
+                (life[s] - l).abs() <= 1e-14,
                 "{what}: l_pi*({s}) {} vs {l}",
-                got.life[s]
+                life[s]
             );
         }
     }
@@ -96,17 +100,20 @@ fn score_at_the_optimal_life_value_is_the_optimal_cost_to_go() {
             let bound = tail_bound(t, gamma, horizon);
             for s in 0..t.states() {
                 let here = dp.here(t, m.as_ref(), s);
+                let (Some(score), Some(life)) = (here.score, here.life) else {
+                    panic!("{}: a deterministic table has life values", id.id());
+                };
                 assert!(
-                    (here.score - dp.value[s]).abs() <= bound,
+                    (score - dp.value[s]).abs() <= bound,
                     "{} gamma {gamma} H {horizon} s {s}: S(l_pi*) {} vs V* {} (bound {bound})",
                     id.id(),
-                    here.score,
+                    score,
                     dp.value[s]
                 );
                 // the f64 life value is the policy's digits, to rounding (which can move
                 // its digits: 0.0030 in base 6 may come out as 0.00255...)
                 let digits = crate::common::exact_value(t.actions, &dp.path(t, s, 40), 0);
-                assert!((here.life - digits).abs() <= 1e-15, "{} s {s}", id.id());
+                assert!((life - digits).abs() <= 1e-15, "{} s {s}", id.id());
             }
         }
     }
@@ -186,9 +193,13 @@ fn life_values_of_pi_star_solve_l_equals_a_l_plus_c() {
     for id in FINITE {
         let t = table(id);
         let dp = Dp::solve(t, Cost::Reward, 0.95);
-        let r = residual(t, &dp.policy, &dp.life);
+        let life = dp
+            .life
+            .as_ref()
+            .expect("life values on a deterministic table");
+        let r = residual(t, &dp.policy, life);
         assert!(r <= 1e-15, "{}: residual {r}", id.id());
-        assert!(dp.life.iter().all(|l| (0.0..=1.0).contains(l)));
+        assert!(life.iter().all(|l| (0.0..=1.0).contains(l)));
     }
 }
 

@@ -15,5 +15,6 @@ mod lanes;
 mod mary;
 mod math;
 mod results;
+mod stochastic;
 mod theorems;
 mod toy_system;
