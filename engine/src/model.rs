@@ -39,6 +39,12 @@ pub trait Model: Debug + Send + Sync {
     fn stochastic(&self) -> bool {
         false
     }
+    /// Where a stochastic table's agent may be under the digits of `life` from `state`: the
+    /// occupancy sum_{k < H} gamma^k d_k(s) of each state (None on a deterministic system).
+    fn occupancy(&self, life: &Life, state: &Coords) -> Option<Vec<f64>> {
+        let _ = (life, state);
+        None
+    }
     /// The outcome an episode's step takes with the environment's draw `u` in [0, 1)
     /// (unused by a deterministic system).
     fn sample(&self, state: &Coords, action: u8, u: f64) -> Sampled {

@@ -709,6 +709,36 @@ pub fn board_with(
     }
 }
 
+/// The shades of the occupancy key, lowest first.
+pub const SHADES: [char; 4] = ['░', '▒', '▓', '█'];
+
+/// Shades a board's open cells by `occupancy` (one value a state, a cell a state, cells of
+/// three characters): the cell's two outer characters become the shade of its share of the
+/// largest occupancy (none where it is 0); returns the caption with the key.
+pub fn shade_occupancy(
+    rows: &mut [Vec<(String, Mark)>],
+    occupancy: &[f64],
+    caption: &str,
+) -> String {
+    let top = occupancy.iter().fold(0.0f64, |m, &o| m.max(o));
+    let cols = rows.first().map_or(0, Vec::len);
+    for (r, row) in rows.iter_mut().enumerate() {
+        for (c, (text, mark)) in row.iter_mut().enumerate() {
+            let Some(&o) = occupancy.get(r * cols + c) else {
+                continue;
+            };
+            if top <= 0.0 || o <= 0.0 || !matches!(mark, Mark::Plain | Mark::Start) {
+                continue;
+            }
+            let level = ((o / top) * SHADES.len() as f64).ceil() as usize;
+            let shade = SHADES[level.clamp(1, SHADES.len()) - 1];
+            let middle: String = text.chars().nth(1).into_iter().collect();
+            *text = format!("{shade}{middle}{shade}");
+        }
+    }
+    format!("{caption} · occupancy Σγᵏdₖ at the cursor's l: ░▒▓█ low→high")
+}
+
 /// V* and pi* at the agent's state, for people: `V* 4.725 · π* up`.
 pub fn optimum_here(drawing: &BoardDrawing, optimum: &BoardOptimum) -> Option<String> {
     let s = drawing.state;

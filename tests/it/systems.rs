@@ -103,8 +103,9 @@ fn a_typed_value_is_taken_on_every_system() {
 
 /// The task's rule, written out here apart from the engine's: the cart-pole's episode
 /// lasts to the cap; the pendulum is within 0.2 rad of upright (normalised) in each of its
-/// last 50 states, an episode of fewer than 50 steps failing; every other system ends its
-/// episode (terminates) on or before the cap.
+/// last 50 states, an episode of fewer than 50 steps failing; a frozen lake ends its
+/// episode with reward 1 (at the goal, not in a hole); every other system ends its episode
+/// (terminates) on or before the cap.
 fn task_done(params: &Params, state: Coords, cap: usize) -> bool {
     let episode = Params {
         state: Some(state),
@@ -121,9 +122,14 @@ fn task_done(params: &Params, state: Coords, cap: usize) -> bool {
                     .iter()
                     .all(|s| angle_normalize(s[0]).abs() <= 0.2)
         }
-        SystemId::MountainCar | SystemId::Acrobot | SystemId::CliffWalking | SystemId::Taxi => {
-            episode.terminated && episode.steps() <= cap
+        SystemId::FrozenLake | SystemId::FrozenLake8x8 => {
+            episode.terminated && episode.trajectory.last().is_some_and(|t| t.reward == 1.0)
         }
+        SystemId::MountainCar
+        | SystemId::Acrobot
+        | SystemId::CliffWalking
+        | SystemId::Taxi
+        | SystemId::CliffWalkingSlippery => episode.terminated && episode.steps() <= cap,
     }
 }
 
@@ -146,7 +152,13 @@ fn grid_on(system: SystemId, params: &Params) -> Grid {
     let (x, y) = match system {
         SystemId::Pendulum => ((-0.05, 0.05), (-0.1, 0.1)),
         SystemId::MountainCar => ((0.3, 0.45), (0.0, 0.05)),
-        SystemId::CartPole | SystemId::Acrobot | SystemId::CliffWalking | SystemId::Taxi => (
+        SystemId::CartPole
+        | SystemId::Acrobot
+        | SystemId::CliffWalking
+        | SystemId::Taxi
+        | SystemId::FrozenLake
+        | SystemId::FrozenLake8x8
+        | SystemId::CliffWalkingSlippery => (
             (grid.x.lo / 4.0, grid.x.hi / 4.0),
             (grid.y.lo / 4.0, grid.y.hi / 4.0),
         ),

@@ -318,6 +318,23 @@ impl Model for Stochastic {
         let to = self.index(next) as u32;
         list.iter().find(|o| o.next == to).map_or(0.0, |o| o.reward)
     }
+    fn occupancy(&self, life: &Life, state: &Coords) -> Option<Vec<f64>> {
+        let n = self.table().states();
+        let mut d = self.dist(state);
+        let mut occupancy = vec![0.0; n];
+        let mut discount = 1.0;
+        for k in 0..self.score.horizon {
+            if self.score.system.terminated(&d) {
+                break;
+            }
+            for (o, m) in occupancy.iter_mut().zip(&d.0[..n]) {
+                *o += discount * m;
+            }
+            d = self.score.system.step(&d, life.digit(k));
+            discount *= self.score.gamma;
+        }
+        Some(occupancy)
+    }
     fn sample(&self, state: &Coords, action: u8, u: f64) -> crate::model::Sampled {
         let o = self.table().sample(self.index(state), action, u);
         crate::model::Sampled {

@@ -106,7 +106,13 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
             palette.role(Role::Optimum),
         ));
     }
-    let (rows, caption) = systems::board_with(&drawing, shown.as_ref());
+    let (mut rows, mut caption) = systems::board_with(&drawing, shown.as_ref());
+    // a stochastic table: where the agent may be under the life value at the cursor
+    let digits = app.cursor_digits();
+    let life = crate::engine::life::Life::new(app.params().base(), &digits, 0);
+    if let Some(occupancy) = app.params().model().occupancy(&life, &app.episode().state) {
+        caption = systems::shade_occupancy(&mut rows, &occupancy, &caption);
+    }
     // what the board shows goes on its lower border, so the board keeps every row it can
     let block = palette
         .block_fit(Line::from(title), area)
@@ -121,7 +127,6 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
         Mark::Passenger => palette.fg(theme.pole).add_modifier(Modifier::BOLD),
         Mark::Agent => palette.fg(theme.cart).add_modifier(Modifier::BOLD),
     };
-    let mut rows = rows;
     // short of room, a frame of walls above and below goes first (Taxi's +---+ lines)
     let room = usize::from(block.inner(area).height);
     let wall = |row: &[(String, Mark)]| row.iter().all(|(_, m)| *m == Mark::Wall);

@@ -4,6 +4,7 @@ use super::num;
 use super::palette::{Palette, fit_line};
 use crate::engine::control::Diagnostics;
 use crate::engine::curve::Curve;
+use crate::engine::dp::Dp;
 use crate::present::figure::Role;
 use crate::tui::app::App;
 use ratatui::Frame;
@@ -161,6 +162,12 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
         dp.push(Span::styled(name, muted));
         dp.push(Span::raw(num(gap, 3)));
         lines.push(Line::from(dp));
+        // a stochastic table's policy is feedback: no life value to mark, and why
+        if optimum.life.is_none()
+            && let Some(reason) = app.params().system.table().and_then(Dp::no_life_reason)
+        {
+            lines.push(Line::from(Span::styled(format!("  {reason}"), muted)));
+        }
     }
     let mut node = row("◆", Role::ExactMin, "node", curve.exact_min.value);
     if curve.exact_ties > 1 {
