@@ -2,7 +2,8 @@
 //! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does, and the two basin maps
 //! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each,
-//! and `dp.svg`: `--figure dp` on Taxi-v4 at state 328.
+//! `dp.svg`: `--figure dp` on Taxi-v4 at state 328, and `feedback.svg`: `--figure feedback` on
+//! FrozenLake-v1.
 
 use scorelife::analysis::basin::{self, Basin, Grid, GridAxis, Var};
 use scorelife::analysis::{self, FIGURES, FigureName};
@@ -31,6 +32,16 @@ fn main() -> Result<(), String> {
     };
     let sheet = analysis::build(FigureName::Dp, &dp, 0).map_err(|e| e.to_string())?;
     let path = folder.join("dp.svg");
+    write_file(
+        "export",
+        &path,
+        svg::render_sheet(&sheet, &theme, 1200, 900)?.as_bytes(),
+    )?;
+    println!("{}", path.display());
+    // open loop against closed loop on the 4 x 4 frozen lake
+    let feedback = FigureName::Feedback.defaults().on(SystemId::FrozenLake);
+    let sheet = analysis::build(FigureName::Feedback, &feedback, 0).map_err(|e| e.to_string())?;
+    let path = folder.join("feedback.svg");
     write_file(
         "export",
         &path,

@@ -8,6 +8,7 @@ use super::{Error, FigureName, cost_label};
 use crate::engine::control::Diagnostics;
 use crate::engine::coords::Coords;
 use crate::engine::params::{ControllerKind, Params};
+use crate::engine::systems::SystemId;
 use crate::engine::systems::finite::index;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use crate::present::systems;
@@ -15,10 +16,16 @@ use crate::present::systems;
 /// Why a dp figure cannot be drawn: its system has no table.
 pub fn refusal(params: &Params) -> Option<String> {
     (!params.system.is_finite()).then(|| {
+        let finite: Vec<&str> = SystemId::ALL
+            .into_iter()
+            .filter(|s| s.is_finite())
+            .map(SystemId::id)
+            .collect();
         format!(
             "--figure dp: {} has no table to solve; dynamic programming needs a finite system \
-             (CliffWalking-v1 or Taxi-v4)",
-            params.system.id()
+             ({})",
+            params.system.id(),
+            finite.join(", ")
         )
     })
 }

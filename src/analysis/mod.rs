@@ -7,6 +7,7 @@
 pub mod basin;
 pub mod bound;
 pub mod dp;
+pub mod feedback;
 pub mod paper;
 pub mod selfsim;
 pub mod spectrum;
@@ -64,6 +65,8 @@ pub enum FigureName {
     Dp,
     /// The certified minimum of S and what certainty costs ([`bound`]).
     Bound,
+    /// Open loop against closed loop on a stochastic table ([`feedback`]).
+    Feedback,
 }
 
 pub const FIGURES: [(&str, FigureName); 9] = [
@@ -81,11 +84,18 @@ pub const FIGURES: [(&str, FigureName); 9] = [
 /// `--figure dp`: not among [`FIGURES`], as only the finite systems have it.
 pub const DP: (&str, FigureName) = ("dp", FigureName::Dp);
 
+/// `--figure feedback`: not among [`FIGURES`], as only the stochastic tables have it.
+pub const FEEDBACK: (&str, FigureName) = ("feedback", FigureName::Feedback);
+
 /// The figures `F` cycles through on a system: [`FIGURES`], then [`DP`] on the finite
-/// systems (elsewhere there is no table to solve).
+/// systems (elsewhere there is no table to solve), then [`FEEDBACK`] on the stochastic ones.
 pub fn figures_on(system: SystemId) -> Vec<(&'static str, FigureName)> {
     let dp = system.is_finite().then_some(DP);
-    FIGURES.into_iter().chain(dp).collect()
+    let feedback = system
+        .table()
+        .is_some_and(|t| !t.deterministic)
+        .then_some(FEEDBACK);
+    FIGURES.into_iter().chain(dp).chain(feedback).collect()
 }
 
 /// `--figure basin`: not among [`FIGURES`] (the explorer's `F` cycle), as it needs a grid and
@@ -96,13 +106,13 @@ impl FigureName {
     pub fn parse(text: &str) -> Result<Self, String> {
         FIGURES
             .iter()
-            .chain([&BASIN, &DP])
+            .chain([&BASIN, &DP, &FEEDBACK])
             .find(|(n, _)| *n == text)
             .map(|(_, f)| *f)
             .ok_or_else(|| {
                 let names: Vec<&str> = FIGURES
                     .iter()
-                    .chain([&BASIN, &DP])
+                    .chain([&BASIN, &DP, &FEEDBACK])
                     .map(|(n, _)| *n)
                     .collect();
                 format!("expected one of {}", names.join(", "))
@@ -112,7 +122,7 @@ impl FigureName {
     pub fn name(self) -> &'static str {
         FIGURES
             .iter()
-            .chain([&BASIN, &DP])
+            .chain([&BASIN, &DP, &FEEDBACK])
             .find(|(_, f)| *f == self)
             .map(|(n, _)| *n)
             .unwrap_or("?")
@@ -133,7 +143,7 @@ impl FigureName {
                 degree: 5,
                 ..exact
             },
-            FigureName::Episodes | FigureName::Basin | FigureName::Dp => {
+            FigureName::Episodes | FigureName::Basin | FigureName::Dp | FigureName::Feedback => {
                 Preset::ApproxPaper.params()
             }
             // the paper's exact experiment: quadratic cost, gamma 0.5, horizon 100
@@ -154,7 +164,10 @@ impl FigureName {
     /// own: `gammas`' four γ, `quadratic`'s degree 2.
     pub fn yours(self, params: &Params, at: Coords) -> Params {
         match self {
-            FigureName::Episodes | FigureName::Selfsim | FigureName::Basin => params.clone(),
+            FigureName::Episodes
+            | FigureName::Selfsim
+            | FigureName::Basin
+            | FigureName::Feedback => params.clone(),
             FigureName::Dp | FigureName::Bound => Params {
                 state: Some(at),
                 ..params.clone()
@@ -188,7 +201,8 @@ impl FigureName {
             | FigureName::Spectrum
             | FigureName::Basin
             | FigureName::Dp
-            | FigureName::Bound => "beyond the paper",
+            | FigureName::Bound
+            | FigureName::Feedback => "beyond the paper",
         }
     }
 
@@ -246,6 +260,7 @@ pub fn build_with(
         FigureName::Spectrum => Ok(spectrum::sheet(params)),
         FigureName::Dp => dp::sheet(params),
         FigureName::Bound => bound::sheet(params),
+        FigureName::Feedback => feedback::sheet(params),
         FigureName::Basin => {
             let grid = basin::Grid {
                 base: basin::Grid::base_of(params),

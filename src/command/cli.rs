@@ -364,6 +364,11 @@ impl Cli {
             {
                 return Err(refusal);
             }
+            if name == FigureName::Feedback
+                && let Some(refusal) = crate::analysis::feedback::refusal(&params)
+            {
+                return Err(refusal);
+            }
             if let Some(json) = self.json {
                 return Err(format!(
                     "--json {json}: cannot be combined with --figure (a figure has no single \

@@ -285,6 +285,21 @@ impl Estimate {
             }
             // every state's nodes and approximate decision (about a curve each)
             FigureName::Dp => curves(params.system.table().map_or(1, |t| t.states()) as f64),
+            // a search per state, then 100 episodes per state for each of two controllers
+            FigureName::Feedback => {
+                let states = params.system.table().map_or(1, |t| t.states());
+                let one = Self::search_at(params, &params.initial_state());
+                // the episodes follow pi* or the searches' cached first digits: table lookups
+                let closed = Params {
+                    controller: ControllerKind::Dp,
+                    ..params.clone()
+                };
+                let episodes = Self::episode(&closed, params.model().max_episode_steps());
+                Self {
+                    steps: one.steps * states as f64 + episodes.steps * (2 * states) as f64 * 100.0,
+                    ..one
+                }
+            }
             // a search per state of a table, then one per gamma of the sweep
             FigureName::Bound => {
                 let searches = params.system.table().map_or(0, |t| t.states())

@@ -122,10 +122,12 @@ impl App {
         let params = match self.figure_params {
             FigureParams::Yours => name.yours(&self.params, self.episode.state),
             // beyond the paper: its preset on this system, at this state
-            FigureParams::Paper if name == FigureName::Dp => Params {
-                state: Some(self.episode.state),
-                ..paper.on(self.params.system)
-            },
+            FigureParams::Paper if matches!(name, FigureName::Dp | FigureName::Feedback) => {
+                Params {
+                    state: Some(self.episode.state),
+                    ..paper.on(self.params.system)
+                }
+            }
             // the figure follows the action set chosen here (its own order for it)
             FigureParams::Paper if self.params.actions == paper.actions => paper,
             FigureParams::Paper => paper.with_actions(self.params.actions),
