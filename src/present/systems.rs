@@ -736,7 +736,7 @@ pub fn shade_occupancy(
             *text = format!("{shade}{middle}{shade}");
         }
     }
-    format!("{caption} · occupancy Σγᵏdₖ at the cursor's l: ░▒▓█ low→high")
+    format!("occupancy Σγᵏdₖ ░▒▓█ · {caption}")
 }
 
 /// V* and pi* at the agent's state, for people: `V* 4.725 · π* up`.

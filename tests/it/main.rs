@@ -27,6 +27,7 @@ mod params_file;
 mod picture;
 mod rough_edges;
 mod script;
+mod stochastic;
 mod sweep;
 mod systems;
 mod tui;

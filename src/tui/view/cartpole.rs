@@ -114,9 +114,13 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
         caption = systems::shade_occupancy(&mut rows, &occupancy, &caption);
     }
     // what the board shows goes on its lower border, so the board keeps every row it can
-    let block = palette
-        .block_fit(Line::from(title), area)
-        .title_bottom(Line::styled(format!(" {caption} "), palette.muted()).centered());
+    let block = palette.block_fit(Line::from(title), area).title_bottom(
+        super::palette::fit_line(
+            Line::styled(format!(" {caption} "), palette.muted()),
+            usize::from(area.width.saturating_sub(2)),
+        )
+        .centered(),
+    );
     let theme = app.theme();
     let style = |mark: Mark| match mark {
         Mark::Plain => palette.muted(),
