@@ -311,7 +311,7 @@ fn the_certified_lower_bound_is_at_least_the_horizons_closed_loop_optimum() {
         let v = dp::sweeps(t, Cost::Reward, 0.8, horizon);
         let largest = dp::largest_cost(t, Cost::Reward);
         let margin = 1e-12 * largest * 5.0;
-        for s in 0..t.states() {
+        for (s, &v_h) in v[horizon].iter().enumerate() {
             let x = Coords::of([s as f64]);
             let min = model.min_score(&x, Search::new(1e-9, 4096));
             assert!(min.lower <= min.upper, "{id:?} s {s}");
@@ -320,10 +320,9 @@ fn the_certified_lower_bound_is_at_least_the_horizons_closed_loop_optimum() {
                 continue;
             }
             assert!(
-                min.lower >= v[horizon][s] - margin,
-                "{id:?} s {s}: lower {} below V_H {}",
-                min.lower,
-                v[horizon][s]
+                min.lower >= v_h - margin,
+                "{id:?} s {s}: lower {} below V_H {v_h}",
+                min.lower
             );
             // the best found is one rollout's value: S at its digits
             let digits = Life::new(t.actions, &min.digits, 0);
