@@ -393,18 +393,11 @@ impl ParamError {
                 ..
             } => actions_allowed(*system),
             ParamError::Cost(_, system) => cost_allowed(*system),
-            ParamError::Dp(system) => {
-                let finite: Vec<&str> = SystemId::ALL
-                    .into_iter()
-                    .filter(|s| s.is_finite())
-                    .map(SystemId::id)
-                    .collect();
-                format!(
-                    "approx, exact or bound on {} (dp needs a finite system: {})",
-                    system.id(),
-                    finite.join(", ")
-                )
-            }
+            ParamError::Dp(system) => format!(
+                "approx, exact or bound on {} (dp needs a finite system: {})",
+                system.id(),
+                SystemId::finite_ids()
+            ),
             ParamError::Terminal(_, system) => format!(
                 "a state the episode has not ended in ({} ends in this one): {}",
                 system.id(),
