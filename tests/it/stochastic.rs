@@ -156,13 +156,33 @@ fn the_board_shades_the_occupancy_under_the_cursor() {
     params.horizon = 30;
     let app = crate::common::app(params);
     let screen = crate::common::screen(&app, 132, 40);
-    for text in ["[@]", "~~~", " G ", "occupancy"] {
+    for text in ["[@]", "~~~", " G ", "occupancy Σγᵏdₖ ░▒▓█"] {
         assert!(screen.contains(text), "{text}\n{screen}");
     }
-    assert!(
-        scorelife::present::systems::SHADES
-            .iter()
-            .any(|c| screen.contains(*c)),
-        "{screen}"
-    );
+    // the shades themselves: the start's cell (the cursor's life begins there) at the top
+    use scorelife::engine::life::Life;
+    use scorelife::present::systems::{self, Mark};
+    let drawing = systems::board_drawing(SystemId::FrozenLake, &app.episode().state);
+    let (rows, caption) = systems::board(&drawing);
+    let life = Life::new(4, &app.cursor_digits(), 0);
+    let occupancy = app
+        .params()
+        .model()
+        .occupancy(&life, &app.episode().state)
+        .expect("a stochastic table's occupancy");
+    // the start holds the first step's mass and what slips keep there
+    assert!(occupancy[0] >= 1.0, "{occupancy:?}");
+    let (shades, key) = systems::shade_occupancy(&rows, &occupancy, &caption);
+    assert!(key.contains(&caption));
+    // the agent's cell is no open ground; every shaded cell has some occupancy
+    assert_eq!(rows[0][0].1, Mark::Agent);
+    assert_eq!(shades[0][0], None);
+    for (s, shade) in shades.iter().flatten().enumerate() {
+        assert_eq!(
+            shade.is_some(),
+            occupancy[s] > 0.0
+                && !matches!(rows[s / 4][s % 4].1, Mark::Agent | Mark::Cliff | Mark::Goal),
+            "{s}"
+        );
+    }
 }

@@ -12,7 +12,7 @@ pub(super) static PRESENTATION: Presentation = Presentation {
     reward_rule: "-1 a step, -100 into the cliff; a move slips to either side with 1/3 each",
     action_verb: "move",
     step_label: Some("step"),
-    success: "reach the goal",
+    success: "reach the goal through the slips",
     quantities: &INDEX,
     drawing: |state| Drawing::Board(board_drawing(SystemId::CliffWalkingSlippery, state)),
     action_names: None,

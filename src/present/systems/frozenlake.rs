@@ -16,7 +16,7 @@ pub(super) static PRESENTATION: Presentation = Presentation {
     reward_rule: "+1 at the goal; a move slips to either side with 1/3 each",
     action_verb: "move",
     step_label: Some("step"),
-    success: "reach the goal",
+    success: "reach the goal, not a hole",
     quantities: &INDEX,
     drawing: |state| Drawing::Board(board_drawing(SystemId::FrozenLake, state)),
     action_names: None,

@@ -280,6 +280,18 @@ pub fn board(drawing: &BoardDrawing) -> (Vec<Vec<(String, Mark)>>, String) {
     board_with(drawing, None)
 }
 
+/// How many of a finite system's board rows are open ground, not a frame of walls (None: a
+/// system without one), so that a screen can give the board the height it takes.
+pub fn board_open_rows(system: SystemId) -> Option<u16> {
+    let look = presentation(system).board.as_ref()?;
+    let (rows, _) = (look.lines)(0, None);
+    let open = rows
+        .iter()
+        .filter(|r| r.iter().any(|(_, m)| *m != Mark::Wall))
+        .count();
+    Some(u16::try_from(open).unwrap_or(u16::MAX))
+}
+
 /// How many characters wide a finite system's board is drawn (None: a system without one),
 /// so that a screen can give it the room it takes.
 pub fn board_width(system: SystemId) -> Option<u16> {
@@ -354,29 +366,32 @@ pub fn action_title(
 /// The shades of the occupancy key, lowest first.
 pub const SHADES: [char; 4] = ['░', '▒', '▓', '█'];
 
-/// Shades a board's open cells by `occupancy` (one value a state, a cell a state, cells of
-/// three characters): the cell's two outer characters become the shade of its share of the
-/// largest occupancy (none where it is 0); returns the caption with the key.
+/// The shade of each open cell of a board by `occupancy` (one value a state, a cell a
+/// state): its share of the largest occupancy in quarters, 1..=4 (None where it is 0 or the
+/// cell is no open ground); and the caption with the key.
 pub fn shade_occupancy(
-    rows: &mut [Vec<(String, Mark)>],
+    rows: &[Vec<(String, Mark)>],
     occupancy: &[f64],
     caption: &str,
-) -> String {
+) -> (Vec<Vec<Option<usize>>>, String) {
     let top = occupancy.iter().fold(0.0f64, |m, &o| m.max(o));
     let cols = rows.first().map_or(0, Vec::len);
-    for (r, row) in rows.iter_mut().enumerate() {
-        for (c, (text, mark)) in row.iter_mut().enumerate() {
-            let Some(&o) = occupancy.get(r * cols + c) else {
-                continue;
-            };
-            if top <= 0.0 || o <= 0.0 || !matches!(mark, Mark::Plain | Mark::Start) {
-                continue;
-            }
-            let level = ((o / top) * SHADES.len() as f64).ceil() as usize;
-            let shade = SHADES[level.clamp(1, SHADES.len()) - 1];
-            let middle: String = text.chars().nth(1).into_iter().collect();
-            *text = format!("{shade}{middle}{shade}");
-        }
-    }
-    format!("occupancy Σγᵏdₖ ░▒▓█ · {caption}")
+    let shades = rows
+        .iter()
+        .enumerate()
+        .map(|(r, row)| {
+            row.iter()
+                .enumerate()
+                .map(|(c, (_, mark))| {
+                    let o = *occupancy.get(r * cols + c)?;
+                    if top <= 0.0 || o <= 0.0 || !matches!(mark, Mark::Plain | Mark::Start) {
+                        return None;
+                    }
+                    let level = ((o / top) * SHADES.len() as f64).ceil() as usize;
+                    Some(level.clamp(1, SHADES.len()))
+                })
+                .collect()
+        })
+        .collect();
+    (shades, format!("occupancy Σγᵏdₖ ░▒▓█ · {caption}"))
 }

@@ -107,11 +107,12 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
         ));
     }
     let (mut rows, mut caption) = systems::board_with(&drawing, shown.as_ref());
+    let mut shades: Vec<Vec<Option<usize>>> = Vec::new();
     // a stochastic table: where the agent may be under the life value at the cursor
     let digits = app.cursor_digits();
     let life = crate::engine::life::Life::new(app.params().base(), &digits, 0);
     if let Some(occupancy) = app.params().model().occupancy(&life, &app.episode().state) {
-        caption = systems::shade_occupancy(&mut rows, &occupancy, &caption);
+        (shades, caption) = systems::shade_occupancy(&rows, &occupancy, &caption);
     }
     // what the board shows goes on its lower border, so the board keeps every row it can
     let block = palette.block_fit(Line::from(title), area).title_bottom(
@@ -140,16 +141,29 @@ fn draw_board(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, drawi
     }
     // centred in the height too: blank lines above it take half the room it leaves
     let above = room.saturating_sub(rows.len()) / 2;
+    // the occupancy key's four shades, as backgrounds (dark to bright)
+    let shade = |level: usize| {
+        let step = [(24, 38, 64), (34, 58, 104), (46, 82, 150), (64, 110, 196)][level - 1];
+        ratatui::style::Color::Rgb(step.0, step.1, step.2)
+    };
+    let styled: Vec<Vec<Span<'static>>> = rows
+        .into_iter()
+        .enumerate()
+        .map(|(r, row)| {
+            row.into_iter()
+                .enumerate()
+                .map(|(c, (text, mark))| {
+                    let level = shades.get(r).and_then(|row| row.get(c)).copied().flatten();
+                    let style = level.map_or(style(mark), |l| style(mark).bg(shade(l)));
+                    Span::styled(text, style)
+                })
+                .collect()
+        })
+        .collect();
     let lines: Vec<Line<'static>> = std::iter::repeat_with(Vec::new)
         .take(above)
-        .chain(rows)
-        .map(|row| {
-            Line::from(
-                row.into_iter()
-                    .map(|(text, mark)| Span::styled(text, style(mark)))
-                    .collect::<Vec<_>>(),
-            )
-        })
+        .chain(styled)
+        .map(Line::from)
         .collect();
     let paragraph = Paragraph::new(lines)
         .block(block)

@@ -90,7 +90,11 @@ pub fn areas(app: &App, area: Rect) -> Option<Areas> {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         return None;
     }
-    let trajectory_height = (area.height / 4).clamp(8, 14);
+    // a board taller than the row (the 8 x 8 lake's) makes the row as tall as its open rows
+    let board_rows = systems::board_open_rows(app.params().system).unwrap_or(0);
+    let trajectory_height = (area.height / 4)
+        .clamp(8, 14)
+        .max((board_rows + 2).min(area.height.saturating_sub(14)));
     let [top, bottom, status] = area.layout(&Layout::vertical([
         Constraint::Min(12),
         Constraint::Length(trajectory_height),
