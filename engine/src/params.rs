@@ -654,7 +654,7 @@ impl Params {
 
     /// A new episode from the initial state.
     pub fn new_episode(&self) -> Episode {
-        Episode::new(self.model(), self.initial_state())
+        Episode::seeded(self.model(), self.initial_state(), self.seed)
     }
 
     /// An episode run for `steps` steps (fewer if it ends) under a fresh controller.
@@ -778,7 +778,11 @@ impl Params {
             }
             // a goal reached already leaves nothing to do; a fallen pole (whose quadratic
             // cost goes on) is an episode of no step
-            if system.descriptor().success == Success::Terminates && system.is_terminal(&state) {
+            if matches!(
+                system.descriptor().success,
+                Success::Terminates | Success::RewardOne
+            ) && system.is_terminal(&state)
+            {
                 return Err(ParamError::Terminal(list(&state), system));
             }
         }

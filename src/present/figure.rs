@@ -259,7 +259,7 @@ pub fn score_panel(
     .chain(
         curve
             .optimum
-            .map(|o| marker("DP l_π*", Role::Optimum, Some([o.life, o.score]))),
+            .and_then(|o| Some(marker("DP l_π*", Role::Optimum, Some([o.life?, o.score?])))),
     )
     .chain(score_min.map(|m| marker("min S", Role::ScoreMin, Some([m.l, m.value]))))
     .collect();
@@ -312,7 +312,7 @@ fn flat_note(params: &Params, line: &[[f64; 2]]) -> &'static str {
     let flat = line.len() > 1 && line.iter().all(|p| p[1] == line[0][1]);
     match (flat, params.system.descriptor().success) {
         (false, _) => "",
-        (true, Success::Terminates) => "  ·  flat: no life reaches the goal",
+        (true, Success::Terminates | Success::RewardOne) => "  ·  flat: no life reaches the goal",
         (true, Success::LastsToCap | Success::HeldUpright { .. }) => {
             "  ·  flat: every life costs the same"
         }

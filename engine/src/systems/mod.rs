@@ -8,6 +8,7 @@
 
 pub mod descriptor;
 pub mod finite;
+pub mod stochastic;
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::coords::Coords;
@@ -36,6 +37,12 @@ macro_rules! every_system {
             CliffWalking => cliffwalking,
             /// A finite system (docs/design.md §14).
             Taxi => taxi,
+            /// A stochastic finite system (docs/design.md §19).
+            FrozenLake => frozenlake,
+            /// A stochastic finite system (docs/design.md §19).
+            FrozenLake8x8 => frozenlake8x8,
+            /// A stochastic finite system (docs/design.md §19).
+            CliffWalkingSlippery => cliffwalking_slippery,
         }
     };
 }

@@ -16,5 +16,6 @@ mod mary;
 mod math;
 mod registry;
 mod results;
+mod stochastic;
 mod theorems;
 mod toy_system;

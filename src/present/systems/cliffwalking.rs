@@ -27,7 +27,7 @@ pub(super) static PRESENTATION: Presentation = Presentation {
     }),
 };
 
-fn lines(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String) {
+pub(super) fn lines(state: usize, policy: Option<&[u8]>) -> (Vec<Vec<(String, Mark)>>, String) {
     use crate::engine::systems::cliffwalking::{COLS, GOAL, ROWS, START, cliff};
     let lines = (0..ROWS)
         .map(|row| {

@@ -10,7 +10,6 @@ use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
 use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
-use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use crate::present::figure::Sheet;
 use crate::tui::view::names::basin_summary;
@@ -123,10 +122,12 @@ impl App {
         let params = match self.figure_params {
             FigureParams::Yours => name.yours(&self.params, self.episode.state),
             // beyond the paper: its preset on this system, at this state
-            FigureParams::Paper if name == FigureName::Dp => Params {
-                state: Some(self.episode.state),
-                ..paper.on(self.params.system)
-            },
+            FigureParams::Paper if matches!(name, FigureName::Dp | FigureName::Feedback) => {
+                Params {
+                    state: Some(self.episode.state),
+                    ..paper.on(self.params.system)
+                }
+            }
             // the figure follows the action set chosen here (its own order for it)
             FigureParams::Paper if self.params.actions == paper.actions => paper,
             FigureParams::Paper => paper.with_actions(self.params.actions),
@@ -309,7 +310,7 @@ impl App {
     }
 
     pub(super) fn reset(&mut self) {
-        self.episode = Episode::new(self.params.model(), self.params.initial_state());
+        self.episode = self.params.new_episode();
         self.running = false;
         self.rebuild_controller();
         self.request_curve();
