@@ -173,10 +173,12 @@ pub fn padded_bounds(values: impl IntoIterator<Item = f64>) -> [f64; 2] {
     if !lo.is_finite() {
         return [0.0, 1.0];
     }
+    // a flat range at zero (a state index 0 held, S = 0 at a terminal state) gets half a
+    // unit each way, not ticks in the tenth decimal
     let pad = if hi > lo {
         0.05 * (hi - lo)
     } else {
-        0.5 * lo.abs().max(1e-9)
+        0.5 * lo.abs().max(1.0)
     };
     [lo - pad, hi + pad]
 }

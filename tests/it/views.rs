@@ -73,31 +73,17 @@ fn check(system: SystemId, name: &str) {
     }
 }
 
-/// One test a system, so that each one's snapshots are all checked in a run.
+/// One test a system, so that each one's snapshots are all checked in a run: made from the
+/// registry's own list, so a new system is checked here by its line there.
 macro_rules! sizes {
-    ($($test:ident: $system:ident,)*) => {
+    ($($(#[$doc:meta])* $system:ident => $test:ident,)*) => {
         $(
             #[test]
             fn $test() {
                 check(SystemId::$system, stringify!($test));
             }
         )*
-
-        #[test]
-        fn every_system_is_checked_at_every_size() {
-            let checked = [$(SystemId::$system),*];
-            for system in SystemId::ALL {
-                assert!(checked.contains(&system), "{} has no views test", system.id());
-            }
-        }
     };
 }
 
-sizes! {
-    cartpole: CartPole,
-    pendulum: Pendulum,
-    mountaincar: MountainCar,
-    acrobot: Acrobot,
-    cliffwalking: CliffWalking,
-    taxi: Taxi,
-}
+scorelife::engine::every_system!(sizes);
