@@ -19,26 +19,32 @@ use crate::present::theme::Theme;
 /// The episode after `--steps` controller steps and the curve at the state it reached.
 pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
     let progress = Progress::new("steps");
-    let fit_error = |e: FitError| match e {
-        // values too large for a fit are the state's or the weights' doing
+    let episode = params
+        .run_episode_observed(steps, |k| progress.update(k, steps))
+        .map_err(|e| fit_error(params, e))?;
+    progress.finish();
+    let curve = params
+        .curve(&episode.state)
+        .map_err(|e| fit_error(params, e))?;
+    Ok((episode, curve))
+}
+
+/// A fit that failed, as one line: values too large for a fit are the state's or the
+/// weights' doing, and the line names the parameter to blame.
+pub fn fit_error(params: &Params, error: FitError) -> String {
+    match error {
         FitError::Unsolvable(degree) => blame(
             params,
             &format!("the Score-life values are too large to fit a degree-{degree} polynomial"),
         ),
         e => e.to_string(),
-    };
-    let episode = params
-        .run_episode_observed(steps, |k| progress.update(k, steps))
-        .map_err(fit_error)?;
-    progress.finish();
-    let curve = params.curve(&episode.state).map_err(fit_error)?;
-    Ok((episode, curve))
+    }
 }
 
 /// Every number `--json` writes is finite: an overflow (a huge `--state` or `--q`) is an
 /// error naming the parameter, not a document of `null`s. (A figure draws what is finite
 /// and names the series it cannot show.)
-fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(), String> {
+pub fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(), String> {
     let points = curve.nodes.iter().chain(&curve.samples).flatten();
     let steps = episode
         .trajectory
