@@ -23,6 +23,10 @@ The work runs on the engine's threads with the GIL released; Ctrl-C stops it
 ``scorelife.ray`` spreads basin maps and sweeps over a Ray cluster you joined.
 """
 
+# numpy first: the extension's arrays are numpy's (importing it inside a call would be
+# slower, and a Ctrl-C then could land in numpy's own import)
+import numpy as _numpy  # noqa: F401
+
 from ._core import (
     SYSTEMS,
     Controller,

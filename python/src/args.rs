@@ -74,7 +74,9 @@ fn real_text(value: &Bound<'_, PyAny>) -> Option<String> {
         return None;
     }
     if let Ok(float) = value.cast::<PyFloat>() {
-        return float.repr().ok().map(|r| r.to_string());
+        // a plain float's repr (numpy 2 writes its float64 as `np.float64(0.5)`)
+        let plain = PyFloat::new(value.py(), float.value());
+        return plain.repr().ok().map(|r| r.to_string());
     }
     int_text(value)
 }
@@ -145,7 +147,11 @@ pub fn text(kind: Kind, value: &Bound<'_, PyAny>) -> Option<String> {
             if value.is_instance_of::<PyString>() {
                 return None;
             }
-            if numpy_dtype(value).is_none() && value.try_iter().is_err() {
+            let scalar = value
+                .getattr("ndim")
+                .and_then(|n| n.extract::<usize>())
+                .map_or_else(|_| value.try_iter().is_err(), |ndim| ndim == 0);
+            if scalar {
                 real_text(value)
             } else {
                 list_text(value)

@@ -135,7 +135,9 @@ impl PyController {
     fn act(&self, py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<u8> {
         guarded(|| {
             let state = state_of(self.params.system, &self.flags, state)?;
-            let controller = match std::mem::replace(&mut *self.lock(), Slot::Busy) {
+            // taken in a statement of its own: the lock is released before the match
+            let taken = std::mem::replace(&mut *self.lock(), Slot::Busy);
+            let controller = match taken {
                 Slot::Ready(controller) => controller,
                 other => {
                     let why = match other {

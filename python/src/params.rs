@@ -136,13 +136,16 @@ impl PyParams {
     ) -> PyResult<Self> {
         guarded(|| {
             let rest = PyDict::new(params.py());
+            let (mut system, mut preset) = (None, None);
             for (key, value) in params.iter() {
-                if key.extract::<String>().is_ok_and(|k| k == "steps") {
-                    continue;
+                match key.extract::<String>()?.as_str() {
+                    "steps" => {}
+                    "system" => system = Some(value),
+                    "preset" => preset = Some(value),
+                    _ => rest.set_item(key, value)?,
                 }
-                rest.set_item(key, value)?;
             }
-            Self::new(None, None, Some(&rest))
+            Self::new(system, preset, Some(&rest))
         })
     }
 
