@@ -59,12 +59,11 @@ fn is_bool(value: &Bound<'_, PyAny>) -> bool {
     if value.is_instance_of::<PyBool>() {
         return true;
     }
-    let numpy_bool = value
+    value
         .get_type()
         .fully_qualified_name()
         .map(|name| matches!(name.to_string().as_str(), "numpy.bool" | "numpy.bool_"))
-        .unwrap_or(false);
-    numpy_bool
+        .unwrap_or(false)
 }
 
 /// A real number's text: a float (numpy's float64 is one) as Python writes it (the

@@ -337,7 +337,7 @@ fn basin_rows(
 /// The basin map's document with its grids as arrays.
 fn basin_dict<'py>(py: Python<'py>, document: &Value, width: usize) -> PyResult<Bound<'py, PyAny>> {
     let dict = to_py(py, document)?;
-    if let Some(axes) = dict.get_item("axes").ok() {
+    if let Ok(axes) = dict.get_item("axes") {
         for (i, axis) in document["axes"]
             .as_array()
             .into_iter()
