@@ -37,6 +37,8 @@ from ._core import (
     episode,
     sweep,
 )
+from . import ray
+
 
 __all__ = [
     "SYSTEMS",
@@ -46,5 +48,6 @@ __all__ = [
     "basin",
     "curve",
     "episode",
+    "ray",
     "sweep",
 ]

@@ -7,9 +7,10 @@ for bit, whatever the cluster.
 
 scorelife never starts a cluster, a dashboard or a port: call ``ray.init()`` (joining a
 cluster with ``ray.init(address=...)``, or a local one for trying) before these functions.
-Every node needs the same scorelife build. Secure a cluster as Ray's own documentation
-says (its authentication, where your version has it) and keep it on a private network:
-anyone who can reach a Ray cluster can run code on it.
+Every node needs the same scorelife build. Anyone who can reach a Ray cluster can run code
+on it: keep it on a private network and secure it as Ray's own documentation says for your
+version (token authentication, ``RAY_AUTH_MODE=token`` on every node, in Ray 2.52 and
+later).
 """
 
 from __future__ import annotations
