@@ -66,7 +66,8 @@ def main(argv=None):
     grid = np.linspace(0.0, 1.0, 400)
     left.plot(grid, fit(grid), lw=2, label=f"degree-{params.degree} least-squares fit")
     best = curve["score_min"]
-    word = "certified" if best["certified"] else f"bracket [{best['lower']:.4g}, {best['upper']:.4g}]"
+    gap = best["upper"] - best["lower"]
+    word = "certified" if best["certified"] else f"best found, within {gap:.2g} of the lower bound"
     left.plot([best["l"]], [best["value"]], "k*", ms=12, label=f"min S = {best['value']:.4g} ({word})")
     left.set_xlabel("life value l")
     left.set_ylabel("S(l, x0)")
