@@ -35,7 +35,11 @@ fn analysis_failure(error: AnalysisError) -> Failure {
     Failure::Value(error.to_string())
 }
 
-/// S(l, x) at one state, as `--json` writes it (with `steps` 0).
+/// S(l, x) at `state` (None: the parameters' state, else their seed's reset state) as
+/// `--json` writes it: params, state, nodes (an (M**order + 1, 2) array of [l, S]), faber
+/// (a0, a1, levels: an array a level), exact_min, poly, samples (an (N, 2) array),
+/// score_min (digits an int array), trajectory (empty) and, on a finite system, dp.
+/// `threads`: the engine's threads (None: one a core).
 #[pyfunction]
 #[pyo3(signature = (params, state=None, *, threads=None))]
 pub fn curve<'py>(
@@ -100,7 +104,10 @@ pub fn curve<'py>(
     })
 }
 
-/// One episode of the controller from the parameters' initial state.
+/// One episode of the parameters' controller from their initial state, `steps` steps at
+/// most (None: the system's time limit), as `--steps` runs it: arrays step, state (T, d),
+/// action, cost, terminated, truncated; and final_state, length, return (gymnasium's
+/// rewards summed), discounted, success, params.
 #[pyfunction]
 #[pyo3(signature = (params, steps=None, *, threads=None))]
 pub fn episode<'py>(
@@ -376,8 +383,11 @@ fn basin_dict<'py>(py: Python<'py>, document: &Value, width: usize) -> PyResult<
     Ok(dict)
 }
 
-/// Both controllers' basin maps over a grid of initial states, as `--figure basin --json`
-/// writes them.
+/// Both controllers' basin maps as `--figure basin --json` writes them: axes (values
+/// arrays), base_state, controllers (lengths, returns, success as (rows, columns) arrays).
+/// `x`, `y`: `--basin-x`/`--basin-y` ("theta:-0.2:0.2" or ("theta", -0.2, 0.2); None: the
+/// system's own); `cells`: (w, h); `steps`: the longest episode; `rows`: only these y
+/// indexes (named in the document's rows).
 #[pyfunction]
 #[pyo3(signature = (params, x=None, y=None, cells=None, rows=None, *, steps=None, threads=None))]
 #[allow(clippy::too_many_arguments)]
@@ -547,7 +557,10 @@ fn indexes(options: &SweepOptions) -> Vec<usize> {
         .collect()
 }
 
-/// One episode per grid point and seed, each row as `--jsonl` writes it, in index order.
+/// One episode per grid point and seed, each row as `--jsonl` writes it, in index order:
+/// `sweep={name: [values]}` is `--sweep NAME=v1,v2,...` (the first name slowest), `seeds`
+/// `--seeds` (a range or a list; None: 0-19), `shard=(k, n)` the runs with index % n ==
+/// k - 1. The parameters' seed is not used: the seeds are the sweep's.
 #[pyfunction]
 #[pyo3(signature = (params, sweep=None, seeds=None, shard=None, *, steps=None, threads=None))]
 #[allow(clippy::too_many_arguments)]
