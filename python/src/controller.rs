@@ -5,9 +5,10 @@
 use crate::args::{self, Flags, Kind};
 use crate::params::PyParams;
 use crate::run::{self, Failure, guarded};
+use numpy::PyArrayMethods;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyFloat, PyString};
+use pyo3::types::{PyFloat, PyList, PyString, PyTuple};
 use scorelife::command::cli::flag_error;
 use scorelife::command::headless::fit_error;
 use scorelife::engine::control::Controller;
@@ -52,10 +53,30 @@ fn numbers(value: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
     if value.is_instance_of::<PyString>() {
         return None;
     }
-    if let Ok(array) = value.extract::<numpy::PyReadonlyArray1<'_, f64>>() {
-        return array.as_slice().ok().map(<[f64]>::to_vec);
+    // the common cases first, without a detour through text: a list or tuple of floats
+    // (numpy's float64 is one), a float64 array
+    let items = value
+        .cast::<PyList>()
+        .map(|l| l.iter().collect::<Vec<_>>())
+        .or_else(|_| {
+            value
+                .cast::<PyTuple>()
+                .map(|t| t.iter().collect::<Vec<_>>())
+        });
+    if let Ok(items) = items {
+        let floats: Option<Vec<f64>> = items
+            .iter()
+            .map(|item| item.cast::<PyFloat>().ok().map(|f| f.value()))
+            .collect();
+        if floats.is_some() {
+            return floats;
+        }
+    } else if let Ok(array) = value.cast::<numpy::PyArray1<f64>>()
+        && let Ok(values) = array.readonly().as_slice()
+    {
+        return Some(values.to_vec());
     }
-    // numpy arrays of another dtype, and sequences of other things, go item by item
+    // anything else item by item: ints, numpy's integers (refused: float32, str, bool)
     args::text(Kind::List, value)?;
     let mut out = Vec::new();
     for item in value.try_iter().ok()? {
