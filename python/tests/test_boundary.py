@@ -36,7 +36,7 @@ def test_the_gil_is_released_while_computing():
     thread.start()
     try:
         started = time.perf_counter()
-        scorelife.basin(scorelife.Params(horizon=60), cells=(4, 4), steps=100)
+        scorelife.basin(scorelife.Params(horizon=60), cells=(6, 6), steps=100)
         elapsed = time.perf_counter() - started
     finally:
         stop.set()
@@ -47,9 +47,19 @@ def test_the_gil_is_released_while_computing():
     assert len(during) > elapsed / 0.005 / 4
 
 
-def test_ctrl_c_stops_the_work():
-    if threading.current_thread() is not threading.main_thread():
-        pytest.skip("signals reach the main thread only")
+@pytest.fixture
+def interruptible():
+    """Python's own SIGINT handler (KeyboardInterrupt), also where the process was started
+    with SIGINT ignored (a background job)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_stops_the_work(interruptible):
+    assert threading.current_thread() is threading.main_thread()
     params = scorelife.Params()
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     started = time.perf_counter()
