@@ -9,7 +9,6 @@ import pathlib
 import subprocess
 
 import numpy as np
-import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
@@ -80,8 +79,3 @@ def same_bits(a, b) -> bool:
     """Whether two documents are equal number for number, bit for bit (json writes each
     float as the shortest text of its bits, -0.0 and 0.0 apart)."""
     return json.dumps(plain(a), sort_keys=True) == json.dumps(plain(b), sort_keys=True)
-
-
-@pytest.fixture(scope="session")
-def cli():
-    return cli_json
