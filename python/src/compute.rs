@@ -9,9 +9,8 @@ use crate::run::{self, Failure, Stop, guarded, stopped};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyRange, PyString, PyTuple};
-use rayon::prelude::*;
 use scorelife::analysis::Error as AnalysisError;
-use scorelife::analysis::basin::{self as maps, Basin, Cells, Grid, Map, Run};
+use scorelife::analysis::basin::{self as maps, Basin, Grid};
 use scorelife::command::guard::{Estimate, memory_flags};
 use scorelife::command::headless::{check_finite, fit_error};
 use scorelife::command::mode::Mode;
@@ -242,7 +241,7 @@ fn basin_options(
     y: Option<&Bound<'_, PyAny>>,
     cells: Option<&Bound<'_, PyAny>>,
     steps: Option<&Bound<'_, PyAny>>,
-) -> PyResult<(Params, Grid, usize)> {
+) -> PyResult<([Params; 2], Grid, usize)> {
     let mut flags = params.flags.clone();
     push(&mut flags, "figure", "basin".into());
     push(&mut flags, "json", "-".into());
@@ -259,7 +258,7 @@ fn basin_options(
         push(&mut flags, "steps", int_flag("steps", steps)?);
     }
     match args::mode(&flags).map_err(args::value_error)? {
-        Mode::Basin(options) => Ok((options.params, options.grid, options.steps)),
+        Mode::Basin(options) => Ok((options.controllers, options.grid, options.steps)),
         _ => Err(PyValueError::new_err(
             "scorelife: internal error: --figure basin read as another mode",
         )),
@@ -292,53 +291,6 @@ fn rows_of(value: &Bound<'_, PyAny>, height: usize) -> PyResult<Vec<usize>> {
     rows.sort_unstable();
     rows.dedup();
     Ok(rows)
-}
-
-/// Both controllers' maps over the rows `rows` only, in one parallel pass over their cells.
-fn basin_rows(
-    params: &Params,
-    grid: Grid,
-    steps: usize,
-    rows: &[usize],
-    stop: &Stop,
-) -> Result<Basin, AnalysisError> {
-    let cap = maps::episode_steps(params, steps);
-    let runs = maps::controllers(params);
-    let width = grid.x.cells;
-    let jobs: Vec<(usize, usize, usize)> = (0..runs.len())
-        .flat_map(|c| {
-            rows.iter()
-                .flat_map(move |&r| (0..width).map(move |col| (c, r, col)))
-        })
-        .collect();
-    let done: Vec<Run> = jobs
-        .par_iter()
-        .map(|&(c, r, col)| {
-            if stopped(stop) {
-                return Err(AnalysisError::Cancelled);
-            }
-            maps::cell(&runs[c], grid.state(col, r), cap)
-        })
-        .collect::<Result<_, _>>()?;
-    let mut maps = Map::empty_pair(params);
-    let per_map = rows.len() * width;
-    for (m, map) in maps.iter_mut().enumerate() {
-        let mine = &done[m * per_map..(m + 1) * per_map];
-        for row in mine.chunks(width.max(1)) {
-            let mut cells: Cells = (Vec::new(), Vec::new(), Vec::new());
-            for &(length, ret, success) in row {
-                cells.0.push(length);
-                cells.1.push(ret);
-                cells.2.push(success);
-            }
-            map.push_row(cells);
-        }
-    }
-    Ok(Basin {
-        grid,
-        steps: cap,
-        maps,
-    })
 }
 
 /// The basin map's document with its grids as arrays.
@@ -403,7 +355,7 @@ pub fn basin<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     guarded(|| {
         let threads = threads_of(threads)?;
-        let (params, grid, steps) = basin_options(
+        let (controllers, grid, steps) = basin_options(
             params.get(),
             x.as_ref(),
             y.as_ref(),
@@ -416,16 +368,15 @@ pub fn basin<'py>(
             .transpose()?;
         let width = grid.x.cells;
         let document = run::run(py, threads, move |stop| {
+            let cancel = || stopped(stop);
             let map = match &rows {
-                None => Basin::compute(&params, grid, steps, &|_, _| {}, &|| stopped(stop)),
-                Some(rows) => basin_rows(&params, grid, steps, rows, stop),
+                None => Basin::compute(&controllers, grid, steps, &|_, _| {}, &cancel),
+                Some(rows) => {
+                    Basin::compute_rows(&controllers, grid, steps, rows, &|_, _| {}, &cancel)
+                }
             }
             .map_err(analysis_failure)?;
-            let mut document = map.json();
-            if let Some(rows) = rows {
-                document["rows"] = serde_json::json!(rows);
-            }
-            Ok(document)
+            Ok(map.json())
         })?;
         basin_dict(py, &document, width)
     })
@@ -550,13 +501,6 @@ fn sweep_options(
     }
 }
 
-/// The runs a sweep's shard takes.
-fn indexes(options: &SweepOptions) -> Vec<usize> {
-    (0..options.runs())
-        .filter(|&i| options.shard.is_none_or(|s| s.takes(i)))
-        .collect()
-}
-
 /// One episode per grid point and seed, each row as `--jsonl` writes it, in index order:
 /// `sweep={name: [values]}` is `--sweep NAME=v1,v2,...` (the first name slowest), `seeds`
 /// `--seeds` (a range or a list; None: 0-19), `shard=(k, n)` the runs with index % n ==
@@ -583,18 +527,19 @@ pub fn sweep<'py>(
             steps.as_ref(),
         )?;
         let rows = run::run(py, threads, move |stop| {
-            indexes(&options)
-                .par_iter()
-                .map(|&i| {
-                    if stopped(stop) {
-                        return Err(Failure::Runtime("stopped".into()));
-                    }
-                    let (params, cap) = options.run_params(i);
-                    let text = sweeps::row(i, &params, cap).map_err(Failure::Value)?;
-                    serde_json::from_str::<Value>(&text)
-                        .map_err(|e| Failure::Runtime(format!("--jsonl: cannot read back: {e}")))
-                })
-                .collect::<Result<Vec<Value>, Failure>>()
+            let mut rows = Vec::new();
+            // the command line's own runner: one thread a run, rows in index order
+            sweeps::run_rows(&options, threads.unwrap_or(0), |_, line| {
+                if stopped(stop) {
+                    return Err("stopped".into());
+                }
+                let row = serde_json::from_str::<Value>(&line)
+                    .map_err(|e| format!("--jsonl: cannot read back: {e}"))?;
+                rows.push(row);
+                Ok(())
+            })
+            .map_err(Failure::Value)?;
+            Ok(rows)
         })?;
         let list = PyList::empty(py);
         for row in &rows {
@@ -628,7 +573,7 @@ pub fn _sweep_plan<'py>(
             py,
             [
                 runs.into_pyobject(py)?.into_any(),
-                PyList::new(py, indexes(&options))?.into_any(),
+                PyList::new(py, options.indexes())?.into_any(),
             ],
         )
     })
