@@ -5,7 +5,7 @@
 use crate::args::{self, Flags, Kind};
 use crate::convert::{self, to_py};
 use crate::params::PyParams;
-use crate::run::{self, Failure, Stop, guarded, stopped};
+use crate::run::{self, Failure, guarded, stopped};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyRange, PyString, PyTuple};
