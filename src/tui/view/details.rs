@@ -89,36 +89,47 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
     let muted = palette.muted();
     let search = app.search_of_curve().map(|view| &view.min);
     let row = |glyph: &str, role: Role, name: &str, value: f64| {
-        let mut spans = vec![
-            Span::styled(format!("{glyph} "), palette.role(role)),
-            Span::styled(format!("{name:<6} S "), muted),
-            Span::raw(num(value, 6)),
-        ];
-        if let Some(min) = search {
-            let above = value - min.value;
-            let sign = if above >= 0.0 { "+" } else { "" };
-            spans.push(Span::raw(format!(" {sign}{}", num(above, 3))));
-        }
-        spans
+        fitting(width, |digits, terse| {
+            let mut spans = vec![
+                Span::styled(format!("{glyph} "), palette.role(role)),
+                Span::styled(
+                    if terse {
+                        format!("{name} ")
+                    } else {
+                        format!("{name:<6} S ")
+                    },
+                    muted,
+                ),
+                Span::raw(short(value, digits)),
+            ];
+            if let Some(min) = search {
+                let above = value - min.value;
+                let sign = if above >= 0.0 { "+" } else { "" };
+                spans.push(Span::raw(format!(" {sign}{}", short_gap(above, digits))));
+            }
+            spans
+        })
     };
     let mut lines = Vec::new();
     match search {
         Some(min) if compact => {
-            let mut spans = vec![
-                Span::styled("▲ ", palette.role(Role::ScoreMin)),
-                Span::styled("min S  ", muted),
-            ];
-            if min.certified {
-                spans.push(Span::raw(num(min.value, 6)));
-                spans.push(Span::styled(" certified", muted));
-            } else {
-                // the best value found and how far the bracket is from closing
-                spans.push(Span::raw(num(min.value, 6)));
-                spans.push(Span::styled(" gap ", muted));
-                spans.push(Span::raw(num(min.gap(), 2)));
-                spans.push(Span::styled(" (B)", muted));
-            }
-            lines.push(Line::from(spans));
+            lines.push(Line::from(fitting(width, |digits, terse| {
+                let mut spans = vec![
+                    Span::styled("▲ ", palette.role(Role::ScoreMin)),
+                    Span::styled(if terse { "min S " } else { "min S  " }, muted),
+                ];
+                if min.certified {
+                    spans.push(Span::raw(short(min.value, digits)));
+                    spans.push(Span::styled(if terse { " ✓" } else { " certified" }, muted));
+                } else {
+                    // the best value found and how far the bracket is from closing
+                    spans.push(Span::raw(short(min.value, digits)));
+                    spans.push(Span::styled(" gap ", muted));
+                    spans.push(Span::raw(short(min.gap(), 2)));
+                    spans.push(Span::styled(" (B)", muted));
+                }
+                spans
+            })));
         }
         Some(min) => {
             lines.push(Line::from(vec![
@@ -150,18 +161,19 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
     }
     // the paper's claim, min S = V*, before the heuristics where the panel is short
     if let Some(optimum) = curve.optimum {
-        let mut dp = vec![
-            Span::styled("★ ", palette.role(Role::Optimum)),
-            Span::styled("DP     V* ", muted),
-            Span::raw(num(optimum.value, 6)),
-        ];
         let (name, gap) = match search {
             Some(min) => (" min−V* ", min.value - optimum.value),
             None => (" node−V* ", curve.exact_min.value - optimum.value),
         };
-        dp.push(Span::styled(name, muted));
-        dp.push(Span::raw(num(gap, 3)));
-        lines.push(Line::from(dp));
+        lines.push(Line::from(fitting(width, |digits, terse| {
+            vec![
+                Span::styled("★ ", palette.role(Role::Optimum)),
+                Span::styled(if terse { "DP V* " } else { "DP     V* " }, muted),
+                Span::raw(short(optimum.value, digits)),
+                Span::styled(name, muted),
+                Span::raw(short_gap(gap, digits)),
+            ]
+        })));
         // a stochastic table's policy is feedback: no life value to mark, and why
         if optimum.life.is_none()
             && let Some(reason) = app.params().system.table().and_then(Dp::no_life_reason)
@@ -194,4 +206,37 @@ fn minima(app: &App, curve: &Curve, area: Rect, palette: &Palette) -> Vec<Line<'
         lines.push(Line::from(row("○", Role::BestSample, "sample", best)));
     }
     lines
+}
+
+/// A number in `digits` significant digits: the screen's plain digits at the full 6, the
+/// figures' shorter style (an exponent for small magnitudes) below, so a narrow panel
+/// shortens a number and keeps its exponent, never cuts its tail.
+fn short(value: f64, digits: usize) -> String {
+    if digits >= 6 {
+        num(value, digits)
+    } else {
+        crate::present::format::number(value, digits, crate::present::format::FIGURE)
+    }
+}
+
+/// A distance between two values: 3 digits, in the screen's plain style at the full form.
+fn short_gap(value: f64, digits: usize) -> String {
+    if digits >= 6 {
+        num(value, 3)
+    } else {
+        short(value, digits.min(3))
+    }
+}
+
+/// The first of the line's forms that fits `width` cells (the last if none does): its full
+/// words and 6 digits, then terse words, then 4, 3 and 2 digits.
+fn fitting(width: usize, line: impl Fn(usize, bool) -> Vec<Span<'static>>) -> Vec<Span<'static>> {
+    let mut spans = Vec::new();
+    for (digits, terse) in [(6, false), (6, true), (4, true), (3, true), (2, true)] {
+        spans = line(digits, terse);
+        if spans.iter().map(Span::width).sum::<usize>() <= width {
+            break;
+        }
+    }
+    spans
 }
