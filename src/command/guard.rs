@@ -527,7 +527,7 @@ mod tests {
     }
 
     #[test]
-    fn an_acrobot_step_is_counted_as_twenty_cart_pole_steps() {
+    fn an_acrobot_step_is_counted_as_eight_cart_pole_steps() {
         let on = |system| {
             let mut params = Preset::ApproxPaper.params_on(system);
             params.cost = CostKind::Quadratic;
@@ -539,7 +539,7 @@ mod tests {
         };
         // no rollout is absorbed under the quadratic cost: nodes × horizon × the step's cost
         let nodes = 3f64.powi(8) + 1.0;
-        assert_eq!(on(SystemId::Acrobot), nodes * 1000.0 * 20.0);
+        assert_eq!(on(SystemId::Acrobot), nodes * 1000.0 * 8.0);
     }
 
     #[test]

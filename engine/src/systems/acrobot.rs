@@ -348,8 +348,9 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &BOUNDS,
     reset_box: &RESET_BOX,
     success: Success::Terminates,
-    // one rk4 step evaluates the book's equations four times
-    step_cost: 20.0,
+    // one rk4 step evaluates the book's equations four times (benches/estimates.sh measured
+    // it at 8 cart-pole steps)
+    step_cost: 8.0,
     layout: Layout::Continuous {
         // the two angles, each over its wrap
         basin_axes: [

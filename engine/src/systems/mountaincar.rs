@@ -214,7 +214,8 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &BOUNDS,
     reset_box: &RESET_BOX,
     success: Success::Terminates,
-    step_cost: 1.0,
+    // one cosine a step against the cart-pole's sine and cosine (benches/estimates.sh)
+    step_cost: 0.4,
     layout: Layout::Continuous {
         // the whole track against the whole speed range
         basin_axes: [
