@@ -4,8 +4,8 @@ use crate::analysis;
 use crate::analysis::basin::{self, Basin};
 use crate::command::guard::{self, Estimate};
 use crate::command::mode::{
-    BasinMergeOptions, BasinOptions, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
-    Mode, ScriptOptions,
+    BasinMergeOptions, BasinOptions, Drawing, ExploreOptions, ExportOptions, FigureOptions,
+    JsonOptions, Mode, ScriptOptions,
 };
 use crate::command::output::{self, Target};
 use crate::command::progress::Progress;
@@ -225,17 +225,11 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
 /// `--figure basin`: the maps over the grid, as SVG (`--export`) and/or JSON (`--json`);
 /// every target and the theme are checked before the computation.
 pub fn basin(options: &BasinOptions) -> Result<(), String> {
-    let export = options
-        .export
-        .as_deref()
-        .map(|path| export_target(path, options.drawing.theme.as_deref()))
-        .transpose()?;
-    let json = options
-        .json
-        .as_deref()
-        .map(|t| Target::parse("json", t, None))
-        .transpose()?;
-    output::remove_temporaries_on_signal()?;
+    let (export, json) = basin_targets(
+        options.export.as_deref(),
+        options.json.as_deref(),
+        &options.drawing,
+    )?;
     let all: Vec<usize>;
     let rows = match &options.rows {
         Some(rows) => rows,
@@ -263,45 +257,23 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
     if options.rows.is_none() {
         map.rows = None;
     }
-    let svg = match (&options.export, &export) {
-        (Some(path), Some((_, theme))) => Some(
-            svg::render_sheet(
-                &map.sheet(),
-                theme,
-                options.drawing.width,
-                options.drawing.height,
-            )
-            .map_err(|e| format!("--export {}: {e}", path.display()))?,
-        ),
-        _ => None,
-    };
-    if let Some(target) = json {
-        let mut text = serde_json::to_string(&map.json())
-            .map_err(|e| format!("--json: cannot encode: {e}"))?;
-        text.push('\n');
-        target.write("json", text.as_bytes())?;
-    }
-    if let (Some((target, _)), Some(svg)) = (export, svg) {
-        target.write("export", svg.as_bytes())?;
-    }
-    Ok(())
+    let export = export
+        .map(|(target, theme, path)| {
+            Ok::<_, String>((target, basin_svg(&map, &theme, &options.drawing, path)?))
+        })
+        .transpose()?;
+    write_basin(json, &map.json(), export)
 }
 
 /// `--merge FILE...` of basin shards: joined into the whole map's document (`--json`) and
 /// figure (`--export`), byte for byte those of the unsharded command; every target and the
 /// theme are checked before the shards are read.
 pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), String> {
-    let export = options
-        .export
-        .as_deref()
-        .map(|path| export_target(path, options.drawing.theme.as_deref()))
-        .transpose()?;
-    let json = options
-        .json
-        .as_deref()
-        .map(|t| Target::parse("json", t, None))
-        .transpose()?;
-    output::remove_temporaries_on_signal()?;
+    let (export, json) = basin_targets(
+        options.export.as_deref(),
+        options.json.as_deref(),
+        &options.drawing,
+    )?;
     let shards = options
         .files
         .iter()
@@ -315,29 +287,62 @@ pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), String> {
         })
         .collect::<Result<Vec<_>, String>>()?;
     let whole = basin::join(&shards, options.expected.as_ref())?;
-    let svg = match (&options.export, &export) {
-        (Some(path), Some((_, theme))) => {
+    let export = export
+        .map(|(target, theme, path)| {
             let map = Basin::from_json(&whole)
                 .map_err(|e| format!("--merge {}: {e}", options.files[0].display()))?;
-            Some(
-                svg::render_sheet(
-                    &map.sheet(),
-                    theme,
-                    options.drawing.width,
-                    options.drawing.height,
-                )
-                .map_err(|e| format!("--export {}: {e}", path.display()))?,
-            )
-        }
-        _ => None,
-    };
+            Ok::<_, String>((target, basin_svg(&map, &theme, &options.drawing, path)?))
+        })
+        .transpose()?;
+    write_basin(json, &whole, export)
+}
+
+/// A figure's target, its theme and the path it was given.
+type FigureTarget<'a> = (Target, Theme, &'a std::path::Path);
+
+/// A basin command's targets, checked before any work: the figure's (with its theme) and
+/// the document's; a signal from here on removes their temporary files.
+fn basin_targets<'a>(
+    export: Option<&'a std::path::Path>,
+    json: Option<&str>,
+    drawing: &Drawing,
+) -> Result<(Option<FigureTarget<'a>>, Option<Target>), String> {
+    let export = export
+        .map(|path| {
+            let (target, theme) = export_target(path, drawing.theme.as_deref())?;
+            Ok::<_, String>((target, theme, path))
+        })
+        .transpose()?;
+    let json = json.map(|t| Target::parse("json", t, None)).transpose()?;
+    output::remove_temporaries_on_signal()?;
+    Ok((export, json))
+}
+
+/// The basin map's figure at the drawing's size (`path` names it in an error).
+fn basin_svg(
+    map: &Basin,
+    theme: &Theme,
+    drawing: &Drawing,
+    path: &std::path::Path,
+) -> Result<String, String> {
+    svg::render_sheet(&map.sheet(), theme, drawing.width, drawing.height)
+        .map_err(|e| format!("--export {}: {e}", path.display()))
+}
+
+/// The basin document (one line) and the figure, once both are made: nothing is written
+/// while either could still fail.
+fn write_basin(
+    json: Option<Target>,
+    document: &serde_json::Value,
+    export: Option<(Target, String)>,
+) -> Result<(), String> {
     if let Some(target) = json {
         let mut text =
-            serde_json::to_string(&whole).map_err(|e| format!("--json: cannot encode: {e}"))?;
+            serde_json::to_string(document).map_err(|e| format!("--json: cannot encode: {e}"))?;
         text.push('\n');
         target.write("json", text.as_bytes())?;
     }
-    if let (Some((target, _)), Some(svg)) = (export, svg) {
+    if let Some((target, svg)) = export {
         target.write("export", svg.as_bytes())?;
     }
     Ok(())

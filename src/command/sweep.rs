@@ -7,7 +7,7 @@
 
 use crate::analysis::FigureName;
 use crate::analysis::basin::episode_steps;
-use crate::command::cli::{Cli, one_line};
+use crate::command::cli::{Cli, PARAMS_FLAGS, one_line};
 use crate::command::guard::{self, Estimate};
 use crate::command::mode::Mode;
 use crate::command::output::{self, Target};
@@ -21,25 +21,9 @@ use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-/// The parameters a sweep may vary, by flag name.
-pub const SWEPT: [&str; 16] = [
-    "system",
-    "preset",
-    "actions",
-    "cost",
-    "q",
-    "gamma",
-    "horizon",
-    "order",
-    "degree",
-    "samples",
-    "controller",
-    "optimizer",
-    "replan",
-    "tolerance",
-    "budget",
-    "state",
-];
+/// The parameters a sweep may vary, by flag name: those a `--params` file may hold, less
+/// `seed` and `steps` (the seeds are `--seeds`, the cap is one for all runs).
+pub const SWEPT: &[&str] = PARAMS_FLAGS.split_at(PARAMS_FLAGS.len() - 2).0;
 
 /// The flags whose one value is a comma list: their swept values are separated by `;`.
 const LISTS: [&str; 3] = ["actions", "q", "state"];
@@ -611,4 +595,15 @@ fn check_row(sweep: &SweepOptions, index: usize, row: &Value) -> Result<(), Stri
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sweep_varies_every_parameter_but_the_seed_and_the_cap() {
+        assert_eq!(&PARAMS_FLAGS[SWEPT.len()..], ["seed", "steps"]);
+        assert_eq!(SWEPT.len(), 16);
+    }
 }

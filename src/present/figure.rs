@@ -162,6 +162,41 @@ impl Series {
     }
 }
 
+/// The values of the level limit lines among `series` (the cart-pole's ±2.4 m, the
+/// pendulum's ±180°): the numbers a reader checks the curves against, so both media tick
+/// them.
+pub fn limit_values(series: &[Series]) -> Vec<f64> {
+    series
+        .iter()
+        .filter(|s| s.role == Role::Limit)
+        .filter_map(|s| match s.points.as_slice() {
+            [a, b, ..] if a[1] == b[1] => Some(a[1]),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Ticks at `keys` with each of `limits` inside `[lo, hi]` added in place of the keys
+/// crowding it (closer than 0.4 of the keys' step), in increasing order.
+pub fn with_limits(mut keys: Vec<f64>, limits: &[f64], [lo, hi]: [f64; 2]) -> Vec<f64> {
+    let step = match keys.as_slice() {
+        [a, b, ..] => b - a,
+        _ => hi - lo,
+    };
+    let inside: Vec<f64> = limits
+        .iter()
+        .copied()
+        .filter(|v| (lo..=hi).contains(v))
+        .collect();
+    if !inside.is_empty() {
+        keys.retain(|k| inside.iter().all(|v| (k - v).abs() > 0.4 * step));
+        keys.extend(inside);
+        keys.sort_by(f64::total_cmp);
+        keys.dedup();
+    }
+    keys
+}
+
 /// Bounds that contain every value, padded by 5% (a flat range gets a unit of room).
 pub fn padded_bounds(values: impl IntoIterator<Item = f64>) -> [f64; 2] {
     let (lo, hi) = values

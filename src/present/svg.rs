@@ -467,27 +467,12 @@ fn integral(panel: &Panel, i: usize) -> bool {
     values.peek().is_some() && values.all(whole)
 }
 
-/// The values of a panel's level limit lines (the cart-pole's ±2.4 m, the pendulum's
-/// ±180°): the numbers a reader checks the curves against, so they are ticked themselves.
-fn limits(panel: &Panel) -> Vec<f64> {
-    panel
-        .series
-        .iter()
-        .filter(|s| s.role == Role::Limit)
-        .filter_map(|s| match s.points.as_slice() {
-            [a, b, ..] if a[1] == b[1] => Some(a[1]),
-            _ => None,
-        })
-        .collect()
-}
-
 /// An axis' ticks: plotters' own round numbers (at most `most`), whole numbers only on an
 /// `integral` axis, and each of `limits` inside the range in place of the round ticks
 /// crowding it.
 fn ticks(range: std::ops::Range<f64>, most: usize, integral: bool, limits: &[f64]) -> Vec<f64> {
     use plotters::coord::ranged1d::Ranged;
     use plotters::coord::types::RangedCoordf64;
-    let span = range.end - range.start;
     let coord: RangedCoordf64 = range.clone().into();
     let whole = |keys: &Vec<f64>| keys.iter().all(|v| v.fract() == 0.0);
     // fewer ticks until plotters' round step is a whole one
@@ -500,22 +485,7 @@ fn ticks(range: std::ops::Range<f64>, most: usize, integral: bool, limits: &[f64
     if integral {
         keys.retain(|v| v.fract() == 0.0);
     }
-    let step = match keys.as_slice() {
-        [a, b, ..] => b - a,
-        _ => span,
-    };
-    let inside: Vec<f64> = limits
-        .iter()
-        .copied()
-        .filter(|v| range.contains(v) || *v == range.end)
-        .collect();
-    if !inside.is_empty() {
-        keys.retain(|k| inside.iter().all(|v| (k - v).abs() > 0.4 * step));
-        keys.extend(inside);
-        keys.sort_by(f64::total_cmp);
-        keys.dedup();
-    }
-    keys
+    figure::with_limits(keys, limits, [range.start, range.end])
 }
 
 /// A series' legend text; the minima carry their values.
@@ -665,7 +635,12 @@ fn draw_panel(area: &Area, style: &Style, panel: &Panel, wide: bool) -> DrawResu
     let y_ticks = ((plot_h as f64 - x_label as f64) / (tick_px * 3.2)).clamp(3.0, 8.0) as usize;
     let (x_range, y_range) = (range(panel.x.bounds), range(panel.y.bounds));
     let x_keys = ticks(x_range.clone(), x_ticks, integral(panel, 0), &[]);
-    let y_keys = ticks(y_range.clone(), y_ticks, integral(panel, 1), &limits(panel));
+    let y_keys = ticks(
+        y_range.clone(),
+        y_ticks,
+        integral(panel, 1),
+        &figure::limit_values(&panel.series),
+    );
     let mut chart = ChartBuilder::on(&plot)
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)

@@ -52,24 +52,18 @@ pub fn ticks(bounds: [f64; 2], max_ticks: usize) -> Vec<(f64, String)> {
 /// `ticks` with each of `limits` inside `bounds` ticked at its own value (the ±2.4 m a
 /// trajectory is held to), in place of the round ticks crowding it.
 pub(super) fn with_limits(
-    mut ticks: Vec<(f64, String)>,
+    ticks: Vec<(f64, String)>,
     limits: &[f64],
-    [lo, hi]: [f64; 2],
+    bounds: [f64; 2],
 ) -> Vec<(f64, String)> {
-    let step = match ticks.as_slice() {
-        [a, b, ..] => b.0 - a.0,
-        _ => hi - lo,
-    };
-    let inside: Vec<f64> = limits
-        .iter()
-        .copied()
-        .filter(|v| (lo..=hi).contains(v))
-        .collect();
-    ticks.retain(|(t, _)| inside.iter().all(|v| (t - v).abs() > 0.4 * step));
-    ticks.extend(inside.iter().map(|&v| (v, num(v, 4))));
-    ticks.sort_by(|a, b| a.0.total_cmp(&b.0));
-    ticks.dedup_by(|a, b| a.0 == b.0);
-    ticks
+    let keys = ticks.iter().map(|(v, _)| *v).collect();
+    crate::present::figure::with_limits(keys, limits, bounds)
+        .into_iter()
+        .map(|v| {
+            let label = ticks.iter().find(|(t, _)| *t == v).map(|(_, l)| l.clone());
+            (v, label.unwrap_or_else(|| num(v, 4)))
+        })
+        .collect()
 }
 
 /// Ticks at multiples of a power of two inside `bounds` (life values are dyadic: 1/4, 3/8),

@@ -39,11 +39,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
         ticks: ticks(x_bounds, (inner.width as usize / 10).clamp(2, 11)),
     };
     let y_bounds = readable(panel.y.bounds);
-    let limits: Vec<f64> = series
-        .iter()
-        .filter(|s| s.role == Role::Limit)
-        .filter_map(|s| s.points.first().map(|p| p[1]))
-        .collect();
+    let limits = crate::present::figure::limit_values(&series);
     let y = AxisSpec {
         bounds: y_bounds,
         ticks: with_limits(
