@@ -13,7 +13,7 @@ use crate::analysis::basin;
 use crate::engine::coords::Coords;
 use crate::engine::life::Life;
 use crate::engine::params::{ControllerKind, Params};
-use crate::engine::systems::SystemId;
+use crate::engine::systems::{NodeCost, SystemId};
 
 /// Rollout steps (of the cart-pole, see [`step_cost`]) one thread runs per second, measured on this project's 2-core machine
 /// (the cart-pole step with its trigonometry and division; a curve's rollouts in lanes).
@@ -29,11 +29,12 @@ fn step_cost(system: SystemId) -> f64 {
     system.descriptor().step_cost
 }
 
-/// A finite system's node values walk the digits as a tree (each level's walks extend the
-/// level above's by one step, so a node costs about M/(M-1) steps whatever the order) and
-/// then add stored terms of its state's tail (`tables.rs`): measured in CPU time on
+/// A deterministic table's node values walk the digits as a tree (each level's walks extend
+/// the level above's by one step, so a node costs about M/(M-1) steps whatever the order)
+/// and then add stored terms of its state's tail (`tables.rs`): measured in CPU time on
 /// CliffWalking at order 11 and 12 with horizons 200 and 1000 and on Taxi at order 9, a node
-/// costs about 1.7 steps, and a stored term about a two-hundredth of a step.
+/// costs about 1.7 cart-pole steps, and a stored term about a two-hundredth of one (the
+/// table's own step cost, which prices its rollouts, does not enter).
 const TABLE_STEPS_PER_NODE: f64 = 1.7;
 const TABLE_STEPS_PER_TERM: f64 = 0.005;
 
@@ -52,6 +53,10 @@ const STEPS_PER_LIFE_BYTE: f64 = STEPS_PER_SECOND / 0.67e9;
 /// measured on the default grid at 10 × 10 and 20 × 20 cells, and the 27 minutes at
 /// 200 × 200, they take about a quarter of the longest episode's work.
 const BASIN_EPISODE_SHARE: f64 = 0.25;
+/// From here on a basin map's episodes are measured from a few cells (below, each is taken
+/// to last to its cap): the paper's controllers fail the cliff and the taxi, whose episodes
+/// then all run to the cap, where the cart-pole's mostly fall early.
+const PILOT_SECONDS: f64 = 10.0;
 /// From here on an estimate is said aloud.
 const HEAVY_SECONDS: f64 = 60.0;
 const HEAVY_BYTES: f64 = 2e9;
@@ -100,15 +105,17 @@ fn lengths(params: &Params, state: &Coords) -> Lengths {
     // in cart-pole steps, the unit STEPS_PER_SECOND counts
     let cost = step_cost(params.system);
     let node = node / PILOT_LIVES as f64;
-    let node = if params.system.is_finite() {
+    let node = match params.system.descriptor().node_cost {
+        NodeCost::Rollout => cost * node,
         // the digits walked as a tree, then the tail's stored terms added
-        let digits = f64::from(params.order).min(node);
-        TABLE_STEPS_PER_NODE + TABLE_STEPS_PER_TERM * (node - digits)
-    } else {
-        node
+        NodeCost::TableWalk => {
+            let digits = f64::from(params.order).min(node);
+            TABLE_STEPS_PER_NODE + TABLE_STEPS_PER_TERM * (node - digits)
+        }
+        NodeCost::TailStep(per_step) => per_step * node,
     };
     Lengths {
-        node: cost * node,
+        node,
         sample: cost * sample / PILOT_LIVES as f64,
     }
 }
@@ -238,7 +245,7 @@ impl Estimate {
     }
 
     /// The basin map over `grid`, the episodes' real lengths measured where the work may be
-    /// heavy: if every episode running to its cap would take a minute or more, the
+    /// heavy: if every episode running to its cap would take ten seconds or more, the
     /// episodes of both controllers from a few cells (the centre and two corners, a
     /// small part of a map that large) tell how long they last. `rows` is how many of the
     /// grid's rows are computed (a shard's, or all).
@@ -250,8 +257,9 @@ impl Estimate {
     ) -> Self {
         let cells = grid.x.cells * rows;
         let whole = Self::basin_with(controllers, cells, steps, [1.0; 2]);
-        if !whole.is_heavy() {
-            return Self::basin(controllers, cells, steps);
+        if whole.seconds() < PILOT_SECONDS {
+            // light work, never said aloud: every episode taken to its cap, at most the truth
+            return whole;
         }
         let cap = basin::episode_steps(&controllers[0], steps);
         let (w, h) = (grid.x.cells, grid.y.cells);

@@ -9,7 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_square;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Layout, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, NodeCost, Success};
 use std::f64::consts::PI;
 
 /// (theta1, theta2, dtheta1, dtheta2).
@@ -351,6 +351,7 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     // one rk4 step evaluates the book's equations four times (benches/estimates.sh measured
     // it at 8 cart-pole steps)
     step_cost: 8.0,
+    node_cost: NodeCost::Rollout,
     layout: Layout::Continuous {
         // the two angles, each over its wrap
         basin_axes: [

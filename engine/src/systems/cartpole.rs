@@ -11,7 +11,7 @@ use crate::real::{Lanes, Real};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::score::ScoreLife;
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Layout, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, NodeCost, Success};
 
 /// (x, x_dot, theta, theta_dot).
 pub type State = [f64; 4];
@@ -285,6 +285,7 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     reset_box: &RESET_BOX,
     success: Success::LastsToCap,
     step_cost: 1.0,
+    node_cost: NodeCost::Rollout,
     layout: Layout::Continuous {
         // the pole's angle against its rate, where the paper's claim is decided
         basin_axes: [

@@ -8,7 +8,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
-use crate::systems::{Board, Descriptor, Layout, Success};
+use crate::systems::{Board, Descriptor, Layout, NodeCost, Success};
 use std::sync::LazyLock;
 
 pub const ROWS: usize = 4;
@@ -91,7 +91,8 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &[],
     success: Success::Terminates,
-    step_cost: 1.0,
+    step_cost: 0.25,
+    node_cost: NodeCost::TableWalk,
     layout: Layout::Board(Board {
         table: &TABLE,
         rows: ROWS,
@@ -143,7 +144,8 @@ pub static SLIPPERY_DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &[],
     success: Success::Terminates,
-    step_cost: 12.0,
+    step_cost: 8.0,
+    node_cost: NodeCost::Rollout,
     layout: Layout::Board(Board {
         table: &SLIPPERY_TABLE,
         rows: ROWS,

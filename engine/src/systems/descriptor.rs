@@ -34,6 +34,8 @@ pub struct Descriptor {
     pub success: Success,
     /// What one rollout step costs, in cart-pole steps (measured; estimates scale by it).
     pub step_cost: f64,
+    /// What a curve's node costs (measured; estimates use it).
+    pub node_cost: NodeCost,
     /// A continuous state with its default basin axes, or a finite system's table and board.
     pub layout: Layout,
     /// S(l, x) of the system with these actions and this cost.
@@ -55,6 +57,20 @@ pub enum Success {
     /// The goal reached: the episode ends with reward 1 (FrozenLake's goal; its holes end
     /// it too, with 0).
     RewardOne,
+}
+
+/// How a curve's nodes are computed, for the estimates: each node's own rollout, or a
+/// finite table's walk of shared digits and stored tails.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NodeCost {
+    /// A rollout per node past the shared prefixes, each step at the step cost.
+    Rollout,
+    /// A deterministic table's walk of the digits as a tree, its tails added from stored
+    /// terms: a fixed cost a node, whatever the horizon.
+    TableWalk,
+    /// A rollout per node whose steps cost this many cart-pole steps each (a distribution's
+    /// tail carried on the few states still rewarded).
+    TailStep(f64),
 }
 
 /// What a state is: coordinates, or one index of a table on a board.

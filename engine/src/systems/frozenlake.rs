@@ -10,7 +10,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
-use crate::systems::{Board, Descriptor, Layout, Success};
+use crate::systems::{Board, Descriptor, Layout, NodeCost, Success};
 use std::sync::LazyLock;
 
 /// gymnasium's 4 × 4 map.
@@ -139,7 +139,8 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &[],
     success: Success::RewardOne,
-    step_cost: 4.0,
+    step_cost: 3.0,
+    node_cost: NodeCost::TailStep(0.075),
     layout: Layout::Board(board(&TABLE, 4)),
     model: |_, cost, gamma, horizon| super::stochastic::model(&TABLE, cost, gamma, horizon),
 };
@@ -154,7 +155,8 @@ pub static DESCRIPTOR_8X8: Descriptor = Descriptor {
     state_bounds: &[],
     reset_box: &[],
     success: Success::RewardOne,
-    step_cost: 16.0,
+    step_cost: 9.6,
+    node_cost: NodeCost::TailStep(0.7),
     layout: Layout::Board(board(&TABLE_8X8, 8)),
     model: |_, cost, gamma, horizon| super::stochastic::model(&TABLE_8X8, cost, gamma, horizon),
 };

@@ -16,7 +16,7 @@ use crate::cost::Cost;
 use crate::model::Model;
 use crate::score::ScoreLife;
 use crate::system::{Range, Spec, System};
-pub use descriptor::{BasinAxis, Board, Descriptor, Layout, Success};
+pub use descriptor::{BasinAxis, Board, Descriptor, Layout, NodeCost, Success};
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 

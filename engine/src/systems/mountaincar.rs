@@ -9,7 +9,7 @@ use crate::coords::Coords;
 use crate::real::numpy_clip;
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Layout, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, NodeCost, Success};
 
 /// (position, velocity).
 pub type State = [f64; 2];
@@ -216,6 +216,7 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     success: Success::Terminates,
     // one cosine a step against the cart-pole's sine and cosine (benches/estimates.sh)
     step_cost: 0.4,
+    node_cost: NodeCost::Rollout,
     layout: Layout::Continuous {
         // the whole track against the whole speed range
         basin_axes: [

@@ -10,7 +10,7 @@ use crate::life::MAX_BASE;
 use crate::real::{fmod_positive, numpy_clip, numpy_square};
 use crate::rng::{numpy_pcg64, uniform};
 use crate::system::{Coordinate, Range, Spec, System};
-use crate::systems::{BasinAxis, Descriptor, Layout, Success};
+use crate::systems::{BasinAxis, Descriptor, Layout, NodeCost, Success};
 use std::f64::consts::PI;
 
 /// (theta, theta_dot): the angle from upright (not wrapped) and its rate.
@@ -296,6 +296,7 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
         states: HELD_STATES,
     },
     step_cost: 1.0,
+    node_cost: NodeCost::Rollout,
     layout: Layout::Continuous {
         // its free angle over one turn, its speed over the clip
         basin_axes: [

@@ -381,7 +381,11 @@ impl Model for Stochastic {
             .batch_of_lives(lives, lives.len(), &[(0, self.dist(state))])
     }
     fn node_values(&self, state: &Coords, order: u32) -> Vec<f64> {
-        self.score.node_values(&self.dist(state), order)
+        let x = self.dist(state);
+        if self.score.system.alive || order as usize > self.score.horizon {
+            return self.score.node_values(&x, order);
+        }
+        zero_tail_node_values(&self.score, &x, order)
     }
     fn node_values_between(
         &self,
@@ -425,6 +429,128 @@ impl Model for Stochastic {
     ) -> Box<dyn Controller> {
         Box::new(Exact::new(self.score, order, replan, optimizer, rng))
     }
+}
+
+/// The states whose tail of zeros can still meet a nonzero expected reward: those with an
+/// entry of action 0 that rewards, and those that reach one through action 0's entries
+/// that go on. Every other state's mass adds +0.0 to each later step's sum and only ever
+/// moves to other such states, so a tail of zeros may drop it without changing a bit.
+fn rewarding_under_zeros(table: &Table) -> Vec<bool> {
+    let n = table.states();
+    let mut live: Vec<bool> = (0..n)
+        .map(|s| !table.terminal[s] && table.entries(s, 0).iter().any(|o| o.reward != 0.0))
+        .collect();
+    loop {
+        let mut grew = false;
+        for s in 0..n {
+            if live[s] || table.terminal[s] {
+                continue;
+            }
+            let onwards = table.entries(s, 0).iter().any(|o| {
+                let to = o.next as usize;
+                !(o.terminated || table.terminal[to]) && live[to]
+            });
+            if onwards {
+                live[s] = true;
+                grew = true;
+            }
+        }
+        if !grew {
+            return live;
+        }
+    }
+}
+
+/// [`ScoreLife::node_values`] under the cost `reward`, bit for bit, with each node's tail of
+/// zeros carried only on the states that can still be rewarded ([`rewarding_under_zeros`]):
+/// on FrozenLake almost no mass stays there, so a tail costs a few states' lists a step
+/// instead of the whole table's. The prefixes walk the tree of shared digits as the
+/// generic path does; the tail sums each step over the kept states ascending, as the
+/// definition orders them (the dropped ones would add +0.0).
+fn zero_tail_node_values(score: &ScoreLife<Spread>, state: &Dist, order: u32) -> Vec<f64> {
+    use crate::lanes::Rollout;
+    use rayon::prelude::*;
+    let table = score.system.table;
+    let live = rewarding_under_zeros(table);
+    let kept: Vec<usize> = (0..table.states()).filter(|&s| live[s]).collect();
+    let tail = |mut r: Rollout<Dist>| {
+        if score.over(&r) {
+            return r.total;
+        }
+        let mut d = [0.0; MAX_STATES];
+        for &s in &kept {
+            d[s] = r.state.0[s];
+        }
+        while r.k < score.horizon && kept.iter().any(|&s| d[s] != 0.0) {
+            let mut next = [0.0; MAX_STATES];
+            let mut reward = 0.0;
+            for &s in &kept {
+                let mass = d[s];
+                if mass == 0.0 {
+                    continue;
+                }
+                for o in table.entries(s, 0) {
+                    let weight = mass * o.p;
+                    reward += weight * o.reward;
+                    let to = o.next as usize;
+                    if !(o.terminated || table.terminal[to]) && live[to] {
+                        next[to] += weight;
+                    }
+                }
+            }
+            r.total += r.discount * -reward;
+            r.discount *= score.gamma;
+            r.k += 1;
+            d = next;
+        }
+        r.total
+    };
+    let m = usize::from(score.actions());
+    let count = m.pow(order);
+    let mut values = vec![0.0; count + 1];
+    // the node l = 1 reads the digit M - 1 forever
+    values[count] = score.score(&Life::node(m as u8, count as u64, order), state);
+    // a block is the subtree of a node at level order - depth
+    let depth = (0..=order)
+        .find(|&d| m.pow(d) >= count.clamp(1, 4096))
+        .unwrap_or(order);
+    let above = order - depth;
+    let stop = crate::score::stop_check();
+    values[..count]
+        .par_chunks_mut(m.pow(depth))
+        .enumerate()
+        .for_each(|(index, out)| {
+            if stop() {
+                return;
+            }
+            let mut level = vec![Rollout::start(*state)];
+            for j in (0..above).rev() {
+                if !score.over(&level[0]) {
+                    score.advance(&mut level[0], (index / m.pow(j) % m) as u8);
+                }
+            }
+            for _ in 0..depth {
+                level = level
+                    .iter()
+                    .flat_map(|parent| {
+                        (0..m as u8).map(move |a| {
+                            let mut child = *parent;
+                            if !score.over(&child) {
+                                score.advance(&mut child, a);
+                            }
+                            child
+                        })
+                    })
+                    .collect();
+            }
+            for (value, leaf) in out.iter_mut().zip(level) {
+                *value = tail(leaf);
+            }
+        });
+    if stop() {
+        std::panic::resume_unwind(Box::new(crate::score::Cancelled));
+    }
+    values
 }
 
 /// The approximate controller on a stochastic table (paper eq. 30 acting after observing

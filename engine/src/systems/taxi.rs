@@ -10,7 +10,7 @@
 
 use super::finite::{INDEX, Outcome, Table, Tabular};
 use crate::system::Spec;
-use crate::systems::{Board, Descriptor, Layout, Success};
+use crate::systems::{Board, Descriptor, Layout, NodeCost, Success};
 use std::sync::LazyLock;
 
 pub const ROWS: usize = 5;
@@ -143,7 +143,8 @@ pub static DESCRIPTOR: Descriptor = Descriptor {
     reset_box: &[],
     // the only terminating transition is the delivery
     success: Success::Terminates,
-    step_cost: 1.0,
+    step_cost: 0.35,
+    node_cost: NodeCost::TableWalk,
     layout: Layout::Board(Board {
         table: &TABLE,
         rows: ROWS,

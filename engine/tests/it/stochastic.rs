@@ -411,3 +411,30 @@ fn a_hole_or_the_goal_is_refused_as_a_state() {
     };
     assert_eq!(params.validate(), Ok(()));
 }
+
+#[test]
+fn nodes_whose_tails_drop_unrewarded_mass_keep_every_bit() {
+    // the node path carries a tail of zeros on the states still rewarded under action 0
+    // only: each node still equals S of its life value alone and the generic tree's value
+    for id in STOCHASTIC {
+        let t = table(id);
+        for (gamma, horizon) in [(0.8, 200), (0.99, 40), (1.0, 9)] {
+            let model = Stochastic::new(t, Cost::Reward, gamma, horizon);
+            for s in (0..t.states()).step_by(5) {
+                let x = Coords::of([s as f64]);
+                let order = 4;
+                let nodes = Model::node_values(&model, &x, order);
+                let d = Dist::point(t, s);
+                let tree = model.score.tree_node_values(&d, order);
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&nodes), bits(&tree), "{id:?} gamma {gamma} s {s}");
+                for (k, value) in nodes.iter().enumerate() {
+                    let alone = model
+                        .score
+                        .score(&Life::node(t.actions, k as u64, order), &d);
+                    assert_eq!(value.to_bits(), alone.to_bits(), "{id:?} s {s} node {k}");
+                }
+            }
+        }
+    }
+}
