@@ -15,6 +15,7 @@ mod basin_view;
 mod bound;
 mod classic;
 mod cli;
+mod docs;
 mod export;
 mod figures;
 mod finite;
