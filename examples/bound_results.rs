@@ -1,4 +1,4 @@
-//! The README's table of the bound controller: the certified minimum of S over the horizon
+//! The bound controller's table in docs/systems.md: the certified minimum of S over the horizon
 //! from the current state, its first `replan` digits executed, on all six systems. Per row:
 //! mean return (gymnasium's rewards summed), mean length, the task's success, the plans whose
 //! search spent its budget before certifying, and the mean prefixes expanded a plan.

@@ -1,4 +1,4 @@
-//! The README's classic-control results tables: for Pendulum-v1, MountainCar-v0 and
+//! The classic-control results tables of docs/systems.md: for Pendulum-v1, MountainCar-v0 and
 //! Acrobot-v1, 20 episodes each (reset seeds 0..19, to each system's time limit) under the
 //! paper's two presets, the exact controller with the true minimum, and the settings beyond
 //! them that the tables show: mean return, mean length and the task's own success

@@ -1,4 +1,4 @@
-//! Regenerates the README's figures: `cargo run --release --example figures` writes
+//! Regenerates the documentation's figures: `cargo run --release --example figures` writes
 //! docs/figures/NAME.svg for every `--figure NAME`, with the paper's parameters, exactly as
 //! `scorelife-tui --figure NAME --export docs/figures/NAME.svg` does, and the two basin maps
 //! (`basin.svg`: the default θ × θ̇ grid; `basin-x-theta.svg`: x × θ), about a minute each,

@@ -1,4 +1,4 @@
-//! The README's finite-systems results table: dynamic programming's pi* beside the paper's
+//! The finite-systems table of docs/systems.md: dynamic programming's pi* beside the paper's
 //! two presets and the exact controller with the true minimum, on Taxi-v4 from reset seeds
 //! 0..19 and on CliffWalking-v1 from its fixed start and four other states (its reset is
 //! always the start): mean return, mean length and the goal reached (the episode

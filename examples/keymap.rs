@@ -1,4 +1,4 @@
-//! Prints the keymap table of docs/keys.md (and the README) as Markdown:
+//! Prints the keymap table of docs/keys.md as Markdown:
 //! `cargo run --example keymap`. A test in tests/it/tui.rs checks that docs/keys.md holds it.
 
 fn main() {

@@ -1,4 +1,5 @@
-//! The README's results table: episode length per seed (0..19) for the paper's settings.
+//! The cart-pole's results table of docs/systems.md: episode length per seed (0..19) for the
+//! paper's settings.
 //!
 //! `cargo run --release --example paper_results` prints it as Markdown. A row's 20 episodes run
 //! in parallel; each is deterministic, so only the timing column depends on the machine.

@@ -1,4 +1,4 @@
-//! The README's stochastic results table: on FrozenLake-v1, FrozenLake8x8-v1 and
+//! The stochastic results table of docs/systems.md: on FrozenLake-v1, FrozenLake8x8-v1 and
 //! CliffWalkingSlippery-v1, from gymnasium's reset with seeds 0..99 (each episode taking the
 //! environment's draws of its seed), the success rate (the task's rule) and the mean return
 //! (gymnasium's rewards summed) of dynamic programming's pi*, the bound controller with

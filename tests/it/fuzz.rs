@@ -5,7 +5,7 @@
 //! The number of cases follows `SCORELIFE_FUZZ_CASES` (256 by default); the replay
 //! property, a whole explorer session per case, takes at most 5,000 of them. (proptest's
 //! own `PROPTEST_CASES` overrides every property alike, the replay's cap included.) The
-//! longer campaign recorded in the README runs this file with a large number.
+//! long campaign in CONTRIBUTING.md runs this file with a large number.
 
 use clap::Parser;
 use proptest::prelude::*;

@@ -1,7 +1,7 @@
 //! The engine's tests, in one binary (`cargo test -p scorelife-engine`): the mathematics,
 //! the cart-pole against gymnasium's own data, the fast paths against the plain ones, M-ary
-//! action sets, the paper's theorems, the README's results table and a toy system through
-//! every generic path. They use the engine alone; the tests that need the app are in the
+//! action sets, the paper's theorems, the results tables of docs/systems.md and a toy system
+//! through every generic path. They use the engine alone; the tests that need the app are in the
 //! workspace root's `tests/`.
 
 mod common;

@@ -1,4 +1,4 @@
-//! The README's results table as a regression test. The `global` rows use no random
+//! The results tables of docs/systems.md as a regression test. The `global` rows use no random
 //! numbers, so their episode lengths are exact; the approximate controller must balance the
 //! full 500 steps from at least 16 of the seeds 0..19.
 
@@ -66,7 +66,7 @@ fn approx_paper_balances_500_steps_from_at_least_16_of_20_seeds() {
     assert!(full >= 16, "{full}/20 reach 500: {lengths:?}");
 }
 
-/// One classic-control row of the README: each seed's (length, return, success).
+/// One classic-control row of docs/systems.md: each seed's (length, return, success).
 fn classic_runs(params: &Params, seeds: std::ops::Range<u64>) -> Vec<(usize, f64, bool)> {
     seeds
         .map(|seed| {
@@ -80,7 +80,7 @@ fn classic_runs(params: &Params, seeds: std::ops::Range<u64>) -> Vec<(usize, f64
         .collect()
 }
 
-/// A row's cells as the README prints them: mean return, mean length, successes.
+/// A row's cells as docs/systems.md prints them: mean return, mean length, successes.
 fn cells(runs: &[(usize, f64, bool)]) -> (String, String, usize) {
     let n = runs.len() as f64;
     let mean_return = runs.iter().map(|r| r.1).sum::<f64>() / n;
@@ -206,8 +206,8 @@ fn acrobot_exact_rows_begin_as_the_tables() {
     );
 }
 
-/// The README's finite-systems table (examples/finite_results.rs): each episode's length
-/// and return from CliffWalking's start and four states, or from Taxi's seeds 0..19.
+/// The finite-systems table of docs/systems.md (examples/finite_results.rs): each episode's
+/// length and return from CliffWalking's start and four states, or from Taxi's seeds 0..19.
 fn finite_runs(params: &Params, starts: &[(u64, Option<f64>)]) -> (Vec<usize>, Vec<f64>) {
     starts
         .iter()
