@@ -1,5 +1,6 @@
 //! Prints the keymap table of docs/keys.md as Markdown:
-//! `cargo run --example keymap`. A test in tests/it/tui.rs checks that docs/keys.md holds it.
+//! `cargo run --example keymap`. The test `keymap_doc_is_current` checks that
+//! docs/keys.md holds it.
 
 fn main() {
     print!("{}", scorelife::command::keymap::markdown());
