@@ -2,7 +2,7 @@
 # What heavy work announces against what it takes, on every system: for each workload below,
 # the seconds `scorelife-tui` works out before it starts (printed by examples/estimate.rs for
 # the same flags, whether or not the note would be said aloud) and the wall time of the run
-# itself, with their ratio. README promises the two within a factor of 3.
+# itself, with their ratio. docs/performance.md promises the two within a factor of 3.
 #
 #   benches/estimates.sh                     # release builds, best of 3 runs per workload
 #   RUNS=1 ONLY=Taxi-v4 benches/estimates.sh # one system's rows, one run each

@@ -2,7 +2,7 @@
 # What the certified search of min S costs whole processes (release builds, one run each):
 #  - the growth of a plain `--json` run (default budget) against the engine at a base commit
 #    from before the search (197e70e by default), both built beside each other;
-#  - the whole-process times of the workloads README states targets for, with a budget
+#  - the whole-process times of the workloads docs/performance.md states targets for, with a budget
 #    large enough to certify.
 #
 #   benches/search_cost.sh          # best of 5 runs per binary and workload

@@ -5,8 +5,8 @@
 //! and 16 random life values from the initial state) tells how soon rollouts are absorbed
 //! (the alive and reward costs stop at termination), so a cart-pole curve at horizon 100000
 //! is seen to cost the few dozen steps its rollouts really take. Rough on purpose (within a
-//! factor of 3 of the time measured on the README's examples); a heavy run is only named,
-//! never refused: only memory that is not there refuses work.
+//! factor of 3 of the time taken, docs/performance.md: `benches/estimates.sh` measures it); a
+//! heavy run is only named, never refused: only memory that is not there refuses work.
 
 use crate::analysis::FigureName;
 use crate::analysis::basin;
@@ -53,6 +53,12 @@ const STEPS_PER_LIFE_BYTE: f64 = STEPS_PER_SECOND / 0.67e9;
 /// measured on the default grid at 10 × 10 and 20 × 20 cells, and the 27 minutes at
 /// 200 × 200, they take about a quarter of the longest episode's work.
 const BASIN_EPISODE_SHARE: f64 = 0.25;
+/// What an expansion of the certified search costs beyond its rollout steps, in cart-pole
+/// steps: its prefixes held, ordered and copied, about 40 and 5 more for each number of the
+/// state they carry (a distribution's 64), measured in CPU time on the cart-pole and the
+/// slippery cliff at the default budget.
+const SEARCH_STEPS_PER_EXPANSION: f64 = 40.0;
+const SEARCH_STEPS_PER_STATE_NUMBER: f64 = 5.0;
 /// From here on a basin map's episodes are measured from a few cells (below, each is taken
 /// to last to its cap): the paper's controllers fail the cliff and the taxi, whose episodes
 /// then all run to the cap, where the cart-pole's mostly fall early.
@@ -144,23 +150,48 @@ impl Estimate {
         }
     }
 
-    /// The certified search at `state`: M steps an expansion and a rollout with zeros
-    /// every 64th, for as many expansions as a pilot search of at most 256 needed where
+    /// The certified search at `state`: M steps an expansion, a rollout with zeros every
+    /// 64th and the prefixes' keeping, for as many expansions as a pilot search of at most 256 needed where
     /// it certified, else the whole budget; the memory of every prefix the budget allows.
     pub fn search_at(params: &Params, state: &Coords) -> Self {
         let pilot = crate::engine::bound::Search::new(params.tolerance, params.budget.min(256));
-        let found = params.model().min_score(state, pilot);
+        let model = params.model();
+        let found = model.min_score(state, pilot);
         let budget = if found.certified {
             found.expanded as f64
         } else {
             params.budget as f64
         };
-        let per_expansion = f64::from(params.base()) + params.horizon as f64 / 64.0;
+        let numbers = if model.stochastic() {
+            crate::engine::systems::stochastic::MAX_STATES
+        } else {
+            params.system.spec().dim()
+        };
+        let per_expansion = (f64::from(params.base()) + params.horizon as f64 / 64.0)
+            * step_cost(params.system)
+            + SEARCH_STEPS_PER_EXPANSION
+            + SEARCH_STEPS_PER_STATE_NUMBER * numbers as f64;
         let state_bytes = 8 * params.system.spec().dim();
         Self {
-            steps: budget * per_expansion * step_cost(params.system),
+            steps: budget * per_expansion,
             bytes: search_bytes(params, state_bytes),
         }
+    }
+
+    /// The certified search at every state of a table the episode has not ended in, each
+    /// with its own pilot: a search certifies in a hundred expansions at one state and
+    /// runs its whole budget at the next (the slippery cliff's).
+    fn searches_over_table(params: &Params) -> Self {
+        let Some(table) = params.system.table() else {
+            return Self::NOTHING;
+        };
+        (0..table.states())
+            .filter(|&s| !table.terminal[s])
+            .map(|s| Self::search_at(params, &Coords::of([s as f64])))
+            .fold(Self::NOTHING, |sum, one| Self {
+                steps: sum.steps + one.steps,
+                bytes: sum.bytes.max(one.bytes),
+            })
     }
 
     /// One decision of the parameters' controller at `state`.
@@ -311,27 +342,26 @@ impl Estimate {
             // a search per state, then 100 episodes per state for each of two controllers
             FigureName::Feedback => {
                 let states = params.system.table().map_or(1, |t| t.states());
-                let one = Self::search_at(params, &params.initial_state());
                 // the episodes follow pi* or the searches' cached first digits: table lookups
                 let closed = Params {
                     controller: ControllerKind::Dp,
                     ..params.clone()
                 };
                 let episodes = Self::episode(&closed, params.model().max_episode_steps());
-                Self {
-                    steps: one.steps * states as f64 + episodes.steps * (2 * states) as f64 * 100.0,
-                    ..one
-                }
+                let episodes = Self {
+                    steps: episodes.steps * (2 * states) as f64 * 100.0,
+                    ..episodes
+                };
+                Self::searches_over_table(params).then(episodes)
             }
             // a search per state of a table, then one per gamma of the sweep
             FigureName::Bound => {
-                let searches = params.system.table().map_or(0, |t| t.states())
-                    + crate::analysis::bound::GAMMAS.len();
+                let gammas = crate::analysis::bound::GAMMAS.len();
                 let one = Self::search_at(params, &params.initial_state());
-                Self {
-                    steps: one.steps * searches as f64,
+                Self::searches_over_table(params).then(Self {
+                    steps: one.steps * gammas as f64,
                     ..one
-                }
+                })
             }
         }
     }
