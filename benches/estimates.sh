@@ -47,6 +47,12 @@ workloads=(
     "Taxi-v4|--order 8 --json OUT.json"
     "Taxi-v4|--figure dp --order 6 --export OUT.svg"
     "Taxi-v4|--figure basin --json OUT.json"
+    "FrozenLake-v1|--order 11 --json OUT.json"
+    "FrozenLake-v1|--figure basin --json OUT.json"
+    "FrozenLake8x8-v1|--order 10 --json OUT.json"
+    "FrozenLake8x8-v1|--figure basin --json OUT.json"
+    "CliffWalkingSlippery-v1|--order 8 --json OUT.json"
+    "CliffWalkingSlippery-v1|--figure basin --steps 100 --json OUT.json"
 )
 
 for ((tries = 0; tries < 30; tries++)); do

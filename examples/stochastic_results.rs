@@ -4,7 +4,9 @@
 //! (gymnasium's rewards summed) of dynamic programming's pi*, the bound controller with
 //! replan 1 and 10, and the paper's two presets.
 //!
-//! `cargo run --release --example stochastic_results` prints the table as Markdown. The
+//! `cargo run --release --example stochastic_results` prints the table as Markdown; name
+//! systems to run only theirs, `--rows dp,bound1,bound10,approx,exact` for some rows only,
+//! `--seeds N` for seeds 0..N-1 (100 by default; the seeds column says how many). The
 //! bound controller with replan 1 is a stationary policy (one search a state, the first
 //! digit of its l*): it runs as that policy, searched once a state, the same decisions.
 //! Replan 10 searches anew every 10 steps from wherever the agent is, and takes long.
@@ -15,11 +17,9 @@ use scorelife::engine::control::Controller;
 use scorelife::engine::params::{ControllerKind, Params, Preset};
 use scorelife::engine::systems::SystemId;
 
-const SEEDS: u64 = 100;
-
 /// The rows of a table: a name, the parameters, and a stationary policy where the
 /// controller is one.
-fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
+fn rows(system: SystemId, keep: &dyn Fn(&str) -> bool) -> Vec<(String, Params, Option<Vec<u8>>)> {
     let approx = Preset::ApproxPaper.params_on(system);
     let exact = Preset::ExactPaper.params_on(system);
     let bound = |replan| Params {
@@ -28,9 +28,14 @@ fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
         ..approx.clone()
     };
     let one = bound(1);
-    let policy = replan_one_policy(&one);
-    vec![
+    let policy = if keep("bound1") {
+        replan_one_policy(&one)
+    } else {
+        Vec::new()
+    };
+    let all = vec![
         (
+            "dp",
             format!("dp (π*, γ {})", approx.gamma),
             Params {
                 controller: ControllerKind::Dp,
@@ -39,11 +44,13 @@ fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
             None,
         ),
         (
+            "bound1",
             format!("bound, replan 1 (γ {}, H {})", approx.gamma, approx.horizon),
             one,
             Some(policy),
         ),
         (
+            "bound10",
             format!(
                 "bound, replan 10 (γ {}, H {})",
                 approx.gamma, approx.horizon
@@ -52,6 +59,7 @@ fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
             None,
         ),
         (
+            "approx",
             format!(
                 "approx-paper (γ {}, H {}, degree 2, 200 samples)",
                 approx.gamma, approx.horizon
@@ -60,6 +68,7 @@ fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
             None,
         ),
         (
+            "exact",
             format!(
                 "exact-paper (γ {}, H {}, order {}, replan {}, optimizer paper)",
                 exact.gamma, exact.horizon, exact.order, exact.replan
@@ -67,12 +76,16 @@ fn rows(system: SystemId) -> Vec<(String, Params, Option<Vec<u8>>)> {
             exact,
             None,
         ),
-    ]
+    ];
+    all.into_iter()
+        .filter(|(key, ..)| keep(key))
+        .map(|(_, name, params, policy)| (name, params, policy))
+        .collect()
 }
 
 /// Each seed's (return, success) under these parameters.
-fn episodes(params: &Params, policy: Option<&Vec<u8>>) -> Vec<(f64, bool)> {
-    (0..SEEDS)
+fn episodes(params: &Params, policy: Option<&Vec<u8>>, seeds: u64) -> Vec<(f64, bool)> {
+    (0..seeds)
         .into_par_iter()
         .map(|seed| {
             let params = Params {
@@ -93,9 +106,30 @@ fn episodes(params: &Params, policy: Option<&Vec<u8>>) -> Vec<(f64, bool)> {
 }
 
 fn main() {
-    let only: Vec<String> = std::env::args().skip(1).collect();
-    println!("| system | controller | success rate | mean return |");
-    println!("|---|---|---|---|");
+    let mut only: Vec<String> = Vec::new();
+    let mut wanted: Option<Vec<String>> = None;
+    let mut seeds = 100;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--rows" => {
+                wanted = args
+                    .next()
+                    .map(|r| r.split(',').map(String::from).collect())
+            }
+            "--seeds" => match args.next().and_then(|n| n.parse().ok()) {
+                Some(n) if n > 0 => seeds = n,
+                _ => {
+                    eprintln!("error: --seeds: expected a positive integer");
+                    std::process::exit(2);
+                }
+            },
+            _ => only.push(arg),
+        }
+    }
+    let keep = |key: &str| wanted.as_ref().is_none_or(|w| w.iter().any(|k| k == key));
+    println!("| system | controller | seeds | success rate | mean return |");
+    println!("|---|---|---|---|---|");
     for system in [
         SystemId::FrozenLake,
         SystemId::FrozenLake8x8,
@@ -104,12 +138,15 @@ fn main() {
         if !only.is_empty() && !only.iter().any(|o| o == system.id()) {
             continue;
         }
-        for (name, params, policy) in rows(system) {
-            let runs = episodes(&params, policy.as_ref());
+        for (name, params, policy) in rows(system, &keep) {
+            let runs = episodes(&params, policy.as_ref(), seeds);
             let n = runs.len() as f64;
             let success = runs.iter().filter(|r| r.1).count() as f64 / n;
             let mean = runs.iter().map(|r| r.0).sum::<f64>() / n;
-            println!("| {} | {name} | {success:.2} | {mean:.2} |", system.id());
+            println!(
+                "| {} | {name} | {seeds} | {success:.2} | {mean:.2} |",
+                system.id()
+            );
         }
     }
 }
