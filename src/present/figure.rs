@@ -7,6 +7,7 @@ use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use crate::engine::systems::SystemId;
+pub use crate::present::role::Role;
 use crate::present::systems::{self, Quantity};
 use serde::Serialize;
 
@@ -18,32 +19,6 @@ pub enum Kind {
     Scatter,
     /// A few emphasised points (minima, the cursor).
     Marker,
-}
-
-/// What a series means; themes colour by role.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Role {
-    Faber,
-    Poly,
-    Samples,
-    ExactMin,
-    PolyMin,
-    Cursor,
-    Position,
-    Angle,
-    Velocity,
-    AngularVelocity,
-    Limit,
-    /// A reference curve (e.g. Theorem 2's rescaled window, a neighbour's function).
-    Reference,
-    /// The smallest of the samples (in the samples' colour).
-    BestSample,
-    /// Dynamic programming's optimum l_pi*(x) with S there, or V* as a line (in the
-    /// reference colour).
-    Optimum,
-    /// The certified minimum of S: l* with S there (in the foreground colour).
-    ScoreMin,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

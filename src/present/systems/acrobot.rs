@@ -5,7 +5,7 @@ use super::{Drawing, Part, Presentation, Quantity, Sketch, short, stroke};
 use crate::engine::coords::Coords;
 use crate::engine::system::System;
 use crate::engine::systems::acrobot::{self, Acrobot};
-use crate::present::figure::Role;
+use crate::present::role::Role;
 
 pub(super) static PRESENTATION: Presentation = Presentation {
     name: "acrobot",

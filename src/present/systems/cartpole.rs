@@ -5,7 +5,7 @@ use super::{Drawing, Presentation, Quantity};
 use crate::engine::coords::Coords;
 use crate::engine::system::System;
 use crate::engine::systems::cartpole::{CartPole, HALF_LENGTH, THETA_LIMIT, X_LIMIT};
-use crate::present::figure::Role;
+use crate::present::role::Role;
 use serde::Serialize;
 
 pub(super) static PRESENTATION: Presentation = Presentation {

@@ -11,7 +11,7 @@
 use crate::engine::coords::Coords;
 use crate::engine::params::Params;
 use crate::engine::systems::SystemId;
-use crate::present::figure::Role;
+use crate::present::role::Role;
 use serde::Serialize;
 
 pub use cartpole::{CART_HEIGHT, CART_WIDTH, CartPoleDrawing, POLE_LENGTH};

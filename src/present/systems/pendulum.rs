@@ -4,7 +4,7 @@
 use super::{Drawing, Part, Presentation, Quantity, Sketch, short, stroke};
 use crate::engine::coords::Coords;
 use crate::engine::systems::pendulum;
-use crate::present::figure::Role;
+use crate::present::role::Role;
 
 pub(super) static PRESENTATION: Presentation = Presentation {
     name: "pendulum",
