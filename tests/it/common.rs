@@ -35,6 +35,13 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("json")
 }
 
+/// The stderr of a run with `args`, which must exit with status 2 and print nothing on
+/// stdout.
+pub fn stderr_of(args: &[&str]) -> String {
+    let assert = bin().args(args).assert().code(2).stdout("");
+    String::from_utf8(assert.get_output().stderr.clone()).expect("utf-8")
+}
+
 /// Fails the test with the program's stderr unless it exited 0.
 pub fn assert_success(out: &std::process::Output) {
     assert!(

@@ -17,6 +17,8 @@ mod basin_view;
 mod bound;
 mod classic;
 mod cli;
+mod cli_errors;
+mod cli_help;
 mod export;
 mod figures;
 mod finite;
