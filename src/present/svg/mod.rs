@@ -9,8 +9,8 @@
 //! file can be read back series by series (tests/it/export.rs does) and printed in grey.
 //!
 //! This module writes the document and lays out its pages (the figure, a sheet, their
-//! headers); [`chart`] draws a panel, [`system`] a system's drawing, on the sizes and
-//! fonts of [`style`].
+//! headers); `chart` draws a panel (with its `axes`, its `legend` and its series' `marks`)
+//! and `system` a system's drawing, both on the sizes and fonts of `style`.
 
 mod axes;
 mod chart;
