@@ -1,11 +1,11 @@
 //! `scorelife-tui`: parse the flags into a [`Mode`], then run it.
 
 use clap::error::ErrorKind;
-use scorelife::command::cli::{self, Cli, one_line};
-use scorelife::command::headless;
+use scorelife::command::cli::{self, Cli, CliError, one_line};
+use scorelife::command::headless::{self, HeadlessError};
 use scorelife::command::mode::Mode;
-use scorelife::command::output;
-use scorelife::command::sweep;
+use scorelife::command::output::{self, OutputError};
+use scorelife::command::sweep::{self, SweepError};
 use scorelife::present::theme::Theme;
 use scorelife::tui;
 use std::process::ExitCode;
@@ -43,8 +43,24 @@ fn main() -> ExitCode {
     };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => fail(&message),
+        Err(failure) => fail(&failure.to_string()),
     }
+}
+
+/// Why a run ended without its result: the one line printed, with exit status 2.
+#[derive(Debug, thiserror::Error)]
+enum Failure {
+    #[error(transparent)]
+    Cli(#[from] CliError),
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    #[error(transparent)]
+    Headless(#[from] HeadlessError),
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    /// The explorer's and the key script's, and the theme's, in their words.
+    #[error("{0}")]
+    Explorer(String),
 }
 
 fn fail(message: &str) -> ExitCode {
@@ -52,31 +68,32 @@ fn fail(message: &str) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn run(cli: Cli) -> Result<(), String> {
+fn run(cli: Cli) -> Result<(), Failure> {
     if let Some(shell) = cli.completions {
-        return output::write_to_stdout(
+        return Ok(output::write_to_stdout(
             &format!("--completions {shell}"),
             &cli::completions(shell),
-        );
+        )?);
     }
     if cli.man {
-        return output::write_to_stdout("--man", &cli::man_page());
+        return Ok(output::write_to_stdout("--man", &cli::man_page())?);
     }
     match cli.mode()? {
-        Mode::Script(options) => tui::script::run(&options),
-        Mode::Figure(options) => on_the_pool(|| headless::figure(&options)),
-        Mode::Basin(options) => on_the_pool(|| headless::basin(&options)),
-        Mode::Export(options) => on_the_pool(|| headless::export(&options)),
-        Mode::Json(options) => on_the_pool(|| headless::json(&options)),
+        Mode::Script(options) => tui::script::run(&options).map_err(Failure::Explorer),
+        Mode::Figure(options) => Ok(on_the_pool(|| headless::figure(&options))?),
+        Mode::Basin(options) => Ok(on_the_pool(|| headless::basin(&options))?),
+        Mode::Export(options) => Ok(on_the_pool(|| headless::export(&options))?),
+        Mode::Json(options) => Ok(on_the_pool(|| headless::json(&options))?),
         // the rows are written here while the runs take the pool's threads
-        Mode::Sweep(options) => sweep::run(&options),
-        Mode::Merge(options) => sweep::merge(&options),
-        Mode::BasinMerge(options) => headless::basin_merge(&options),
+        Mode::Sweep(options) => Ok(sweep::run(&options)?),
+        Mode::Merge(options) => Ok(sweep::merge(&options)?),
+        Mode::BasinMerge(options) => Ok(headless::basin_merge(&options)?),
         Mode::Explore(options) => {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen
-            let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-            tui::run(&options.start, theme)
+            let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))
+                .map_err(Failure::Explorer)?;
+            tui::run(&options.start, theme).map_err(Failure::Explorer)
         }
     }
 }

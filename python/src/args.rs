@@ -187,13 +187,13 @@ use clap::Parser;
 
 /// The parameters these flags give, validated as the command line validates them.
 pub fn params(flags: &[(String, String)]) -> Result<Params, String> {
-    parse(flags)?.params_line()
+    Ok(parse(flags)?.params_line()?)
 }
 
 /// What the command line of these flags asks for (a basin map, a sweep), every flag
 /// checked as the command line checks it.
 pub fn mode(flags: &[(String, String)]) -> Result<Mode, String> {
-    parse(flags)?.mode()
+    Ok(parse(flags)?.mode()?)
 }
 
 /// What a flag allows, as its refusals say it (the text after `VALUE: `), read against the

@@ -69,7 +69,7 @@ pub fn curve<'py>(
             let mut curve = params
                 .curve(&episode.state)
                 .map_err(|e| Failure::Value(fit_error(&params, e)))?;
-            check_finite(&params, &episode, &curve).map_err(Failure::Value)?;
+            check_finite(&params, &episode, &curve).map_err(|e| Failure::Value(e.to_string()))?;
             let score_min = params.score_min(&curve.state);
             // the large parts become arrays; the rest is written by the command line's code
             let nodes = std::mem::take(&mut curve.nodes);
@@ -538,7 +538,7 @@ pub fn sweep<'py>(
                 rows.push(row);
                 Ok(())
             })
-            .map_err(Failure::Value)?;
+            .map_err(|e| Failure::Value(e.to_string()))?;
             Ok(rows)
         })?;
         let list = PyList::empty(py);

@@ -105,20 +105,27 @@ pub fn figures_on(system: SystemId) -> Vec<(&'static str, FigureName)> {
 /// takes seconds; the explorer has its own basin view.
 pub const BASIN: (&str, FigureName) = ("basin", FigureName::Basin);
 
+/// A figure's name refused: the names there are.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("expected one of {}", .names.join(", "))]
+pub struct UnknownFigure {
+    pub names: Vec<&'static str>,
+}
+
 impl FigureName {
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, UnknownFigure> {
         FIGURES
             .iter()
             .chain([&BASIN, &DP, &FEEDBACK])
             .find(|(n, _)| *n == text)
             .map(|(_, f)| *f)
             .ok_or_else(|| {
-                let names: Vec<&str> = FIGURES
+                let names = FIGURES
                     .iter()
                     .chain([&BASIN, &DP, &FEEDBACK])
                     .map(|(n, _)| *n)
                     .collect();
-                format!("expected one of {}", names.join(", "))
+                UnknownFigure { names }
             })
     }
 

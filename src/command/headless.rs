@@ -7,7 +7,7 @@ use crate::command::mode::{
     BasinMergeOptions, BasinOptions, Drawing, ExploreOptions, ExportOptions, FigureOptions,
     JsonOptions, Mode, ScriptOptions,
 };
-use crate::command::output::{self, Target};
+use crate::command::output::{self, OutputError, Target};
 use crate::command::progress::Progress;
 use crate::command::report;
 use crate::engine::coords::Coords;
@@ -18,36 +18,101 @@ use crate::engine::poly::FitError;
 use crate::present::figure::Window;
 use crate::present::svg;
 use crate::present::theme::Theme;
+use std::path::PathBuf;
+
+/// Why a headless mode wrote nothing.
+#[derive(Debug, thiserror::Error)]
+pub enum HeadlessError {
+    /// Values too large: the parameter to blame.
+    #[error(transparent)]
+    Blame(#[from] Blame),
+    #[error(transparent)]
+    Fit(FitError),
+    #[error(transparent)]
+    Analysis(#[from] analysis::Error),
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    /// The theme named or its file (`--theme`).
+    #[error("{0}")]
+    Theme(String),
+    /// The work's memory is not there.
+    #[error("{0}")]
+    Memory(String),
+    /// The figure cannot be drawn (`--export FILE.svg`).
+    #[error("--export {}: {error}", .path.display())]
+    Drawing { path: PathBuf, error: String },
+    #[error("--json: cannot encode: {0}")]
+    Encode(serde_json::Error),
+    #[error("--merge {}: cannot read: {error}", .path.display())]
+    Unreadable {
+        path: PathBuf,
+        error: std::io::Error,
+    },
+    #[error("--merge {}: expected a --figure basin --json document", .0.display())]
+    NotBasin(PathBuf),
+    /// The shards do not join into one map.
+    #[error(transparent)]
+    Join(basin::DocumentError),
+    /// The joined map cannot be read back (named by the first shard).
+    #[error("--merge {}: {error}", .path.display())]
+    Whole {
+        path: PathBuf,
+        error: basin::DocumentError,
+    },
+}
+
+/// A problem of values too large (`problem`), put on `--q` or `--state` (`flag`, at the
+/// values `list`), with what to give instead.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("--{flag} {list}: {problem}; expected {instead}")]
+pub struct Blame {
+    pub flag: &'static str,
+    pub list: String,
+    pub problem: String,
+    pub instead: &'static str,
+}
+
+/// The one line, for the callers that report errors as text.
+impl From<HeadlessError> for String {
+    fn from(error: HeadlessError) -> Self {
+        error.to_string()
+    }
+}
 
 /// The episode after `--steps` controller steps and the curve at the state it reached.
-pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), String> {
+pub fn run_episode(params: &Params, steps: usize) -> Result<(Episode, Curve), HeadlessError> {
     let progress = Progress::new("steps");
     let episode = params
         .run_episode_observed(steps, |k| progress.update(k, steps))
-        .map_err(|e| fit_error(params, e))?;
+        .map_err(|e| fit_failure(params, e))?;
     progress.finish();
     let curve = params
         .curve(&episode.state)
-        .map_err(|e| fit_error(params, e))?;
+        .map_err(|e| fit_failure(params, e))?;
     Ok((episode, curve))
 }
 
-/// A fit that failed, as one line: values too large for a fit are the state's or the
-/// weights' doing, and the line names the parameter to blame.
-pub fn fit_error(params: &Params, error: FitError) -> String {
+/// A fit that failed: values too large for a fit are the state's or the weights' doing,
+/// and the error names the parameter to blame.
+pub fn fit_failure(params: &Params, error: FitError) -> HeadlessError {
     match error {
-        FitError::Unsolvable(degree) => blame(
+        FitError::Unsolvable(degree) => HeadlessError::Blame(blame(
             params,
             &format!("the Score-life values are too large to fit a degree-{degree} polynomial"),
-        ),
-        e => e.to_string(),
+        )),
+        e => HeadlessError::Fit(e),
     }
+}
+
+/// [`fit_failure`] as its one line.
+pub fn fit_error(params: &Params, error: FitError) -> String {
+    fit_failure(params, error).to_string()
 }
 
 /// Every number `--json` writes is finite: an overflow (a huge `--state` or `--q`) is an
 /// error naming the parameter, not a document of `null`s. (A figure draws what is finite
 /// and names the series it cannot show.)
-pub fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(), String> {
+pub fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result<(), Blame> {
     let points = curve.nodes.iter().chain(&curve.samples).flatten();
     let steps = episode
         .trajectory
@@ -71,7 +136,7 @@ pub fn check_finite(params: &Params, episode: &Episode, curve: &Curve) -> Result
 
 /// `problem` as the fault of `--q` (if unit weights give finite values from the same
 /// state) or else of `--state`.
-fn blame(params: &Params, problem: &str) -> String {
+fn blame(params: &Params, problem: &str) -> Blame {
     let list = |values: &[f64]| {
         let shown: Vec<String> = values.iter().map(|v| short(*v)).collect();
         shown.join(",")
@@ -85,16 +150,21 @@ fn blame(params: &Params, problem: &str) -> String {
     let state = params.initial_state();
     let weights_at_fault = params.cost == crate::engine::params::CostKind::Quadratic
         && unit.model().score(&first, &state).is_finite();
+    let problem = problem.to_string();
     if weights_at_fault {
-        format!(
-            "--q {}: {problem}; expected smaller weights",
-            list(&params.q)
-        )
+        Blame {
+            flag: "q",
+            list: list(&params.q),
+            problem,
+            instead: "smaller weights",
+        }
     } else {
-        format!(
-            "--state {}: {problem}; expected a state nearer the origin",
-            list(&state)
-        )
+        Blame {
+            flag: "state",
+            list: list(&state),
+            problem,
+            instead: "a state nearer the origin",
+        }
     }
 }
 
@@ -157,8 +227,10 @@ fn announced(mode: Mode) -> Estimate {
 
 /// Before the work: work whose memory is not there is refused (a failed allocation would
 /// abort half-way), and work of minutes or gigabytes says so on stderr.
-fn before_work(params: &Params, estimate: Estimate) -> Result<(), String> {
-    estimate.check_memory(&guard::memory_flags(params))?;
+fn before_work(params: &Params, estimate: Estimate) -> Result<(), HeadlessError> {
+    estimate
+        .check_memory(&guard::memory_flags(params))
+        .map_err(HeadlessError::Memory)?;
     if let Some(note) = guard::note(&estimate) {
         eprintln!("{note}");
     }
@@ -166,7 +238,7 @@ fn before_work(params: &Params, estimate: Estimate) -> Result<(), String> {
 }
 
 /// `--json`: every target is checked before the computation starts.
-pub fn json(options: &JsonOptions) -> Result<(), String> {
+pub fn json(options: &JsonOptions) -> Result<(), HeadlessError> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("json", &options.target, None)?;
     before_work(&options.params, announced(Mode::Json(options.clone())))?;
@@ -181,18 +253,22 @@ fn write_json(
     steps: usize,
     episode: &Episode,
     curve: &Curve,
-) -> Result<(), String> {
+) -> Result<(), HeadlessError> {
     let score_min = params.score_min(&curve.state);
     target.write_with("json", |out| {
         report::write_json(out, params, steps, episode, curve, &score_min)
-    })
+    })?;
+    Ok(())
 }
 
 /// The `--export` target and theme, checked before any computation.
-fn export_target(path: &std::path::Path, theme: Option<&str>) -> Result<(Target, Theme), String> {
+fn export_target(
+    path: &std::path::Path,
+    theme: Option<&str>,
+) -> Result<(Target, Theme), HeadlessError> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("export", path, Some("svg"))?;
-    let theme = Theme::load(theme.unwrap_or(EXPORT_THEME))?;
+    let theme = Theme::load(theme.unwrap_or(EXPORT_THEME)).map_err(HeadlessError::Theme)?;
     Ok((target, theme))
 }
 
@@ -201,7 +277,7 @@ pub const EXPORT_THEME: &str = "light";
 
 /// `--figure NAME --export FILE.svg`: one of the paper's figures as SVG. `--steps` (when
 /// not given) takes the figure's own default.
-pub fn figure(options: &FigureOptions) -> Result<(), String> {
+pub fn figure(options: &FigureOptions) -> Result<(), HeadlessError> {
     let FigureOptions { name, path, .. } = options;
     let (target, theme) = export_target(path, options.drawing.theme.as_deref())?;
     let steps = figure_steps(options);
@@ -209,8 +285,7 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
     let progress = Progress::new("steps");
     let sheet = analysis::build_with(*name, &options.params, steps, &|done, total| {
         progress.update(done, total)
-    })
-    .map_err(|e| e.to_string())?;
+    })?;
     progress.finish();
     let svg = svg::render_sheet(
         &sheet,
@@ -218,13 +293,20 @@ pub fn figure(options: &FigureOptions) -> Result<(), String> {
         options.drawing.width,
         options.drawing.height,
     )
-    .map_err(|e| format!("--export {}: {e}", path.display()))?;
-    target.write("export", svg.as_bytes())
+    .map_err(|error| drawing_error(path, error))?;
+    Ok(target.write("export", svg.as_bytes())?)
+}
+
+fn drawing_error(path: &std::path::Path, error: String) -> HeadlessError {
+    HeadlessError::Drawing {
+        path: path.to_path_buf(),
+        error,
+    }
 }
 
 /// `--figure basin`: the maps over the grid, as SVG (`--export`) and/or JSON (`--json`);
 /// every target and the theme are checked before the computation.
-pub fn basin(options: &BasinOptions) -> Result<(), String> {
+pub fn basin(options: &BasinOptions) -> Result<(), HeadlessError> {
     let (export, json) = basin_targets(
         options.export.as_deref(),
         options.json.as_deref(),
@@ -251,15 +333,14 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         rows,
         &|done, total| progress.update(done, total),
         &basin::never,
-    )
-    .map_err(|e| e.to_string())?;
+    )?;
     progress.finish();
     if options.rows.is_none() {
         map.rows = None;
     }
     let export = export
         .map(|(target, theme, path)| {
-            Ok::<_, String>((target, basin_svg(&map, &theme, &options.drawing, path)?))
+            Ok::<_, HeadlessError>((target, basin_svg(&map, &theme, &options.drawing, path)?))
         })
         .transpose()?;
     write_basin(json, &map.json(), export)
@@ -268,7 +349,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
 /// `--merge FILE...` of basin shards: joined into the whole map's document (`--json`) and
 /// figure (`--export`), byte for byte those of the unsharded command; every target and the
 /// theme are checked before the shards are read.
-pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), String> {
+pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), HeadlessError> {
     let (export, json) = basin_targets(
         options.export.as_deref(),
         options.json.as_deref(),
@@ -280,18 +361,23 @@ pub fn basin_merge(options: &BasinMergeOptions) -> Result<(), String> {
         .map(|file| {
             let shown = format!("--merge {}", file.display());
             let text =
-                std::fs::read_to_string(file).map_err(|e| format!("{shown}: cannot read: {e}"))?;
-            let document: serde_json::Value = serde_json::from_str(&text)
-                .map_err(|_| format!("{shown}: expected a --figure basin --json document"))?;
+                std::fs::read_to_string(file).map_err(|error| HeadlessError::Unreadable {
+                    path: file.clone(),
+                    error,
+                })?;
+            let document: serde_json::Value =
+                serde_json::from_str(&text).map_err(|_| HeadlessError::NotBasin(file.clone()))?;
             Ok((shown, document))
         })
-        .collect::<Result<Vec<_>, String>>()?;
-    let whole = basin::join(&shards, options.expected.as_ref())?;
+        .collect::<Result<Vec<_>, HeadlessError>>()?;
+    let whole = basin::join(&shards, options.expected.as_ref()).map_err(HeadlessError::Join)?;
     let export = export
         .map(|(target, theme, path)| {
-            let map = Basin::from_json(&whole)
-                .map_err(|e| format!("--merge {}: {e}", options.files[0].display()))?;
-            Ok::<_, String>((target, basin_svg(&map, &theme, &options.drawing, path)?))
+            let map = Basin::from_json(&whole).map_err(|error| HeadlessError::Whole {
+                path: options.files[0].clone(),
+                error,
+            })?;
+            Ok::<_, HeadlessError>((target, basin_svg(&map, &theme, &options.drawing, path)?))
         })
         .transpose()?;
     write_basin(json, &whole, export)
@@ -306,11 +392,11 @@ fn basin_targets<'a>(
     export: Option<&'a std::path::Path>,
     json: Option<&str>,
     drawing: &Drawing,
-) -> Result<(Option<FigureTarget<'a>>, Option<Target>), String> {
+) -> Result<(Option<FigureTarget<'a>>, Option<Target>), HeadlessError> {
     let export = export
         .map(|path| {
             let (target, theme) = export_target(path, drawing.theme.as_deref())?;
-            Ok::<_, String>((target, theme, path))
+            Ok::<_, HeadlessError>((target, theme, path))
         })
         .transpose()?;
     let json = json.map(|t| Target::parse("json", t, None)).transpose()?;
@@ -324,9 +410,9 @@ fn basin_svg(
     theme: &Theme,
     drawing: &Drawing,
     path: &std::path::Path,
-) -> Result<String, String> {
+) -> Result<String, HeadlessError> {
     svg::render_sheet(&map.sheet(), theme, drawing.width, drawing.height)
-        .map_err(|e| format!("--export {}: {e}", path.display()))
+        .map_err(|error| drawing_error(path, error))
 }
 
 /// The basin document (one line) and the figure, once both are made: nothing is written
@@ -335,10 +421,9 @@ fn write_basin(
     json: Option<Target>,
     document: &serde_json::Value,
     export: Option<(Target, String)>,
-) -> Result<(), String> {
+) -> Result<(), HeadlessError> {
     if let Some(target) = json {
-        let mut text =
-            serde_json::to_string(document).map_err(|e| format!("--json: cannot encode: {e}"))?;
+        let mut text = serde_json::to_string(document).map_err(HeadlessError::Encode)?;
         text.push('\n');
         target.write("json", text.as_bytes())?;
     }
@@ -350,7 +435,7 @@ fn write_basin(
 
 /// `--export` (and `--json` beside it): the path, the folder and the theme are checked
 /// before the computation starts; the figure is written atomically.
-pub fn export(options: &ExportOptions) -> Result<(), String> {
+pub fn export(options: &ExportOptions) -> Result<(), HeadlessError> {
     let ExportOptions { params, path, .. } = options;
     let (target, theme) = export_target(path, options.drawing.theme.as_deref())?;
     let json = options
@@ -372,9 +457,9 @@ pub fn export(options: &ExportOptions) -> Result<(), String> {
         options.drawing.width,
         options.drawing.height,
     )
-    .map_err(|e| format!("--export {}: {e}", path.display()))?;
+    .map_err(|error| drawing_error(path, error))?;
     if let Some(json) = json {
         write_json(&json, params, options.steps, &episode, &curve)?;
     }
-    target.write("export", figure.as_bytes())
+    Ok(target.write("export", figure.as_bytes())?)
 }

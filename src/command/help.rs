@@ -1,13 +1,13 @@
 //! What `--help` says after the flags, and the man page's extra sections: examples, the keys
 //! (from the keymap table itself), key scripts, the environment and the exit status. Written
-//! once here, as plain text for `--help` and as roff for `--man`.
+//! once here, as plain text for `--help` and as roff for `--man`. The flags themselves are
+//! `cli`'s, which reads these texts: nothing here reads `cli`.
 
 use super::keymap::{KEYMAP, MOUSE, keys_label};
 use crate::engine::cost::Cost;
 use crate::engine::params::{actions_allowed, state_allowed};
 use crate::engine::systems::SystemId;
 use crate::present::systems;
-use clap::CommandFactory;
 use std::io::{self, Write};
 
 /// A section of the long help: a title and its (term, text) entries; a term may be empty
@@ -339,16 +339,8 @@ pub fn short_help() -> String {
     out
 }
 
-/// The man page: clap's sections for the name, synopsis, description and flags, then the
-/// sections above.
-pub fn man(out: &mut dyn Write) -> io::Result<()> {
-    let command = super::cli::Cli::command();
-    let page = clap_mangen::Man::new(command);
-    page.render_title(out)?;
-    page.render_name_section(out)?;
-    page.render_synopsis_section(out)?;
-    page.render_description_section(out)?;
-    page.render_options_section(out)?;
+/// The sections above as roff, for the man page after clap's own (`cli::man_page`).
+pub fn write_roff(out: &mut dyn Write) -> io::Result<()> {
     let mut roff = roff::Roff::new();
     for section in sections() {
         roff.control("SH", [section.title.to_uppercase().as_str()]);
@@ -362,6 +354,5 @@ pub fn man(out: &mut dyn Write) -> io::Result<()> {
             }
         }
     }
-    roff.to_writer(out)?;
-    page.render_version_section(out)
+    roff.to_writer(out)
 }

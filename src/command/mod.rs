@@ -2,6 +2,7 @@
 //! write; the explorer's key table, which `--help` lists.
 
 pub mod cli;
+pub mod expected;
 pub mod guard;
 pub mod headless;
 pub mod help;

@@ -5,6 +5,7 @@
 
 use crate::analysis::FigureName;
 use crate::analysis::basin::Grid;
+use crate::command::expected::Expected;
 pub use crate::command::sweep::{MergeOptions, SweepOptions};
 use crate::engine::params::{PRESET_REPLAN, Params};
 use std::path::PathBuf;
@@ -187,12 +188,12 @@ impl std::fmt::Display for Size {
 
 impl Size {
     /// `WxH` (or `W×H`), each within [`MIN_SIZE`]..=[`MAX_SIZE`]; the error says what is allowed.
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, Expected> {
         let allowed = || {
-            format!(
-                "expected WxH with W in {}..={} and H in {}..={} (e.g. {DEFAULT_SIZE})",
+            Expected::new(format!(
+                "WxH with W in {}..={} and H in {}..={} (e.g. {DEFAULT_SIZE})",
                 MIN_SIZE.width, MAX_SIZE.width, MIN_SIZE.height, MAX_SIZE.height
-            )
+            ))
         };
         let text = text.trim();
         let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(allowed)?;

@@ -13,15 +13,41 @@ use std::fmt;
 use std::io::Read;
 use std::path::Path;
 
+/// Why a `--params` file gives no parameters (the command line puts `--params FILE: `
+/// before it).
+#[derive(Debug, thiserror::Error)]
+pub enum ParamsFileError {
+    #[error("expected a JSON document: {0}")]
+    NotJson(serde_json::Error),
+    #[error("expected a --json document (or a --figure basin JSON) with its `params`")]
+    NoParams,
+    #[error("params.{key}: expected only {}", PARAMS_FLAGS.join(", "))]
+    UnknownKey { key: String },
+    #[error("params.{key} null: expected a value (null stands for \"none given\" in state only)")]
+    Null { key: String },
+    /// A value of the wrong type: as the file gives it, and what the key takes.
+    #[error("params.{key} {shown}: expected {expected}")]
+    WrongType {
+        key: String,
+        shown: String,
+        expected: String,
+    },
+    #[error("cannot read it: {0}")]
+    Unreadable(std::io::Error),
+    #[error("a pipe with no writer, nothing to read: start its writer first, or give a file")]
+    NoWriter,
+    #[error("cannot read it: expected UTF-8 text")]
+    NotUtf8,
+}
+
 /// The parameters the file gives.
-pub fn read(path: &Path) -> Result<Overrides, String> {
+pub fn read(path: &Path) -> Result<Overrides, ParamsFileError> {
     let text = read_text(path)?;
-    let document: Document =
-        serde_json::from_str(&text).map_err(|e| format!("expected a JSON document: {e}"))?;
+    let document: Document = serde_json::from_str(&text).map_err(ParamsFileError::NotJson)?;
     let entries = document
         .params
         .or_else(|| document.controllers.into_iter().flatten().next()?.params)
-        .ok_or("expected a --json document (or a --figure basin JSON) with its `params`")?;
+        .ok_or(ParamsFileError::NoParams)?;
     entries
         .0
         .into_iter()
@@ -31,26 +57,21 @@ pub fn read(path: &Path) -> Result<Overrides, String> {
 }
 
 /// One key of `params`, as the one parameter it gives.
-fn entry(key: &str, value: Value) -> Result<Overrides, String> {
+fn entry(key: &str, value: Value) -> Result<Overrides, ParamsFileError> {
+    let key_string = || key.to_string();
     if !PARAMS_FLAGS.contains(&key) {
-        return Err(format!(
-            "params.{key}: expected only {}",
-            PARAMS_FLAGS.join(", ")
-        ));
+        return Err(ParamsFileError::UnknownKey { key: key_string() });
     }
     if value.is_null() && key != "state" {
-        return Err(format!(
-            "params.{key} null: expected a value (null stands for \"none given\" in state only)"
-        ));
+        return Err(ParamsFileError::Null { key: key_string() });
     }
     let shown = value.to_string();
     let mut one = serde_json::Map::new();
     one.insert(key.to_string(), value);
-    serde_json::from_value(Value::Object(one)).map_err(|e| {
-        format!(
-            "params.{key} {shown}: expected {}",
-            expected(&e.to_string())
-        )
+    serde_json::from_value(Value::Object(one)).map_err(|e| ParamsFileError::WrongType {
+        key: key_string(),
+        shown,
+        expected: expected(&e.to_string()),
     })
 }
 
@@ -109,10 +130,10 @@ impl<'de> Deserialize<'de> for Entries {
 
 /// The file's text. A pipe is opened without waiting for a writer: with none, the read
 /// finds nothing at once and that is the error; with one, the rest is read as usual.
-fn read_text(path: &Path) -> Result<String, String> {
+fn read_text(path: &Path) -> Result<String, ParamsFileError> {
     use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
     use std::os::unix::io::AsRawFd;
-    let cannot = |e: std::io::Error| format!("cannot read it: {e}");
+    let cannot = ParamsFileError::Unreadable;
     let mut file = std::fs::OpenOptions::new()
         .read(true)
         .custom_flags(libc::O_NONBLOCK)
@@ -122,12 +143,7 @@ fn read_text(path: &Path) -> Result<String, String> {
     if file.metadata().map_err(cannot)?.file_type().is_fifo() {
         let mut first = [0u8; 4096];
         match file.read(&mut first) {
-            Ok(0) => {
-                return Err(
-                    "a pipe with no writer, nothing to read: start its writer first, or give a file"
-                        .into(),
-                );
-            }
+            Ok(0) => return Err(ParamsFileError::NoWriter),
             Ok(n) => data.extend_from_slice(&first[..n]),
             // a writer is there and has not written yet
             Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {}
@@ -143,5 +159,5 @@ fn read_text(path: &Path) -> Result<String, String> {
         }
     }
     file.read_to_end(&mut data).map_err(cannot)?;
-    String::from_utf8(data).map_err(|_| "cannot read it: expected UTF-8 text".to_string())
+    String::from_utf8(data).map_err(|_| ParamsFileError::NotUtf8)
 }

@@ -131,7 +131,7 @@ fn command(text: &str) -> Result<Command, String> {
     }
     if let Some(size) = text.strip_prefix("resize") {
         if size.starts_with(char::is_whitespace) {
-            return Size::parse(size).map(Command::Resize);
+            return Size::parse(size).map(Command::Resize).map_err(String::from);
         }
         if size.is_empty() {
             return Err("expected resize WxH".into());
@@ -317,7 +317,7 @@ pub fn run(options: &ScriptOptions) -> Result<(), String> {
     } else {
         buffer_text(&screen)
     };
-    target.write("snapshot", bytes.as_bytes())
+    Ok(target.write("snapshot", bytes.as_bytes())?)
 }
 
 #[cfg(test)]

@@ -466,7 +466,7 @@ proptest! {
             },
             Ok(cli) => {
                 if let Err(message) = cli.mode() {
-                    one_clean_line(&message);
+                    one_clean_line(&message.to_string());
                 }
             }
         }

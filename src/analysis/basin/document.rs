@@ -10,6 +10,33 @@ use crate::engine::overrides::Overrides;
 use crate::engine::params::Preset;
 use serde_json::{Value, json};
 
+/// Why a basin document was refused (read back, or joined from shards).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DocumentError {
+    #[error("expected a --figure basin --json document")]
+    NotBasin,
+    #[error("expected a whole map, not a shard (join the shards first)")]
+    Shard,
+    #[error("its parameters: {0}")]
+    Params(crate::engine::params::ParamError),
+    #[error("expected at least one shard")]
+    NoShard,
+    /// A shard, as named, that is no basin document.
+    #[error("{0}: expected a --figure basin --json document")]
+    NotShard(String),
+    /// A shard of another map than `other` (`this command's map`, or the first shard's).
+    #[error("{name}: its map has other parameters than {other}; expected shards of one map")]
+    OtherMap { name: String, other: String },
+    #[error("{name}: row {row} is in {other} too; expected each shard once")]
+    Twice {
+        name: String,
+        row: usize,
+        other: String,
+    },
+    #[error("{first}: no shard holds row {missing}; expected every shard of the map")]
+    Missing { first: String, missing: usize },
+}
+
 /// The keys of a controller's entry that hold its cells, one row per y value computed.
 const CELL_KEYS: [&str; 3] = ["lengths", "returns", "success"];
 
@@ -42,10 +69,10 @@ impl Basin {
     /// The map a whole document describes (not a shard: [`join`] the shards first), as
     /// computed: its grid, cap and both controllers' parameters and cells, read back so
     /// that [`Basin::json`] gives the same document again (refused otherwise).
-    pub fn from_json(document: &Value) -> Result<Self, String> {
-        let unknown = || "expected a --figure basin --json document".to_string();
+    pub fn from_json(document: &Value) -> Result<Self, DocumentError> {
+        let unknown = || DocumentError::NotBasin;
         if document.get("rows").is_some() {
-            return Err("expected a whole map, not a shard (join the shards first)".into());
+            return Err(DocumentError::Shard);
         }
         let entries = document
             .get("controllers")
@@ -62,7 +89,7 @@ impl Basin {
             steps = given.steps.unwrap_or(0);
             let params = given
                 .params(Preset::ApproxPaper.params())
-                .map_err(|e| format!("its parameters: {e}"))?;
+                .map_err(DocumentError::Params)?;
             let cells = |key: &str| entry.get(key).cloned().ok_or_else(unknown);
             maps.push(Map {
                 params,
@@ -171,9 +198,9 @@ fn rows_of(document: &Value) -> Option<Vec<usize>> {
 /// the shard, where one is no basin document, is of another map than the first (or than
 /// `expected`, a header as [`header`] makes it), or holds a row another holds too; and
 /// where no shard holds a row.
-pub fn join(shards: &[(String, Value)], expected: Option<&Value>) -> Result<Value, String> {
+pub fn join(shards: &[(String, Value)], expected: Option<&Value>) -> Result<Value, DocumentError> {
     let Some((first_name, first)) = shards.first() else {
-        return Err("expected at least one shard".into());
+        return Err(DocumentError::NoShard);
     };
     let wanted = expected.cloned().unwrap_or_else(|| header(first));
     let height = first
@@ -183,31 +210,33 @@ pub fn join(shards: &[(String, Value)], expected: Option<&Value>) -> Result<Valu
     // for each row, the shard holding it and its place there
     let mut holder: Vec<Option<(usize, usize)>> = vec![None; height];
     for (s, (name, document)) in shards.iter().enumerate() {
-        let rows = rows_of(document)
-            .ok_or_else(|| format!("{name}: expected a --figure basin --json document"))?;
+        let rows = rows_of(document).ok_or_else(|| DocumentError::NotShard(name.clone()))?;
         if header(document) != wanted {
             let other = match expected {
                 Some(_) => "this command's map".to_string(),
                 None => format!("{first_name}'s"),
             };
-            return Err(format!(
-                "{name}: its map has other parameters than {other}; expected shards of one map"
-            ));
+            return Err(DocumentError::OtherMap {
+                name: name.clone(),
+                other,
+            });
         }
         for (place, &row) in rows.iter().enumerate() {
             if let Some((other, _)) = holder[row] {
-                return Err(format!(
-                    "{name}: row {row} is in {} too; expected each shard once",
-                    shards[other].0
-                ));
+                return Err(DocumentError::Twice {
+                    name: name.clone(),
+                    row,
+                    other: shards[other].0.clone(),
+                });
             }
             holder[row] = Some((s, place));
         }
     }
     if let Some(missing) = holder.iter().position(Option::is_none) {
-        return Err(format!(
-            "{first_name}: no shard holds row {missing}; expected every shard of the map"
-        ));
+        return Err(DocumentError::Missing {
+            first: first_name.clone(),
+            missing,
+        });
     }
     let mut whole = wanted;
     let count = whole

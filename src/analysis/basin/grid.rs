@@ -108,8 +108,10 @@ impl GridAxis {
     }
 
     /// `VAR:LO:HI` (the cell count comes from `--cells`).
-    pub fn parse_range(system: SystemId, text: &str) -> Result<(Var, f64, f64), String> {
-        let allowed = || format!("expected {}", Self::allowed(system));
+    pub fn parse_range(system: SystemId, text: &str) -> Result<(Var, f64, f64), BadRange> {
+        let allowed = || BadRange {
+            allowed: Self::allowed(system),
+        };
         let parts: Vec<&str> = text.split(':').collect();
         let [var, lo, hi] = parts[..] else {
             return Err(allowed());
@@ -127,6 +129,13 @@ impl GridAxis {
             _ => Err(allowed()),
         }
     }
+}
+
+/// An axis's range refused (`--basin-x`, `--basin-y`): what it may be.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("expected {allowed}")]
+pub struct BadRange {
+    pub allowed: String,
 }
 
 /// A grid of initial states: two coordinates vary, the other two are the base state's.

@@ -16,8 +16,8 @@ pub mod grid;
 pub mod run;
 pub mod sheet;
 
-pub use document::{header, join};
-pub use grid::{CELLS_RANGE, Grid, GridAxis, Var};
+pub use document::{DocumentError, header, join};
+pub use grid::{BadRange, CELLS_RANGE, Grid, GridAxis, Var};
 pub use run::{
     Basin, Cancel, Cells, Map, Progress, Run, Shared, cell, controllers, episode_steps, never,
     pair, pair_of, row,

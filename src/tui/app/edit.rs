@@ -71,6 +71,7 @@ impl App {
         let mut next = match read {
             Ok(next) => next,
             Err(e) => {
+                let e = e.to_string();
                 // in the explorer's words: no flag syntax
                 let reason = e.strip_prefix("--").unwrap_or(&e);
                 self.complain(format!("{} not changed: {reason}", param.name()));

@@ -8,6 +8,7 @@
 use crate::analysis::FigureName;
 use crate::analysis::basin::episode_steps;
 use crate::command::cli::{Cli, PARAMS_FLAGS, one_line};
+use crate::command::expected::Expected;
 use crate::command::guard::{self, Estimate};
 use crate::command::mode::Mode;
 use crate::command::output::{self, Target};
@@ -20,6 +21,12 @@ use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+
+mod error;
+mod merge;
+
+pub use error::{RowMismatch, SweepError, SweepFlagError};
+pub use merge::merge;
 
 /// The parameters a sweep may vary, by flag name: those a `--params` file may hold, less
 /// `seed` and `steps` (the seeds are `--seeds`, the cap is one for all runs).
@@ -45,8 +52,8 @@ impl Shard {
     }
 }
 
-pub fn parse_shard(text: &str) -> Result<Shard, String> {
-    let allowed = || "expected K/N with integers 1 <= K <= N".to_string();
+pub fn parse_shard(text: &str) -> Result<Shard, Expected> {
+    let allowed = || Expected::new("K/N with integers 1 <= K <= N");
     let (k, n) = text.split_once('/').ok_or_else(allowed)?;
     let number = |t: &str| t.trim().parse::<usize>().map_err(|_| allowed());
     let (k, n) = (number(k)?, number(n)?);
@@ -57,9 +64,8 @@ pub fn parse_shard(text: &str) -> Result<Shard, String> {
 }
 
 /// `--seeds A-B` (inclusive) or `--seeds s1,s2,...`.
-pub fn parse_seeds(text: &str) -> Result<Vec<u64>, String> {
-    let fail =
-        || format!("--seeds {text}: expected A-B with integers A <= B, or a comma list of seeds");
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, SweepFlagError> {
+    let fail = || SweepFlagError::Seeds(text.to_string());
     let number = |t: &str| t.trim().parse::<u64>().map_err(|_| fail());
     if let Some((a, b)) = text.split_once('-') {
         let (a, b) = (number(a)?, number(b)?);
@@ -136,10 +142,10 @@ struct Row {
 }
 
 /// The JSON text of a run's row (no newline): the episode of `params` to `cap` steps.
-pub fn row(index: usize, params: &Params, cap: usize) -> Result<String, String> {
+pub fn row(index: usize, params: &Params, cap: usize) -> Result<String, SweepError> {
     let episode = params
         .run_episode(cap)
-        .map_err(|e| format!("--jsonl: run {index}: {e}"))?;
+        .map_err(|error| SweepError::Run { index, error })?;
     let mut json = serde_json::json!(params);
     json["steps"] = serde_json::json!(cap);
     let row = Row {
@@ -154,7 +160,7 @@ pub fn row(index: usize, params: &Params, cap: usize) -> Result<String, String> 
         truncated: !episode.terminated && episode.steps() >= cap,
         budget_hits: budget_hits(&episode),
     };
-    serde_json::to_string(&row).map_err(|e| format!("--jsonl: cannot encode: {e}"))
+    serde_json::to_string(&row).map_err(SweepError::Encode)
 }
 
 /// sum_k gamma^k g_k over the steps taken, in step order.
@@ -181,7 +187,7 @@ fn budget_hits(episode: &Episode) -> usize {
 
 /// The sweep's or merge's mode, if the flags ask for one; the shard and merge flags where
 /// nothing can take them are an error.
-pub fn mode(cli: &Cli) -> Result<Option<Mode>, String> {
+pub fn mode(cli: &Cli) -> Result<Option<Mode>, SweepFlagError> {
     let sweep_flag = sweep_flag(cli);
     if !cli.merge.is_empty() {
         return merge_mode(cli, sweep_flag);
@@ -190,18 +196,16 @@ pub fn mode(cli: &Cli) -> Result<Option<Mode>, String> {
         if let Some(shard) = cli.shard
             && cli.figure != Some(FigureName::Basin)
         {
-            return Err(format!(
-                "--shard {}/{}: expected --sweep, --seeds or --figure basin beside it",
-                shard.k, shard.n
-            ));
+            return Err(SweepFlagError::ShardAlone {
+                k: shard.k,
+                n: shard.n,
+            });
         }
         return Ok(None);
     };
     refuse_others(cli, &flag)?;
     let Some(target) = cli.jsonl.clone() else {
-        return Err(format!(
-            "{flag}: expected --jsonl FILE (or - for stdout) beside it"
-        ));
+        return Err(SweepFlagError::NoJsonl(flag));
     };
     let options = sweep_options(cli, target)?;
     Ok(Some(Mode::Sweep(options)))
@@ -220,21 +224,18 @@ fn sweep_flag(cli: &Cli) -> Option<String> {
 
 /// A sweep's merge; None for a basin merge (`--json`/`--export`, no `--jsonl`), which the
 /// basin's own flags make.
-fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, String> {
+fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, SweepFlagError> {
     let files = cli.merge.clone();
     let first = files[0].display().to_string();
     if let Some(shard) = cli.shard {
-        return Err(format!(
-            "--shard {}/{}: cannot be combined with --merge (which joins the shards)",
-            shard.k, shard.n
-        ));
+        return Err(SweepFlagError::ShardMerge {
+            k: shard.k,
+            n: shard.n,
+        });
     }
     for file in &files {
         if !file.is_file() {
-            return Err(format!(
-                "--merge {}: expected a file a shard wrote",
-                file.display()
-            ));
+            return Err(SweepFlagError::NotAFile(file.clone()));
         }
     }
     if let Some(target) = cli.jsonl.clone() {
@@ -245,11 +246,10 @@ fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, Str
         .iter()
         .find(|(_, given)| *given)
         {
-            return Err(format!(
-                "--merge {first}: cannot write --jsonl and {} at once (sweep shards are \
-                 joined into --jsonl, basin shards into --json or --export)",
-                other.0
-            ));
+            return Err(SweepFlagError::JsonlBeside {
+                first,
+                other: other.0,
+            });
         }
         let sweep = match sweep_flag
             .as_deref()
@@ -265,10 +265,10 @@ fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, Str
         if target != "-" {
             let out = PathBuf::from(&target);
             if let Some(file) = written.iter().find(|f| output::same_file(f, &out)) {
-                return Err(format!(
-                    "--jsonl {target}: expected another file than --merge {}",
-                    file.display()
-                ));
+                return Err(SweepFlagError::MergeOverwritten {
+                    target,
+                    merged: file.clone(),
+                });
             }
         }
         return Ok(Some(Mode::Merge(MergeOptions {
@@ -279,21 +279,15 @@ fn merge_mode(cli: &Cli, sweep_flag: Option<String>) -> Result<Option<Mode>, Str
     }
     if cli.json.is_some() || cli.export.is_some() {
         if let Some(flag) = sweep_flag {
-            return Err(format!(
-                "{flag}: cannot be combined with --merge of basin documents (--json or \
-                 --export); sweep shards are joined into --jsonl"
-            ));
+            return Err(SweepFlagError::SweepBesideBasinMerge(flag));
         }
         return Ok(None);
     }
-    Err(format!(
-        "--merge {first}: expected --jsonl FILE (sweep shards) or --json/--export (basin \
-         shards) beside it"
-    ))
+    Err(SweepFlagError::MergeWithoutOutput(first))
 }
 
 /// The outputs of one run, and `--seed`, have no place in a sweep.
-fn refuse_others(cli: &Cli, flag: &str) -> Result<(), String> {
+fn refuse_others(cli: &Cli, flag: &str) -> Result<(), SweepFlagError> {
     let refused = [
         ("--export", cli.export.is_some()),
         ("--json", cli.json.is_some()),
@@ -308,35 +302,41 @@ fn refuse_others(cli: &Cli, flag: &str) -> Result<(), String> {
         } else {
             "a sweep writes its rows with --jsonl"
         };
-        return Err(format!("{flag}: cannot be combined with {other} ({why})"));
+        return Err(SweepFlagError::Beside {
+            flag: flag.to_string(),
+            other,
+            why,
+        });
     }
     Ok(())
 }
 
 /// The grid, the seeds and the target, every value checked before any work.
-fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
+fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, SweepFlagError> {
     // each swept name with its values, as typed and as read by the flag's parser
     let mut axes: Vec<(String, Vec<(String, Cli)>)> = Vec::new();
     for text in &cli.sweep {
         let (name, values) = text.split_once('=').unwrap_or((text, ""));
         if !SWEPT.contains(&name) {
-            return Err(format!(
-                "--sweep {text}: expected NAME=v1,v2,... with NAME one of {}",
-                SWEPT.join(", ")
-            ));
+            return Err(SweepFlagError::UnknownName { text: text.clone() });
         }
         if values.trim().is_empty() {
-            return Err(format!(
-                "--sweep {text}: expected at least one value after {name}="
-            ));
+            return Err(SweepFlagError::NoValues {
+                text: text.clone(),
+                name: name.to_string(),
+            });
         }
         if axes.iter().any(|(n, _)| n == name) {
-            return Err(format!("--sweep {text}: {name} is swept twice"));
+            return Err(SweepFlagError::Twice {
+                text: text.clone(),
+                name: name.to_string(),
+            });
         }
         if cli.clone().set_flag_from(name, cli) == Some(true) {
-            return Err(format!(
-                "--sweep {text}: --{name} is given as a flag too; expected one of them"
-            ));
+            return Err(SweepFlagError::AlsoFlag {
+                text: text.clone(),
+                name: name.to_string(),
+            });
         }
         let separator = if LISTS.contains(&name) { ';' } else { ',' };
         let parsed = values
@@ -347,7 +347,10 @@ fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
                     .map_err(|e| {
                         let reason = one_line(&e)
                             .unwrap_or_else(|| format!("--{name} {value}: expected a value"));
-                        format!("--sweep {text}: {reason}")
+                        SweepFlagError::Value {
+                            text: text.clone(),
+                            reason,
+                        }
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -356,7 +359,7 @@ fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
     let seeds = parse_seeds(cli.seeds.as_deref().unwrap_or(DEFAULT_SEEDS))?;
     let steps = cli
         .overrides()
-        .map_err(|e| crate::command::cli::flag_error(&e))?
+        .map_err(SweepFlagError::Param)?
         .steps
         .unwrap_or(0);
     // the grid: every combination, the last axis fastest
@@ -387,14 +390,18 @@ fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
                     .map(|((name, values), &v)| format!("{name}={}", values[v].0))
                     .collect();
                 if at.is_empty() {
-                    e
+                    SweepFlagError::Flags(Box::new(e))
                 } else {
-                    format!("--sweep {}: {e}", at.join(" "))
+                    SweepFlagError::Point {
+                        at: at.join(" "),
+                        error: Box::new(e),
+                    }
                 }
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    cli.check_common(&points[0])?;
+    cli.check_common(&points[0])
+        .map_err(|e| SweepFlagError::Flags(Box::new(e)))?;
     Ok(SweepOptions {
         points,
         seeds,
@@ -406,7 +413,7 @@ fn sweep_options(cli: &Cli, target: String) -> Result<SweepOptions, String> {
 
 /// Before the work: the memory every thread's run needs at once is refused if it is not
 /// there, and a sweep of minutes says so.
-fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), String> {
+fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), SweepError> {
     let threads = rayon::current_num_threads().min(indexes.len()).max(1) as f64;
     let mut total = Estimate {
         steps: 0.0,
@@ -423,7 +430,9 @@ fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), String> 
     }
     total.bytes *= threads;
     if let Some(params) = &worst {
-        total.check_memory(&guard::memory_flags(params))?;
+        total
+            .check_memory(&guard::memory_flags(params))
+            .map_err(SweepError::Memory)?;
     }
     if let Some(note) = guard::note(&total) {
         eprintln!("{note}");
@@ -433,7 +442,7 @@ fn before_work(options: &SweepOptions, indexes: &[usize]) -> Result<(), String> 
 
 /// `--sweep`/`--seeds --jsonl`: every run of the shard in parallel ([`run_rows`]), the rows
 /// written in index order as they are ready.
-pub fn run(options: &SweepOptions) -> Result<(), String> {
+pub fn run(options: &SweepOptions) -> Result<(), SweepError> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("jsonl", &options.target, None)?;
     let indexes = options.indexes();
@@ -450,7 +459,7 @@ pub fn run(options: &SweepOptions) -> Result<(), String> {
     });
     progress.finish();
     written?;
-    lines.finish()
+    Ok(lines.finish()?)
 }
 
 /// The runs of `options` this shard takes ([`SweepOptions::indexes`]: all of them without
@@ -463,8 +472,8 @@ pub fn run(options: &SweepOptions) -> Result<(), String> {
 pub fn run_rows(
     options: &SweepOptions,
     threads: usize,
-    mut sink: impl FnMut(usize, String) -> Result<(), String>,
-) -> Result<(), String> {
+    mut sink: impl FnMut(usize, String) -> Result<(), SweepError>,
+) -> Result<(), SweepError> {
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
     let indexes = options.indexes();
     let threads = match threads {
@@ -474,7 +483,7 @@ pub fn run_rows(
     .clamp(1, indexes.len().max(1));
     let next = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
-    let (sender, receiver) = std::sync::mpsc::channel::<(usize, Result<String, String>)>();
+    let (sender, receiver) = std::sync::mpsc::channel::<(usize, Result<String, SweepError>)>();
     std::thread::scope(|scope| {
         for _ in 0..threads {
             let sender = sender.clone();
@@ -517,84 +526,6 @@ pub fn run_rows(
         drop(receiver);
         result
     })
-}
-
-/// `--merge FILE... --jsonl OUT`: the shards' rows sorted by index, each line as its shard
-/// wrote it; refused, naming the file, where a row is not valid, is in two files, is missing,
-/// or (with the sweep's flags given) is not the sweep's own.
-pub fn merge(options: &MergeOptions) -> Result<(), String> {
-    output::remove_temporaries_on_signal()?;
-    let target = Target::parse("jsonl", &options.target, None)?;
-    let mut rows: BTreeMap<usize, (String, usize)> = BTreeMap::new();
-    for (f, file) in options.files.iter().enumerate() {
-        let shown = file.display();
-        let text = std::fs::read_to_string(file)
-            .map_err(|e| format!("--merge {shown}: cannot read: {e}"))?;
-        if !text.is_empty() && !text.ends_with('\n') {
-            return Err(format!(
-                "--merge {shown}: its last line is not complete; expected a shard's JSONL"
-            ));
-        }
-        for (n, line) in text.lines().enumerate() {
-            let value: Value = serde_json::from_str(line).map_err(|_| {
-                format!(
-                    "--merge {shown}: line {}: expected a sweep's JSON row",
-                    n + 1
-                )
-            })?;
-            let Some(index) = value.get("index").and_then(Value::as_u64) else {
-                return Err(format!(
-                    "--merge {shown}: line {}: expected a sweep's JSON row (with its index)",
-                    n + 1
-                ));
-            };
-            let index = index as usize;
-            if let Some(sweep) = &options.sweep {
-                check_row(sweep, index, &value)
-                    .map_err(|why| format!("--merge {shown}: line {}: {why}", n + 1))?;
-            }
-            if let Some((_, other)) = rows.insert(index, (line.to_string(), f)) {
-                return Err(format!(
-                    "--merge {shown}: row {index} is in --merge {} too; expected each shard once",
-                    options.files[other].display()
-                ));
-            }
-        }
-    }
-    let expected = options
-        .sweep
-        .as_ref()
-        .map_or(rows.len(), SweepOptions::runs);
-    if let Some(missing) = (0..expected).find(|i| !rows.contains_key(i)) {
-        return Err(format!(
-            "--merge {}: no file holds row {missing}; expected every shard of the sweep",
-            options.files[0].display()
-        ));
-    }
-    let mut lines = target.lines("jsonl")?;
-    for (line, _) in rows.values() {
-        lines.write_line(format!("{line}\n").as_bytes())?;
-    }
-    lines.finish()
-}
-
-/// Whether a merged row is the sweep's row `index`: its parameters and seed the grid's.
-fn check_row(sweep: &SweepOptions, index: usize, row: &Value) -> Result<(), String> {
-    if index >= sweep.runs() {
-        return Err(format!(
-            "row {index} is beyond this sweep's {} runs; expected shards of this sweep",
-            sweep.runs()
-        ));
-    }
-    let (params, cap) = sweep.run_params(index);
-    let mut expected = serde_json::json!(params);
-    expected["steps"] = serde_json::json!(cap);
-    if row.get("params") != Some(&expected) || row.get("seed") != Some(&params.seed.into()) {
-        return Err(format!(
-            "row {index} has other parameters than this sweep's; expected shards of this sweep"
-        ));
-    }
-    Ok(())
 }
 
 #[cfg(test)]
