@@ -6,7 +6,7 @@ use scorelife::command::headless::{self, HeadlessError};
 use scorelife::command::mode::Mode;
 use scorelife::command::output::{self, OutputError};
 use scorelife::command::sweep::{self, SweepError};
-use scorelife::present::theme::Theme;
+use scorelife::present::theme::{Theme, ThemeError};
 use scorelife::tui;
 use std::process::ExitCode;
 
@@ -58,7 +58,9 @@ enum Failure {
     Headless(#[from] HeadlessError),
     #[error(transparent)]
     Sweep(#[from] SweepError),
-    /// The explorer's and the key script's, and the theme's, in their words.
+    #[error(transparent)]
+    Theme(#[from] ThemeError),
+    /// The explorer's and the key script's, in their words.
     #[error("{0}")]
     Explorer(String),
 }
@@ -91,8 +93,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Mode::Explore(options) => {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen
-            let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))
-                .map_err(Failure::Explorer)?;
+            let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
             tui::run(&options.start, theme).map_err(Failure::Explorer)
         }
     }

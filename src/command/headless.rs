@@ -17,7 +17,7 @@ use crate::engine::params::Params;
 use crate::engine::poly::FitError;
 use crate::present::figure::Window;
 use crate::present::svg;
-use crate::present::theme::Theme;
+use crate::present::theme::{Theme, ThemeError};
 use std::path::PathBuf;
 
 /// Why a headless mode wrote nothing.
@@ -32,9 +32,8 @@ pub enum HeadlessError {
     Analysis(#[from] analysis::Error),
     #[error(transparent)]
     Output(#[from] OutputError),
-    /// The theme named or its file (`--theme`).
-    #[error("{0}")]
-    Theme(String),
+    #[error(transparent)]
+    Theme(#[from] ThemeError),
     /// The work's memory is not there.
     #[error("{0}")]
     Memory(String),
@@ -268,7 +267,7 @@ fn export_target(
 ) -> Result<(Target, Theme), HeadlessError> {
     output::remove_temporaries_on_signal()?;
     let target = Target::parse("export", path, Some("svg"))?;
-    let theme = Theme::load(theme.unwrap_or(EXPORT_THEME)).map_err(HeadlessError::Theme)?;
+    let theme = Theme::load(theme.unwrap_or(EXPORT_THEME))?;
     Ok((target, theme))
 }
 

@@ -5,6 +5,34 @@ use crate::present::figure::Role;
 use serde::{Deserialize, Deserializer};
 use std::path::Path;
 
+/// A colour refused: the text given, and what a colour may be.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0:?} is not a colour: expected #rrggbb or an ANSI name (red, light-blue, ...)")]
+pub struct NotAColour(pub String);
+
+/// A theme that cannot be loaded (`--theme NAME|PATH`).
+#[derive(Debug, thiserror::Error)]
+pub enum ThemeError {
+    /// Neither a built-in name nor a file's path.
+    #[error("--theme {name}: expected one of {} or the path of a theme file", .builtins.join(", "))]
+    Unknown {
+        name: String,
+        builtins: Vec<&'static str>,
+    },
+    #[error("--theme {name}: cannot read: {error}")]
+    Unreadable { name: String, error: std::io::Error },
+    /// The file's text, refused by [`Theme::parse`] in its words.
+    #[error("{0}")]
+    Parse(String),
+}
+
+/// The one line, for the callers that report errors as text.
+impl From<ThemeError> for String {
+    fn from(error: ThemeError) -> Self {
+        error.to_string()
+    }
+}
+
 /// A colour: `#rrggbb`, or one of the 16 ANSI names (for terminals without true colour).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Color {
@@ -53,7 +81,7 @@ pub const ANSI_NAMES: [(&str, Ansi, (u8, u8, u8)); 16] = [
 ];
 
 impl Color {
-    pub fn parse(text: &str) -> Result<Self, String> {
+    pub fn parse(text: &str) -> Result<Self, NotAColour> {
         let text = text.trim();
         if let Some(hex) = text.strip_prefix('#')
             && hex.len() == 6
@@ -71,7 +99,7 @@ impl Color {
             .iter()
             .find(|(name, _, _)| *name == text)
             .map(|(_, ansi, _)| Color::Ansi(*ansi))
-            .ok_or_else(|| format!("{text:?} is not a colour: expected #rrggbb or an ANSI name (red, light-blue, ...)"))
+            .ok_or_else(|| NotAColour(text.to_string()))
     }
 
     /// The colour as RGB (ANSI names take xterm's values).
@@ -209,24 +237,27 @@ impl Theme {
     }
 
     /// A built-in name, or else a path to a theme file.
-    pub fn load(name_or_path: &str) -> Result<Self, String> {
+    pub fn load(name_or_path: &str) -> Result<Self, ThemeError> {
         if let Some(theme) = Self::builtin(name_or_path) {
             return Ok(theme);
         }
+        let name = || name_or_path.to_string();
         let path = Path::new(name_or_path);
         if !path.exists() {
-            let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-            return Err(format!(
-                "--theme {name_or_path}: expected one of {} or the path of a theme file",
-                names.join(", ")
-            ));
+            return Err(ThemeError::Unknown {
+                name: name(),
+                builtins: BUILTIN.iter().map(|(n, _)| *n).collect(),
+            });
         }
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("--theme {name_or_path}: cannot read: {e}"))?;
-        Self::parse(name_or_path, &text)
+        let text = std::fs::read_to_string(path).map_err(|error| ThemeError::Unreadable {
+            name: name(),
+            error,
+        })?;
+        Self::parse(name_or_path, &text).map_err(ThemeError::Parse)
     }
 
-    /// Parses theme text; errors name the file, the line and the key.
+    /// Parses theme text; errors name the file, the line and the key. The error is text
+    /// (toml's message placed at its line and key), as the fuzz and guard tests read it.
     pub fn parse(file: &str, text: &str) -> Result<Self, String> {
         toml::from_str(text).map_err(|e: toml::de::Error| {
             let message = e.message().to_string();

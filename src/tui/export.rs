@@ -7,8 +7,33 @@
 
 use super::app::{App, Screen, SelfSimView};
 use crate::analysis::basin::Basin;
+use crate::command::output::{NotWritten, OutputError};
 use crate::present::figure::Sheet;
 use std::path::{Path, PathBuf};
+
+/// Why the view was not exported: the status line's (or the prompt's) words.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    /// The prompt's path is no `.svg` file.
+    #[error("expected a file name ending in .svg")]
+    NotSvg,
+    /// The figure shown, not built yet.
+    #[error("export: figure {0} is not built yet")]
+    NotBuilt(&'static str),
+    #[error("export: no basin map")]
+    NoBasin,
+    #[error("export: no self-similarity result at this step")]
+    NoSelfSim,
+    #[error("export: no curve yet")]
+    NoCurve,
+    /// The view cannot be drawn.
+    #[error("export: {0}")]
+    Drawing(String),
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    #[error(transparent)]
+    NotWritten(#[from] NotWritten),
+}
 
 /// The size of an exported view, in pixels.
 pub const WIDTH: u32 = 1600;
@@ -16,7 +41,7 @@ pub const HEIGHT: u32 = 1000;
 
 /// Writes `scorelife-step<N>.svg` (or `-2`, `-3`... so nothing is overwritten) into the
 /// app's export directory; the message for the status line: Ok on success, Err on failure.
-pub fn export(app: &App) -> Result<String, String> {
+pub fn export(app: &App) -> Result<String, ExportError> {
     let svg = svg(app)?;
     let path = default_path(app);
     crate::command::output::write_file("export", &path, svg.as_bytes())?;
@@ -25,16 +50,16 @@ pub fn export(app: &App) -> Result<String, String> {
 
 /// Writes the view to `path`, a new `.svg` file. An existing file is never replaced: the
 /// error (short, beside the prompt that stays open for another name) says so.
-pub fn export_to(app: &App, path: &Path) -> Result<String, String> {
+pub fn export_to(app: &App, path: &Path) -> Result<String, ExportError> {
     let is_svg = path
         .extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
     if !is_svg {
-        return Err("expected a file name ending in .svg".into());
+        return Err(ExportError::NotSvg);
     }
     let svg = svg(app)?;
-    crate::command::output::write_new_file(path, svg.as_bytes()).map_err(|e| e.to_string())?;
+    crate::command::output::write_new_file(path, svg.as_bytes())?;
     Ok(format!("exported {}", path.display()))
 }
 
@@ -79,15 +104,15 @@ fn stem(app: &App) -> String {
 }
 
 /// The view shown as an SVG document, or why it cannot be exported yet.
-fn svg(app: &App) -> Result<String, String> {
+fn svg(app: &App) -> Result<String, ExportError> {
     let screen = app.screen();
     let sheet = |sheet: &Sheet| {
         crate::present::svg::render_sheet(sheet, app.theme(), WIDTH, HEIGHT)
-            .map_err(|e| format!("export: {e}"))
+            .map_err(ExportError::Drawing)
     };
     if let Some(name) = screen.figure() {
         let Some(shown) = app.shown_sheet() else {
-            return Err(format!("export: figure {} is not built yet", name.name()));
+            return Err(ExportError::NotBuilt(name.name()));
         };
         // whose parameters, as the screen says
         return sheet(&Sheet {
@@ -97,7 +122,7 @@ fn svg(app: &App) -> Result<String, String> {
     }
     if let Screen::Basin { .. } = screen {
         let Some(view) = &app.latest().basin else {
-            return Err("export: no basin map".into());
+            return Err(ExportError::NoBasin);
         };
         let map = Basin {
             rows: None,
@@ -112,7 +137,7 @@ fn svg(app: &App) -> Result<String, String> {
             result: Some(sim), ..
         }) = &app.latest().selfsim
         else {
-            return Err("export: no self-similarity result at this step".into());
+            return Err(ExportError::NoSelfSim);
         };
         return sheet(&Sheet {
             title: format!(
@@ -125,7 +150,7 @@ fn svg(app: &App) -> Result<String, String> {
     }
     let latest = app.latest();
     let (Some(display), Some((_, params))) = (&latest.display, &latest.curve) else {
-        return Err("export: no curve yet".into());
+        return Err(ExportError::NoCurve);
     };
     crate::present::svg::render(
         params,
@@ -136,5 +161,5 @@ fn svg(app: &App) -> Result<String, String> {
         WIDTH,
         HEIGHT,
     )
-    .map_err(|e| format!("export: {e}"))
+    .map_err(ExportError::Drawing)
 }

@@ -296,7 +296,7 @@ fn act(app: &mut App, action: Action) {
 pub fn perform(app: &mut App, command: Command) {
     match command {
         Command::Export => {
-            let outcome = export::export(app);
+            let outcome = export::export(app).map_err(|e| e.to_string());
             app.report(outcome);
         }
         Command::AskExportPath => {
@@ -304,7 +304,7 @@ pub fn perform(app: &mut App, command: Command) {
             app.open_prompt(&path);
         }
         Command::ExportTo(path) => {
-            let outcome = export::export_to(app, &path);
+            let outcome = export::export_to(app, &path).map_err(|e| e.to_string());
             app.prompt_answered(outcome);
         }
     }

@@ -8,6 +8,7 @@ use crate::command::output::OutputError;
 use crate::command::params_file::ParamsFileError;
 use crate::command::sweep::SweepFlagError;
 use crate::engine::params::ParamError;
+use crate::present::theme::ThemeError;
 use std::path::PathBuf;
 
 /// A command line refused.
@@ -27,9 +28,8 @@ pub enum CliError {
         path: PathBuf,
         error: ParamsFileError,
     },
-    /// The theme named or its file (`--theme`).
-    #[error("{0}")]
-    Theme(String),
+    #[error(transparent)]
+    Theme(#[from] ThemeError),
     #[error(transparent)]
     Output(#[from] OutputError),
     #[error(transparent)]

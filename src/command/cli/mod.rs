@@ -26,7 +26,12 @@ use crate::engine::params::{ControllerKind, CostKind, Preset};
 use crate::engine::systems::SystemId;
 use clap::{Command, CommandFactory, Parser, ValueHint};
 use std::path::PathBuf;
-use values::*;
+use values::{
+    CONTROLLERS, COSTS, Named, OPTIMIZERS, PRESETS, figure_names, names, parse_budget, parse_cells,
+    parse_controller, parse_cost, parse_degree, parse_figure, parse_gamma, parse_horizon,
+    parse_optimizer, parse_order, parse_preset, parse_replan, parse_samples, parse_seed,
+    parse_size, parse_steps, parse_system, parse_terminal_size, parse_tolerance, system_names,
+};
 
 #[derive(Debug, Clone, Parser)]
 #[command(

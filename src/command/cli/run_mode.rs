@@ -33,7 +33,7 @@ impl Cli {
         let params = self.params_line()?;
         // every flag given is checked, whether or not the mode uses it
         if let Some(theme) = &self.theme {
-            Theme::load(theme).map_err(CliError::Theme)?;
+            Theme::load(theme)?;
         }
         self.check_paths()?;
         if let Some(dir) = &self.export_dir {
@@ -179,7 +179,7 @@ impl Cli {
     /// explorer's folder and the basin flags (which need `--figure basin`).
     pub fn check_common(&self, params: &Params) -> Result<(), CliError> {
         if let Some(theme) = &self.theme {
-            Theme::load(theme).map_err(CliError::Theme)?;
+            Theme::load(theme)?;
         }
         self.check_paths()?;
         if let Some(dir) = &self.export_dir {

@@ -10,23 +10,16 @@ use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 
 /// Why [`write_new_file`] wrote nothing.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum NotWritten {
     /// Something is at the path already (a file, a link, a folder).
+    #[error("exists, and a file is never replaced")]
     Exists,
     /// The path's folder does not exist (or is not a folder).
+    #[error("no folder {}", .0.display())]
     NoFolder(PathBuf),
+    #[error("cannot write: {0}")]
     Failed(io::Error),
-}
-
-impl std::fmt::Display for NotWritten {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            NotWritten::Exists => write!(f, "exists, and a file is never replaced"),
-            NotWritten::NoFolder(folder) => write!(f, "no folder {}", folder.display()),
-            NotWritten::Failed(e) => write!(f, "cannot write: {e}"),
-        }
-    }
 }
 
 /// Writes `bytes` to a new file at `path`, never replacing anything: not what is there

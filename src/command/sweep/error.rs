@@ -153,4 +153,3 @@ impl From<SweepFlagError> for String {
         error.to_string()
     }
 }
-

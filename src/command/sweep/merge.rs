@@ -84,4 +84,3 @@ fn check_row(sweep: &SweepOptions, index: usize, row: &Value) -> Result<(), RowM
     }
     Ok(())
 }
-
