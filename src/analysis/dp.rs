@@ -12,15 +12,22 @@ use crate::engine::systems::finite::index;
 use crate::present::figure::{Axis, Kind, Panel, Role, Series, Sheet, padded_bounds};
 use crate::present::systems;
 
+/// `--figure dp` on a system without a table: the finite systems there are.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "--figure dp: {system} has no table to solve; dynamic programming needs a finite system \
+     ({finite})"
+)]
+pub struct NoTable {
+    pub system: &'static str,
+    pub finite: String,
+}
+
 /// Why a dp figure cannot be drawn: its system has no table.
-pub fn refusal(params: &Params) -> Option<String> {
-    (!params.system.is_finite()).then(|| {
-        format!(
-            "--figure dp: {} has no table to solve; dynamic programming needs a finite system \
-             ({})",
-            params.system.id(),
-            crate::engine::systems::SystemId::finite_ids()
-        )
+pub fn refusal(params: &Params) -> Option<NoTable> {
+    (!params.system.is_finite()).then(|| NoTable {
+        system: params.system.id(),
+        finite: crate::engine::systems::SystemId::finite_ids(),
     })
 }
 
@@ -83,7 +90,7 @@ fn panel(
 pub fn sheet(params: &Params) -> Result<Sheet, Error> {
     let (Some(table), Some(dp)) = (params.system.table(), params.dp()) else {
         return Ok(Sheet {
-            title: refusal(params).unwrap_or_default(),
+            title: refusal(params).map(|r| r.to_string()).unwrap_or_default(),
             columns: 1,
             panels: Vec::new(),
         });

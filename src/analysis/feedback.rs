@@ -133,20 +133,28 @@ fn bars(o: &[(usize, Outcomes)]) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// `--figure feedback` on a system without a stochastic table: those that have one.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "--figure feedback: {system} has no stochastic table; open loop against closed loop needs \
+     one of {}",
+    .stochastic.join(", ")
+)]
+pub struct NotStochastic {
+    pub system: &'static str,
+    pub stochastic: Vec<&'static str>,
+}
+
 /// Why the figure cannot be drawn for `params`, where it cannot: it needs a stochastic table.
-pub fn refusal(params: &Params) -> Option<String> {
-    let stochastic: Vec<&str> = SystemId::ALL
+pub fn refusal(params: &Params) -> Option<NotStochastic> {
+    let stochastic: Vec<&'static str> = SystemId::ALL
         .into_iter()
         .filter(|s| s.table().is_some_and(|t| !t.deterministic))
         .map(SystemId::id)
         .collect();
-    (!stochastic.contains(&params.system.id())).then(|| {
-        format!(
-            "--figure feedback: {} has no stochastic table; open loop against closed loop needs \
-             one of {}",
-            params.system.id(),
-            stochastic.join(", ")
-        )
+    (!stochastic.contains(&params.system.id())).then(|| NotStochastic {
+        system: params.system.id(),
+        stochastic,
     })
 }
 

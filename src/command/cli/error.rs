@@ -4,6 +4,8 @@
 
 use super::one_line::flag_error;
 use crate::analysis::basin::BadRange;
+use crate::analysis::dp::NoTable;
+use crate::analysis::feedback::NotStochastic;
 use crate::command::output::OutputError;
 use crate::command::params_file::ParamsFileError;
 use crate::command::sweep::SweepFlagError;
@@ -34,9 +36,10 @@ pub enum CliError {
     Output(#[from] OutputError),
     #[error(transparent)]
     Sweep(#[from] SweepFlagError),
-    /// A figure this system has not (`--figure dp` on a continuous system).
-    #[error("{0}")]
-    Figure(String),
+    #[error(transparent)]
+    NoTable(#[from] NoTable),
+    #[error(transparent)]
+    NotStochastic(#[from] NotStochastic),
     #[error("--script {}: cannot be combined with {other}", .script.display())]
     ScriptBeside {
         script: PathBuf,

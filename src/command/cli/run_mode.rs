@@ -125,12 +125,12 @@ impl Cli {
             if name == FigureName::Dp
                 && let Some(refusal) = crate::analysis::dp::refusal(&params)
             {
-                return Err(CliError::Figure(refusal));
+                return Err(refusal.into());
             }
             if name == FigureName::Feedback
                 && let Some(refusal) = crate::analysis::feedback::refusal(&params)
             {
-                return Err(CliError::Figure(refusal));
+                return Err(refusal.into());
             }
             if let Some(json) = self.json {
                 return Err(CliError::JsonBesideFigure(json));
