@@ -115,7 +115,7 @@ pub enum SweepError {
         .first.display()
     )]
     Missing { first: PathBuf, missing: usize },
-    /// What the caller's row sink refused ([`run_rows`]), in its words.
+    /// What the caller's row sink refused ([`super::run_rows`]), in its words.
     #[error("{0}")]
     Sink(String),
 }
