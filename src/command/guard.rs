@@ -15,8 +15,9 @@ use crate::engine::life::Life;
 use crate::engine::params::{ControllerKind, Params};
 use crate::engine::systems::{NodeCost, SystemId};
 
-/// Rollout steps (of the cart-pole, see [`step_cost`]) one thread runs per second, measured on this project's 2-core machine
-/// (the cart-pole step with its trigonometry and division; a curve's rollouts in lanes).
+/// Rollout steps (of the cart-pole, see `step_cost`) one thread runs per second, measured on
+/// this project's 2-core machine (the cart-pole step with its trigonometry and division; a
+/// curve's rollouts in lanes).
 const STEPS_PER_SECOND: f64 = 25e6;
 /// Bytes held per node: its value, [l, S], its coefficient, and copies on the way.
 const BYTES_PER_NODE: f64 = 48.0;
@@ -248,7 +249,7 @@ impl Estimate {
     }
 
     /// The basin map: an episode of both controllers from each of `cells` states, each
-    /// taken to last [`BASIN_EPISODE_SHARE`] of the cap where episodes can end early, the
+    /// taken to last `BASIN_EPISODE_SHARE` of the cap where episodes can end early, the
     /// whole cap where they cannot (the pendulum's).
     pub fn basin(controllers: &[Params; 2], cells: usize, steps: usize) -> Self {
         let share = if controllers[0].model().can_terminate() {
