@@ -99,7 +99,7 @@ fn state_of(system: SystemId, flags: &Flags, value: &Bound<'_, PyAny>) -> PyResu
         };
         return system
             .parse_state(&text)
-            .map_err(|e| PyValueError::new_err(flag_error(&e)));
+            .map_err(|e| PyValueError::new_err(flag_error(&e.into())));
     }
     let Some(values) = numbers(value) else {
         return Err(args::type_error(flags, "state", value));

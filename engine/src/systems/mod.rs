@@ -8,6 +8,7 @@
 
 pub mod descriptor;
 pub mod finite;
+mod parse;
 pub mod stochastic;
 
 use crate::actions::{ActionRules, ActionSet};
@@ -17,6 +18,7 @@ use crate::model::Model;
 use crate::score::ScoreLife;
 use crate::system::{Range, Spec, System};
 pub use descriptor::{BasinAxis, Board, Descriptor, Layout, Success};
+pub use parse::ListError;
 use serde::{Serialize, Serializer};
 use std::sync::Arc;
 
