@@ -5,8 +5,8 @@
 
 use crate::coords::MAX_DIM;
 use crate::cost::Cost;
-use crate::lanes::{self, Rollout};
 use crate::life::{Digits, Life, Lives};
+use crate::settle;
 use crate::system::System;
 use rayon::prelude::*;
 use std::cell::RefCell;
@@ -64,6 +64,27 @@ pub struct ScoreLife<S: System> {
     pub cost: Cost,
     pub gamma: f64,
     pub horizon: usize,
+}
+
+/// A rollout part way: the state reached after `k` steps, the discounted cost so far and
+/// the discount of step `k`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Rollout<X> {
+    pub state: X,
+    pub total: f64,
+    pub discount: f64,
+    pub k: usize,
+}
+
+impl<X> Rollout<X> {
+    pub fn start(state: X) -> Self {
+        Self {
+            state,
+            total: 0.0,
+            discount: 1.0,
+            k: 0,
+        }
+    }
 }
 
 /// What one step of a rollout did.
@@ -124,13 +145,13 @@ impl<S: System> ScoreLife<S> {
             total += discount * g;
             discount *= self.gamma;
             x = next;
-            if bound.is_some_and(|b| lanes::settled(total, discount, b)) {
+            if bound.is_some_and(|b| settle::settled(total, discount, b)) {
                 break;
             }
             let remaining = self.horizon - k - 1;
             if let Some(w) = &weights
-                && lanes::settle_asked(remaining)
-                && lanes::settled_under(
+                && settle::settle_asked(remaining)
+                && settle::settled_under(
                     &self.system,
                     &w[..x.as_ref().len()],
                     self.gamma,
@@ -147,7 +168,7 @@ impl<S: System> ScoreLife<S> {
     }
 
     /// |q| of a quadratic cost, where rollouts under it may stop early (gamma <= 1, so the
-    /// discounts only shrink; `lanes::settled_under`).
+    /// discounts only shrink; `settle::settled_under`).
     pub(crate) fn quadratic_weight_magnitudes(&self) -> Option<[f64; MAX_DIM]> {
         match self.cost {
             Cost::Quadratic { q } if self.discounts_shrink() => {

@@ -6,9 +6,11 @@
 //! call. Above them a system chosen at run time is one [`crate::model::Model`].
 
 use crate::coords::Coords;
-use crate::systems::finite::Table;
+use crate::table::Table;
 use serde::Serialize;
 use std::fmt::Debug;
+
+pub use crate::spec::{Coordinate, Range, Spec};
 
 /// A deterministic system whose M actions are numbered 0..M-1 (κ is the identity), so an
 /// action is a base-M digit of a life value.
@@ -65,7 +67,7 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn reward(&self, state: &Self::State, action: u8, next: &Self::State) -> f64;
     /// A bound on |reward| of every step from a state some step reached (the first step of a
     /// rollout may start anywhere), where the system has one: a rollout then stops once its
-    /// later terms can no longer change its total, with the same bits (`lanes::settled`).
+    /// later terms can no longer change its total, with the same bits (`settle::settled`).
     #[inline]
     fn reward_bound(&self) -> Option<f64> {
         None
@@ -80,7 +82,7 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// (a difference becomes a sum, sin and cos become 1), so it bounds the computed step:
     /// rounding is monotone. Carried to the horizon they bound a quadratic cost's later
     /// terms, and a rollout under that cost stops once none of them can change its total
-    /// (`lanes::settled_under`), with the same bits.
+    /// (`settle::settled_under`), with the same bits.
     #[inline]
     fn step_bound(&self, bounds: &Self::State) -> Option<Self::State> {
         let _ = bounds;
@@ -112,72 +114,5 @@ pub trait System: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// sums over a distribution's entries round more than one table lookup).
     fn rounding_scale(&self) -> f64 {
         1.0
-    }
-}
-
-/// One coordinate of a state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Coordinate {
-    /// Its name in JSON and on the command line (`theta_dot`).
-    pub name: &'static str,
-    /// Its name in a comma-separated list of values (`thd`).
-    pub short: &'static str,
-    /// Its symbol, for labels (`θ̇`).
-    pub symbol: &'static str,
-    /// Its unit (`rad/s`).
-    pub unit: &'static str,
-    /// |value| beyond this ends the episode, where it does.
-    pub limit: Option<f64>,
-}
-
-impl Coordinate {
-    /// An axis label: the symbol and the unit, `θ̇ (rad/s)`.
-    pub fn label(&self) -> String {
-        format!("{} ({})", self.symbol, self.unit)
-    }
-}
-
-/// What people are told of a system.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Spec {
-    /// gymnasium's id (`CartPole-v1`).
-    pub id: &'static str,
-    /// The coordinates of a state, in order.
-    pub coordinates: &'static [Coordinate],
-    /// Seconds a step stands for.
-    pub tau: f64,
-}
-
-impl Spec {
-    /// The number of coordinates of a state.
-    pub fn dim(&self) -> usize {
-        self.coordinates.len()
-    }
-
-    /// The index of the coordinate with this name.
-    pub fn coordinate(&self, name: &str) -> Option<usize> {
-        self.coordinates.iter().position(|c| c.name == name)
-    }
-
-    /// The coordinates' short names joined by commas, as `--state` lists them.
-    pub fn shorts(&self) -> String {
-        let names: Vec<&str> = self.coordinates.iter().map(|c| c.short).collect();
-        names.join(",")
-    }
-}
-
-/// The values a coordinate of a state may take where the environment bounds it (its clip,
-/// its wrap, its track), for checking a state given by hand.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Range {
-    pub lo: f64,
-    pub hi: f64,
-    /// The range for people (`-8..=8`, `-π..=π`).
-    pub text: &'static str,
-}
-
-impl Range {
-    pub fn contains(&self, value: f64) -> bool {
-        (self.lo..=self.hi).contains(&value)
     }
 }
