@@ -22,7 +22,7 @@ fn main() -> Result<(), String> {
         grid,
         cli.steps.unwrap_or(0),
         &|_, _| {},
-        &basin::never,
+        &basin::Cancel::NEVER,
     )
     .map_err(|e| e.to_string())?;
     let elapsed = start.elapsed();

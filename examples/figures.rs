@@ -65,8 +65,14 @@ fn main() -> Result<(), String> {
     };
     for (name, grid) in [("basin", Grid::default()), ("basin-x-theta", x_theta)] {
         let params = FigureName::Basin.defaults();
-        let map = Basin::compute(&basin::pair_of(&params), grid, 0, &|_, _| {}, &basin::never)
-            .map_err(|e| e.to_string())?;
+        let map = Basin::compute(
+            &basin::pair_of(&params),
+            grid,
+            0,
+            &|_, _| {},
+            &basin::Cancel::NEVER,
+        )
+        .map_err(|e| e.to_string())?;
         let svg = svg::render_sheet(&map.sheet(), &theme, 1200, 900)?;
         let path = folder.join(format!("{name}.svg"));
         write_file("export", &path, svg.as_bytes())?;

@@ -13,16 +13,16 @@
 //! lower bound is below every rollout value under its prefix bit for bit. The rules as
 //! decided: docs/design.md §10.
 
+use crate::cancel::Cancel;
 use crate::cost::Cost;
 use crate::dp;
 use crate::life::Life;
-use crate::score::{Cancelled, ScoreLife, stop_check};
+use crate::score::ScoreLife;
 use crate::system::System;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 use std::cmp::Ordering;
 use std::collections::hash_map::Entry as Slot;
-use std::panic;
 
 /// The default absolute gap between the bracket's ends at which a minimum is certified.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -356,7 +356,7 @@ const ROOT: usize = 0;
 impl<S: System> ScoreLife<S> {
     /// min_l S(l, x) by branch and bound, certified to `search.tolerance` unless the
     /// budget runs out first. Sequential, so the same on any number of threads; it checks
-    /// the [`crate::score::cancellable`] flag every 1,024 expansions.
+    /// the [`crate::cancel::Cancel`] it is watched by every 1,024 expansions.
     pub fn min_score(&self, state: &S::State, search: Search) -> ScoreMin {
         let m = self.actions();
         if self.horizon == 0 || self.absorbed(state) {
@@ -442,7 +442,7 @@ impl<S: System> Bnb<'_, S> {
     /// Expands prefixes until the bracket closes or the budget is spent: (lower, certified).
     fn run(&mut self) -> (f64, bool) {
         let tolerance = self.search.tolerance;
-        let stop = stop_check();
+        let cancel = Cancel::watched();
         loop {
             let Some(top) = self.live_top() else {
                 // every prefix expanded, dropped or pruned
@@ -460,8 +460,8 @@ impl<S: System> Bnb<'_, S> {
             }
             self.open.pop(&self.arena);
             self.expand(top);
-            if self.expanded.is_multiple_of(STOP_EVERY) && stop() {
-                panic::resume_unwind(Box::new(Cancelled));
+            if self.expanded.is_multiple_of(STOP_EVERY) {
+                cancel.give_up_if_cancelled();
             }
         }
     }

@@ -6,10 +6,10 @@
 //! The decided mathematics is written down in `docs/design.md`.
 //!
 //! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `real` (f64
-//! formulas for one value or for lanes), `spec` and `table` (what people are told of a
-//! system, a finite system's table), `system` and `systems` (what is controlled), `cost`,
-//! `settle` (when a rollout may stop early) and `score` (S(l, x), its rollouts side by side
-//! in `lanes`), `faber` and `poly` (its two
+//! formulas for one value or for lanes), `cancel` (stopping work part-way), `spec` and
+//! `table` (what people are told of a system, a finite system's table), `system` and
+//! `systems` (what is controlled), `cost`, `settle` (when a rollout may stop early) and
+//! `score` (S(l, x), its rollouts side by side in `lanes`), `faber` and `poly` (its two
 //! representations), `control` (the controllers), `model` (S(l, x) and the controllers of a
 //! system chosen at run time, behind one trait), `curve` (both representations at one state,
 //! of a model), `episode` (what a controller does), `params` (a session's parameters and
@@ -17,6 +17,7 @@
 
 pub mod actions;
 pub mod bound;
+pub mod cancel;
 pub mod control;
 pub mod coords;
 pub mod cost;

@@ -3,15 +3,13 @@
 //!
 //! The definition and Theorems 1 and 2: docs/design.md §3.
 
+use crate::cancel::Cancel;
 use crate::coords::MAX_DIM;
 use crate::cost::Cost;
 use crate::life::{Digits, Life, Lives};
 use crate::settle;
 use crate::system::System;
 use rayon::prelude::*;
-use std::cell::RefCell;
-use std::panic::{self, AssertUnwindSafe};
-use std::sync::Arc;
 
 /// Rollouts per rayon task: enough tasks for every thread to find work (a few each, so
 /// uneven ones even out), few enough that scheduling costs nothing, small enough that a
@@ -20,40 +18,6 @@ fn task_len(count: usize) -> usize {
     count
         .div_ceil(4 * rayon::current_num_threads())
         .clamp(64, 4096)
-}
-
-/// Asks whether work started on this thread should stop (see [`cancellable`]).
-type Stop = Arc<dyn Fn() -> bool + Send + Sync>;
-
-thread_local! {
-    static STOP: RefCell<Option<Stop>> = const { RefCell::new(None) };
-}
-
-/// What a cancelled batch unwinds with, up to [`cancellable`].
-pub(crate) struct Cancelled;
-
-/// Runs `work` so that every batch it starts on this thread checks `stop` between its
-/// rayon chunks (a few rollouts each) and gives up once `stop` says so; `work` then ends at
-/// once with None, and nothing it computed is returned. Without a `stop` (the normal path)
-/// a batch checks nothing.
-pub fn cancellable<T>(
-    stop: impl Fn() -> bool + Send + Sync + 'static,
-    work: impl FnOnce() -> T,
-) -> Option<T> {
-    let previous = STOP.replace(Some(Arc::new(stop)));
-    let result = panic::catch_unwind(AssertUnwindSafe(work));
-    STOP.set(previous);
-    match result {
-        Ok(value) => Some(value),
-        Err(payload) if payload.is::<Cancelled>() => None,
-        Err(payload) => panic::resume_unwind(payload),
-    }
-}
-
-/// The stop check of the [`cancellable`] call this thread runs in (without one, never).
-pub(crate) fn stop_check() -> impl Fn() -> bool + Sync {
-    let stop = STOP.with_borrow(Clone::clone);
-    move || stop.as_ref().is_some_and(|stop| stop())
 }
 
 /// Everything S depends on besides (l, x): the system (its actions are the digits of l),
@@ -241,14 +205,14 @@ impl<S: System> ScoreLife<S> {
         count: usize,
         job: impl Fn(usize) -> (L, Rollout<S::State>) + Sync,
     ) -> Vec<f64> {
-        let stop = stop_check();
+        let cancel = Cancel::watched();
         let mut values = vec![0.0; count];
         let len = task_len(count);
         values
             .par_chunks_mut(len)
             .enumerate()
             .for_each(|(task, out)| {
-                if stop() {
+                if cancel.is_cancelled() {
                     return;
                 }
                 let first = task * len;
@@ -256,10 +220,7 @@ impl<S: System> ScoreLife<S> {
                     (first..first + out.len()).map(&job).collect();
                 self.finish(out, |j| jobs[j].1, |j, k| jobs[j].0.digit(k));
             });
-        if stop() {
-            // resume_unwind: no panic message, straight back to `cancellable`
-            panic::resume_unwind(Box::new(Cancelled));
-        }
+        cancel.give_up_if_cancelled();
         values
     }
 
@@ -354,12 +315,12 @@ impl<S: System> ScoreLife<S> {
             .unwrap_or(order);
         let block = m.pow(depth);
         let above = order - depth;
-        let stop = stop_check();
+        let cancel = Cancel::watched();
         values[..count]
             .par_chunks_mut(block)
             .enumerate()
             .for_each(|(index, out)| {
-                if stop() {
+                if cancel.is_cancelled() {
                     return;
                 }
                 // the block's root: the path of the block index's digits
@@ -373,9 +334,7 @@ impl<S: System> ScoreLife<S> {
                 let level = self.prefix_tree(root, depth as usize);
                 self.finish(out, |j| level[j], |_, _| 0);
             });
-        if stop() {
-            panic::resume_unwind(Box::new(Cancelled));
-        }
+        cancel.give_up_if_cancelled();
         values
     }
 
@@ -422,27 +381,33 @@ impl<S: System> ScoreLife<S> {
 mod tests {
     use super::*;
     use crate::cost::Cost;
-    use std::sync::atomic::{AtomicUsize, Ordering};
 
     #[test]
     fn a_cancelled_batch_returns_nothing_and_an_uncancelled_one_the_same_values() {
         let model = ScoreLife::new(Cost::Alive, 0.8, 50);
         let state = [0.0, 0.0, 0.01, 0.0];
         let plain = model.node_values(&state, 8);
+        let cancel = Cancel::new();
         assert_eq!(
-            cancellable(|| false, || model.node_values(&state, 8)),
+            cancel.watch(|| model.node_values(&state, 8)),
+            Some(plain.clone())
+        );
+        // asked to stop after a first batch: the next one gives up, nothing comes back
+        let stopped = cancel.watch(|| {
+            let first = model.node_values(&state, 8);
+            assert_eq!(first, plain, "a batch before the cancel runs to its end");
+            cancel.cancel();
+            model.node_values(&state, 12)
+        });
+        assert_eq!(stopped, None);
+        // outside a watch, or watched by a token nobody sets, nothing is polled
+        assert_eq!(model.node_values(&state, 8), plain);
+        assert_eq!(
+            Cancel::NEVER.watch(|| model.node_values(&state, 8)),
             Some(plain)
         );
-        // asked to stop after a few chunks: the batch gives up, nothing comes back
-        let checks = Arc::new(AtomicUsize::new(0));
-        let counted = Arc::clone(&checks);
-        let stopped = cancellable(
-            move || counted.fetch_add(1, Ordering::Relaxed) >= 3,
-            || model.node_values(&state, 12),
-        );
-        assert_eq!(stopped, None);
         // a real panic is still a panic
-        let caught = std::panic::catch_unwind(|| cancellable(|| false, || panic!("boom")));
+        let caught = std::panic::catch_unwind(|| Cancel::new().watch(|| panic!("boom")));
         assert!(caught.is_err());
     }
 }

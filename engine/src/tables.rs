@@ -5,12 +5,12 @@
 //! bits). At CliffWalking's order 12 that is 16.8 million nodes without a table lookup in
 //! their tails.
 
+use crate::cancel::Cancel;
 use crate::coords::Coords;
-use crate::score::{Cancelled, ScoreLife, stop_check};
+use crate::score::ScoreLife;
 use crate::system::System;
 use crate::systems::finite::Table;
 use rayon::prelude::*;
-use std::panic;
 
 /// A block's scratch for grouping its leaves by state: each group's first index, the
 /// leaves' sums in group order, and where each came from.
@@ -84,14 +84,14 @@ impl<S: System> ScoreLife<S> {
         // a block is the subtree below the first `above` digits
         let depth = (0..=order).find(|&d| m.pow(d) >= BLOCK).unwrap_or(order);
         let above = (order - depth) as usize;
-        let stop = stop_check();
+        let cancel = Cancel::watched();
         values[..count]
             .par_chunks_mut(m.pow(depth))
             .enumerate()
             .for_each_init(
                 || (Vec::new(), Vec::new(), (Vec::new(), Vec::new(), Vec::new())),
                 |(level, below, groups): &mut (Vec<Walk>, Vec<Walk>, Groups), (index, out)| {
-                    if stop() {
+                    if cancel.is_cancelled() {
                         return;
                     }
                     let mut root = Walk {
@@ -151,9 +151,7 @@ impl<S: System> ScoreLife<S> {
                     }
                 },
             );
-        if stop() {
-            panic::resume_unwind(Box::new(Cancelled));
-        }
+        cancel.give_up_if_cancelled();
         values
     }
 }

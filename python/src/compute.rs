@@ -5,7 +5,7 @@
 use crate::args::{self, Flags, Kind};
 use crate::convert::{self, to_py};
 use crate::params::PyParams;
-use crate::run::{self, Failure, guarded, stopped};
+use crate::run::{self, Failure, guarded};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyRange, PyString, PyTuple};
@@ -367,12 +367,11 @@ pub fn basin<'py>(
             .map(|r| rows_of(r, grid.y.cells))
             .transpose()?;
         let width = grid.x.cells;
-        let document = run::run(py, threads, move |stop| {
-            let cancel = || stopped(stop);
+        let document = run::run(py, threads, move |cancel| {
             let map = match &rows {
-                None => Basin::compute(&controllers, grid, steps, &|_, _| {}, &cancel),
+                None => Basin::compute(&controllers, grid, steps, &|_, _| {}, cancel),
                 Some(rows) => {
-                    Basin::compute_rows(&controllers, grid, steps, rows, &|_, _| {}, &cancel)
+                    Basin::compute_rows(&controllers, grid, steps, rows, &|_, _| {}, cancel)
                 }
             }
             .map_err(analysis_failure)?;
@@ -526,11 +525,11 @@ pub fn sweep<'py>(
             shard.as_ref(),
             steps.as_ref(),
         )?;
-        let rows = run::run(py, threads, move |stop| {
+        let rows = run::run(py, threads, move |cancel| {
             let mut rows = Vec::new();
             // the command line's own runner: one thread a run, rows in index order
             sweeps::run_rows(&options, threads.unwrap_or(0), |_, line| {
-                if stopped(stop) {
+                if cancel.is_cancelled() {
                     return Err("stopped".into());
                 }
                 let row = serde_json::from_str::<Value>(&line)

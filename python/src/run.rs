@@ -7,11 +7,10 @@
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::ThreadPool;
-use scorelife::engine::score::cancellable;
+use scorelife::engine::cancel::Cancel;
 use std::any::Any;
 use std::collections::HashMap;
 use std::panic::{self, AssertUnwindSafe};
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
@@ -35,14 +34,6 @@ impl From<Failure> for PyErr {
             Failure::Runtime(message) => PyRuntimeError::new_err(message),
         }
     }
-}
-
-/// Set once the caller has given up (a signal): the work should stop.
-pub type Stop = Arc<AtomicBool>;
-
-/// Whether the work was asked to stop.
-pub fn stopped(stop: &Stop) -> bool {
-    stop.load(Ordering::Relaxed)
 }
 
 /// The pool of `threads` threads (None: rayon's default, one a core or
@@ -88,24 +79,22 @@ pub fn guarded<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
 type Outcome<T> = std::thread::Result<Option<Result<T, Failure>>>;
 
 /// Runs `work` on the pool of `threads` threads (None: one a core) with the GIL released;
-/// the calling thread checks for signals every [`SIGNAL_CHECK`]. On a signal the work is
-/// told to stop (its batches look between their chunks, a basin map between cells), the
+/// the calling thread checks for signals every [`SIGNAL_CHECK`]. On a signal it cancels the
+/// work's token (its batches look between their chunks, a basin map between cells), the
 /// call waits for it to end and raises what the signal handler raised (KeyboardInterrupt
 /// for Ctrl-C). A panic in the work is RuntimeError.
 pub fn run<T, F>(py: Python<'_>, threads: Option<usize>, work: F) -> PyResult<T>
 where
     T: Send + 'static,
-    F: FnOnce(&Stop) -> Result<T, Failure> + Send + 'static,
+    F: FnOnce(&Cancel) -> Result<T, Failure> + Send + 'static,
 {
     let pool = pool(threads)?;
-    let stop: Stop = Arc::new(AtomicBool::new(false));
+    // set by this thread on a signal, polled by the work
+    let cancel = Cancel::new();
     let (sender, receiver) = mpsc::sync_channel::<Outcome<T>>(1);
-    let flag = stop.clone();
+    let watched = cancel.clone();
     pool.spawn(move || {
-        let seen = flag.clone();
-        let outcome = panic::catch_unwind(AssertUnwindSafe(|| {
-            cancellable(move || seen.load(Ordering::Relaxed), || work(&flag))
-        }));
+        let outcome = panic::catch_unwind(AssertUnwindSafe(|| watched.watch(|| work(&watched))));
         // the caller waits for this send; it fails only if the caller is gone
         let _ = sender.send(outcome);
     });
@@ -117,7 +106,7 @@ where
             Ok(outcome) => return result(outcome),
             Err(RecvTimeoutError::Timeout) => {
                 if let Err(signalled) = py.check_signals() {
-                    stop.store(true, Ordering::Relaxed);
+                    cancel.cancel();
                     // the work stops soon: wait for it, so no thread goes on computing
                     let _ = wait(py, receiver, None);
                     return Err(signalled);

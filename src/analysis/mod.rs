@@ -270,7 +270,10 @@ pub fn build_with(
                 ..basin::Grid::of(params.system)
             };
             let controllers = basin::pair_of(params);
-            Ok(basin::Basin::compute(&controllers, grid, steps, progress, &basin::never)?.sheet())
+            Ok(
+                basin::Basin::compute(&controllers, grid, steps, progress, &basin::Cancel::NEVER)?
+                    .sheet(),
+            )
         }
     }
 }

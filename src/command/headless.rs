@@ -250,7 +250,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), String> {
         options.steps,
         rows,
         &|done, total| progress.update(done, total),
-        &basin::never,
+        &basin::Cancel::NEVER,
     )
     .map_err(|e| e.to_string())?;
     progress.finish();

@@ -1,9 +1,11 @@
 //! The interactive explorer: app state and update (keys in, state out), a pure view, a
-//! worker thread for heavy computation, and the terminal loop around them.
+//! worker thread for heavy computation (its kinds of work in `jobs`), and the terminal loop
+//! around them.
 
 pub mod app;
 pub mod colors;
 pub mod export;
+pub mod jobs;
 pub mod keymap;
 pub mod picture;
 pub mod script;

@@ -1,60 +1,35 @@
-//! Heavy work off the UI thread: curves, finer nodes of a zoomed window, controller
-//! decisions, Theorem 2's self-similarity, the paper's figures, rows of the basin map. One
-//! std::thread takes jobs from a channel and sends outcomes back; every job carries the
-//! [`Ticket`] of its kind's slot (`tui::slot`): the generation it was asked for in beside
-//! the slot's current one. Waiting jobs that are no longer current are skipped, and a
-//! running one stops between chunks of its rollouts (`score::cancellable`), so a superseded
-//! order-24 curve gives way in a fraction of a second. The app also drops any outcome whose
-//! generation is no longer current, so a stale result is never drawn.
+//! Heavy work off the UI thread. A [`Job`] is one kind of work with its own output type;
+//! the app asks for one through its kind's typed [`Slot`] (`tui::slot`), whose [`Cancel`]
+//! token goes with it, and says what to do with the output once it is back. One
+//! std::thread runs the jobs in turn: a job whose token is set before it starts is skipped,
+//! and a running one stops between chunks of its rollouts (the engine polls the token the
+//! job is watched by, [`Cancel::watch`]), so a superseded order-24 curve gives way in a
+//! fraction of a second. An answer whose token is set by the time it is taken in is
+//! dropped, so a stale result is never drawn.
 
-use crate::analysis::basin::{self, Grid};
-use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
-use crate::engine::bound::ScoreMin;
-use crate::engine::control::{Controller, Decision};
-use crate::engine::coords::Coords;
-use crate::engine::curve::Curve;
-use crate::engine::episode::Episode;
-use crate::engine::faber::Faber;
-use crate::engine::model::Model;
-use crate::engine::params::Params;
-use crate::engine::score;
-use crate::present::figure::{Sheet, envelope};
-use crate::tui::slot::Ticket;
-use std::collections::VecDeque;
-use std::sync::Arc;
+use crate::engine::cancel::Cancel;
+use crate::tui::slot::{Answers, Slot, Tally};
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-/// Columns the screen copy of a curve keeps (per column 4 points at most): several times
-/// the dots of the widest chart.
-pub const DISPLAY_COLUMNS: usize = 2048;
-
-/// The curve as the screen needs it: its nodes reduced to their envelope, the small parts
-/// (state, minimum, fit, samples) copied, the Faber coefficients left out.
-fn screen_copy(curve: &Curve) -> Curve {
-    Curve {
-        state: curve.state,
-        nodes: envelope(&curve.nodes, [0.0, 1.0], DISPLAY_COLUMNS),
-        faber: Faber {
-            base: curve.faber.base,
-            a0: curve.faber.a0,
-            a1: curve.faber.a1,
-            levels: Vec::new(),
-        },
-        exact_min: curve.exact_min,
-        exact_ties: curve.exact_ties,
-        poly: curve.poly.clone(),
-        poly_score: curve.poly_score,
-        samples: curve.samples.clone(),
-        optimum: curve.optimum,
-    }
+/// One kind of work the worker does (`tui::jobs` has the explorer's).
+pub trait Job: Send + 'static {
+    /// What comes back of it.
+    type Output: Send + 'static;
+    /// Its name, for what is in flight and how its jobs were answered.
+    const KIND: Kind;
+    /// Does the work; None when it stopped part-way because `cancel` was set (work that
+    /// runs on rayon's threads, where the engine's polling does not reach, polls it itself).
+    fn run(self, cancel: &Cancel) -> Option<Self::Output>;
 }
 
-/// The kinds of work, a name for each slot of the app's (what is in flight, what a skipped
-/// job was).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The kinds of work, by name: the status line says which are in flight, and tests ask
+/// how each kind's jobs were answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Kind {
     Curve,
     Fine,
@@ -66,242 +41,179 @@ pub enum Kind {
     Search,
 }
 
-pub enum Job {
-    /// Nodes, samples and fit at a state.
-    Curve {
-        ticket: Ticket,
-        params: Box<Params>,
-        state: Coords,
-    },
-    /// S at the nodes k / M^order (M actions), k in first..=last (the zoomed window).
-    Fine {
-        ticket: Ticket,
-        params: Box<Params>,
-        state: Coords,
-        order: u32,
-        first: u64,
-        last: u64,
-    },
-    /// The controller's next decision; the controller travels with the job and comes back.
-    Decide {
-        ticket: Ticket,
-        controller: Box<dyn Controller>,
-        state: Coords,
-    },
-    /// Theorem 2 at the episode's current step: S(., x_N) directly and x_0's window rescaled.
-    SelfSim {
-        ticket: Ticket,
-        model: Arc<dyn Model>,
-        episode: Box<Episode>,
-        order: u32,
-    },
-    /// One of the paper's figures, with its parameters and steps.
-    Figure {
-        ticket: Ticket,
-        name: FigureName,
-        params: Box<Params>,
-        steps: usize,
-    },
-    /// min_l S(l, x) at a state by the certified search, with the parameters' budget.
-    Search {
-        ticket: Ticket,
-        params: Box<Params>,
-        state: Coords,
-    },
-    /// One row of the basin map (both controllers), episodes of `steps` steps at most. The
-    /// app asks for the next row when one arrives, so other work runs between rows.
-    BasinRow {
-        ticket: Ticket,
-        params: Box<Params>,
-        grid: Box<Grid>,
-        row: usize,
-        steps: usize,
-    },
+/// What the app does with an output that came back.
+type Landing<T> = Box<dyn FnOnce(&mut T) + Send>;
+
+/// A job's work as the worker thread runs it: the landing of its output, or None if it
+/// stopped part-way.
+type Work<T> = Box<dyn FnOnce(&Cancel) -> Option<Landing<T>> + Send>;
+
+/// A job as the worker thread sees it: its kind, its token, and the work, which gives
+/// the landing of its output (None: stopped part-way).
+struct Task<T> {
+    kind: Kind,
+    cancel: Cancel,
+    work: Work<T>,
 }
 
-impl Job {
-    pub fn kind(&self) -> Kind {
-        match self {
-            Job::Curve { .. } => Kind::Curve,
-            Job::Fine { .. } => Kind::Fine,
-            Job::Decide { .. } => Kind::Decide,
-            Job::SelfSim { .. } => Kind::SelfSim,
-            Job::Figure { .. } => Kind::Figure,
-            Job::BasinRow { .. } => Kind::Basin,
-            Job::Search { .. } => Kind::Search,
-        }
-    }
+/// A job's answer: its output to land, or nothing (skipped, or stopped part-way).
+struct Answer<T> {
+    kind: Kind,
+    cancel: Cancel,
+    landing: Option<Landing<T>>,
+}
 
-    /// The ticket of the slot the job was asked for by.
-    pub fn ticket(&self) -> &Ticket {
-        match self {
-            Job::Curve { ticket, .. }
-            | Job::Fine { ticket, .. }
-            | Job::Decide { ticket, .. }
-            | Job::SelfSim { ticket, .. }
-            | Job::Figure { ticket, .. }
-            | Job::BasinRow { ticket, .. }
-            | Job::Search { ticket, .. } => ticket,
+/// An answer taken in: what it changes in the app (nothing if it was skipped, stopped or
+/// stale).
+pub struct Reply<T>(Option<Landing<T>>);
+
+impl<T> Reply<T> {
+    /// Lands the output in the app.
+    pub fn apply(self, app: &mut T) {
+        if let Some(landing) = self.0 {
+            landing(app);
         }
     }
 }
 
-pub enum Outcome {
-    /// The curve, and a copy for the screen whose nodes are reduced to their envelope (and
-    /// without Faber coefficients), so the UI thread never walks millions of nodes.
-    Curve {
-        generation: u64,
-        params: Box<Params>,
-        /// The curve, its screen copy and its coefficient spectrum (all made here, off
-        /// the UI thread: at high orders each is a pass over millions of values).
-        result: Result<Box<(Curve, Curve, Spectrum)>, String>,
-        elapsed: Duration,
-    },
-    Fine {
-        generation: u64,
-        order: u32,
-        nodes: Vec<[f64; 2]>,
-        /// The nodes reduced to their envelope for the screen.
-        display: Vec<[f64; 2]>,
-        elapsed: Duration,
-    },
-    Decision {
-        generation: u64,
-        controller: Box<dyn Controller>,
-        result: Result<Decision, String>,
-        elapsed: Duration,
-    },
-    SelfSim {
-        generation: u64,
-        /// N, the steps the episode had taken.
-        steps: usize,
-        /// The horizon of the model (N must stay below it).
-        horizon: usize,
-        /// None when N = 0 or N >= H; the series reduced to their envelope for the screen
-        /// (the largest difference is over every node).
-        result: Option<Box<SelfSimilarity>>,
-        elapsed: Duration,
-    },
-    Figure {
-        generation: u64,
-        name: FigureName,
-        result: Result<Box<Sheet>, String>,
-        elapsed: Duration,
-    },
-    BasinRow {
-        generation: u64,
-        row: usize,
-        /// The row's episode lengths, `[approx, exact]`.
-        result: Result<[basin::Cells; 2], String>,
-        elapsed: Duration,
-    },
-    Search {
-        generation: u64,
-        params: Box<Params>,
-        state: Coords,
-        min: ScoreMin,
-        elapsed: Duration,
-    },
-    /// A job superseded before it started or stopped part-way: nothing of it comes back.
-    Skipped { kind: Kind, generation: u64 },
-}
-
-impl Outcome {
-    pub fn kind(&self) -> Kind {
-        match self {
-            Outcome::Curve { .. } => Kind::Curve,
-            Outcome::Fine { .. } => Kind::Fine,
-            Outcome::Decision { .. } => Kind::Decide,
-            Outcome::SelfSim { .. } => Kind::SelfSim,
-            Outcome::Figure { .. } => Kind::Figure,
-            Outcome::BasinRow { .. } => Kind::Basin,
-            Outcome::Search { .. } => Kind::Search,
-            Outcome::Skipped { kind, .. } => *kind,
-        }
-    }
-}
-
-/// The worker thread and its two channels. Dropping it stops the current job and ends
-/// the thread, without waiting past a moment for it (the program is ending).
-pub struct Worker {
-    jobs: Option<Sender<Job>>,
-    outcomes: Receiver<Outcome>,
+/// The worker thread, its two channels and the count of each kind's jobs in flight. The
+/// app it answers is `T`. Dropping it stops the current job and ends the thread, without
+/// waiting past a moment for it (the program is ending).
+pub struct Worker<T> {
+    tasks: Option<Sender<Task<T>>>,
+    answers: Receiver<Answer<T>>,
     thread: Option<JoinHandle<()>>,
     shared: Arc<Shared>,
+    tallies: HashMap<Kind, Tally>,
 }
 
-/// What the app and the worker thread both see besides the jobs' tickets.
+/// What the app and the worker thread both see besides the jobs' tokens.
 #[derive(Default)]
 struct Shared {
     /// Set when the worker is dropped: everything stops.
     closing: AtomicBool,
-}
-
-impl Shared {
-    /// Whether the job of `ticket` is no longer wanted: its slot has moved on, or the
-    /// worker is closing.
-    fn stale(&self, ticket: &Ticket) -> bool {
-        self.closing.load(Ordering::Relaxed) || ticket.is_stale()
-    }
+    /// The token of the job in hand, which closing sets.
+    running: Mutex<Cancel>,
 }
 
 /// How long dropping the worker waits for its thread to end.
 const CLOSING_WAIT: Duration = Duration::from_millis(500);
 
-impl Default for Worker {
+impl<T: 'static> Default for Worker<T> {
     fn default() -> Self {
         Self::spawn()
     }
 }
 
-impl Worker {
+impl<T: 'static> Worker<T> {
     pub fn spawn() -> Self {
-        let (job_tx, job_rx) = mpsc::channel::<Job>();
-        let (out_tx, out_rx) = mpsc::channel::<Outcome>();
+        let (task_tx, task_rx) = mpsc::channel::<Task<T>>();
+        let (answer_tx, answer_rx) = mpsc::channel::<Answer<T>>();
         let shared = Arc::new(Shared::default());
         let thread = {
             let shared = Arc::clone(&shared);
             std::thread::Builder::new()
                 .name("scorelife-worker".into())
-                .spawn(move || serve(&job_rx, &out_tx, &shared))
+                .spawn(move || serve(&task_rx, &answer_tx, &shared))
                 .expect("cannot start the worker thread")
         };
         Self {
-            jobs: Some(job_tx),
-            outcomes: out_rx,
+            tasks: Some(task_tx),
+            answers: answer_rx,
             thread: Some(thread),
             shared,
+            tallies: HashMap::new(),
         }
     }
 
-    pub fn send(&self, job: Job) {
-        if let Some(jobs) = &self.jobs {
+    /// Asks for `job` through its slot (older jobs of the slot are stale from now on);
+    /// `land` takes its output into the app when it comes back current.
+    pub fn submit<J: Job>(
+        &mut self,
+        slot: &mut Slot<J>,
+        job: J,
+        land: impl FnOnce(&mut T, J::Output) + Send + 'static,
+    ) {
+        let cancel = slot.request();
+        self.tallies.entry(J::KIND).or_default().pending += 1;
+        let work = move |cancel: &Cancel| {
+            let output = job.run(cancel)?;
+            Some(Box::new(move |app: &mut T| land(app, output)) as Landing<T>)
+        };
+        if let Some(tasks) = &self.tasks {
             // a closed channel means the worker is gone (it panicked); the app then
-            // sees no outcome and reports the work as lost through `recv`
-            let _ = jobs.send(job);
+            // sees no answer and reports the work as lost through `recv`
+            let _ = tasks.send(Task {
+                kind: J::KIND,
+                cancel,
+                work: Box::new(work),
+            });
         }
     }
+}
 
-    /// An outcome if one is ready; Err when the worker has died.
-    pub fn try_recv(&self) -> Result<Option<Outcome>, String> {
-        match self.outcomes.try_recv() {
-            Ok(outcome) => Ok(Some(outcome)),
+impl<T> Worker<T> {
+    /// An answer if one is ready; Err when the worker has died.
+    pub fn try_recv(&mut self) -> Result<Option<Reply<T>>, String> {
+        match self.answers.try_recv() {
+            Ok(answer) => Ok(Some(self.take(answer))),
             Err(TryRecvError::Empty) => Ok(None),
             Err(TryRecvError::Disconnected) => Err("the worker thread stopped".into()),
         }
     }
 
-    /// Waits up to `timeout` for an outcome; Err when the worker has died.
-    pub fn recv_timeout(&self, timeout: Duration) -> Result<Option<Outcome>, String> {
-        match self.outcomes.recv_timeout(timeout) {
-            Ok(outcome) => Ok(Some(outcome)),
+    /// Waits up to `timeout` for an answer; Err when the worker has died.
+    pub fn recv_timeout(&mut self, timeout: Duration) -> Result<Option<Reply<T>>, String> {
+        match self.answers.recv_timeout(timeout) {
+            Ok(answer) => Ok(Some(self.take(answer))),
             Err(RecvTimeoutError::Timeout) => Ok(None),
             Err(RecvTimeoutError::Disconnected) => Err("the worker thread stopped".into()),
         }
     }
-}
 
-impl Worker {
+    /// An answer counted (one job of its kind fewer pending), and its landing kept only if
+    /// the job is still current.
+    fn take(&mut self, answer: Answer<T>) -> Reply<T> {
+        let tally = self.tallies.entry(answer.kind).or_default();
+        tally.pending = tally.pending.saturating_sub(1);
+        match answer.landing {
+            None => {
+                tally.answers.stopped += 1;
+                Reply(None)
+            }
+            Some(_) if answer.cancel.is_cancelled() => {
+                tally.answers.stale += 1;
+                Reply(None)
+            }
+            landing => Reply(landing),
+        }
+    }
+
+    /// Whether jobs of `kind` are pending, stale ones included.
+    pub fn busy_with(&self, kind: Kind) -> bool {
+        self.tallies.get(&kind).is_some_and(|t| t.pending > 0)
+    }
+
+    /// Whether any job is pending.
+    pub fn busy(&self) -> bool {
+        self.tallies.values().any(|t| t.pending > 0)
+    }
+
+    /// How the jobs of `kind` were answered so far.
+    pub fn answers(&self, kind: Kind) -> Answers {
+        self.tallies
+            .get(&kind)
+            .map(|t| t.answers)
+            .unwrap_or_default()
+    }
+
+    /// The worker is gone: nothing pending will be answered.
+    pub fn abandon(&mut self) {
+        for tally in self.tallies.values_mut() {
+            tally.pending = 0;
+        }
+    }
+
     /// Asks the job in hand to stop and waits up to [`CLOSING_WAIT`] for the thread to end:
     /// whether it ended (the job stopped at its next chunk). A part that does not check (a
     /// sequential step of a figure) is not waited for: the thread ends with the process.
@@ -313,7 +225,8 @@ impl Worker {
     /// than a user quitting would).
     pub fn close_within(&mut self, wait: Duration) -> bool {
         self.shared.closing.store(true, Ordering::Relaxed);
-        self.jobs.take();
+        self.shared.running().cancel();
+        self.tasks.take();
         let Some(thread) = self.thread.take() else {
             return true;
         };
@@ -329,166 +242,42 @@ impl Worker {
     }
 }
 
-impl Drop for Worker {
+impl<T> Drop for Worker<T> {
     fn drop(&mut self) {
         self.close();
     }
 }
 
-fn serve(jobs: &Receiver<Job>, outcomes: &Sender<Outcome>, shared: &Arc<Shared>) {
-    let mut queue: VecDeque<Job> = VecDeque::new();
-    loop {
-        if queue.is_empty() {
-            match jobs.recv() {
-                Ok(job) => queue.push_back(job),
-                Err(_) => return,
-            }
-        }
-        // take in everything waiting, then skip each job a later one of its kind supersedes
-        queue.extend(jobs.try_iter());
-        let Some(job) = queue.pop_front() else {
-            continue;
-        };
-        let (kind, ticket) = (job.kind(), job.ticket().clone());
-        let skipped = Outcome::Skipped {
-            kind,
-            generation: ticket.generation(),
-        };
-        let superseded = queue.iter().any(|later| later.kind() == kind);
-        let outcome = if superseded || shared.stale(&ticket) {
-            skipped
-        } else {
-            let (watched, watched_ticket) = (Arc::clone(shared), ticket.clone());
-            let stale = || shared.stale(&ticket);
-            score::cancellable(move || watched.stale(&watched_ticket), || run(job, &stale))
-                .unwrap_or(skipped)
-        };
-        if outcomes.send(outcome).is_err() {
-            return;
-        }
+impl Shared {
+    fn running(&self) -> std::sync::MutexGuard<'_, Cancel> {
+        self.running.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    fn closing(&self) -> bool {
+        self.closing.load(Ordering::Relaxed)
     }
 }
 
-/// Does one job; `stale` says when it has been superseded (work that runs on rayon's
-/// threads, where `score::cancellable` does not reach, asks it between its parts).
-fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
-    let start = Instant::now();
-    let generation = job.ticket().generation();
-    match job {
-        Job::Curve { params, state, .. } => {
-            let result = params
-                .curve(&state)
-                .map(|curve| {
-                    let display = screen_copy(&curve);
-                    let spectrum = Spectrum::of(&curve.faber, params.gamma);
-                    Box::new((curve, display, spectrum))
-                })
-                .map_err(|e| e.to_string());
-            Outcome::Curve {
-                generation,
-                params,
-                result,
-                elapsed: start.elapsed(),
-            }
+fn serve<T>(tasks: &Receiver<Task<T>>, answers: &Sender<Answer<T>>, shared: &Shared) {
+    while let Ok(Task { kind, cancel, work }) = tasks.recv() {
+        // the job in hand is the one closing stops; closing sets the flag first and then
+        // this token, so a job taken in meanwhile sees one or the other
+        *shared.running() = cancel.clone();
+        let landing = if shared.closing() || cancel.is_cancelled() {
+            None
+        } else {
+            cancel.watch(|| work(&cancel)).flatten()
+        };
+        if answers
+            .send(Answer {
+                kind,
+                cancel,
+                landing,
+            })
+            .is_err()
+        {
+            return;
         }
-        Job::Fine {
-            params,
-            state,
-            order,
-            first,
-            last,
-            ..
-        } => {
-            let nodes = params
-                .model()
-                .node_values_between(&state, order, first, last);
-            let count = u64::from(params.base()).pow(order) as f64;
-            let window = [first as f64 / count, last as f64 / count];
-            let display = envelope(&nodes, window, DISPLAY_COLUMNS);
-            Outcome::Fine {
-                generation,
-                order,
-                nodes,
-                display,
-                elapsed: start.elapsed(),
-            }
-        }
-        Job::Decide {
-            mut controller,
-            state,
-            ..
-        } => {
-            let result = controller.decide(&state).map_err(|e| e.to_string());
-            Outcome::Decision {
-                generation,
-                controller,
-                result,
-                elapsed: start.elapsed(),
-            }
-        }
-        Job::SelfSim {
-            model,
-            episode,
-            order,
-            ..
-        } => {
-            let result = SelfSimilarity::compute(model.as_ref(), &episode, order).map(|mut sim| {
-                sim.direct = envelope(&sim.direct, [0.0, 1.0], DISPLAY_COLUMNS);
-                sim.rescaled = envelope(&sim.rescaled, [0.0, 1.0], DISPLAY_COLUMNS);
-                Box::new(sim)
-            });
-            Outcome::SelfSim {
-                generation,
-                steps: episode.steps(),
-                horizon: model.horizon(),
-                result,
-                elapsed: start.elapsed(),
-            }
-        }
-        Job::Figure {
-            name,
-            params,
-            steps,
-            ..
-        } => {
-            let result = analysis::build(name, &params, steps)
-                .map(Box::new)
-                .map_err(|e| e.to_string());
-            Outcome::Figure {
-                generation,
-                name,
-                result,
-                elapsed: start.elapsed(),
-            }
-        }
-        Job::Search { params, state, .. } => {
-            let min = params.score_min(&state);
-            Outcome::Search {
-                generation,
-                params,
-                state,
-                min,
-                elapsed: start.elapsed(),
-            }
-        }
-        Job::BasinRow {
-            params,
-            grid,
-            row,
-            steps,
-            ..
-        } => match basin::row(&basin::pair_of(&params), &grid, row, steps, stale) {
-            Err(analysis::Error::Cancelled) => Outcome::Skipped {
-                kind: Kind::Basin,
-                generation,
-            },
-            result => Outcome::BasinRow {
-                generation,
-                row,
-                result: result.map_err(|e| e.to_string()),
-                elapsed: start.elapsed(),
-            },
-        },
     }
 }
 
@@ -496,61 +285,61 @@ fn run(job: Job, stale: &(dyn Fn() -> bool + Sync)) -> Outcome {
 mod tests {
     use super::*;
     use crate::engine::params::Preset;
-    use crate::tui::slot::Slot;
+    use crate::tui::jobs::CurveJob;
 
-    fn curve_job(ticket: Ticket) -> Job {
+    fn curve_job() -> CurveJob {
         let mut params = Preset::ApproxPaper.params();
         params.order = 4;
         params.samples = 20;
         params.horizon = 20;
         let state = params.initial_state();
-        Job::Curve {
-            ticket,
+        CurveJob {
             params: Box::new(params),
             state,
         }
     }
 
-    fn answer(worker: &Worker) -> Outcome {
+    /// The orders of the curves landed, as the app would take them in.
+    type Landed = Vec<u32>;
+
+    fn answer(worker: &mut Worker<Landed>, landed: &mut Landed) {
         worker
             .recv_timeout(Duration::from_secs(60))
             .expect("the worker runs")
             .expect("an answer")
+            .apply(landed);
+    }
+
+    fn land(landed: &mut Landed, done: crate::tui::jobs::CurveDone) {
+        assert!(done.result.is_ok());
+        landed.push(done.params.order);
     }
 
     #[test]
     fn stale_jobs_are_skipped_and_the_current_one_answered() {
-        let worker = Worker::spawn();
-        let mut slot = Slot::<()>::default();
+        let mut worker = Worker::<Landed>::spawn();
+        let mut slot = Slot::<CurveJob>::default();
+        let mut landed = Landed::new();
         // a job whose slot has moved on before it starts (a later request, a supersede)
-        let first = slot.request();
-        let second = slot.request();
-        worker.send(curve_job(first));
-        worker.send(curve_job(second));
-        assert!(matches!(
-            answer(&worker),
-            Outcome::Skipped {
-                kind: Kind::Curve,
-                generation: 1
-            }
-        ));
-        assert!(matches!(
-            answer(&worker),
-            Outcome::Curve {
-                generation: 2,
-                result: Ok(_),
-                ..
-            }
-        ));
-        let third = slot.request();
+        worker.submit(&mut slot, curve_job(), land);
+        worker.submit(&mut slot, curve_job(), land);
+        assert!(worker.busy_with(Kind::Curve));
+        answer(&mut worker, &mut landed);
+        let skipped = Answers {
+            stopped: 1,
+            stale: 0,
+        };
+        assert_eq!(worker.answers(Kind::Curve), skipped);
+        assert!(landed.is_empty());
+        answer(&mut worker, &mut landed);
+        assert_eq!(landed, [4], "the current curve lands");
+        assert!(!worker.busy());
+        worker.submit(&mut slot, curve_job(), land);
         slot.supersede();
-        worker.send(curve_job(third));
-        assert!(matches!(
-            answer(&worker),
-            Outcome::Skipped {
-                kind: Kind::Curve,
-                generation: 3
-            }
-        ));
+        answer(&mut worker, &mut landed);
+        assert_eq!(landed, [4], "a superseded curve does not land");
+        let answers = worker.answers(Kind::Curve);
+        assert_eq!(answers.stopped + answers.stale, 2, "{answers:?}");
+        assert!(!worker.busy_with(Kind::Curve));
     }
 }

@@ -50,7 +50,7 @@ fn run_json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("json")
 }
 
-use basin::never;
+use basin::Cancel;
 
 /// A grid across the edge of the balancing region: some cells fall at once, some last.
 fn edge_grid(base: [f64; 4]) -> Grid {
@@ -185,7 +185,7 @@ fn every_cell_is_the_episode_from_its_state() {
         grid,
         steps,
         &|_, _| {},
-        &never,
+        &Cancel::NEVER,
     )
     .expect("basin");
     assert_eq!(map.maps.len(), 2);
@@ -283,8 +283,14 @@ fn the_same_maps_on_one_and_four_threads() {
             .build()
             .expect("pool")
             .install(|| {
-                Basin::compute(&basin::controllers(&params), grid, 20, &|_, _| {}, &never)
-                    .expect("basin")
+                Basin::compute(
+                    &basin::controllers(&params),
+                    grid,
+                    20,
+                    &|_, _| {},
+                    &Cancel::NEVER,
+                )
+                .expect("basin")
             })
     };
     assert_eq!(on(1), on(4));
@@ -300,14 +306,20 @@ fn progress_counts_every_cell_and_cancel_stops() {
         grid,
         3,
         &|done, total| seen.lock().unwrap().push((done, total)),
-        &never,
+        &Cancel::NEVER,
     )
     .expect("basin");
     let mut seen = seen.into_inner().unwrap();
     seen.sort();
     let expected: Vec<(usize, usize)> = (1..=12).map(|d| (d, 12)).collect();
     assert_eq!(seen, expected, "both controllers' 6 cells, each once");
-    let result = Basin::compute(&basin::controllers(&params), grid, 3, &|_, _| {}, &|| true);
+    let result = Basin::compute(
+        &basin::controllers(&params),
+        grid,
+        3,
+        &|_, _| {},
+        &Cancel::cancelled(),
+    );
     assert_eq!(result, Err(scorelife::analysis::Error::Cancelled));
 }
 
@@ -315,8 +327,14 @@ fn progress_counts_every_cell_and_cancel_stops() {
 fn svg_has_both_maps_their_fractions_and_a_colour_bar() {
     let params = quick_params(0, None);
     let grid = edge_grid([0.0; 4]);
-    let map =
-        Basin::compute(&basin::controllers(&params), grid, 25, &|_, _| {}, &never).expect("basin");
+    let map = Basin::compute(
+        &basin::controllers(&params),
+        grid,
+        25,
+        &|_, _| {},
+        &Cancel::NEVER,
+    )
+    .expect("basin");
     let theme = Theme::builtin("light").expect("light");
     let text = svg::render_sheet(&map.sheet(), &theme, 1000, 600).expect("svg");
     let doc = roxmltree::Document::parse(&text).expect("valid XML");

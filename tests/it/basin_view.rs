@@ -79,7 +79,7 @@ fn the_map_is_the_headless_one_row_by_row() {
         SETUP.grid,
         SETUP.steps,
         &|_, _| {},
-        &basin::never,
+        &basin::Cancel::NEVER,
     )
     .expect("basin");
     assert_eq!(view.maps, headless.maps);

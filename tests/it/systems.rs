@@ -3,7 +3,7 @@
 //! lets one fall into another's arm.
 
 use crate::common::bin;
-use scorelife::analysis::basin::{Basin, Grid, GridAxis, never};
+use scorelife::analysis::basin::{Basin, Cancel, Grid, GridAxis};
 use scorelife::command::cli::{Cli, PARAMS_FLAGS};
 use scorelife::engine::coords::Coords;
 use scorelife::engine::params::{Params, Preset};
@@ -181,7 +181,7 @@ fn every_systems_basin_map_counts_success_by_its_tasks_rule() {
             grid,
             cap,
             &|_, _| {},
-            &never,
+            &Cancel::NEVER,
         )
         .expect("map");
         let mut any = false;

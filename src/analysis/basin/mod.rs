@@ -19,7 +19,7 @@ pub mod sheet;
 pub use document::{header, join};
 pub use grid::{CELLS_RANGE, Grid, GridAxis, Var};
 pub use run::{
-    Basin, Cancel, Cells, Map, Progress, Run, Shared, cell, controllers, episode_steps, never,
-    pair, pair_of, row,
+    Basin, Cancel, Cells, Map, Progress, Run, Shared, cell, controllers, episode_steps, pair,
+    pair_of, row,
 };
 pub use sheet::map_panel;

@@ -161,14 +161,9 @@ fn cells(runs: &[Run]) -> Cells {
 /// Called from any thread with (cells done, cells in all).
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
-/// Asked between cells whether to stop (the computation then ends with
-/// [`Error::Cancelled`]).
-pub type Cancel<'a> = &'a (dyn Fn() -> bool + Sync);
-
-/// A [`Cancel`] that never stops.
-pub fn never() -> bool {
-    false
-}
+/// Polled between cells: once it is set the computation ends with [`Error::Cancelled`]
+/// ([`Cancel::NEVER`] runs it to its end).
+pub use crate::engine::cancel::Cancel;
 
 /// Row `row` (one y value) of both controllers' maps, `[named, partner]` as [`pair`]
 /// gives them, in parallel: the explorer streams a map in row by row.
@@ -177,7 +172,7 @@ pub fn row(
     grid: &Grid,
     row: usize,
     steps: usize,
-    cancel: Cancel,
+    cancel: &Cancel,
 ) -> Result<[Cells; 2], Error> {
     let states: Vec<Coords> = (0..grid.x.cells).map(|c| grid.state(c, row)).collect();
     let jobs: Vec<(&Params, Coords)> = controllers
@@ -199,12 +194,12 @@ fn run_cells(
     jobs: &[(&Params, Coords)],
     steps: usize,
     progress: Progress,
-    cancel: Cancel,
+    cancel: &Cancel,
 ) -> Result<Vec<Run>, Error> {
     let done = AtomicUsize::new(0);
     jobs.par_iter()
         .map(|(params, state)| {
-            if cancel() {
+            if cancel.is_cancelled() {
                 return Err(Error::Cancelled);
             }
             let run = cell(params, *state, steps)?;
@@ -289,7 +284,7 @@ impl Basin {
         grid: Grid,
         steps: usize,
         progress: Progress,
-        cancel: Cancel,
+        cancel: &Cancel,
     ) -> Result<Self, Error> {
         let rows: Vec<usize> = (0..grid.y.cells).collect();
         let mut basin = Self::compute_rows(controllers, grid, steps, &rows, progress, cancel)?;
@@ -306,7 +301,7 @@ impl Basin {
         steps: usize,
         rows: &[usize],
         progress: Progress,
-        cancel: Cancel,
+        cancel: &Cancel,
     ) -> Result<Self, Error> {
         if let Some(bad) = rows
             .iter()

@@ -31,13 +31,13 @@ impl App {
 
     /// The latest result of each kind of work.
     pub fn latest(&self) -> Latest<'_> {
-        self.work.latest()
+        self.latest_results()
     }
 
     /// The certified search of the latest curve's state and function (its system, actions,
     /// cost, gamma and horizon), once it has answered.
     pub fn search_of_curve(&self) -> Option<&super::SearchView> {
-        let latest = self.work.latest();
+        let latest = self.latest_results();
         let (curve, params) = latest.curve.as_ref()?;
         let view = latest.search.as_ref()?;
         (view.state == curve.state && view.params.same_function(params)).then_some(view)
@@ -89,12 +89,12 @@ impl App {
     /// Closes the worker as dropping the app does: whether its thread ended, the work in
     /// hand stopped (not left running for the process to end it).
     pub fn close(mut self) -> bool {
-        self.work.worker.close()
+        self.worker.close()
     }
 
     /// [`App::close`], waiting up to `wait` for the worker's thread.
     pub fn close_within(mut self, wait: std::time::Duration) -> bool {
-        self.work.worker.close_within(wait)
+        self.worker.close_within(wait)
     }
 
     /// The clock's ticks so far (the spinner's phase).
@@ -168,7 +168,7 @@ impl App {
     /// How the jobs of `kind` were answered so far: stopped (or skipped) with nothing
     /// back, or finished and dropped as stale.
     pub fn answers(&self, kind: Kind) -> crate::tui::slot::Answers {
-        self.work.answers(kind)
+        self.worker.answers(kind)
     }
 
     /// The last decision taken in the episode.
@@ -180,13 +180,13 @@ impl App {
     pub fn busy_with(&self, kind: Kind) -> bool {
         match kind {
             Kind::Decide => self.controller.is_none(),
-            _ => self.work.busy_with(kind),
+            _ => self.worker.busy_with(kind),
         }
     }
 
     /// Whether any work is in flight (stale work included).
     pub fn busy(&self) -> bool {
-        self.work.busy()
+        self.worker.busy()
     }
 
     /// The presses of space waiting for the step being computed.
@@ -201,12 +201,7 @@ impl App {
 
     /// The curve's expansion, if one has arrived.
     pub fn faber(&self) -> Option<&Faber> {
-        self.work
-            .curve
-            .latest()
-            .curve
-            .as_ref()
-            .map(|(c, _)| &c.faber)
+        self.chart.shown.curve.as_ref().map(|(c, _)| &c.faber)
     }
 
     pub(super) fn say(&mut self, text: impl Into<String>) {

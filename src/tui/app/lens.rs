@@ -78,7 +78,7 @@ impl App {
     /// Puts the l cursor on l*, the certified search's minimiser, moving the window to it
     /// where it lies outside.
     pub(super) fn cursor_to_min(&mut self) {
-        let Some(view) = self.work.search.latest() else {
+        let Some(view) = &self.chart.searched else {
             self.complain("min S: the search has not answered yet");
             return;
         };
@@ -109,7 +109,7 @@ impl App {
     /// (linear between them: the finer expansion) or else the curve's own. With its order.
     pub fn cursor_value(&self) -> Option<(f64, u32)> {
         let l = self.lens.cursor;
-        if let Some(fine) = &self.work.fine.latest().fine
+        if let Some(fine) = &self.chart.fine_shown.fine
             && let (Some(first), Some(last)) = (fine.nodes.first(), fine.nodes.last())
             && (first[0]..=last[0]).contains(&l)
         {
@@ -123,7 +123,7 @@ impl App {
             };
             return Some((value, fine.order));
         }
-        let (curve, params) = self.work.curve.latest().curve.as_ref()?;
+        let (curve, params) = self.chart.shown.curve.as_ref()?;
         Some((curve.faber.eval(l), params.order))
     }
 

@@ -5,12 +5,15 @@
 //! render it on a TestBackend.
 //!
 //! The state and its small types are here; `impl App` is split along its seams, one file
-//! each: `accessors` (reading the state, the status line), `work` (requests to the worker,
-//! the episode's steps, the outcomes that come back), `keys` (`update`, the prompt line of
-//! `e`, going back), `screens` (Theorem 2's view, the figures, the basin map), `edit`
-//! (changing a parameter) and `lens` (zoom, window, cursor).
+//! each: `accessors` (reading the state, the status line), `work` (the worker, the
+//! episode's steps, the answers that come back), `chart` (the live chart's work: curve,
+//! zoom nodes, min S), `keys` (`update`, the prompt line of `e`, going back), `screens`
+//! (Theorem 2's view, the figures, the basin map, each with its work), `edit` (changing a
+//! parameter) and `lens` (zoom, window, cursor). Each screen owns the state it shows: its
+//! typed slot of work and the latest result of it.
 
 mod accessors;
+mod chart;
 mod edit;
 mod keys;
 mod lens;
@@ -21,6 +24,7 @@ mod work;
 pub use super::view::names::actions;
 
 use super::colors::Colors;
+use super::jobs::DecideJob;
 use super::slot::Slot;
 use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
@@ -34,6 +38,8 @@ use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use crate::present::figure::{Sheet, Window};
 use crate::present::theme::{BUILTIN, Theme};
+use chart::ChartState;
+use screens::{BasinState, FigureState, SelfSimState};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -247,8 +253,8 @@ impl Screen {
     }
 }
 
-/// The latest result of each kind of work, as its slot keeps it (a superseded request's
-/// outcome never lands here).
+/// The latest result of each kind of work, as the screens keep them (a superseded
+/// request's answer never lands here).
 #[derive(Clone, Copy)]
 pub struct Latest<'a> {
     /// The curve and the parameters it was computed with.
@@ -279,22 +285,6 @@ pub struct SearchView {
     pub state: Coords,
     pub min: ScoreMin,
     pub elapsed: Duration,
-}
-
-/// The latest curve and what comes with it (all of it from one outcome).
-#[derive(Default)]
-struct CurveResult {
-    curve: Option<(Curve, Params)>,
-    display: Option<Curve>,
-    spectrum: Option<Spectrum>,
-    time: Option<Duration>,
-}
-
-/// The latest finer nodes of the zoomed window, and the time they took.
-#[derive(Default)]
-struct FineResult {
-    fine: Option<Fine>,
-    time: Option<Duration>,
 }
 
 /// The basin map (`b`): both controllers' episode lengths over a grid of initial states,
@@ -390,21 +380,6 @@ struct Setup {
     basin_setup: BasinSetup,
 }
 
-/// The work in flight and its latest results, one slot per kind of work, and the worker
-/// doing it.
-#[derive(Default)]
-struct Work {
-    curve: Slot<CurveResult>,
-    fine: Slot<FineResult>,
-    /// Its result is the episode's step (and the controller back, in `App::controller`).
-    decide: Slot<()>,
-    selfsim: Slot<Option<SelfSimView>>,
-    figure: Slot<Option<(FigureName, Result<Sheet, String>)>>,
-    basin: Slot<Option<BasinView>>,
-    search: Slot<Option<SearchView>>,
-    worker: Worker,
-}
-
 /// The explorer's whole state: read through its accessors, changed only by `update`, the
 /// clock (`tick`) and the worker's outcomes (`poll`, `wait_idle`).
 pub struct App {
@@ -442,7 +417,18 @@ pub struct App {
     /// Ticks so far (the spinner's phase).
     ticks: u64,
     setup: Setup,
-    work: Work,
+    /// The live chart's work and what it shows.
+    chart: ChartState,
+    /// Theorem 2's view (`s`).
+    selfsim: SelfSimState,
+    /// The paper's figures (`F`).
+    figure: FigureState,
+    /// The basin map (`b`).
+    basin: BasinState,
+    /// The episode's next step (its result is the step, and the controller back).
+    decide: Slot<DecideJob>,
+    /// The thread doing the work of every screen.
+    worker: Worker<App>,
 }
 
 impl App {
@@ -501,7 +487,12 @@ impl App {
                 figure_setup: paper_setup,
                 basin_setup: BasinSetup::default(),
             },
-            work: Work::default(),
+            chart: ChartState::default(),
+            selfsim: SelfSimState::default(),
+            figure: FigureState::default(),
+            basin: BasinState::default(),
+            decide: Slot::default(),
+            worker: Worker::default(),
         };
         app.request_curve();
         app

@@ -1,11 +1,37 @@
 //! What fills the chart area besides the live chart: Theorem 2's view, the paper's figures
-//! and the basin map.
+//! and the basin map, each with its work and what it shows of it.
 
-use super::{App, BasinSetup, BasinView, FigureParams, Live, Screen};
-use crate::analysis::basin::{Grid, Map};
-use crate::analysis::figures_on;
+use super::{App, BasinSetup, BasinView, FigureParams, Live, Params, Screen, SelfSimView};
+use crate::analysis::basin::{Cells, Grid, Map};
+use crate::analysis::{FigureName, figures_on};
+use crate::command::guard::{Estimate, memory_flags};
 use crate::present::figure::Sheet;
+use crate::tui::jobs::{BasinRowJob, FigureJob, SelfSimJob};
+use crate::tui::slot::Slot;
 use crate::tui::view::names::basin_summary;
+
+/// Theorem 2's view: its work and the latest result, kept current while the view is open.
+#[derive(Default)]
+pub(super) struct SelfSimState {
+    pub(super) slot: Slot<SelfSimJob>,
+    pub(super) shown: Option<SelfSimView>,
+}
+
+/// The figures: their work and the latest figure built, its name and its sheet (or why it
+/// could not be built).
+#[derive(Default)]
+pub(super) struct FigureState {
+    pub(super) slot: Slot<FigureJob>,
+    pub(super) shown: Option<(FigureName, Result<Sheet, String>)>,
+}
+
+/// The basin map: the work of its next row and the map as far as it is computed (kept when
+/// finished until a parameter changes).
+#[derive(Default)]
+pub(super) struct BasinState {
+    pub(super) slot: Slot<BasinRowJob>,
+    pub(super) view: Option<BasinView>,
+}
 
 impl App {
     pub(super) fn toggle_selfsim(&mut self) {
@@ -17,12 +43,12 @@ impl App {
             Screen::Figure { name, .. } => Screen::Figure { name, over: live },
             _ => Screen::of(live),
         };
-        self.work.selfsim.clear();
+        self.selfsim.shown = None;
         if self.screen.selfsim_open() {
             self.request_selfsim();
             self.say("self-similarity (Theorem 2): S(·, x_N) against x_0's window · s closes");
         } else {
-            self.work.selfsim.supersede();
+            self.selfsim.slot.supersede();
             self.say("self-similarity view closed");
         }
     }
@@ -69,7 +95,7 @@ impl App {
             return;
         };
         self.figure_params = self.figure_params.other();
-        self.work.figure.clear();
+        self.figure.shown = None;
         if !self.request_figure(name) {
             return;
         }
@@ -91,14 +117,14 @@ impl App {
 
     pub(super) fn close_figure(&mut self) {
         self.screen = Screen::of(self.screen.live());
-        self.work.figure.clear();
-        self.work.figure.supersede();
+        self.figure.shown = None;
+        self.figure.slot.supersede();
         self.say("back to the live chart");
     }
 
     /// The sheet of the figure shown, once it has been built.
     pub fn shown_sheet(&self) -> Option<&Sheet> {
-        match (self.screen.figure(), self.work.figure.latest()) {
+        match (self.screen.figure(), &self.figure.shown) {
             (Some(name), Some((built, Ok(sheet)))) if name == *built => Some(sheet),
             _ => None,
         }
@@ -111,12 +137,12 @@ impl App {
             self.close_basin();
             return;
         }
-        self.work.figure.clear();
-        self.work.figure.supersede();
+        self.figure.shown = None;
+        self.figure.slot.supersede();
         self.screen = Screen::Basin {
             over: self.screen.live(),
         };
-        match self.work.basin.latest() {
+        match &self.basin.view {
             Some(view) if view.finished() => {
                 let text = basin_summary(view);
                 self.say(format!("basin map (kept): {text} · b or Esc back"));
@@ -138,19 +164,17 @@ impl App {
             base: Grid::base_of(&self.params),
             ..grid
         };
-        let estimate = crate::command::guard::Estimate::basin(
+        let estimate = Estimate::basin(
             &crate::analysis::basin::pair_of(&self.params),
             grid.cells(),
             steps,
         );
-        if let Err(refused) =
-            estimate.check_memory(&crate::command::guard::memory_flags(&self.params))
-        {
+        if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
             self.screen = Screen::of(self.screen.live());
             self.complain(refused);
             return;
         }
-        *self.work.basin.latest_mut() = Some(BasinView {
+        self.basin.view = Some(BasinView {
             grid,
             steps,
             maps: Map::empty_pair(&self.params),
@@ -177,15 +201,9 @@ impl App {
     /// After the basin view closed (Esc, `b`, or another view opened): an unfinished map is
     /// cancelled and dropped, a finished one kept.
     pub(super) fn left_basin(&mut self) {
-        if self
-            .work
-            .basin
-            .latest()
-            .as_ref()
-            .is_some_and(|v| !v.finished())
-        {
-            self.work.basin.supersede();
-            self.work.basin.clear();
+        if self.basin.view.as_ref().is_some_and(|v| !v.finished()) {
+            self.basin.slot.supersede();
+            self.basin.view = None;
             self.say("basin map cancelled");
         }
     }
@@ -194,18 +212,115 @@ impl App {
     /// if its view is open).
     pub(super) fn basin_follows_params(&mut self) {
         if self
-            .work
             .basin
-            .latest()
+            .view
             .as_ref()
             .is_none_or(|view| view.is_for(&self.params))
         {
             return;
         }
-        self.work.basin.supersede();
-        self.work.basin.clear();
+        self.basin.slot.supersede();
+        self.basin.view = None;
         if matches!(self.screen, Screen::Basin { .. }) {
             self.start_basin();
+        }
+    }
+
+    /// Theorem 2 at the current step, while its view is on (every new curve asks for it:
+    /// a step, a reset, a changed parameter).
+    pub(super) fn request_selfsim(&mut self) {
+        if !self.screen.selfsim_open() {
+            return;
+        }
+        let job = SelfSimJob {
+            model: self.params.model(),
+            episode: Box::new(self.episode.clone()),
+            order: self.params.order,
+        };
+        self.worker
+            .submit(&mut self.selfsim.slot, job, |app: &mut App, view| {
+                app.selfsim.shown = Some(view);
+            });
+    }
+
+    /// Asks for figure `name`; false (the status line saying why) if its memory is not there.
+    pub(super) fn request_figure(&mut self, name: FigureName) -> bool {
+        let (paper, steps) = (self.setup.figure_setup)(name);
+        let params = match self.figure_params {
+            FigureParams::Yours => name.yours(&self.params, self.episode.state),
+            // beyond the paper: its preset on this system, at this state
+            FigureParams::Paper if matches!(name, FigureName::Dp | FigureName::Feedback) => {
+                Params {
+                    state: Some(self.episode.state),
+                    ..paper.on(self.params.system)
+                }
+            }
+            // the figure follows the action set chosen here (its own order for it)
+            FigureParams::Paper if self.params.actions == paper.actions => paper,
+            FigureParams::Paper => paper.with_actions(self.params.actions),
+        };
+        let estimate = Estimate::figure(name, &params, steps);
+        if let Err(refused) = estimate.check_memory(&memory_flags(&params)) {
+            self.complain(refused);
+            return false;
+        }
+        let job = FigureJob {
+            name,
+            params: Box::new(params),
+            steps,
+        };
+        self.worker
+            .submit(&mut self.figure.slot, job, App::take_sheet);
+        true
+    }
+
+    /// A figure built, or why it could not be (said as well).
+    fn take_sheet(&mut self, (name, result): (FigureName, Result<Sheet, String>)) {
+        if let Err(e) = &result {
+            self.complain(format!("figure {}: {e}", name.name()));
+        }
+        self.figure.shown = Some((name, result));
+    }
+
+    pub(super) fn request_basin_row(&mut self) {
+        let Some(view) = &self.basin.view else {
+            return;
+        };
+        if view.finished() || view.error.is_some() {
+            return;
+        }
+        let job = BasinRowJob {
+            params: Box::new(self.params.clone()),
+            grid: Box::new(view.grid),
+            row: view.rows_done(),
+            steps: view.steps,
+        };
+        self.worker
+            .submit(&mut self.basin.slot, job, App::take_basin_row);
+    }
+
+    /// A row of the basin map: the next one asked for, or the map done (or why the row
+    /// could not be computed).
+    fn take_basin_row(&mut self, result: Result<[Cells; 2], String>) {
+        let Some(view) = &mut self.basin.view else {
+            return;
+        };
+        match result {
+            Ok(rows) => {
+                for (map, row) in view.maps.iter_mut().zip(rows) {
+                    map.push_row(row);
+                }
+                if view.finished() {
+                    let text = basin_summary(view);
+                    self.say(format!("basin map done: {text}"));
+                } else {
+                    self.request_basin_row();
+                }
+            }
+            Err(e) => {
+                view.error = Some(e.clone());
+                self.complain(format!("basin map: {e}"));
+            }
         }
     }
 }
