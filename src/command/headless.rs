@@ -331,7 +331,7 @@ pub fn basin(options: &BasinOptions) -> Result<(), HeadlessError> {
         options.steps,
         rows,
         &|done, total| progress.update(done, total),
-        &basin::never,
+        &basin::Cancel::NEVER,
     )?;
     progress.finish();
     if options.rows.is_none() {

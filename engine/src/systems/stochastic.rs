@@ -468,7 +468,7 @@ fn rewarding_under_zeros(table: &Table) -> Vec<bool> {
 /// generic path does; the tail sums each step over the kept states ascending, as the
 /// definition orders them (the dropped ones would add +0.0).
 fn zero_tail_node_values(score: &ScoreLife<Spread>, state: &Dist, order: u32) -> Vec<f64> {
-    use crate::lanes::Rollout;
+    use crate::score::Rollout;
     use rayon::prelude::*;
     let table = score.system.table;
     let live = rewarding_under_zeros(table);
@@ -515,12 +515,12 @@ fn zero_tail_node_values(score: &ScoreLife<Spread>, state: &Dist, order: u32) ->
         .find(|&d| m.pow(d) >= count.clamp(1, 4096))
         .unwrap_or(order);
     let above = order - depth;
-    let stop = crate::score::stop_check();
+    let cancel = crate::cancel::Cancel::watched();
     values[..count]
         .par_chunks_mut(m.pow(depth))
         .enumerate()
         .for_each(|(index, out)| {
-            if stop() {
+            if cancel.is_cancelled() {
                 return;
             }
             let mut level = vec![Rollout::start(*state)];
@@ -547,9 +547,7 @@ fn zero_tail_node_values(score: &ScoreLife<Spread>, state: &Dist, order: u32) ->
                 *value = tail(leaf);
             }
         });
-    if stop() {
-        std::panic::resume_unwind(Box::new(crate::score::Cancelled));
-    }
+    cancel.give_up_if_cancelled();
     values
 }
 
