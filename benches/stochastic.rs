@@ -8,6 +8,7 @@ use scorelife::engine::cost::Cost;
 use scorelife::engine::dp::Dp;
 use scorelife::engine::params::{ControllerKind, Params};
 use scorelife::engine::systems::SystemId;
+use scorelife::engine::systems::stochastic::{Dist, Stochastic};
 use std::hint::black_box;
 
 const STOCHASTIC: [SystemId; 3] = [
@@ -25,6 +26,13 @@ fn lake_nodes(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("FrozenLake8x8 nodes (order 8, H 200)", |b| {
         b.iter(|| black_box(model.node_values(&start, 8)))
+    });
+    // the same values by the generic tree, each node's tail carried on the whole table
+    let table = id.table().expect("finite");
+    let stochastic = Stochastic::new(table, Cost::Reward, 0.8, 200);
+    let point = Dist::point(table, start.to_array::<1>()[0] as usize);
+    group.bench_function("FrozenLake8x8 nodes by the generic tree", |b| {
+        b.iter(|| black_box(stochastic.score.tree_node_values(&point, 8)))
     });
     group.finish();
 }
