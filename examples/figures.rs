@@ -14,7 +14,7 @@ use scorelife::present::svg;
 use scorelife::present::theme::Theme;
 use std::path::Path;
 
-fn main() -> Result<(), String> {
+fn main() -> Result<(), Box<dyn std::error::Error>> {
     let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures");
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
     let theme = Theme::builtin("light").ok_or("the light theme is built in")?;

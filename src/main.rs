@@ -7,7 +7,7 @@ use scorelife::command::mode::Mode;
 use scorelife::command::output::{self, OutputError};
 use scorelife::command::sweep::{self, SweepError};
 use scorelife::present::theme::{Theme, ThemeError};
-use scorelife::tui;
+use scorelife::tui::{self, ExplorerError};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -60,9 +60,8 @@ enum Failure {
     Sweep(#[from] SweepError),
     #[error(transparent)]
     Theme(#[from] ThemeError),
-    /// The explorer's and the key script's, in their words.
-    #[error("{0}")]
-    Explorer(String),
+    #[error(transparent)]
+    Explorer(#[from] ExplorerError),
 }
 
 fn fail(message: &str) -> ExitCode {
@@ -81,7 +80,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         return Ok(output::write_to_stdout("--man", &cli::man_page())?);
     }
     match cli.mode()? {
-        Mode::Script(options) => tui::script::run(&options).map_err(Failure::Explorer),
+        Mode::Script(options) => Ok(tui::script::run(&options)?),
         Mode::Figure(options) => Ok(on_the_pool(|| headless::figure(&options))?),
         Mode::Basin(options) => Ok(on_the_pool(|| headless::basin(&options))?),
         Mode::Export(options) => Ok(on_the_pool(|| headless::export(&options))?),
@@ -94,7 +93,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             // the theme is read and checked before the terminal is touched, so a bad one is
             // a plain one-line error on a normal screen
             let theme = Theme::load(options.theme.as_deref().unwrap_or("default"))?;
-            tui::run(&options.start, theme).map_err(Failure::Explorer)
+            Ok(tui::run(&options.start, theme)?)
         }
     }
 }

@@ -64,7 +64,7 @@ pub fn curve<'py>(
         let (document, nodes, samples, levels) = run::run(py, threads, move |_| {
             Estimate::run(&params, 0)
                 .check_memory(&memory_flags(&params))
-                .map_err(Failure::Value)?;
+                .map_err(|e| Failure::Value(e.to_string()))?;
             let episode = params.new_episode();
             let mut curve = params
                 .curve(&episode.state)

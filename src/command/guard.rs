@@ -409,20 +409,40 @@ impl Estimate {
     /// Refuses work whose memory is not there (more than the memory available now, or the
     /// process's address-space limit): `what` names the flags at fault ("--samples
     /// 10000000"). A failed allocation would abort the process instead, half-way.
-    pub fn check_memory(&self, what: &str) -> Result<(), String> {
+    pub fn check_memory(&self, what: &str) -> Result<(), MemoryError> {
         match available_memory() {
-            Some(available) if self.bytes > available => Err(format!(
-                "{what}: the work needs about {:.1} GB of memory and {:.1} GB are available; \
-                 expected {}",
-                self.bytes / 1e9,
-                available / 1e9,
-                if what.starts_with("--budget") {
-                    "a smaller budget"
-                } else {
-                    "fewer samples, a lower order or a shorter horizon"
-                }
-            )),
+            Some(available) if self.bytes > available => Err(MemoryError {
+                flags: what.to_string(),
+                needed: self.bytes,
+                available,
+            }),
             _ => Ok(()),
+        }
+    }
+}
+
+/// Work refused before it starts: it needs more memory than there is.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{flags}: the work needs about {:.1} GB of memory and {:.1} GB are available; expected {}",
+    .needed / 1e9,
+    .available / 1e9,
+    self.advice()
+)]
+pub struct MemoryError {
+    /// The flags at fault, as the user wrote them ("--samples 10000000").
+    pub flags: String,
+    /// Bytes.
+    pub needed: f64,
+    pub available: f64,
+}
+
+impl MemoryError {
+    fn advice(&self) -> &'static str {
+        if self.flags.starts_with("--budget") {
+            "a smaller budget"
+        } else {
+            "fewer samples, a lower order or a shorter horizon"
         }
     }
 }
@@ -558,7 +578,10 @@ mod tests {
             steps: 0.0,
             bytes: 1e18,
         };
-        let refused = impossible.check_memory("--samples 10000000").unwrap_err();
+        let refused = impossible
+            .check_memory("--samples 10000000")
+            .unwrap_err()
+            .to_string();
         assert!(
             refused.starts_with("--samples 10000000: the work needs about 1000000000.0 GB"),
             "{refused}"

@@ -16,7 +16,7 @@ use crate::engine::episode::Episode;
 use crate::engine::params::Params;
 use crate::engine::poly::FitError;
 use crate::present::figure::Window;
-use crate::present::svg;
+use crate::present::svg::{self, SvgError};
 use crate::present::theme::{Theme, ThemeError};
 use std::path::PathBuf;
 
@@ -35,11 +35,11 @@ pub enum HeadlessError {
     #[error(transparent)]
     Theme(#[from] ThemeError),
     /// The work's memory is not there.
-    #[error("{0}")]
-    Memory(String),
+    #[error(transparent)]
+    Memory(#[from] guard::MemoryError),
     /// The figure cannot be drawn (`--export FILE.svg`).
     #[error("--export {}: {error}", .path.display())]
-    Drawing { path: PathBuf, error: String },
+    Drawing { path: PathBuf, error: SvgError },
     #[error("--json: cannot encode: {0}")]
     Encode(serde_json::Error),
     #[error("--merge {}: cannot read: {error}", .path.display())]
@@ -296,7 +296,7 @@ pub fn figure(options: &FigureOptions) -> Result<(), HeadlessError> {
     Ok(target.write("export", svg.as_bytes())?)
 }
 
-fn drawing_error(path: &std::path::Path, error: String) -> HeadlessError {
+fn drawing_error(path: &std::path::Path, error: SvgError) -> HeadlessError {
     HeadlessError::Drawing {
         path: path.to_path_buf(),
         error,

@@ -21,9 +21,29 @@ pub enum ThemeError {
     },
     #[error("--theme {name}: cannot read: {error}")]
     Unreadable { name: String, error: std::io::Error },
-    /// The file's text, refused by [`Theme::parse`] in its words.
-    #[error("{0}")]
-    Parse(String),
+    #[error(transparent)]
+    Parse(#[from] ThemeParseError),
+}
+
+/// A theme file's text refused: toml's message placed at its line and key (a missing key
+/// has no line of its own).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("theme {file}: {}{message}", self.at())]
+pub struct ThemeParseError {
+    pub file: String,
+    /// The line and the key at fault.
+    pub place: Option<(usize, String)>,
+    pub message: String,
+}
+
+impl ThemeParseError {
+    /// "line N: key K: ", or nothing.
+    fn at(&self) -> String {
+        match &self.place {
+            Some((line, key)) => format!("line {line}: key {key}: "),
+            None => String::new(),
+        }
+    }
 }
 
 /// The one line, for the callers that report errors as text.
@@ -256,23 +276,25 @@ impl Theme {
         Self::parse(name_or_path, &text).map_err(ThemeError::Parse)
     }
 
-    /// Parses theme text; errors name the file, the line and the key. The error is text
-    /// (toml's message placed at its line and key), as the fuzz and guard tests read it.
-    pub fn parse(file: &str, text: &str) -> Result<Self, String> {
+    /// Parses theme text; errors name the file, the line and the key.
+    pub fn parse(file: &str, text: &str) -> Result<Self, ThemeParseError> {
         toml::from_str(text).map_err(|e: toml::de::Error| {
             let message = e.message().to_string();
-            match e.span() {
+            let place = match e.span() {
                 // a missing key has no line of its own: the span is the whole table
-                Some(span) if message.starts_with("missing field") && span.start == 0 => {
-                    format!("theme {file}: {message}")
-                }
+                Some(span) if message.starts_with("missing field") && span.start == 0 => None,
                 Some(span) => {
                     let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
                     let source = text.lines().nth(line - 1).unwrap_or_default();
                     let key = source.split('=').next().unwrap_or_default().trim();
-                    format!("theme {file}: line {line}: key {key}: {message}")
+                    Some((line, key.to_string()))
                 }
-                None => format!("theme {file}: {message}"),
+                None => None,
+            };
+            ThemeParseError {
+                file: file.to_string(),
+                place,
+                message,
             }
         })
     }

@@ -6,34 +6,10 @@
 //! given ([`export_to`], never over an existing file).
 
 use super::app::{App, Screen, SelfSimView};
+pub use super::error::ExportError;
 use crate::analysis::basin::Basin;
-use crate::command::output::{NotWritten, OutputError};
 use crate::present::figure::Sheet;
 use std::path::{Path, PathBuf};
-
-/// Why the view was not exported: the status line's (or the prompt's) words.
-#[derive(Debug, thiserror::Error)]
-pub enum ExportError {
-    /// The prompt's path is no `.svg` file.
-    #[error("expected a file name ending in .svg")]
-    NotSvg,
-    /// The figure shown, not built yet.
-    #[error("export: figure {0} is not built yet")]
-    NotBuilt(&'static str),
-    #[error("export: no basin map")]
-    NoBasin,
-    #[error("export: no self-similarity result at this step")]
-    NoSelfSim,
-    #[error("export: no curve yet")]
-    NoCurve,
-    /// The view cannot be drawn.
-    #[error("export: {0}")]
-    Drawing(String),
-    #[error(transparent)]
-    Output(#[from] OutputError),
-    #[error(transparent)]
-    NotWritten(#[from] NotWritten),
-}
 
 /// The size of an exported view, in pixels.
 pub const WIDTH: u32 = 1600;

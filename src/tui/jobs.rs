@@ -14,6 +14,7 @@ use crate::engine::episode::Episode;
 use crate::engine::faber::Faber;
 use crate::engine::model::Model;
 use crate::engine::params::Params;
+use crate::engine::poly::FitError;
 use crate::present::figure::{Sheet, envelope};
 use crate::tui::app::{Fine, SearchView, SelfSimView};
 use crate::tui::worker::{Job, Kind};
@@ -130,7 +131,7 @@ pub struct DecideJob {
 
 impl Job for DecideJob {
     /// The controller back, and the decision taken (or why there is none).
-    type Output = (Box<dyn Controller>, Result<Decision, String>);
+    type Output = (Box<dyn Controller>, Result<Decision, FitError>);
     const KIND: Kind = Kind::Decide;
 
     fn run(self, _: &Cancel) -> Option<Self::Output> {
@@ -138,7 +139,7 @@ impl Job for DecideJob {
             mut controller,
             state,
         } = self;
-        let result = controller.decide(&state).map_err(|e| e.to_string());
+        let result = controller.decide(&state);
         Some((controller, result))
     }
 }
@@ -186,12 +187,11 @@ pub struct FigureJob {
 
 impl Job for FigureJob {
     /// The figure's name and its sheet, or why it could not be built.
-    type Output = (FigureName, Result<Sheet, String>);
+    type Output = (FigureName, Result<Sheet, analysis::Error>);
     const KIND: Kind = Kind::Figure;
 
     fn run(self, _: &Cancel) -> Option<Self::Output> {
-        let result =
-            analysis::build(self.name, &self.params, self.steps).map_err(|e| e.to_string());
+        let result = analysis::build(self.name, &self.params, self.steps);
         Some((self.name, result))
     }
 }
@@ -229,7 +229,7 @@ pub struct BasinRowJob {
 
 impl Job for BasinRowJob {
     /// The row's episodes, `[approx, exact]`, or why they could not be run.
-    type Output = Result<[basin::Cells; 2], String>;
+    type Output = Result<[basin::Cells; 2], analysis::Error>;
     const KIND: Kind = Kind::Basin;
 
     /// The cells run on rayon's threads, which the engine's polling does not reach: the
@@ -238,7 +238,7 @@ impl Job for BasinRowJob {
         let pair = basin::pair_of(&self.params);
         match basin::row(&pair, &self.grid, self.row, self.steps, cancel) {
             Err(analysis::Error::Cancelled) => None,
-            result => Some(result.map_err(|e| e.to_string())),
+            result => Some(result),
         }
     }
 }

@@ -4,6 +4,7 @@
 
 pub mod app;
 pub mod colors;
+pub mod error;
 pub mod export;
 pub mod jobs;
 pub mod keymap;
@@ -16,6 +17,7 @@ pub mod worker;
 
 pub use crate::command::keymap::Action;
 pub use app::{App, Command, Options};
+pub use error::ExplorerError;
 pub use keymap::action_for;
 pub use terminal::run;
 

@@ -37,9 +37,11 @@
 
 use super::app::{App, Options};
 use super::colors::Colors;
+use super::error::{ExplorerError, LineError, ScriptError};
 use super::picture;
 use super::terminal;
 use super::{buffer_text, view};
+use crate::command::expected::Expected;
 use crate::command::mode::{MAX_SIZE, ScriptOptions, Size, Start};
 use crate::present::theme::Theme;
 use crossterm::event::{
@@ -66,9 +68,6 @@ pub enum Command {
 pub struct Script {
     pub commands: Vec<(usize, Command)>,
 }
-
-const EXPECTED: &str = "expected a key (space, enter, esc, left, right, up, down, tab, backspace, ctrl-c, \
-     or one character), wait, wait N, resize WxH, click COL ROW, or wheel up|down COL ROW";
 
 /// A key by name, as the script writes it.
 pub fn key(name: &str) -> Option<KeyEvent> {
@@ -111,30 +110,31 @@ pub fn key(name: &str) -> Option<KeyEvent> {
 }
 
 /// What `click` and `wheel` take: a cell of the largest screen `resize` allows.
-fn cell_expected() -> String {
-    format!(
-        "expected a column and a row, whole numbers, the column 0..={} and the row 0..={} (click 40 12)",
-        MAX_SIZE.width - 1,
-        MAX_SIZE.height - 1
-    )
+fn cell_expected() -> LineError {
+    LineError::Cell {
+        columns: MAX_SIZE.width,
+        rows: MAX_SIZE.height,
+    }
 }
 
-fn command(text: &str) -> Result<Command, String> {
+fn command(text: &str) -> Result<Command, LineError> {
     if text == "wait" {
         return Ok(Command::Wait);
     }
     if let Some(count) = text.strip_prefix("wait ") {
         return match count.trim().parse::<usize>() {
             Ok(n) if n > 0 => Ok(Command::WaitFor(n)),
-            _ => Err("expected wait N with N a positive integer".into()),
+            _ => Err(LineError::WaitCount),
         };
     }
     if let Some(size) = text.strip_prefix("resize") {
         if size.starts_with(char::is_whitespace) {
-            return Size::parse(size).map(Command::Resize).map_err(String::from);
+            return Size::parse(size)
+                .map(Command::Resize)
+                .map_err(|e: Expected| e.into());
         }
         if size.is_empty() {
-            return Err("expected resize WxH".into());
+            return Err(LineError::ResizeSize);
         }
     }
     let mut words = text.split_whitespace();
@@ -143,7 +143,7 @@ fn command(text: &str) -> Result<Command, String> {
         Some("wheel") => match words.next() {
             Some("up") => Some(MouseEventKind::ScrollUp),
             Some("down") => Some(MouseEventKind::ScrollDown),
-            _ => return Err("expected wheel up COL ROW or wheel down COL ROW".into()),
+            _ => return Err(LineError::Wheel),
         },
         _ => None,
     };
@@ -163,7 +163,7 @@ fn command(text: &str) -> Result<Command, String> {
             modifiers: KeyModifiers::NONE,
         }));
     }
-    key(text).map(Command::Key).ok_or_else(|| EXPECTED.into())
+    key(text).map(Command::Key).ok_or(LineError::Unknown)
 }
 
 /// The longest bad line an error shows whole.
@@ -179,7 +179,7 @@ fn shortened(line: &str) -> String {
 
 /// Parses a script; `name` (the file as given) starts the error:
 /// `--script NAME: line N: "TEXT": expected ...`.
-pub fn parse(name: &str, text: &str) -> Result<Script, String> {
+pub fn parse(name: &str, text: &str) -> Result<Script, ScriptError> {
     let mut script = Script::default();
     // an editor's byte-order mark is not a command
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -194,11 +194,11 @@ pub fn parse(name: &str, text: &str) -> Result<Script, String> {
             Some(at) => line[..at].trim_end(),
             None => line,
         };
-        let command = command(line).map_err(|reason| {
-            format!(
-                "--script {name}: line {number}: {:?}: {reason}",
-                shortened(line)
-            )
+        let command = command(line).map_err(|problem| ScriptError::Line {
+            name: name.to_string(),
+            number,
+            line: shortened(line),
+            problem,
         })?;
         script.commands.push((number, command));
     }
@@ -208,7 +208,12 @@ pub fn parse(name: &str, text: &str) -> Result<Script, String> {
 /// Replays a script against the app on a virtual terminal of `size`, after the start's
 /// controller steps (`--steps`); the final screen as text, one line per row.
 /// `e` writes its SVG files into the start's export folder, under free default names.
-pub fn replay(script: &Script, start: &Start, theme: Theme, size: Size) -> Result<String, String> {
+pub fn replay(
+    script: &Script,
+    start: &Start,
+    theme: Theme,
+    size: Size,
+) -> Result<String, ExplorerError> {
     replay_screen(script, start, theme, size).map(|buffer| buffer_text(&buffer))
 }
 
@@ -218,7 +223,7 @@ pub fn replay_screen(
     start: &Start,
     theme: Theme,
     size: Size,
-) -> Result<Buffer, String> {
+) -> Result<Buffer, ExplorerError> {
     replay_keeping(script, start, theme, size, None)
 }
 
@@ -230,7 +235,7 @@ fn replay_keeping(
     theme: Theme,
     size: Size,
     snapshot: Option<&std::path::Path>,
-) -> Result<Buffer, String> {
+) -> Result<Buffer, ExplorerError> {
     let options = Options {
         deterministic: true,
         colors: Colors::TrueColor,
@@ -241,12 +246,12 @@ fn replay_keeping(
     }
     app.wait_idle();
     let mut terminal = Terminal::new(TestBackend::new(size.width, size.height))
-        .map_err(|e| format!("--script: virtual terminal: {e}"))?;
+        .map_err(|e| ExplorerError::Virtual(e.to_string()))?;
     let draw = |terminal: &mut Terminal<TestBackend>, app: &App| {
         terminal
             .draw(|frame| view::render(app, frame))
             .map(drop)
-            .map_err(|e| format!("--script: virtual terminal: {e}"))
+            .map_err(|e| ExplorerError::Virtual(e.to_string()))
     };
     draw(&mut terminal, &app)?;
     for (_, command) in &script.commands {
@@ -265,7 +270,7 @@ fn replay_keeping(
                 terminal.backend_mut().resize(size.width, size.height);
                 terminal
                     .autoresize()
-                    .map_err(|e| format!("--script: virtual terminal: {e}"))?;
+                    .map_err(|e| ExplorerError::Virtual(e.to_string()))?;
                 terminal::handle(&mut app, &Event::Resize(size.width, size.height), area);
             }
         }
@@ -283,17 +288,20 @@ fn replay_keeping(
 
 /// `--script FILE --snapshot FILE|-`: every path is checked and the script parsed before
 /// anything is replayed; the screen is written atomically (or to stdout).
-pub fn run(options: &ScriptOptions) -> Result<(), String> {
+pub fn run(options: &ScriptOptions) -> Result<(), ExplorerError> {
     use crate::command::output::{self, Target};
     output::remove_temporaries_on_signal()?;
     let path = &options.script;
     let name = path.display().to_string();
     let text = if path.is_dir() {
-        Err(format!("--script {name}: is a directory, expected a file"))
+        Err(ScriptError::Directory(path.clone()))
     } else {
-        std::fs::read_to_string(path).map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound => format!("--script {name}: no such file"),
-            _ => format!("--script {name}: cannot read: {e}"),
+        std::fs::read_to_string(path).map_err(|error| match error.kind() {
+            std::io::ErrorKind::NotFound => ScriptError::Missing(path.clone()),
+            _ => ScriptError::Unreadable {
+                path: path.clone(),
+                error,
+            },
         })
     }?;
     let script = parse(&name, &text)?;
@@ -365,17 +373,19 @@ mod tests {
                 (6, Command::Key(KeyEvent::from(KeyCode::Char('q')))),
             ]
         );
-        let error = parse("demo.keys", "space\nwait\nfoo\n").unwrap_err();
+        let error = parse("demo.keys", "space\nwait\nfoo\n")
+            .unwrap_err()
+            .to_string();
         assert!(
             error.starts_with("--script demo.keys: line 3: \"foo\": expected a key (space"),
             "{error}"
         );
-        let error = parse("s.keys", "resize 5x5").unwrap_err();
+        let error = parse("s.keys", "resize 5x5").unwrap_err().to_string();
         assert!(
             error.contains("line 1: \"resize 5x5\": expected WxH"),
             "{error}"
         );
-        let error = parse("s.keys", "resize").unwrap_err();
+        let error = parse("s.keys", "resize").unwrap_err().to_string();
         assert!(error.contains("expected resize WxH"), "{error}");
     }
 
@@ -413,7 +423,7 @@ mod tests {
             "click 0 500",
             "click a b",
         ] {
-            let error = parse("m.keys", bad).unwrap_err();
+            let error = parse("m.keys", bad).unwrap_err().to_string();
             assert!(
                 error.contains(&format!("line 1: {bad:?}: expected a column and a row")),
                 "{error}"
@@ -426,7 +436,7 @@ mod tests {
         // the last cell of the largest screen is taken
         assert!(parse("m.keys", "click 999 499").is_ok());
         for bad in ["wheel", "wheel left 1 2", "wheel 1 2"] {
-            let error = parse("m.keys", bad).unwrap_err();
+            let error = parse("m.keys", bad).unwrap_err().to_string();
             assert!(
                 error.contains("expected wheel up COL ROW or wheel down COL ROW"),
                 "{error}"

@@ -6,6 +6,7 @@
 
 use super::app::{App, Command, Options};
 use super::colors::Colors;
+use super::error::ExplorerError;
 use super::export;
 use super::keymap::action_in;
 use super::view::{self, Spot};
@@ -37,7 +38,7 @@ const DRAIN: Duration = Duration::from_millis(1);
 /// Where events come from: the terminal, or a script.
 pub trait Events {
     /// The next event within `timeout`, or None.
-    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String>;
+    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, ExplorerError>;
 
     /// Whether the whole screen must be drawn anew (after a suspend: what ratatui drew
     /// last is no longer there).
@@ -55,13 +56,13 @@ pub struct Crossterm {
 }
 
 impl Crossterm {
-    pub fn new() -> Result<Self, String> {
+    pub fn new() -> Result<Self, ExplorerError> {
         // a signal the process was started ignoring (nohup's SIGHUP) stays ignored
         let watched: Vec<i32> = [SIGTERM, SIGHUP, SIGINT, SIGQUIT, SIGTSTP, SIGCONT]
             .into_iter()
             .filter(|&signal| !crate::command::output::ignored(signal))
             .collect();
-        let signals = Signals::new(&watched).map_err(|e| format!("cannot watch signals: {e}"))?;
+        let signals = Signals::new(&watched).map_err(ExplorerError::Signals)?;
         Ok(Self {
             signals,
             redraw: false,
@@ -116,15 +117,15 @@ fn hung_up() -> bool {
 }
 
 impl Events for Crossterm {
-    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, String> {
+    fn next(&mut self, timeout: Duration) -> Result<Option<Event>, ExplorerError> {
         self.take_signals();
         if hung_up() {
-            return Err("the terminal hung up".into());
+            return Err(ExplorerError::HungUp);
         }
-        if !event::poll(timeout).map_err(|e| format!("terminal: {e}"))? {
+        if !event::poll(timeout).map_err(|e| ExplorerError::Terminal(e.to_string()))? {
             return Ok(None);
         }
-        let event = event::read().map_err(|e| format!("terminal: {e}"))?;
+        let event = event::read().map_err(|e| ExplorerError::Terminal(e.to_string()))?;
         if event == Event::Key(KeyEvent::new(KeyCode::Char('z'), KeyModifiers::CONTROL)) {
             // what the terminal does with Ctrl-Z outside raw mode: SIGTSTP to the whole
             // foreground job (a shell script around the explorer stops too); ours arrives
@@ -192,22 +193,20 @@ fn capture_input() {
 /// releases the mouse and the paste mode, then ratatui's restores the rest before the
 /// message), Ctrl-C (raw mode delivers it as a key, which quits), and the signals
 /// [`Crossterm`] watches.
-pub fn run(start: &Start, theme: Theme) -> Result<(), String> {
+pub fn run(start: &Start, theme: Theme) -> Result<(), ExplorerError> {
     let options = Options {
         deterministic: false,
         colors: Colors::detect(),
     };
     if crate::command::output::stdout_was_closed() {
-        return Err(
-            "stdout is closed: the explorer draws its screen there; expected a terminal".into(),
-        );
+        return Err(ExplorerError::StdoutClosed);
     }
     // memory that is not there refuses the work before the terminal is taken (an
     // allocation failure would abort with it raw)
     let estimate = crate::command::guard::Estimate::run(&start.params, start.steps);
     estimate.check_memory(&crate::command::guard::memory_flags(&start.params))?;
     let mut events = Crossterm::new()?;
-    let mut terminal = ratatui::try_init().map_err(|e| format!("cannot open the terminal: {e}"))?;
+    let mut terminal = ratatui::try_init().map_err(ExplorerError::Open)?;
     capture_input();
     let result = {
         let mut app = App::start(start, theme, options);
@@ -296,7 +295,7 @@ fn act(app: &mut App, action: Action) {
 pub fn perform(app: &mut App, command: Command) {
     match command {
         Command::Export => {
-            let outcome = export::export(app).map_err(|e| e.to_string());
+            let outcome = export::export(app);
             app.report(outcome);
         }
         Command::AskExportPath => {
@@ -304,7 +303,7 @@ pub fn perform(app: &mut App, command: Command) {
             app.open_prompt(&path);
         }
         Command::ExportTo(path) => {
-            let outcome = export::export_to(app, &path).map_err(|e| e.to_string());
+            let outcome = export::export_to(app, &path);
             app.prompt_answered(outcome);
         }
     }
@@ -315,20 +314,22 @@ pub fn event_loop<B: Backend>(
     terminal: &mut Terminal<B>,
     app: &mut App,
     events: &mut impl Events,
-) -> Result<(), String> {
+) -> Result<(), ExplorerError> {
     let mut dirty = true;
     let mut last_tick = Instant::now();
     // the screen as last drawn, where the mouse points
     let mut area = Rect::default();
     loop {
         if events.take_redraw() {
-            terminal.clear().map_err(|e| format!("terminal: {e}"))?;
+            terminal
+                .clear()
+                .map_err(|e| ExplorerError::Terminal(e.to_string()))?;
             dirty = true;
         }
         if dirty {
             area = terminal
                 .draw(|frame| view::render(app, frame))
-                .map_err(|e| format!("terminal: {e}"))?
+                .map_err(|e| ExplorerError::Terminal(e.to_string()))?
                 .area;
             dirty = false;
         }

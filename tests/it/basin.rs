@@ -538,7 +538,9 @@ fn the_heat_scale_comes_from_the_theme() {
     let parsed = Theme::parse("mine.toml", &without).expect("parses");
     assert_eq!(parsed.heat, scorelife::present::theme::viridis());
     let one = format!("{without}heat = [\"#000000\"]\n");
-    let error = Theme::parse("mine.toml", &one).expect_err("one stop");
+    let error = Theme::parse("mine.toml", &one)
+        .expect_err("one stop")
+        .to_string();
     assert!(
         error.contains("heat") && error.contains("two or more"),
         "{error}"

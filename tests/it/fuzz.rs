@@ -118,7 +118,8 @@ proptest! {
         let text = lines.join("\n");
         match script::parse("fuzz.keys", &text) {
             Ok(parsed) => prop_assert!(parsed.commands.len() <= lines.len()),
-            Err(message) => {
+            Err(error) => {
+                let message = error.to_string();
                 one_clean_line(&message);
                 prop_assert!(message.starts_with("--script fuzz.keys: line "), "{}", message);
             }
@@ -127,8 +128,8 @@ proptest! {
 
     #[test]
     fn any_bytes_as_a_script_parse_or_fail_cleanly(text in any::<String>()) {
-        if let Err(message) = script::parse("fuzz.keys", &text) {
-            one_clean_line(&message);
+        if let Err(error) = script::parse("fuzz.keys", &text) {
+            one_clean_line(&error.to_string());
         }
     }
 }
@@ -210,7 +211,7 @@ proptest! {
         );
         match screen {
             Ok(text) => prop_assert!(text.lines().count() >= usize::from(height.min(10))),
-            Err(message) => one_clean_line(&message),
+            Err(error) => one_clean_line(&error.to_string()),
         }
     }
 }
@@ -320,7 +321,8 @@ proptest! {
         for m in &mutations {
             text = apply(&text, m);
         }
-        if let Err(message) = Theme::parse("fuzz.toml", &text) {
+        if let Err(error) = Theme::parse("fuzz.toml", &text) {
+            let message = error.to_string();
             one_clean_line(&message);
             prop_assert!(message.starts_with("theme fuzz.toml: "), "{}", message);
         }

@@ -134,7 +134,7 @@ fn a_missing_theme_key_is_named_without_a_wrong_line() {
         .filter(|line| !line.starts_with("cursor ="))
         .map(|line| format!("{line}\n"))
         .collect();
-    let error = Theme::parse("t.toml", &text).unwrap_err();
+    let error = Theme::parse("t.toml", &text).unwrap_err().to_string();
     assert!(error.contains("missing field `cursor`"), "{error}");
     assert!(!error.contains("line 1"), "{error}");
 }
@@ -148,7 +148,7 @@ fn a_script_may_start_with_a_byte_order_mark() {
 #[test]
 fn a_long_bad_script_line_is_cut_in_the_error() {
     let line = "x".repeat(10_000_000);
-    let error = script::parse("s.keys", &line).unwrap_err();
+    let error = script::parse("s.keys", &line).unwrap_err().to_string();
     assert!(error.len() < 400, "{} bytes", error.len());
     assert!(error.contains("line 1") && error.contains('…'), "{error}");
 }

@@ -14,7 +14,7 @@ use ratatui::style::Color;
 use scorelife::engine::params::Preset;
 use scorelife::tui::app::PARAMS;
 use scorelife::tui::terminal::{Events, event_loop};
-use scorelife::tui::{App, buffer_text};
+use scorelife::tui::{App, ExplorerError, buffer_text};
 use std::collections::VecDeque;
 use std::ops::RangeInclusive;
 use std::time::Duration;
@@ -28,8 +28,10 @@ const DONE: &str = "script done";
 struct Script(VecDeque<Option<Event>>);
 
 impl Events for Script {
-    fn next(&mut self, _: Duration) -> Result<Option<Event>, String> {
-        self.0.pop_front().ok_or_else(|| DONE.to_string())
+    fn next(&mut self, _: Duration) -> Result<Option<Event>, ExplorerError> {
+        self.0
+            .pop_front()
+            .ok_or_else(|| ExplorerError::Terminal(DONE.to_string()))
     }
 }
 
@@ -50,8 +52,8 @@ fn drive(app: &mut App, (width, height): (u16, u16), events: &[Event]) {
     );
     let end = event_loop(&mut terminal, app, &mut script);
     assert_eq!(
-        end,
-        Err(DONE.to_string()),
+        end.map_err(|e| e.to_string()),
+        Err(format!("terminal: {DONE}")),
         "the loop ran to the script's end"
     );
     app.wait_idle();

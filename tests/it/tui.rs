@@ -208,7 +208,7 @@ fn event_loop_runs_on_a_test_backend() {
     use std::time::Duration;
     struct Script(Vec<Event>);
     impl Events for Script {
-        fn next(&mut self, _: Duration) -> Result<Option<Event>, String> {
+        fn next(&mut self, _: Duration) -> Result<Option<Event>, scorelife::tui::ExplorerError> {
             Ok(if self.0.is_empty() {
                 None
             } else {

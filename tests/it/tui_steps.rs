@@ -78,7 +78,7 @@ fn q_quits_while_the_first_steps_are_taken() {
     use std::time::Duration;
     struct Keys(Vec<Event>);
     impl Events for Keys {
-        fn next(&mut self, _: Duration) -> Result<Option<Event>, String> {
+        fn next(&mut self, _: Duration) -> Result<Option<Event>, scorelife::tui::ExplorerError> {
             Ok((!self.0.is_empty()).then(|| self.0.remove(0)))
         }
     }

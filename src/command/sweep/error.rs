@@ -76,8 +76,8 @@ pub enum SweepError {
     #[error("--jsonl: cannot encode: {0}")]
     Encode(serde_json::Error),
     /// The work's memory is not there.
-    #[error("{0}")]
-    Memory(String),
+    #[error(transparent)]
+    Memory(#[from] crate::command::guard::MemoryError),
     #[error(transparent)]
     Output(#[from] OutputError),
     #[error("--merge {}: cannot read: {error}", .path.display())]

@@ -37,6 +37,21 @@ pub const SIZE_RANGE: std::ops::RangeInclusive<u32> = 100..=10_000;
 
 type Area<'a> = DrawingArea<DashedSvg<'a>, Shift>;
 
+/// Why no document was drawn.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SvgError {
+    /// A side outside [`SIZE_RANGE`].
+    #[error(
+        "figure size {width}x{height}: expected each side in {}..={}",
+        SIZE_RANGE.start(),
+        SIZE_RANGE.end()
+    )]
+    Size { width: u32, height: u32 },
+    /// plotters' own failure (its backend writes into a string: in practice never).
+    #[error("cannot draw the figure: {0}")]
+    Draw(String),
+}
+
 /// The whole figure as an SVG document of `width` × `height` pixels.
 pub fn render(
     params: &Params,
@@ -46,7 +61,7 @@ pub fn render(
     theme: &Theme,
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, SvgError> {
     check_size(width, height)?;
     let score = figure::score_panel(params, curve, window, None, None);
     let trajectory = figure::trajectory_panels(params.system, episode, false);
@@ -63,7 +78,7 @@ pub fn render_sheet(
     theme: &Theme,
     width: u32,
     height: u32,
-) -> Result<String, String> {
+) -> Result<String, SvgError> {
     check_size(width, height)?;
     document(theme, width, height, |root, style| {
         draw_sheet(root, style, sheet)
@@ -76,7 +91,7 @@ fn document(
     width: u32,
     height: u32,
     draw: impl FnOnce(&Area, &Style) -> DrawResult,
-) -> Result<String, String> {
+) -> Result<String, SvgError> {
     let dashes = SharedDashes::default();
     let mut out = String::new();
     {
@@ -86,21 +101,16 @@ fn document(
         );
         let root = backend.into_drawing_area();
         let style = Style::new(theme, width, height, dashes.clone());
-        draw(&root, &style).map_err(|e| format!("cannot draw the figure: {e}"))?;
-        root.present()
-            .map_err(|e| format!("cannot draw the figure: {e}"))?;
+        draw(&root, &style).map_err(|e| SvgError::Draw(e.to_string()))?;
+        root.present().map_err(|e| SvgError::Draw(e.to_string()))?;
     }
     let svg = dashes.borrow().apply(&out);
     Ok(svg)
 }
 
-fn check_size(width: u32, height: u32) -> Result<(), String> {
+fn check_size(width: u32, height: u32) -> Result<(), SvgError> {
     if !SIZE_RANGE.contains(&width) || !SIZE_RANGE.contains(&height) {
-        return Err(format!(
-            "figure size {width}x{height}: expected each side in {}..={}",
-            SIZE_RANGE.start(),
-            SIZE_RANGE.end()
-        ));
+        return Err(SvgError::Size { width, height });
     }
     Ok(())
 }

@@ -47,7 +47,7 @@ impl App {
         // memory that is not there refuses the work: an allocation failure would abort
         // with the terminal raw
         if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
-            self.complain(refused);
+            self.complain(refused.to_string());
             return;
         }
         if estimate.is_heavy() {
@@ -86,7 +86,7 @@ impl App {
         }
         let estimate = Estimate::search_at(&params, &state);
         if let Err(refused) = estimate.check_memory(&memory_flags(&params)) {
-            self.complain(refused);
+            self.complain(refused.to_string());
             return;
         }
         let job = SearchJob {

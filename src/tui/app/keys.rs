@@ -3,6 +3,7 @@
 use super::{App, Command, PARAMS, Param, Prompt, PromptFor, Screen};
 use crate::command::keymap::{Action, Scope};
 use crate::engine::systems::SystemId;
+use crate::tui::error::ExportError;
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use std::path::{Path, PathBuf};
 
@@ -107,10 +108,10 @@ impl App {
     }
 
     /// The outcome of a command, on the status line (an error as one).
-    pub fn report(&mut self, outcome: Result<String, String>) {
+    pub fn report(&mut self, outcome: Result<String, ExportError>) {
         match outcome {
             Ok(message) => self.say(message),
-            Err(message) => self.complain(message),
+            Err(error) => self.complain(error.to_string()),
         }
     }
 
@@ -221,7 +222,7 @@ impl App {
 
     /// The outcome of writing the prompt's file: done closes the prompt; a failure (the
     /// file exists, no such folder) is said and the prompt stays open for another path.
-    pub fn prompt_answered(&mut self, outcome: Result<String, String>) {
+    pub fn prompt_answered(&mut self, outcome: Result<String, ExportError>) {
         if outcome.is_ok() {
             self.prompt = None;
         }

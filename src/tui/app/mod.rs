@@ -28,7 +28,7 @@ use super::jobs::DecideJob;
 use super::slot::Slot;
 use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
-use crate::analysis::{FigureName, SelfSimilarity, Spectrum};
+use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
 use crate::command::mode::{Start, default_replan_choice};
 use crate::engine::bound::ScoreMin;
 use crate::engine::control::Controller;
@@ -270,7 +270,7 @@ pub struct Latest<'a> {
     /// Theorem 2 at the current step, while its view is open.
     pub selfsim: &'a Option<SelfSimView>,
     /// The latest figure built: its name and its sheet, or why it could not be built.
-    pub sheet: &'a Option<(FigureName, Result<Sheet, String>)>,
+    pub sheet: &'a Option<(FigureName, Result<Sheet, analysis::Error>)>,
     /// The basin map of the current parameters, as far as it is computed (kept when
     /// finished until a parameter changes).
     pub basin: &'a Option<BasinView>,

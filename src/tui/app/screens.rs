@@ -3,7 +3,7 @@
 
 use super::{App, BasinSetup, BasinView, FigureParams, Live, Params, Screen, SelfSimView};
 use crate::analysis::basin::{Cells, Grid, Map};
-use crate::analysis::{FigureName, figures_on};
+use crate::analysis::{self, FigureName, figures_on};
 use crate::command::guard::{Estimate, memory_flags};
 use crate::present::figure::Sheet;
 use crate::tui::jobs::{BasinRowJob, FigureJob, SelfSimJob};
@@ -22,7 +22,7 @@ pub(super) struct SelfSimState {
 #[derive(Default)]
 pub(super) struct FigureState {
     pub(super) slot: Slot<FigureJob>,
-    pub(super) shown: Option<(FigureName, Result<Sheet, String>)>,
+    pub(super) shown: Option<(FigureName, Result<Sheet, analysis::Error>)>,
 }
 
 /// The basin map: the work of its next row and the map as far as it is computed (kept when
@@ -171,7 +171,7 @@ impl App {
         );
         if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
             self.screen = Screen::of(self.screen.live());
-            self.complain(refused);
+            self.complain(refused.to_string());
             return;
         }
         self.basin.view = Some(BasinView {
@@ -261,7 +261,7 @@ impl App {
         };
         let estimate = Estimate::figure(name, &params, steps);
         if let Err(refused) = estimate.check_memory(&memory_flags(&params)) {
-            self.complain(refused);
+            self.complain(refused.to_string());
             return false;
         }
         let job = FigureJob {
@@ -275,7 +275,7 @@ impl App {
     }
 
     /// A figure built, or why it could not be (said as well).
-    fn take_sheet(&mut self, (name, result): (FigureName, Result<Sheet, String>)) {
+    fn take_sheet(&mut self, (name, result): (FigureName, Result<Sheet, analysis::Error>)) {
         if let Err(e) = &result {
             self.complain(format!("figure {}: {e}", name.name()));
         }
@@ -301,7 +301,7 @@ impl App {
 
     /// A row of the basin map: the next one asked for, or the map done (or why the row
     /// could not be computed).
-    fn take_basin_row(&mut self, result: Result<[Cells; 2], String>) {
+    fn take_basin_row(&mut self, result: Result<[Cells; 2], analysis::Error>) {
         let Some(view) = &mut self.basin.view else {
             return;
         };
@@ -318,7 +318,7 @@ impl App {
                 }
             }
             Err(e) => {
-                view.error = Some(e.clone());
+                view.error = Some(e.to_string());
                 self.complain(format!("basin map: {e}"));
             }
         }

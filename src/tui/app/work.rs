@@ -5,6 +5,7 @@
 use super::{App, Latest, PreSteps};
 use crate::command::guard::{Estimate, memory_flags};
 use crate::engine::control::{Controller, Decision};
+use crate::engine::poly::FitError;
 use crate::tui::jobs::DecideJob;
 use crate::tui::worker::Kind;
 use std::time::Duration;
@@ -17,7 +18,7 @@ impl App {
         let estimate = Estimate::decision_at(&self.params, &self.episode.state);
         if let Err(refused) = estimate.check_memory(&memory_flags(&self.params)) {
             self.running = false;
-            self.complain(refused);
+            self.complain(refused.to_string());
             return;
         }
         if estimate.is_heavy() && self.pre_steps.is_none() {
@@ -207,7 +208,7 @@ impl App {
     /// The controller back from a decision, and the decision taken (or why there is none).
     fn take_decision(
         &mut self,
-        (controller, result): (Box<dyn Controller>, Result<Decision, String>),
+        (controller, result): (Box<dyn Controller>, Result<Decision, FitError>),
     ) {
         self.controller = Some(controller);
         match result {

@@ -39,7 +39,7 @@ pub(super) fn draw(app: &App, frame: &mut Frame, area: Rect, palette: &Palette, 
                     format!("figure {} could not be built", name.name()),
                     palette.error(),
                 ),
-                Line::raw(e.clone()),
+                Line::raw(e.to_string()),
             ],
             _ => vec![Line::styled(
                 format!(
