@@ -1,7 +1,9 @@
 //! The Score-life function of a system chosen at run time.
 //!
 //! Front ends do not know which system runs: they hold a [`Model`] (an `Arc<dyn Model>`
-//! made once per run by [`crate::params::Params::model`]) and states as [`Coords`]. Every
+//! made once per run by [`crate::params::Params::model`]) and states as [`Coords`]. Three
+//! small traits make it up: [`Model`] evaluates S, [`Plant`] is the system an episode
+//! steps, [`Planners`] builds the Score-life controllers. Every
 //! method is one dynamic call into the monomorphised [`ScoreLife`] of the system, whose
 //! rollouts then make direct calls: batches stay as fast as the generic code is.
 
@@ -16,12 +18,10 @@ use crate::system::{Spec, System};
 use std::fmt::Debug;
 use std::sync::Arc;
 
-/// S(l, x) of some system, on coordinates. See [`ScoreLife`] for each operation.
-pub trait Model: Debug + Send + Sync {
+/// The system as an episode drives it: its facts, its reset and one step of the
+/// environment.
+pub trait Plant: Debug + Send + Sync {
     fn spec(&self) -> &'static Spec;
-    fn cost(&self) -> Cost;
-    fn gamma(&self) -> f64;
-    fn horizon(&self) -> usize;
     /// M, the number of actions.
     fn actions(&self) -> u8;
     fn action_label(&self, action: u8) -> String;
@@ -30,21 +30,13 @@ pub trait Model: Debug + Send + Sync {
     fn terminated(&self, state: &Coords) -> bool;
     /// Whether any state ends an episode (the pendulum's never end before their limit).
     fn can_terminate(&self) -> bool;
-    /// Whether the rollout from `state` contributes nothing more.
-    fn absorbed(&self, state: &Coords) -> bool;
-    /// g(x, u) and f(x, u) (on a stochastic table the expected g and the median outcome).
-    fn step(&self, state: &Coords, action: u8) -> (f64, Coords);
     /// Whether an action's outcome is drawn (a stochastic table's), so that episodes take
-    /// the environment's draws ([`Model::sample`]).
+    /// the environment's draws ([`Plant::sample`]).
     fn stochastic(&self) -> bool {
         false
     }
-    /// Where a stochastic table's agent may be under the digits of `life` from `state`: the
-    /// occupancy sum_{k < H} gamma^k d_k(s) of each state (None on a deterministic system).
-    fn occupancy(&self, life: &Life, state: &Coords) -> Option<Vec<f64>> {
-        let _ = (life, state);
-        None
-    }
+    /// g(x, u) and f(x, u) (on a stochastic table the expected g and the median outcome).
+    fn step(&self, state: &Coords, action: u8) -> (f64, Coords);
     /// The outcome an episode's step takes with the environment's draw `u` in [0, 1)
     /// (unused by a deterministic system).
     fn sample(&self, state: &Coords, action: u8, u: f64) -> Sampled {
@@ -59,6 +51,39 @@ pub trait Model: Debug + Send + Sync {
     }
     /// The environment's reward for `state --action--> next`.
     fn reward(&self, state: &Coords, action: u8, next: &Coords) -> f64;
+}
+
+/// The Score-life controllers, built on the monomorphised function.
+pub trait Planners {
+    /// The bound controller on this function.
+    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller>;
+    /// The approximate controller on this function.
+    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller>;
+    /// The exact controller on this function.
+    fn exact(
+        &self,
+        order: u32,
+        replan: usize,
+        optimizer: Optimizer,
+        rng: Pcg64,
+    ) -> Box<dyn Controller>;
+}
+
+/// S(l, x) of some system, on coordinates: evaluation only (see [`ScoreLife`] for each
+/// operation). The system it is of comes with it as [`Plant`], the controllers built on it
+/// as [`Planners`]: code that steps a system without S takes a `&dyn Plant`.
+pub trait Model: Plant + Planners {
+    fn cost(&self) -> Cost;
+    fn gamma(&self) -> f64;
+    fn horizon(&self) -> usize;
+    /// Whether the rollout from `state` contributes nothing more.
+    fn absorbed(&self, state: &Coords) -> bool;
+    /// Where a stochastic table's agent may be under the digits of `life` from `state`: the
+    /// occupancy sum_{k < H} gamma^k d_k(s) of each state (None on a deterministic system).
+    fn occupancy(&self, life: &Life, state: &Coords) -> Option<Vec<f64>> {
+        let _ = (life, state);
+        None
+    }
     /// S(l, x).
     fn score(&self, life: &dyn Digits, state: &Coords) -> f64;
     /// The first `n` steps of the rollout of l from x.
@@ -92,18 +117,6 @@ pub trait Model: Debug + Send + Sync {
     fn with_horizon(&self, horizon: usize) -> Arc<dyn Model>;
     /// min_l S(l, x), certified by branch and bound unless the budget runs out.
     fn min_score(&self, state: &Coords, search: Search) -> ScoreMin;
-    /// The bound controller on this function.
-    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller>;
-    /// The approximate controller on this function.
-    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller>;
-    /// The exact controller on this function.
-    fn exact(
-        &self,
-        order: u32,
-        replan: usize,
-        optimizer: Optimizer,
-        rng: Pcg64,
-    ) -> Box<dyn Controller>;
 }
 
 /// What one step of an episode did.
@@ -132,18 +145,9 @@ fn coords<X: AsRef<[f64]>>(state: &X) -> Coords {
     })
 }
 
-impl<S: System> Model for ScoreLife<S> {
+impl<S: System> Plant for ScoreLife<S> {
     fn spec(&self) -> &'static Spec {
         self.system.spec()
-    }
-    fn cost(&self) -> Cost {
-        self.cost
-    }
-    fn gamma(&self) -> f64 {
-        self.gamma
-    }
-    fn horizon(&self) -> usize {
-        self.horizon
     }
     fn actions(&self) -> u8 {
         self.system.actions()
@@ -157,14 +161,11 @@ impl<S: System> Model for ScoreLife<S> {
     fn reset(&self, seed: u64) -> Coords {
         coords(&self.system.reset(seed))
     }
-    fn can_terminate(&self) -> bool {
-        self.system.can_terminate()
-    }
     fn terminated(&self, state: &Coords) -> bool {
         self.system.terminated(&self.system.state(state))
     }
-    fn absorbed(&self, state: &Coords) -> bool {
-        ScoreLife::absorbed(self, &self.system.state(state))
+    fn can_terminate(&self) -> bool {
+        self.system.can_terminate()
     }
     fn step(&self, state: &Coords, action: u8) -> (f64, Coords) {
         let (g, next) = ScoreLife::step(self, &self.system.state(state), action);
@@ -173,6 +174,39 @@ impl<S: System> Model for ScoreLife<S> {
     fn reward(&self, state: &Coords, action: u8, next: &Coords) -> f64 {
         let s = &self.system;
         s.reward(&s.state(state), action, &s.state(next))
+    }
+}
+
+impl<S: System> Planners for ScoreLife<S> {
+    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller> {
+        Box::new(Bound::new(*self, search, replan))
+    }
+    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
+        Box::new(Approx::new(*self, degree, samples, rng))
+    }
+    fn exact(
+        &self,
+        order: u32,
+        replan: usize,
+        optimizer: Optimizer,
+        rng: Pcg64,
+    ) -> Box<dyn Controller> {
+        Box::new(Exact::new(*self, order, replan, optimizer, rng))
+    }
+}
+
+impl<S: System> Model for ScoreLife<S> {
+    fn cost(&self) -> Cost {
+        self.cost
+    }
+    fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    fn horizon(&self) -> usize {
+        self.horizon
+    }
+    fn absorbed(&self, state: &Coords) -> bool {
+        ScoreLife::absorbed(self, &self.system.state(state))
     }
     fn score(&self, life: &dyn Digits, state: &Coords) -> f64 {
         ScoreLife::score(self, &life, &self.system.state(state))
@@ -231,20 +265,5 @@ impl<S: System> Model for ScoreLife<S> {
     }
     fn min_score(&self, state: &Coords, search: Search) -> ScoreMin {
         ScoreLife::min_score(self, &self.system.state(state), search)
-    }
-    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller> {
-        Box::new(Bound::new(*self, search, replan))
-    }
-    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
-        Box::new(Approx::new(*self, degree, samples, rng))
-    }
-    fn exact(
-        &self,
-        order: u32,
-        replan: usize,
-        optimizer: Optimizer,
-        rng: Pcg64,
-    ) -> Box<dyn Controller> {
-        Box::new(Exact::new(*self, order, replan, optimizer, rng))
     }
 }

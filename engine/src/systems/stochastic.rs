@@ -18,7 +18,7 @@ use crate::control::{Approx, Bound, Controller, Decision, Diagnostics, Exact, Op
 use crate::coords::Coords;
 use crate::cost::Cost;
 use crate::life::{Digits, Life, Lives};
-use crate::model::Model;
+use crate::model::{Model, Planners, Plant};
 use crate::poly::FitError;
 use crate::rng::Pcg64;
 use crate::score::{ScoreLife, Step};
@@ -269,18 +269,9 @@ fn likeliest(d: &Dist) -> Coords {
     Coords::of([d.likeliest() as f64])
 }
 
-impl Model for Stochastic {
+impl Plant for Stochastic {
     fn spec(&self) -> &'static Spec {
         self.table().spec
-    }
-    fn cost(&self) -> Cost {
-        self.cost
-    }
-    fn gamma(&self) -> f64 {
-        self.score.gamma
-    }
-    fn horizon(&self) -> usize {
-        self.score.horizon
     }
     fn actions(&self) -> u8 {
         self.table().actions
@@ -300,9 +291,6 @@ impl Model for Stochastic {
     fn can_terminate(&self) -> bool {
         true
     }
-    fn absorbed(&self, state: &Coords) -> bool {
-        self.terminated(state)
-    }
     fn stochastic(&self) -> bool {
         true
     }
@@ -313,10 +301,55 @@ impl Model for Stochastic {
         let next = self.table().sample(self.index(state), action, 0.5).next;
         (-reward, Coords::of([f64::from(next)]))
     }
+    fn sample(&self, state: &Coords, action: u8, u: f64) -> crate::model::Sampled {
+        let o = self.table().sample(self.index(state), action, u);
+        crate::model::Sampled {
+            cost: self.entry_cost(o.reward),
+            reward: o.reward,
+            next: Coords::of([f64::from(o.next)]),
+            terminated: o.terminated || self.table().terminal[o.next as usize],
+        }
+    }
     fn reward(&self, state: &Coords, action: u8, next: &Coords) -> f64 {
         let list = self.table().entries(self.index(state), action);
         let to = self.index(next) as u32;
         list.iter().find(|o| o.next == to).map_or(0.0, |o| o.reward)
+    }
+}
+
+impl Planners for Stochastic {
+    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller> {
+        Box::new(Bound::new(self.score, search, replan))
+    }
+    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
+        Box::new(Observed {
+            model: *self,
+            approx: Approx::new(self.score, degree, samples, rng),
+        })
+    }
+    fn exact(
+        &self,
+        order: u32,
+        replan: usize,
+        optimizer: Optimizer,
+        rng: Pcg64,
+    ) -> Box<dyn Controller> {
+        Box::new(Exact::new(self.score, order, replan, optimizer, rng))
+    }
+}
+
+impl Model for Stochastic {
+    fn cost(&self) -> Cost {
+        self.cost
+    }
+    fn gamma(&self) -> f64 {
+        self.score.gamma
+    }
+    fn horizon(&self) -> usize {
+        self.score.horizon
+    }
+    fn absorbed(&self, state: &Coords) -> bool {
+        self.terminated(state)
     }
     fn occupancy(&self, life: &Life, state: &Coords) -> Option<Vec<f64>> {
         let n = self.table().states();
@@ -334,15 +367,6 @@ impl Model for Stochastic {
             discount *= self.score.gamma;
         }
         Some(occupancy)
-    }
-    fn sample(&self, state: &Coords, action: u8, u: f64) -> crate::model::Sampled {
-        let o = self.table().sample(self.index(state), action, u);
-        crate::model::Sampled {
-            cost: self.entry_cost(o.reward),
-            reward: o.reward,
-            next: Coords::of([f64::from(o.next)]),
-            terminated: o.terminated || self.table().terminal[o.next as usize],
-        }
     }
     fn score(&self, life: &dyn Digits, state: &Coords) -> f64 {
         self.score.score(&life, &self.dist(state))
@@ -410,24 +434,6 @@ impl Model for Stochastic {
     }
     fn min_score(&self, state: &Coords, search: Search) -> ScoreMin {
         self.score.min_score(&self.dist(state), search)
-    }
-    fn bound(&self, search: Search, replan: usize) -> Box<dyn Controller> {
-        Box::new(Bound::new(self.score, search, replan))
-    }
-    fn approx(&self, degree: usize, samples: usize, rng: Pcg64) -> Box<dyn Controller> {
-        Box::new(Observed {
-            model: *self,
-            approx: Approx::new(self.score, degree, samples, rng),
-        })
-    }
-    fn exact(
-        &self,
-        order: u32,
-        replan: usize,
-        optimizer: Optimizer,
-        rng: Pcg64,
-    ) -> Box<dyn Controller> {
-        Box::new(Exact::new(self.score, order, replan, optimizer, rng))
     }
 }
 

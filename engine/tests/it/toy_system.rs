@@ -10,7 +10,7 @@ use scorelife_engine::cost::Cost;
 use scorelife_engine::episode::Episode;
 use scorelife_engine::faber::Faber;
 use scorelife_engine::life::{Life, Lives};
-use scorelife_engine::model::Model;
+use scorelife_engine::model::{Model, Planners};
 use scorelife_engine::poly::{FitError, Poly};
 use scorelife_engine::rng::numpy_pcg64;
 use scorelife_engine::score::ScoreLife;
