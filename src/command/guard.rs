@@ -279,7 +279,8 @@ impl Estimate {
     /// The basin map over `grid`, the episodes' real lengths measured where the work may be
     /// heavy: if every episode running to its cap would take ten seconds or more, the
     /// episodes of both controllers from a few cells (the centre and two corners, a
-    /// small part of a map that large) tell how long they last. `rows` is how many of the
+    /// small part of a map that large; on a board the centre and the corners that are no
+    /// hole nor goal) tell how long they last. `rows` is how many of the
     /// grid's rows are computed (a shard's, or all).
     pub fn basin_measured(
         controllers: &[Params; 2],
@@ -295,7 +296,30 @@ impl Estimate {
         }
         let cap = basin::episode_steps(&controllers[0], steps);
         let (w, h) = (grid.x.cells, grid.y.cells);
-        let pilots = [(w / 2, h / 2), (0, 0), (w - 1, h - 1)];
+        let (pilots, open) = if grid.board().is_some() {
+            // a board's holes and goal end an episode at once: the pilots are the centre
+            // and the corners an episode runs from, and the map costs what its open cells do
+            let model = controllers[0].model();
+            let runs = |&(col, row): &(usize, usize)| !model.terminated(&grid.state(col, row));
+            let corners = [
+                (w / 2, h / 2),
+                (0, 0),
+                (w - 1, 0),
+                (0, h - 1),
+                (w - 1, h - 1),
+            ];
+            let pilots: Vec<(usize, usize)> = corners.into_iter().filter(runs).collect();
+            let open = (0..h)
+                .flat_map(|row| (0..w).map(move |col| (col, row)))
+                .filter(runs)
+                .count();
+            (pilots, open as f64 / (w * h) as f64)
+        } else {
+            (vec![(w / 2, h / 2), (0, 0), (w - 1, h - 1)], 1.0)
+        };
+        if pilots.is_empty() {
+            return whole;
+        }
         let shares = controllers.clone().map(|p| {
             let lasted: usize = pilots
                 .iter()
@@ -303,7 +327,8 @@ impl Estimate {
                     basin::cell(&p, grid.state(col, row), cap).map_or(cap, |(n, _, _)| n)
                 })
                 .sum();
-            (lasted as f64 / (pilots.len() * cap.max(1)) as f64).max(1.0 / cap.max(1) as f64)
+            let share = lasted as f64 / (pilots.len() * cap.max(1)) as f64;
+            (share * open).max(1.0 / cap.max(1) as f64)
         });
         Self::basin_with(controllers, cells, steps, shares)
     }

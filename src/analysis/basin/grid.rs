@@ -204,7 +204,7 @@ impl Grid {
     }
 
     /// On a finite system: the board's (rows, columns), which the grid spans cell by cell.
-    fn board(&self) -> Option<(usize, usize)> {
+    pub fn board(&self) -> Option<(usize, usize)> {
         self.x.var.system.board()
     }
 
