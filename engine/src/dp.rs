@@ -4,17 +4,12 @@
 //!
 //! The rules as decided: docs/design.md §16.
 
-use crate::control::{Controller, Decision, Diagnostics};
-use crate::coords::Coords;
 use crate::cost::Cost;
+use crate::finite::{Table, Tabular};
 use crate::life::Life;
-use crate::model::Model;
-use crate::poly::FitError;
-use crate::systems::finite::{Table, Tabular, index};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 use std::sync::{Arc, Mutex, PoisonError};
-use std::time::Instant;
 
 /// Value iteration stops after this many sweeps if it has not reached its fixed point.
 pub const MAX_SWEEPS: usize = 1_000_000;
@@ -293,53 +288,4 @@ pub struct Report {
     pub life: Option<Vec<f64>>,
     pub policy: Vec<u8>,
     pub value: Vec<f64>,
-}
-
-impl Dp {
-    /// The optimum at state `s`, with S at l_pi*(s) under `model` (the same table's).
-    pub fn here(&self, table: &'static Table, model: &dyn Model, s: usize) -> Here {
-        let state = Coords::of([s as f64]);
-        let life = self.life.as_ref().map(|life| life[s]);
-        let score = life.map(|_| {
-            let digits = self.life_digits(table, s, model.horizon());
-            model.scores_with(1, &state, &|_| digits.clone())[0]
-        });
-        Here {
-            life,
-            score,
-            value: self.value[s],
-        }
-    }
-
-    /// The `dp` object at state `s`.
-    pub fn report(&self, table: &'static Table, model: &dyn Model, s: usize) -> Report {
-        Report {
-            here: self.here(table, model, s),
-            life: self.life.clone(),
-            policy: self.policy.clone(),
-            value: self.value.clone(),
-        }
-    }
-}
-
-/// `--controller dp`: the action pi*(x).
-pub struct DpController {
-    pub table: &'static Table,
-    pub dp: Arc<Dp>,
-}
-
-impl Controller for DpController {
-    fn decide(&mut self, state: &Coords) -> Result<Decision, FitError> {
-        let start = Instant::now();
-        let s = index(&state.to_array(), self.table.states());
-        let q = self.dp.q_values(self.table, s);
-        Ok(Decision {
-            action: self.dp.policy[s],
-            diagnostics: Diagnostics::Dp {
-                value: self.dp.value[s],
-                q,
-            },
-            elapsed: start.elapsed(),
-        })
-    }
 }

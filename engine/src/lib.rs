@@ -7,11 +7,12 @@
 //!
 //! Layers, bottom up: `rng` and `life` (random streams, digit sequences), `real` (f64
 //! formulas for one value or for lanes), `cancel` (stopping work part-way), `spec` and
-//! `table` (what people are told of a system, a finite system's table), `system` and
-//! `systems` (what is controlled), `cost`, `settle` (when a rollout may stop early) and
+//! `table` (what people are told of a system, a finite system's table), `system`, `finite`
+//! (a table as a system) and `systems` (what is controlled), `cost`, `settle` (when a rollout may stop early) and
 //! `score` (S(l, x), its rollouts side by side in `lanes`), `faber` and `poly` (its two
 //! representations), `control` (the controllers), `model` (S(l, x) and the controllers of a
-//! system chosen at run time, behind one trait), `curve` (both representations at one state,
+//! system chosen at run time, behind one trait), `optimum` (DP's optimum beside S and
+//! `--controller dp`), `curve` (both representations at one state,
 //! of a model), `episode` (what a controller does), `params` (a session's parameters and
 //! presets: the one layer that knows them), `overrides` (parameters given, applied to a base).
 
@@ -25,9 +26,11 @@ pub mod curve;
 pub mod dp;
 pub mod episode;
 pub mod faber;
+pub mod finite;
 mod lanes;
 pub mod life;
 pub mod model;
+pub mod optimum;
 pub mod overrides;
 pub mod params;
 pub mod poly;

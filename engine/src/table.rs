@@ -1,7 +1,7 @@
 //! A finite system's table: gymnasium's `P[s][a]`, each action's list of outcomes (the
 //! probability, the next state, the reward, whether the transition terminates), with what
 //! people are told of it. The [`crate::system::System`] trait's finite paths read it; the
-//! finite systems build it (`systems::finite`).
+//! finite systems build it (`finite`).
 
 use crate::actions::{ActionRules, ActionSet};
 use crate::life::MAX_BASE;

@@ -7,9 +7,9 @@
 
 use crate::cancel::Cancel;
 use crate::coords::Coords;
+use crate::finite::Table;
 use crate::score::ScoreLife;
 use crate::system::System;
-use crate::systems::finite::Table;
 use rayon::prelude::*;
 
 /// A block's scratch for grouping its leaves by state: each group's first index, the

@@ -13,7 +13,8 @@ pub mod help;
 pub mod keymap;
 pub mod mode;
 pub mod output;
-pub mod params_file;
 pub mod progress;
 pub mod report;
 pub mod sweep;
+
+pub use cli::params_file;

@@ -4,9 +4,8 @@
 //! driven without a command line.
 
 use crate::analysis::FigureName;
-use crate::analysis::basin::Grid;
+use crate::analysis::basin::{Grid, episode_steps};
 use crate::command::expected::Expected;
-pub use crate::command::sweep::{MergeOptions, SweepOptions};
 use crate::engine::params::{PRESET_REPLAN, Params};
 use std::path::PathBuf;
 
@@ -232,4 +231,76 @@ mod tests {
             assert!(Size::parse(bad).is_err(), "{bad}");
         }
     }
+}
+
+/// `--shard K/N`: the K-th of N shares of the work.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl Shard {
+    /// Whether run (or row) `index` is this shard's.
+    pub fn takes(&self, index: usize) -> bool {
+        index % self.n == self.k - 1
+    }
+}
+
+pub fn parse_shard(text: &str) -> Result<Shard, Expected> {
+    let allowed = || Expected::new("K/N with integers 1 <= K <= N");
+    let (k, n) = text.split_once('/').ok_or_else(allowed)?;
+    let number = |t: &str| t.trim().parse::<usize>().map_err(|_| allowed());
+    let (k, n) = (number(k)?, number(n)?);
+    if k < 1 || k > n {
+        return Err(allowed());
+    }
+    Ok(Shard { k, n })
+}
+
+/// A sweep: the grid's points, each run from every seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepOptions {
+    /// One per grid point, in grid order (the first `--sweep` slowest).
+    pub points: Vec<Params>,
+    pub seeds: Vec<u64>,
+    /// `--steps` as given (0: each system's own limit).
+    pub steps: usize,
+    /// The `--jsonl` target (`-` for stdout).
+    pub target: String,
+    pub shard: Option<Shard>,
+}
+
+impl SweepOptions {
+    pub fn runs(&self) -> usize {
+        self.points.len() * self.seeds.len()
+    }
+
+    /// Run `index`'s parameters (its seed among them) and its episode's cap.
+    pub fn run_params(&self, index: usize) -> (Params, usize) {
+        let point = &self.points[index / self.seeds.len()];
+        let params = Params {
+            seed: self.seeds[index % self.seeds.len()],
+            ..point.clone()
+        };
+        let cap = episode_steps(&params, self.steps);
+        (params, cap)
+    }
+
+    /// The indexes this command runs (its shard's, or all), ascending.
+    pub fn indexes(&self) -> Vec<usize> {
+        (0..self.runs())
+            .filter(|&i| self.shard.is_none_or(|s| s.takes(i)))
+            .collect()
+    }
+}
+
+/// `--merge FILE...`: shards joined into one output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MergeOptions {
+    pub files: Vec<PathBuf>,
+    /// The sweep the shards were run with, when its flags are given beside `--merge`: each
+    /// row is then checked against it.
+    pub sweep: Option<SweepOptions>,
+    pub target: String,
 }

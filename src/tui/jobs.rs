@@ -6,6 +6,7 @@
 
 use crate::analysis::basin::{self, Grid};
 use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
+use crate::engine::bound::ScoreMin;
 use crate::engine::cancel::Cancel;
 use crate::engine::control::{Controller, Decision};
 use crate::engine::coords::Coords;
@@ -16,10 +17,40 @@ use crate::engine::model::Model;
 use crate::engine::params::Params;
 use crate::engine::poly::FitError;
 use crate::present::figure::{Sheet, envelope};
-use crate::tui::app::{Fine, SearchView, SelfSimView};
-use crate::tui::worker::{Job, Kind};
+use crate::tui::slot::{Job, Kind};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+/// The nodes of a finer level inside the zoomed window.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fine {
+    pub order: u32,
+    pub nodes: Vec<[f64; 2]>,
+    /// The nodes reduced for the screen (figure::envelope).
+    pub display: Vec<[f64; 2]>,
+}
+
+/// Theorem 2 at a step of the episode, as the worker computed it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelfSimView {
+    /// N: the steps the episode had taken.
+    pub steps: usize,
+    /// The horizon H of the model (Theorem 2 needs 0 < N < H).
+    pub horizon: usize,
+    /// None when N = 0 or N >= H. Its series are reduced to their envelope for the screen;
+    /// `max_difference` is over every node.
+    pub result: Option<SelfSimilarity>,
+    pub elapsed: Duration,
+}
+
+/// A certified search's result, and what it was run with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchView {
+    pub params: Params,
+    pub state: Coords,
+    pub min: ScoreMin,
+    pub elapsed: Duration,
+}
 
 /// Columns the screen copy of a curve keeps (per column 4 points at most): several times
 /// the dots of the widest chart.
@@ -240,5 +271,69 @@ impl Job for BasinRowJob {
             Err(analysis::Error::Cancelled) => None,
             result => Some(result),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::params::Preset;
+    use crate::tui::slot::{Answers, Slot};
+    use crate::tui::worker::Worker;
+
+    fn curve_job() -> CurveJob {
+        let mut params = Preset::ApproxPaper.params();
+        params.order = 4;
+        params.samples = 20;
+        params.horizon = 20;
+        let state = params.initial_state();
+        CurveJob {
+            params: Box::new(params),
+            state,
+        }
+    }
+
+    /// The orders of the curves landed, as the app would take them in.
+    type Landed = Vec<u32>;
+
+    fn answer(worker: &mut Worker<Landed>, landed: &mut Landed) {
+        worker
+            .recv_timeout(Duration::from_secs(60))
+            .expect("the worker runs")
+            .expect("an answer")
+            .apply(landed);
+    }
+
+    fn land(landed: &mut Landed, done: CurveDone) {
+        assert!(done.result.is_ok());
+        landed.push(done.params.order);
+    }
+
+    #[test]
+    fn stale_jobs_are_skipped_and_the_current_one_answered() {
+        let mut worker = Worker::<Landed>::spawn();
+        let mut slot = Slot::<CurveJob>::default();
+        let mut landed = Landed::new();
+        // a job whose slot has moved on before it starts (a later request, a supersede)
+        worker.submit(&mut slot, curve_job(), land);
+        worker.submit(&mut slot, curve_job(), land);
+        assert!(worker.busy_with(Kind::Curve));
+        answer(&mut worker, &mut landed);
+        let skipped = Answers {
+            stopped: 1,
+            stale: 0,
+        };
+        assert_eq!(worker.answers(Kind::Curve), skipped);
+        assert!(landed.is_empty());
+        answer(&mut worker, &mut landed);
+        assert_eq!(landed, [4], "the current curve lands");
+        assert!(!worker.busy());
+        worker.submit(&mut slot, curve_job(), land);
+        slot.supersede();
+        answer(&mut worker, &mut landed);
+        assert_eq!(landed, [4], "a superseded curve does not land");
+        let answers = worker.answers(Kind::Curve);
+        assert_eq!(answers.stopped + answers.stale, 2, "{answers:?}");
+        assert!(!worker.busy_with(Kind::Curve));
     }
 }

@@ -6,8 +6,32 @@
 //! screen shows of the work is kept beside the slot, by the screen that shows it.
 
 use crate::engine::cancel::Cancel;
-use crate::tui::worker::Job;
 use std::marker::PhantomData;
+
+/// One kind of work the worker does (`tui::jobs` has the explorer's).
+pub trait Job: Send + 'static {
+    /// What comes back of it.
+    type Output: Send + 'static;
+    /// Its name, for what is in flight and how its jobs were answered.
+    const KIND: Kind;
+    /// Does the work; None when it stopped part-way because `cancel` was set (work that
+    /// runs on rayon's threads, where the engine's polling does not reach, polls it itself).
+    fn run(self, cancel: &Cancel) -> Option<Self::Output>;
+}
+
+/// The kinds of work, by name: the status line says which are in flight, and tests ask
+/// how each kind's jobs were answered.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Kind {
+    Curve,
+    Fine,
+    Decide,
+    SelfSim,
+    Figure,
+    Basin,
+    /// The certified minimum of S at the curve's state.
+    Search,
+}
 
 /// The requests of one kind of job: the token of the latest one.
 pub struct Slot<J> {
@@ -58,7 +82,6 @@ pub struct Tally {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tui::worker::Kind;
 
     struct Probe;
 

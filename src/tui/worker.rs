@@ -9,37 +9,13 @@
 
 use crate::engine::cancel::Cancel;
 use crate::tui::slot::{Answers, Slot, Tally};
+pub use crate::tui::slot::{Job, Kind};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::sync::{Arc, Mutex, PoisonError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
-
-/// One kind of work the worker does (`tui::jobs` has the explorer's).
-pub trait Job: Send + 'static {
-    /// What comes back of it.
-    type Output: Send + 'static;
-    /// Its name, for what is in flight and how its jobs were answered.
-    const KIND: Kind;
-    /// Does the work; None when it stopped part-way because `cancel` was set (work that
-    /// runs on rayon's threads, where the engine's polling does not reach, polls it itself).
-    fn run(self, cancel: &Cancel) -> Option<Self::Output>;
-}
-
-/// The kinds of work, by name: the status line says which are in flight, and tests ask
-/// how each kind's jobs were answered.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Kind {
-    Curve,
-    Fine,
-    Decide,
-    SelfSim,
-    Figure,
-    Basin,
-    /// The certified minimum of S at the curve's state.
-    Search,
-}
 
 /// What the app does with an output that came back.
 type Landing<T> = Box<dyn FnOnce(&mut T) + Send>;
@@ -278,68 +254,5 @@ fn serve<T>(tasks: &Receiver<Task<T>>, answers: &Sender<Answer<T>>, shared: &Sha
         {
             return;
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::engine::params::Preset;
-    use crate::tui::jobs::CurveJob;
-
-    fn curve_job() -> CurveJob {
-        let mut params = Preset::ApproxPaper.params();
-        params.order = 4;
-        params.samples = 20;
-        params.horizon = 20;
-        let state = params.initial_state();
-        CurveJob {
-            params: Box::new(params),
-            state,
-        }
-    }
-
-    /// The orders of the curves landed, as the app would take them in.
-    type Landed = Vec<u32>;
-
-    fn answer(worker: &mut Worker<Landed>, landed: &mut Landed) {
-        worker
-            .recv_timeout(Duration::from_secs(60))
-            .expect("the worker runs")
-            .expect("an answer")
-            .apply(landed);
-    }
-
-    fn land(landed: &mut Landed, done: crate::tui::jobs::CurveDone) {
-        assert!(done.result.is_ok());
-        landed.push(done.params.order);
-    }
-
-    #[test]
-    fn stale_jobs_are_skipped_and_the_current_one_answered() {
-        let mut worker = Worker::<Landed>::spawn();
-        let mut slot = Slot::<CurveJob>::default();
-        let mut landed = Landed::new();
-        // a job whose slot has moved on before it starts (a later request, a supersede)
-        worker.submit(&mut slot, curve_job(), land);
-        worker.submit(&mut slot, curve_job(), land);
-        assert!(worker.busy_with(Kind::Curve));
-        answer(&mut worker, &mut landed);
-        let skipped = Answers {
-            stopped: 1,
-            stale: 0,
-        };
-        assert_eq!(worker.answers(Kind::Curve), skipped);
-        assert!(landed.is_empty());
-        answer(&mut worker, &mut landed);
-        assert_eq!(landed, [4], "the current curve lands");
-        assert!(!worker.busy());
-        worker.submit(&mut slot, curve_job(), land);
-        slot.supersede();
-        answer(&mut worker, &mut landed);
-        assert_eq!(landed, [4], "a superseded curve does not land");
-        let answers = worker.answers(Kind::Curve);
-        assert_eq!(answers.stopped + answers.stale, 2, "{answers:?}");
-        assert!(!worker.busy_with(Kind::Curve));
     }
 }

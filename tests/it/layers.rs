@@ -58,13 +58,13 @@ fn lib_modules(lib_rs: &str) -> Vec<String> {
         .collect()
 }
 
-fn is_ident(c: char) -> bool {
+pub(crate) fn is_ident(c: char) -> bool {
     c.is_alphanumeric() || c == '_'
 }
 
 /// `text` with comments, string literals and character literals blanked out (newlines kept,
 /// so lines and columns stay where they were).
-fn code_only(text: &str) -> String {
+pub(crate) fn code_only(text: &str) -> String {
     let chars: Vec<char> = text.chars().collect();
     let mut out = String::with_capacity(text.len());
     let blank = |c: char| if c == '\n' { '\n' } else { ' ' };
@@ -303,7 +303,7 @@ fn upward_paths(module: &[String], text: &str, order: &[String]) -> Vec<(usize, 
 }
 
 /// Every `.rs` file under `dir`, sorted.
-fn rust_files(dir: &Path) -> Vec<PathBuf> {
+pub(crate) fn rust_files(dir: &Path) -> Vec<PathBuf> {
     let mut files = Vec::new();
     let mut dirs = vec![dir.to_path_buf()];
     while let Some(d) = dirs.pop() {
@@ -322,7 +322,7 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
 
 /// The module of a file under `src/`: `src/tui/app/mod.rs` is `["tui", "app"]`, `src/lib.rs`
 /// and `src/main.rs` are no layer's (`[]`).
-fn module_of(relative: &Path) -> Vec<String> {
+pub(crate) fn module_of(relative: &Path) -> Vec<String> {
     let mut parts: Vec<String> = relative
         .with_extension("")
         .components()

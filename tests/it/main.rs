@@ -15,6 +15,7 @@ mod basin;
 mod basin_shards;
 mod basin_view;
 mod bound;
+mod circles;
 mod classic;
 mod cli;
 mod cli_errors;

@@ -92,7 +92,7 @@ fn cursor_shows_l_digits_and_value() {
     press(&mut app, &[Action::CursorRight; 16]);
     assert_eq!(app.lens().cursor, 0.75);
     assert_eq!(
-        scorelife::tui::app::actions(&app.cursor_digits()[..4]),
+        scorelife::tui::view::names::actions(&app.cursor_digits()[..4]),
         "RRLL"
     );
     let (value, order) = app.cursor_value().unwrap();

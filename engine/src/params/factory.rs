@@ -8,12 +8,13 @@ use crate::control::Controller;
 use crate::coords::Coords;
 use crate::cost::Cost;
 use crate::curve::{Curve, CurveSpec};
-use crate::dp::{Dp, DpController, Report};
+use crate::dp::{Dp, Report};
 use crate::episode::Episode;
+use crate::finite::index;
 use crate::model::Model;
+use crate::optimum::DpController;
 use crate::poly::FitError;
 use crate::rng::{Stream, stream};
-use crate::systems::finite::index;
 use std::sync::Arc;
 
 impl Params {

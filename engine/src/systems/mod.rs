@@ -7,7 +7,7 @@
 //! end's presentation file of the same name (whose table follows the same list).
 
 pub mod descriptor;
-pub mod finite;
+pub use crate::finite;
 mod parse;
 pub mod stochastic;
 

@@ -3,12 +3,12 @@
 //! another beside them or cannot be combined.
 
 use super::one_line::flag_error;
+use super::params_file::ParamsFileError;
+use super::sweep_flags::SweepFlagError;
 use crate::analysis::basin::BadRange;
 use crate::analysis::dp::NoTable;
 use crate::analysis::feedback::NotStochastic;
 use crate::command::output::OutputError;
-use crate::command::params_file::ParamsFileError;
-use crate::command::sweep::SweepFlagError;
 use crate::engine::params::ParamError;
 use crate::present::theme::ThemeError;
 use std::path::PathBuf;

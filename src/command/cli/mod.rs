@@ -8,18 +8,20 @@ mod error;
 mod manual;
 mod one_line;
 mod params;
+pub mod params_file;
 mod run_mode;
+mod sweep_flags;
 mod values;
 
 pub use error::CliError;
 pub use manual::{completions, man_page};
 pub use one_line::{flag_error, one_line, one_line_empty};
 pub use params::{PARAMS_FLAGS, flag_text};
+pub use sweep_flags::{SWEPT, SweepFlagError};
 
 use crate::analysis::FigureName;
 use crate::command::help;
-use crate::command::mode::Size;
-use crate::command::sweep::{Shard, parse_shard};
+use crate::command::mode::{Shard, Size, parse_shard};
 use crate::engine::control::Optimizer;
 use crate::engine::overrides::Overrides;
 use crate::engine::params::{ControllerKind, CostKind, Preset};

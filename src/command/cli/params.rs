@@ -5,7 +5,7 @@
 use super::Cli;
 use super::error::CliError;
 use super::one_line::one_line;
-use crate::command::params_file;
+use super::params_file;
 use crate::engine::coords::Coords;
 use crate::engine::overrides::Overrides;
 use crate::engine::params::{ParamError, Params, Preset};

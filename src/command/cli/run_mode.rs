@@ -4,12 +4,13 @@
 
 use super::Cli;
 use super::error::CliError;
+use super::sweep_flags;
 use crate::analysis::FigureName;
 use crate::command::mode::{
     BasinOptions, DEFAULT_SIZE, Drawing, ExploreOptions, ExportOptions, FigureOptions, JsonOptions,
     Mode, ScriptOptions, Start,
 };
-use crate::command::{output, sweep};
+use crate::command::output;
 use crate::engine::params::{PRESET_REPLAN, Params};
 use crate::present::theme::Theme;
 use std::path::{Path, PathBuf};
@@ -24,7 +25,7 @@ impl Cli {
     }
 
     fn mode_of_flags(self) -> Result<Mode, CliError> {
-        if let Some(mode) = sweep::mode(&self)? {
+        if let Some(mode) = sweep_flags::mode(&self)? {
             return Ok(mode);
         }
         let given = self.overrides().map_err(|e| self.params_error(e))?;

@@ -1,7 +1,7 @@
 //! The paths results go to, checked before any work: where a path leads (its symlinks
 //! followed), whether a result can be written there, whether two paths are one file.
 
-use super::temporary::Temporary;
+use super::temporary::{Temporary, folder_of};
 use super::{OutputError, Why};
 use std::fs::{self, OpenOptions};
 use std::io;
@@ -230,13 +230,6 @@ pub fn check_distinct(
         }
     }
     Ok(())
-}
-
-pub(super) fn folder_of(path: &Path) -> PathBuf {
-    match path.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
 }
 
 /// A path with a leading `~` (alone or before a `/`) read as the home folder, as a shell

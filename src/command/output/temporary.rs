@@ -1,11 +1,9 @@
 //! The temporary files results are written through, each removed unless it is renamed
 //! into place, a fatal signal included.
 
-use super::paths::folder_of;
-use super::write::take_over;
 use std::fs::{self, File, Permissions};
 use std::io;
-use std::os::unix::fs::PermissionsExt;
+use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
@@ -96,4 +94,29 @@ pub fn remove_temporaries() {
     for path in temporaries().drain(..) {
         let _ = fs::remove_file(path);
     }
+}
+
+/// The folder `path` is in (`.` for a bare name).
+pub(super) fn folder_of(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// Gives the temporary file that replaces `old` its owner and mode. The owner first: a
+/// change of owner clears setuid and setgid, so the mode is set after it. As root the owner
+/// and group come back; otherwise the file is the writer's (as for any editor that saves by
+/// rename), and its setuid (setgid) bit is kept only if its owner (group) is the old one.
+pub(super) fn take_over(file: &File, old: &fs::Metadata) -> io::Result<()> {
+    let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
+    let now = file.metadata()?;
+    let mut mode = old.mode() & 0o7777;
+    if now.uid() != old.uid() {
+        mode &= !libc::S_ISUID;
+    }
+    if now.gid() != old.gid() {
+        mode &= !libc::S_ISGID;
+    }
+    file.set_permissions(Permissions::from_mode(mode))
 }

@@ -1,12 +1,11 @@
 //! Writing a whole result to a path: through a temporary file renamed into place (or in
 //! place, for a FIFO or a device), or to a new file that never replaces anything.
 
-use super::paths::{Place, folder_of, place};
-use super::temporary::Temporary;
+use super::paths::{Place, place};
+use super::temporary::{Temporary, folder_of};
 use super::{OutputError, Why};
-use std::fs::{self, File, OpenOptions, Permissions};
+use std::fs::{self, OpenOptions};
 use std::io::{self, BufWriter, Write};
-use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::{Path, PathBuf};
 
 /// Why [`write_new_file`] wrote nothing.
@@ -81,21 +80,4 @@ pub fn write_path(
             temp.persist(&resolved).map_err(fail)
         }
     }
-}
-
-/// Gives the temporary file that replaces `old` its owner and mode. The owner first: a
-/// change of owner clears setuid and setgid, so the mode is set after it. As root the owner
-/// and group come back; otherwise the file is the writer's (as for any editor that saves by
-/// rename), and its setuid (setgid) bit is kept only if its owner (group) is the old one.
-pub(super) fn take_over(file: &File, old: &fs::Metadata) -> io::Result<()> {
-    let _ = std::os::unix::fs::fchown(file, Some(old.uid()), Some(old.gid()));
-    let now = file.metadata()?;
-    let mut mode = old.mode() & 0o7777;
-    if now.uid() != old.uid() {
-        mode &= !libc::S_ISUID;
-    }
-    if now.gid() != old.gid() {
-        mode &= !libc::S_ISGID;
-    }
-    file.set_permissions(Permissions::from_mode(mode))
 }

@@ -20,19 +20,15 @@ mod lens;
 mod screens;
 mod work;
 
-/// Actions as letters (the view's words, kept at this path for the app's users).
-pub use super::view::names::actions;
-
 use super::colors::Colors;
 use super::jobs::DecideJob;
+pub use super::jobs::{Fine, SearchView, SelfSimView};
 use super::slot::Slot;
 use super::worker::Worker;
 use crate::analysis::basin::{self, Grid, Map};
-use crate::analysis::{self, FigureName, SelfSimilarity, Spectrum};
+use crate::analysis::{self, FigureName, Spectrum};
 use crate::command::mode::{Start, default_replan_choice};
-use crate::engine::bound::ScoreMin;
 use crate::engine::control::Controller;
-use crate::engine::coords::Coords;
 use crate::engine::curve::Curve;
 use crate::engine::episode::Episode;
 use crate::engine::params::Params;
@@ -140,28 +136,6 @@ impl ChartMarker {
             ChartMarker::HalfBlock => ChartMarker::Braille,
         }
     }
-}
-
-/// The nodes of a finer level inside the zoomed window.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Fine {
-    pub order: u32,
-    pub nodes: Vec<[f64; 2]>,
-    /// The nodes reduced for the screen (figure::envelope).
-    pub display: Vec<[f64; 2]>,
-}
-
-/// Theorem 2 at a step of the episode, as the worker computed it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SelfSimView {
-    /// N: the steps the episode had taken.
-    pub steps: usize,
-    /// The horizon H of the model (Theorem 2 needs 0 < N < H).
-    pub horizon: usize,
-    /// None when N = 0 or N >= H. Its series are reduced to their envelope for the screen;
-    /// `max_difference` is over every node.
-    pub result: Option<SelfSimilarity>,
-    pub elapsed: Duration,
 }
 
 /// Whose parameters a figure (`F`) is built with; `P` switches while one is shown.
@@ -276,15 +250,6 @@ pub struct Latest<'a> {
     pub basin: &'a Option<BasinView>,
     /// The certified minimum of S at the latest curve's state, once searched.
     pub search: &'a Option<SearchView>,
-}
-
-/// A certified search's result, and what it was run with.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SearchView {
-    pub params: Params,
-    pub state: Coords,
-    pub min: ScoreMin,
-    pub elapsed: Duration,
 }
 
 /// The basin map (`b`): both controllers' episode lengths over a grid of initial states,

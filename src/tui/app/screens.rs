@@ -6,9 +6,9 @@ use crate::analysis::basin::{Cells, Grid, Map};
 use crate::analysis::{self, FigureName, figures_on};
 use crate::command::guard::{Estimate, memory_flags};
 use crate::present::figure::Sheet;
+use crate::present::systems;
 use crate::tui::jobs::{BasinRowJob, FigureJob, SelfSimJob};
 use crate::tui::slot::Slot;
-use crate::tui::view::names::basin_summary;
 
 /// Theorem 2's view: its work and the latest result, kept current while the view is open.
 #[derive(Default)]
@@ -323,4 +323,17 @@ impl App {
             }
         }
     }
+}
+
+/// Each map's count of cells that succeed by the task's rule, e.g. "approx 72/441, exact
+/// 0/441 reach 500" on the cart-pole, "… reach the flag" on the mountain car.
+fn basin_summary(view: &BasinView) -> String {
+    let cells = view.grid.cells();
+    view.maps
+        .iter()
+        .map(|m| format!("{} {}/{cells}", m.name(), m.successes()))
+        .collect::<Vec<_>>()
+        .join(", ")
+        + " "
+        + &systems::success_words(view.grid.x.var.system, view.steps)
 }

@@ -7,7 +7,7 @@ use crate::engine::control::Optimizer;
 use crate::engine::params::{ControllerKind, CostKind, Params};
 use crate::engine::systems::SystemId;
 use crate::present::systems;
-use crate::tui::app::{App, BasinView, ChartMarker, FigureParams, Param};
+use crate::tui::app::{App, ChartMarker, FigureParams, Param};
 
 impl Param {
     pub fn name(self) -> &'static str {
@@ -144,19 +144,6 @@ impl App {
                 .collect()
         }
     }
-}
-
-/// Each map's count of cells that succeed by the task's rule, e.g. "approx 72/441, exact
-/// 0/441 reach 500" on the cart-pole, "… reach the flag" on the mountain car.
-pub fn basin_summary(view: &BasinView) -> String {
-    let cells = view.grid.cells();
-    view.maps
-        .iter()
-        .map(|m| format!("{} {}/{cells}", m.name(), m.successes()))
-        .collect::<Vec<_>>()
-        .join(", ")
-        + " "
-        + &systems::success_words(view.grid.x.var.system, view.steps)
 }
 
 /// The cart-pole's two actions as letters: 0 pushes left, 1 pushes right.

@@ -4,7 +4,7 @@
 //! each one line naming the key. A pipe is read as a file is, but one with no writer is
 //! refused at once instead of waiting for a writer that may never come.
 
-use crate::command::cli::PARAMS_FLAGS;
+use super::PARAMS_FLAGS;
 use crate::engine::overrides::Overrides;
 use serde::Deserialize;
 use serde::de::{Deserializer, MapAccess, Visitor};
