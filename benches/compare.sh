@@ -8,9 +8,9 @@
 #
 # The base is built once in a temporary git worktree, into its own target folder, and its
 # binary is cached under target/compare/<commit>/, so reruns only build the current tree.
-# Each workload writes `--json`; the old and new documents must be byte-identical (the
-# "same bits" check: node values, samples, fits and trajectories all in it), but for the
-# `params` member when the current engine records parameters the base did not have. Runs of the two
+# Each workload writes `--json`; every member of the base's document must be in the current
+# one with the same text (the "same bits" check: node values, samples, fits and trajectories
+# all in it), where the current engine may add members the base did not have. Runs of the two
 # binaries alternate, so a load change on the machine hits both; each time is the best of RUNS.
 # The script exits 1 if any document differs.
 #
@@ -65,11 +65,25 @@ run_once() {
     awk -v s="$start" -v e="$end" 'BEGIN { printf "%.4f", e - s }'
 }
 
-# The document without its "params" member (an object of plain values and arrays): newer
-# engines record parameters the base did not have (such as the action set), but every
-# computed number must be the same.
-# Newer engines also write `truncated` beside `terminated` in each trajectory step.
-without_params() { sed -E -e 's/"params":\{[^{}]*\},?//' -e 's/,"truncated":(true|false)//g' "$1"; }
+# Whether every member the base wrote is in the current document with the same text (its
+# numbers compared as written, digit for digit): newer engines add members the base did not
+# have (the parameters it lacked, each step's `truncated`, the certified minimum), but every
+# number both compute must be the same.
+base_within() {
+    python3 - "$1" "$2" <<'PY'
+import json, sys
+def load(path):
+    with open(path) as f:
+        return json.load(f, parse_float=str, parse_int=str)
+def within(old, new):
+    if isinstance(old, dict):
+        return isinstance(new, dict) and all(k in new and within(v, new[k]) for k, v in old.items())
+    if isinstance(old, list):
+        return isinstance(new, list) and len(old) == len(new) and all(map(within, old, new))
+    return old == new
+sys.exit(0 if within(load(sys.argv[1]), load(sys.argv[2])) else 1)
+PY
+}
 
 min() { awk -v a="$1" -v b="$2" 'BEGIN { print (b == "" || a < b) ? a : b }'; }
 
@@ -84,8 +98,8 @@ for workload in "${workloads[@]}"; do
         best_new=$(min "$(run_once "$new" "$out/new.json" "${flags[@]}")" "$best_new")
         if cmp -s "$out/old.json" "$out/new.json"; then
             same="identical"
-        elif cmp -s <(without_params "$out/old.json") <(without_params "$out/new.json"); then
-            same="identical but params, truncated"
+        elif base_within "$out/old.json" "$out/new.json"; then
+            same="the base's members identical"
         else
             same="**differs**"
             status=1
