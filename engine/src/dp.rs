@@ -113,7 +113,7 @@ fn value_iteration(table: &Table, g: &[f64], gamma: f64) -> (Vec<f64>, usize, bo
 }
 
 /// V_0, ..., V_n: the first n sweeps of value iteration from V_0 = 0 (as
-/// [`value_iteration`] makes them), V_k(s) being the best k-step cost from s of any
+/// `value_iteration` makes them), V_k(s) being the best k-step cost from s of any
 /// feedback policy. The certified search bounds its tails with them.
 pub fn sweeps(table: &'static Table, cost: Cost, gamma: f64, n: usize) -> Vec<Vec<f64>> {
     let g = stage_costs(table, cost);

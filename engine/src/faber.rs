@@ -20,7 +20,7 @@ pub struct Faber {
     pub a0: f64,
     /// alpha_1 = S(1) - S(0).
     pub a1: f64,
-    /// levels[j]: the (M - 1) M^j coefficients of level j, left to right; the one of the
+    /// `levels[j]`: the (M - 1) M^j coefficients of level j, left to right; the one of the
     /// node (i M + r) / M^(j+1) (r = 1..M-1) is at i (M - 1) + r - 1.
     pub levels: Vec<Vec<f64>>,
 }

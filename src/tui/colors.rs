@@ -33,7 +33,7 @@ impl Colors {
     }
 
     /// The depth the variables announce, in the order the conventions rank them:
-    /// `NO_COLOR` (not empty: none, https://no-color.org); `FORCE_COLOR` 0-3 (none, 16,
+    /// `NO_COLOR` (not empty: none, <https://no-color.org>); `FORCE_COLOR` 0-3 (none, 16,
     /// 256, 24-bit; also `true`/`false`); `TERM=dumb` (none); `COLORTERM=truecolor|24bit` or a
     /// `TERM` ending in `direct`/`truecolor` (24-bit); a `TERM` with `256` (256); else 16.
     pub fn from_env(var: impl Fn(&str) -> Option<String>) -> Self {

@@ -190,7 +190,7 @@ impl<T> Worker<T> {
         }
     }
 
-    /// Asks the job in hand to stop and waits up to [`CLOSING_WAIT`] for the thread to end:
+    /// Asks the job in hand to stop and waits up to `CLOSING_WAIT` for the thread to end:
     /// whether it ended (the job stopped at its next chunk). A part that does not check (a
     /// sequential step of a figure) is not waited for: the thread ends with the process.
     pub fn close(&mut self) -> bool {
