@@ -296,19 +296,19 @@ impl Estimate {
         }
         let cap = basin::episode_steps(&controllers[0], steps);
         let (w, h) = (grid.x.cells, grid.y.cells);
-        let (pilots, open) = if grid.board().is_some() {
+        let (pilots, open) = if controllers[0].system.board().is_some() {
             // a board's holes and goal end an episode at once: the pilots are the centre
             // and the corners an episode runs from, and the map costs what its open cells do
             let model = controllers[0].model();
             let runs = |&(col, row): &(usize, usize)| !model.terminated(&grid.state(col, row));
-            let corners = [
+            let candidates = [
                 (w / 2, h / 2),
                 (0, 0),
                 (w - 1, 0),
                 (0, h - 1),
                 (w - 1, h - 1),
             ];
-            let pilots: Vec<(usize, usize)> = corners.into_iter().filter(runs).collect();
+            let pilots: Vec<(usize, usize)> = candidates.into_iter().filter(runs).collect();
             let open = (0..h)
                 .flat_map(|row| (0..w).map(move |col| (col, row)))
                 .filter(runs)

@@ -41,7 +41,6 @@ use super::error::{ExplorerError, LineError, ScriptError};
 use super::picture;
 use super::terminal;
 use super::{buffer_text, view};
-use crate::command::expected::Expected;
 use crate::command::mode::{MAX_SIZE, ScriptOptions, Size, Start};
 use crate::present::theme::Theme;
 use crossterm::event::{
@@ -131,7 +130,7 @@ fn command(text: &str) -> Result<Command, LineError> {
         if size.starts_with(char::is_whitespace) {
             return Size::parse(size)
                 .map(Command::Resize)
-                .map_err(|e: Expected| e.into());
+                .map_err(LineError::Size);
         }
         if size.is_empty() {
             return Err(LineError::ResizeSize);

@@ -204,7 +204,7 @@ impl Grid {
     }
 
     /// On a finite system: the board's (rows, columns), which the grid spans cell by cell.
-    pub fn board(&self) -> Option<(usize, usize)> {
+    fn board(&self) -> Option<(usize, usize)> {
         self.x.var.system.board()
     }
 
